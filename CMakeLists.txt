@@ -1,0 +1,72 @@
+cmake_minimum_required(VERSION 3.20)
+project(tau4d VERSION 0.1.0 LANGUAGES CXX)
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})
+
+option(TAU4D_BUILD_TESTS "Build the tests" ON)
+option(TAU4D_BUILD_BENCH "Build the benchmarks" ON)
+option(TAU4D_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+
+find_package(Eigen3 3.3 REQUIRED NO_MODULE)
+find_package(nlohmann_json 3.10 REQUIRED)
+find_package(CLI11 REQUIRED)
+find_package(fmt REQUIRED)
+
+# Warnings and sanitizer flags live on one internal interface target.
+add_library(tau4d_options INTERFACE)
+target_compile_features(tau4d_options INTERFACE cxx_std_20)
+target_compile_options(tau4d_options INTERFACE -Wall -Wextra -Wpedantic -Wshadow -Wconversion -Wno-sign-conversion)
+if(TAU4D_SANITIZE)
+  target_compile_options(tau4d_options INTERFACE -fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
+  target_link_options(tau4d_options INTERFACE -fsanitize=address,undefined)
+endif()
+
+function(tau4d_module name)
+  cmake_parse_arguments(M "" "" "SOURCES;PUBLIC_DEPS;PRIVATE_DEPS" ${ARGN})
+  add_library(tau4d_${name} STATIC ${M_SOURCES})
+  add_library(tau4d::${name} ALIAS tau4d_${name})
+  target_include_directories(tau4d_${name} PUBLIC
+    $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/include> $<INSTALL_INTERFACE:include>)
+  target_link_libraries(tau4d_${name} PUBLIC ${M_PUBLIC_DEPS} PRIVATE tau4d_options ${M_PRIVATE_DEPS})
+endfunction()
+
+tau4d_module(core
+  SOURCES src/core/random.cpp src/core/version.cpp
+  PUBLIC_DEPS Eigen3::Eigen)
+target_compile_definitions(tau4d_core PRIVATE TAU4D_VERSION="${PROJECT_VERSION}")
+
+tau4d_module(guidance
+  SOURCES src/guidance/itaug_axis.cpp src/guidance/itaug_trajectory.cpp src/guidance/feedback_law.cpp
+  PUBLIC_DEPS tau4d::core)
+
+tau4d_module(world
+  SOURCES src/world/scenario.cpp src/world/comm_graph.cpp src/world/apf.cpp
+          src/world/conflicts.cpp src/world/simulation.cpp src/world/generator.cpp
+  PUBLIC_DEPS tau4d::core tau4d::guidance)
+
+tau4d_module(planners
+  SOURCES src/planners/planner.cpp src/planners/itaug_planner.cpp
+  PUBLIC_DEPS tau4d::core tau4d::guidance tau4d::world)
+
+tau4d_module(io
+  SOURCES src/io/json_util.cpp src/io/scenario_json.cpp src/io/config_json.cpp src/io/plan_json.cpp src/io/atomic_file.cpp
+  PUBLIC_DEPS tau4d::core tau4d::world
+  PRIVATE_DEPS nlohmann_json::nlohmann_json)
+
+add_executable(tau4d apps/cli/main.cpp)
+target_link_libraries(tau4d PRIVATE tau4d_options tau4d::io tau4d::planners tau4d::world CLI11::CLI11 fmt::fmt)
+
+if(TAU4D_BUILD_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+  add_subdirectory(examples)
+endif()
+if(TAU4D_BUILD_BENCH AND NOT TAU4D_SANITIZE)
+  add_subdirectory(bench)
+endif()

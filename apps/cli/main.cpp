@@ -1,0 +1,180 @@
+// tau4d: multi-UAV 4D trajectory generation (Zhao, Fang & Yang, tau-MAQL) from the command line.
+// Exit codes: 0 success, 1 internal error, 2 bad input or usage, 3 valid input but infeasible.
+#include <CLI/CLI.hpp>
+#include <fmt/core.h>
+
+#include <cstdio>
+#include <exception>
+#include <filesystem>
+#include <memory>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include "tau4d/core/version.hpp"
+#include "tau4d/io/config_io.hpp"
+#include "tau4d/io/errors.hpp"
+#include "tau4d/io/files.hpp"
+#include "tau4d/io/plan_io.hpp"
+#include "tau4d/io/scenario_io.hpp"
+#include "tau4d/planners/itaug_planner.hpp"
+#include "tau4d/world/generator.hpp"
+
+namespace {
+
+using namespace tau4d;
+
+/// A usage problem (exit 2) that is not about a file.
+struct UsageError : std::runtime_error {
+  using std::runtime_error::runtime_error;
+};
+/// Valid input, but no plan or case meets the request (exit 3).
+struct InfeasibleError : std::runtime_error {
+  using std::runtime_error::runtime_error;
+};
+
+CouplingCoefficients parse_k(const std::string& text) {
+  std::vector<double> values;
+  std::stringstream ss(text);
+  std::string item;
+  while (std::getline(ss, item, ',')) {
+    try {
+      std::size_t used = 0;
+      const double v = std::stod(item, &used);
+      if (used != item.size()) throw std::invalid_argument(item);
+      values.push_back(v);
+    } catch (const std::exception&) {
+      throw UsageError("--k: '" + item + "' is not a number");
+    }
+  }
+  if (values.size() == 1) values.assign(3, values[0]);
+  if (values.size() != 3) throw UsageError("--k: expected KX,KY,KZ (or one value for all axes)");
+  for (const double v : values) {
+    if (!(v > 0.0 && v <= 0.5)) throw UsageError(fmt::format("--k: {} is outside (0, 0.5]", v));
+  }
+  return {values[0], values[1], values[2]};
+}
+
+int cmd_generate(int count, std::uint64_t seed, const std::string& out_dir, int uavs, int obstacles) {
+  if (count < 0) throw UsageError("--count: must be at least 0");
+  if (uavs < 1) throw UsageError("--uavs: must be at least 1");
+  if (obstacles < 0) throw UsageError("--obstacles: must be at least 0");
+  GeneratorConfig cfg;
+  cfg.uavs = uavs;
+  cfg.obstacles = obstacles;
+  for (int c = 0; c < count; ++c) {
+    const auto sc = generate_case(cfg, seed, c);
+    if (!sc) {
+      throw InfeasibleError(fmt::format("case {}: no admissible case found in {} attempts "
+                                        "(too many UAVs or obstacles for the cube?)", c, cfg.max_attempts));
+    }
+    const std::string path = (std::filesystem::path(out_dir) / (sc->name + ".json")).string();
+    write_file_atomic(path, scenario_to_json(*sc));
+  }
+  std::fprintf(stderr, "wrote %d case(s) to %s\n", count, out_dir.c_str());
+  return 0;
+}
+
+int cmd_validate(const std::vector<std::string>& files) {
+  for (const std::string& f : files) {
+    (void)read_scenario_file(f);
+    std::printf("ok %s\n", f.c_str());
+  }
+  return 0;
+}
+
+int cmd_plan(const std::string& scenario_path, const std::string& planner_name, const std::string& out,
+             const std::string& k_text, const std::string& config_path, const std::string& model) {
+  const Scenario sc = read_scenario_file(scenario_path);
+  SimulationConfig cfg;
+  if (!config_path.empty()) apply_config_file(config_path, cfg);
+  std::unique_ptr<Planner> planner;
+  if (planner_name == "itaug") {
+    planner = std::make_unique<ItaugPlanner>(parse_k(k_text));
+  } else if (planner_name == "maql" || planner_name == "drho") {
+    (void)model;
+    throw UsageError("--planner: '" + planner_name + "' is not available in this build yet");
+  } else {
+    throw UsageError("--planner: unknown planner '" + planner_name + "' (itaug, maql, drho)");
+  }
+  const PlanOutcome outcome = plan_scenario(sc, *planner, cfg);
+  if (outcome.status == PlanStatus::kInvalidInput) throw UsageError(scenario_path + ": invalid scenario");
+  write_file_atomic(out, plan_to_json(sc, planner->name(), cfg, outcome.result));
+  const PlanMetrics& m = outcome.result.metrics;
+  std::fprintf(stderr,
+               "wrote %s: cost_mean %.3f, min separation %.3f m, UAV conflicts %d, obstacle "
+               "conflicts %d, arrival error %.2e m%s\n",
+               out.c_str(), m.cost_mean, m.min_separation >= 1e299 ? 0.0 : m.min_separation,
+               m.uav_conflicts, m.obstacle_conflicts, m.arrival_position_error_max,
+               m.speed_limit_exceeded ? ", SPEED LIMIT EXCEEDED" : "");
+  return 0;
+}
+
+int run(int argc, char** argv) {
+  CLI::App app{"tau4d: multi-UAV 4D trajectory generation with I-tau-G guidance and tau-MAQL"};
+  app.set_version_flag("--version", std::string(tau4d::version()));
+  app.require_subcommand(1);
+
+  int count = 0, uavs = 5, obstacles = 3;
+  std::uint64_t seed = 1;
+  std::string out_dir;
+  auto* gen = app.add_subcommand("generate", "write random cases of the paper's kind");
+  gen->add_option("--count", count, "number of cases")->required();
+  gen->add_option("--seed", seed, "base seed (same seed, same files)")->required();
+  gen->add_option("--out", out_dir, "output folder")->required();
+  gen->add_option("--uavs", uavs, "UAVs per case")->capture_default_str();
+  gen->add_option("--obstacles", obstacles, "obstacles per case")->capture_default_str();
+  gen->footer("Example: tau4d generate --count 100 --seed 1 --out cases");
+
+  std::vector<std::string> files;
+  auto* val = app.add_subcommand("validate", "check scenario files");
+  val->add_option("files", files, "scenario files")->required();
+  val->footer("Example: tau4d validate cases/case-000.json");
+
+  std::string scenario, planner = "itaug", out, k_text = "0.3,0.3,0.3", config, model;
+  auto* plan = app.add_subcommand("plan", "plan every UAV of a scenario");
+  plan->add_option("--scenario", scenario, "scenario file")->required();
+  plan->add_option("--planner", planner, "itaug, maql or drho")->capture_default_str();
+  plan->add_option("--out", out, "plan file to write")->required();
+  plan->add_option("--k", k_text, "itaug coupling coefficients KX,KY,KZ in (0, 0.5]")->capture_default_str();
+  plan->add_option("--config", config, "run configuration (tau4d.config/1)");
+  plan->add_option("--model", model, "trained tau-MAQL model (maql)");
+  plan->footer("Example: tau4d plan --scenario cases/case-005.json --planner itaug --k 0.3,0.3,0.3 --out plan.json");
+
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::ParseError& e) {
+    const int code = app.exit(e);
+    return code == 0 ? 0 : 2;
+  }
+  if (gen->parsed()) return cmd_generate(count, seed, out_dir, uavs, obstacles);
+  if (val->parsed()) return cmd_validate(files);
+  if (plan->parsed()) return cmd_plan(scenario, planner, out, k_text, config, model);
+  return 2;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  try {
+    return run(argc, argv);
+  } catch (const InputError& e) {
+    std::fprintf(stderr, "error: %s\n", e.what());
+    return 2;
+  } catch (const UsageError& e) {
+    std::fprintf(stderr, "error: %s\n", e.what());
+    return 2;
+  } catch (const OutputError& e) {
+    std::fprintf(stderr, "error: %s\n", e.what());
+    return 2;
+  } catch (const InfeasibleError& e) {
+    std::fprintf(stderr, "error: %s\n", e.what());
+    return 3;
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "internal error: %s\n", e.what());
+    return 1;
+  } catch (...) {
+    std::fprintf(stderr, "internal error: unknown exception\n");
+    return 1;
+  }
+}

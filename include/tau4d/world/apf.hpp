@@ -1,0 +1,28 @@
+#pragma once
+/// Artificial potential field repulsion, paper Eq. 8, in the precise form of ALGORITHMS.md §2:
+///
+///   F(d) = ζ/(max(d − R_safe, 0)² + ε) − ζ/((R_avoid − R_safe)² + ε)   for d ≤ R_avoid, else 0,
+///
+/// directed from the obstacle centre (or the other UAV) to the UAV. It is read as an
+/// acceleration (m/s²) added to the I-tau-G feedback law (option B, §0).
+#include <span>
+
+#include "tau4d/core/types.hpp"
+#include "tau4d/world/scenario.hpp"
+
+namespace tau4d {
+
+struct ApfParams {
+  double zeta = 1.0;      ///< gain ζ, m³/s² (F has units of m/s² with d in m)
+  double epsilon = 0.01;  ///< ε, m²; the magnitude saturates at ζ/ε inside R_safe
+};
+
+/// |F| at surface distance d (≥ 0, exactly 0 at and beyond R_avoid).
+double repulsion_magnitude(double distance, double r_safe, double r_avoid, const ApfParams& apf);
+
+/// Total repulsion on a UAV at `position` from the other UAVs' positions and the obstacles.
+/// `others` must not contain the UAV itself.
+Vec3 repulsion(const Vec3& position, std::span<const Vec3> others, std::span<const Sphere> obstacles,
+               double r_safe, double r_avoid, const ApfParams& apf);
+
+}  // namespace tau4d

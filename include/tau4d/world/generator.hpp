@@ -1,0 +1,44 @@
+#pragma once
+/// Random cases of the paper's §4 kind (ALGORITHMS.md §5.1): N hovering UAVs at random starts in a
+/// cube, formation-aggregation goals with one common goal velocity, spherical obstacles kept clear
+/// of every start and goal. A case is kept only if no axis is degenerate and every coefficient
+/// vector in the action box flies within v_max, so the generator never emits an infeasible case.
+#include <cstdint>
+#include <optional>
+#include <string>
+
+#include "tau4d/world/scenario.hpp"
+
+namespace tau4d {
+
+struct GeneratorConfig {
+  int uavs = 5;                    ///< N ≥ 1
+  int obstacles = 3;               ///< ≥ 0
+  double size = 25.0;              ///< m, edge of the cube [0, size]³
+  double arrival_time = 20.0;      ///< s, T
+  double v_max = 6.0;              ///< m/s
+  double r_safe = 1.0;             ///< m
+  double r_avoid = 15.0;           ///< m
+  double r_comm = 20.0;            ///< m
+  double wall_margin = 1.0;        ///< m, starts and goals keep this far from the walls
+  double start_spacing = 3.0;      ///< m, minimum pairwise distance of the starts
+  double formation_spacing_min = 3.0;  ///< m, slot spacing of the goal formation, drawn in [min, max]
+  double formation_spacing_max = 5.0;
+  double goal_speed_max = 1.0;     ///< m/s, ‖v_T‖ drawn in [0, max] with a random direction
+  double obstacle_radius_min = 1.5;  ///< m
+  double obstacle_radius_max = 3.0;  ///< m
+  double obstacle_margin = 1.0;    ///< m, extra clearance beyond r_safe from starts and goals
+  double k_min = 0.05;             ///< action box checked for speed feasibility
+  double k_max = 0.45;
+  int max_attempts = 100000;
+};
+
+/// Case `index` of the family with base seed `seed` (its RNG is seeded from both). Returns no value
+/// when no admissible case was found within max_attempts (e.g. a cube too small for N UAVs).
+std::optional<Scenario> generate_case(const GeneratorConfig& config, std::uint64_t seed, int index);
+
+/// Whether every UAV of a single-leg scenario is non-degenerate and within v_max for every k in
+/// [k_min, k_max]³ (checked on a 9-point grid per axis with the exact per-axis speed maxima).
+bool speed_feasible_for_action_box(const Scenario& scenario, double k_min, double k_max);
+
+}  // namespace tau4d

@@ -1,0 +1,70 @@
+#include "json_util.hpp"
+#include "tau4d/io/config_io.hpp"
+#include "tau4d/io/files.hpp"
+
+namespace tau4d {
+
+using io::Node;
+
+namespace {
+void positive(const Node& n, double& out) {
+  const double v = n.number();
+  if (v <= 0.0) n.fail("must be greater than 0");
+  out = v;
+}
+void non_negative(const Node& n, double& out) {
+  const double v = n.number();
+  if (v < 0.0) n.fail("must be at least 0");
+  out = v;
+}
+}  // namespace
+
+void apply_config_text(std::string_view text, const std::string& file, SimulationConfig& cfg) {
+  const io::Json doc = io::parse_json(text, file);
+  const Node root(doc, "", file);
+  root.expect_object({"format", "decision_interval", "sample_dt", "integration_substeps", "repulsion",
+                      "hold_time", "hold_fraction", "apf", "cost"});
+  if (root.has("format") && root.child("format").string() != kConfigFormat) {
+    root.child("format").fail("must be \"" + std::string(kConfigFormat) + "\"");
+  }
+  if (root.has("decision_interval")) positive(root.child("decision_interval"), cfg.decision_interval);
+  if (root.has("sample_dt")) positive(root.child("sample_dt"), cfg.sample_dt);
+  if (root.has("integration_substeps")) {
+    const Node n = root.child("integration_substeps");
+    const auto v = n.integer();
+    if (v < 1 || v > 1000) n.fail("must be an integer in [1, 1000]");
+    cfg.integration_substeps = static_cast<int>(v);
+  }
+  if (root.has("repulsion")) {
+    const Node n = root.child("repulsion");
+    const std::string mode = n.string();
+    if (mode == "acceleration") cfg.repulsion = RepulsionMode::kAcceleration;
+    else if (mode == "feature") cfg.repulsion = RepulsionMode::kFeatureOnly;
+    else n.fail("must be \"acceleration\" or \"feature\"");
+  }
+  if (root.has("hold_time")) non_negative(root.child("hold_time"), cfg.hold_time);
+  if (root.has("hold_fraction")) non_negative(root.child("hold_fraction"), cfg.hold_fraction);
+  if (root.has("apf")) {
+    const Node apf = root.child("apf");
+    apf.expect_object({"zeta", "epsilon"});
+    if (apf.has("zeta")) non_negative(apf.child("zeta"), cfg.apf.zeta);
+    if (apf.has("epsilon")) positive(apf.child("epsilon"), cfg.apf.epsilon);
+  }
+  if (root.has("cost")) {
+    const Node c = root.child("cost");
+    c.expect_object({"w_length", "w_speed", "w_proximity", "eps_proximity", "w_uav_conflict",
+                     "w_obstacle_conflict"});
+    if (c.has("w_length")) non_negative(c.child("w_length"), cfg.cost.length);
+    if (c.has("w_speed")) non_negative(c.child("w_speed"), cfg.cost.speed);
+    if (c.has("w_proximity")) non_negative(c.child("w_proximity"), cfg.cost.proximity);
+    if (c.has("eps_proximity")) positive(c.child("eps_proximity"), cfg.cost.proximity_eps);
+    if (c.has("w_uav_conflict")) non_negative(c.child("w_uav_conflict"), cfg.cost.uav_conflict);
+    if (c.has("w_obstacle_conflict")) non_negative(c.child("w_obstacle_conflict"), cfg.cost.obstacle_conflict);
+  }
+}
+
+void apply_config_file(const std::string& path, SimulationConfig& cfg) {
+  apply_config_text(read_text_file(path), path, cfg);
+}
+
+}  // namespace tau4d

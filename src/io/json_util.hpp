@@ -1,0 +1,51 @@
+#pragma once
+// Strict JSON reading with error paths (private to the io module: nlohmann stays inside).
+#include <initializer_list>
+#include <nlohmann/json.hpp>
+#include <optional>
+#include <string>
+#include <string_view>
+
+#include "tau4d/core/types.hpp"
+#include "tau4d/io/errors.hpp"
+
+namespace tau4d::io {
+
+using Json = nlohmann::ordered_json;
+
+/// Parses text, rejecting empty input and nesting deeper than `max_depth` before parsing.
+Json parse_json(std::string_view text, const std::string& file, int max_depth = 64);
+
+/// A JSON value and where it sits ("uavs[2].start"), for messages.
+class Node {
+ public:
+  Node(const Json& value, std::string path, const std::string& file)
+      : value_(&value), path_(std::move(path)), file_(&file) {}
+
+  [[nodiscard]] const Json& value() const { return *value_; }
+  [[nodiscard]] const std::string& path() const { return path_; }
+  [[noreturn]] void fail(const std::string& what) const { throw InputError(*file_, path_, what); }
+
+  /// Requires an object whose keys are all in `allowed`.
+  void expect_object(std::initializer_list<std::string_view> allowed) const;
+  void expect_array() const;
+  [[nodiscard]] bool has(const char* key) const;
+  [[nodiscard]] Node child(const char* key) const;  ///< required member
+  [[nodiscard]] Node at(std::size_t i) const;        ///< array element
+  [[nodiscard]] std::size_t size() const;
+
+  [[nodiscard]] double number() const;  ///< a finite number
+  [[nodiscard]] std::string string() const;
+  [[nodiscard]] Vec3 vec3() const;      ///< an array of 3 finite numbers
+  [[nodiscard]] std::int64_t integer() const;
+
+ private:
+  const Json* value_;
+  std::string path_;
+  const std::string* file_;
+};
+
+/// Writes a Vec3 as a 3-element array.
+Json to_json(const Vec3& v);
+
+}  // namespace tau4d::io

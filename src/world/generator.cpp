@@ -1,0 +1,133 @@
+#include "tau4d/world/generator.hpp"
+
+#include <Eigen/Geometry>
+#include <cmath>
+#include <cstdio>
+#include <numbers>
+
+#include "tau4d/core/random.hpp"
+#include "tau4d/guidance/itaug_axis.hpp"
+
+namespace tau4d {
+namespace {
+
+Vec3 random_unit(Rng& rng) {
+  Vec3 v(normal01(rng), normal01(rng), normal01(rng));
+  const double n = v.norm();
+  return n > 1e-12 ? Vec3(v / n) : Vec3::UnitX();
+}
+
+Eigen::Matrix3d random_rotation(Rng& rng) {
+  Eigen::Quaterniond q(normal01(rng), normal01(rng), normal01(rng), normal01(rng));
+  if (q.norm() < 1e-12) return Eigen::Matrix3d::Identity();
+  return q.normalized().toRotationMatrix();
+}
+
+/// Formation slots around the origin: a ring (regular polygon) or a line abreast.
+std::vector<Vec3> formation_slots(int n, double spacing, bool ring, const Eigen::Matrix3d& rot) {
+  std::vector<Vec3> slots;
+  if (n == 1) return {Vec3::Zero()};
+  if (ring && n >= 3) {
+    const double radius = spacing / (2.0 * std::sin(std::numbers::pi / n));
+    for (int i = 0; i < n; ++i) {
+      const double phi = 2.0 * std::numbers::pi * i / n;
+      slots.push_back(rot * Vec3(radius * std::cos(phi), radius * std::sin(phi), 0.0));
+    }
+  } else {
+    for (int i = 0; i < n; ++i) slots.push_back(rot * Vec3((i - 0.5 * (n - 1)) * spacing, 0.0, 0.0));
+  }
+  return slots;
+}
+
+}  // namespace
+
+bool speed_feasible_for_action_box(const Scenario& sc, double k_min, double k_max) {
+  constexpr int kGrid = 9;
+  for (const UavSpec& u : sc.uavs) {
+    const Waypoint& goal = u.waypoints.front();
+    const double T = goal.time - u.start.time;
+    double bound2 = 0.0;
+    for (int axis = 0; axis < 3; ++axis) {
+      double worst = 0.0;
+      for (int g = 0; g < kGrid; ++g) {
+        const double k = k_min + (k_max - k_min) * g / (kGrid - 1);
+        const ItaugAxis law(u.start.position[axis], u.start.velocity[axis], goal.position[axis],
+                            goal.velocity[axis], T, k);
+        if (law.mode() == AxisMode::kHermite) return false;
+        worst = std::max(worst, law.max_abs_velocity());
+      }
+      bound2 += worst * worst;
+    }
+    if (std::sqrt(bound2) > sc.v_max) return false;
+  }
+  return true;
+}
+
+std::optional<Scenario> generate_case(const GeneratorConfig& cfg, std::uint64_t seed, int index) {
+  Rng rng(mix_seed(seed, static_cast<std::uint64_t>(index)));
+  const double lo = cfg.wall_margin, hi = cfg.size - cfg.wall_margin;
+  const auto n = static_cast<std::size_t>(cfg.uavs);
+  for (int attempt = 0; attempt < cfg.max_attempts; ++attempt) {
+    Scenario sc;
+    char name[32];
+    std::snprintf(name, sizeof name, "case-%03d", index);
+    sc.name = name;
+    sc.space.min = Vec3::Zero();
+    sc.space.max = Vec3::Constant(cfg.size);
+    sc.v_max = cfg.v_max;
+    sc.r_safe = cfg.r_safe;
+    sc.r_avoid = cfg.r_avoid;
+    sc.r_comm = cfg.r_comm;
+
+    // Starts: hovering, uniform in the cube, pairwise apart.
+    std::vector<Vec3> starts;
+    for (int tries = 0; starts.size() < n && tries < 1000 * cfg.uavs; ++tries) {
+      const Vec3 p(uniform(rng, lo, hi), uniform(rng, lo, hi), uniform(rng, lo, hi));
+      bool ok = true;
+      for (const Vec3& q : starts) ok = ok && (p - q).norm() >= cfg.start_spacing;
+      if (ok) starts.push_back(p);
+    }
+    if (starts.size() < n) continue;
+
+    // Goals: formation slots around a random aggregation point, one common goal velocity.
+    const double spacing = uniform(rng, cfg.formation_spacing_min, cfg.formation_spacing_max);
+    const bool ring = uniform01(rng) < 0.5;
+    const std::vector<Vec3> slots = formation_slots(cfg.uavs, spacing, ring, random_rotation(rng));
+    Vec3 extent = Vec3::Zero();
+    for (const Vec3& s : slots) extent = extent.cwiseMax(s.cwiseAbs());
+    if (((hi - lo) * Vec3::Ones() - 2.0 * extent).minCoeff() <= 0.0) continue;
+    Vec3 centre;
+    for (int a = 0; a < 3; ++a) centre[a] = uniform(rng, lo + extent[a], hi - extent[a]);
+    const Vec3 goal_velocity = uniform(rng, 0.0, cfg.goal_speed_max) * random_unit(rng);
+
+    // Obstacles: spheres inside the cube, clear of every start and goal.
+    std::vector<Vec3> anchors = starts;
+    for (const Vec3& s : slots) anchors.push_back(centre + s);
+    for (int o = 0, tries = 0; o < cfg.obstacles && tries < 1000; ++tries) {
+      const double r = uniform(rng, cfg.obstacle_radius_min, cfg.obstacle_radius_max);
+      const Vec3 c(uniform(rng, r, cfg.size - r), uniform(rng, r, cfg.size - r), uniform(rng, r, cfg.size - r));
+      const Sphere sphere{c, r};
+      bool ok = true;
+      for (const Vec3& p : anchors) ok = ok && clearance(p, sphere) >= cfg.r_safe + cfg.obstacle_margin;
+      if (!ok) continue;
+      sc.obstacles.push_back(sphere);
+      ++o;
+    }
+    if (static_cast<int>(sc.obstacles.size()) < cfg.obstacles) continue;
+
+    for (std::size_t i = 0; i < n; ++i) {
+      UavSpec u;
+      u.id = "uav" + std::to_string(i + 1);
+      u.start.time = 0.0;
+      u.start.position = starts[i];
+      u.waypoints.push_back({cfg.arrival_time, centre + slots[i], goal_velocity});
+      sc.uavs.push_back(std::move(u));
+    }
+    if (!speed_feasible_for_action_box(sc, cfg.k_min, cfg.k_max)) continue;
+    if (!validate(sc).empty()) continue;
+    return sc;
+  }
+  return std::nullopt;
+}
+
+}  // namespace tau4d
