@@ -11,10 +11,10 @@ double feedback_acceleration(double position, double velocity, double goal_posit
   const double T = time_to_go;
   const double e = goal_position - goal_velocity * T - position;
   const double edot = goal_velocity - velocity;
-  if (std::abs(e) <= guard.trivial_tol && std::abs(edot) * T <= guard.trivial_tol) return 0.0;
-  const double a_requested = e != 0.0 ? k * edot * T / e : std::numeric_limits<double>::infinity();
-  if (!(std::abs(a_requested) <= guard.a_max)) return 6.0 * e / (T * T) + 4.0 * edot / T;
-  const double kk = project_k(k, e, edot, T);
+  const AxisLaw law = classify_axis(e, edot, T, k, guard);
+  if (law.mode == AxisMode::kTrivial) return 0.0;
+  if (law.mode == AxisMode::kHermite) return 6.0 * e / (T * T) + 4.0 * edot / T;
+  const double kk = law.k;
   return -(1.0 - kk) * edot * edot / e + 2.0 * edot / T + 2.0 * e / (kk * T * T);
 }
 

@@ -16,21 +16,33 @@ double project_k(double k, double rho, double velocity_gap, double duration) {
   return std::isfinite(cap) ? std::min(k, (1.0 - 1e-6) * cap) : k;
 }
 
+AxisLaw classify_axis(double rho, double dv, double T, double k, const DegeneracyGuard& guard) {
+  if (std::abs(rho) <= guard.trivial_tol && std::abs(dv) * T <= guard.trivial_tol) {
+    return {AxisMode::kTrivial, k, 0.0};
+  }
+  // Judged at the requested k, before the feasibility cap.
+  const double a = rho != 0.0 ? k * dv * T / rho : std::numeric_limits<double>::infinity();
+  if (!(a >= guard.a_min)) return {AxisMode::kHermite, k, 0.0};
+  if (a > 0.0) {
+    // Opening gap: σ peaks at s = a/(2(1+a)) with σ_max = (2 + a)²/(4(1 + a)).
+    const double sigma_max = (2.0 + a) * (2.0 + a) / (4.0 * (1.0 + a));
+    if (!(std::log(sigma_max) / k <= std::log(guard.excursion_max))) return {AxisMode::kHermite, k, 0.0};
+    return {AxisMode::kItaug, k, a};
+  }
+  const double kk = project_k(k, rho, dv, T);
+  return {AxisMode::kItaug, kk, kk * dv * T / rho};
+}
+
 ItaugAxis::ItaugAxis(double x0, double v0, double x_goal, double v_goal, double duration, double k,
                      const DegeneracyGuard& guard)
     : x_goal_(x_goal), v_goal_(v_goal), duration_(duration), k_(k) {
   const double T = duration;
   rho_ = x_goal - x0 - v_goal * T;
   const double dv = v_goal - v0;
-  if (std::abs(rho_) <= guard.trivial_tol && std::abs(dv) * T <= guard.trivial_tol) {
-    mode_ = AxisMode::kTrivial;
-    return;
-  }
-  // Degenerate when the requested k gives |a| > a_max: a tiny gap against a velocity gap. Judged
-  // before the feasibility cap, which would otherwise turn such a state into a violent plan.
-  const double a_requested = rho_ != 0.0 ? k * dv * T / rho_ : std::numeric_limits<double>::infinity();
-  if (!(std::abs(a_requested) <= guard.a_max)) {
-    mode_ = AxisMode::kHermite;
+  const AxisLaw law = classify_axis(rho_, dv, T, k, guard);
+  mode_ = law.mode;
+  if (mode_ == AxisMode::kTrivial) return;
+  if (mode_ == AxisMode::kHermite) {
     // Cubic matching (x0, v0) at τ = 0 and (x_goal, v_goal) at τ = T.
     const double dx = x_goal - x0;
     h0_ = x0;
@@ -39,9 +51,9 @@ ItaugAxis::ItaugAxis(double x0, double v0, double x_goal, double v_goal, double 
     h3_ = (-2.0 * dx + T * (v0 + v_goal)) / (T * T * T);
     return;
   }
-  k_ = project_k(k, rho_, dv, T);
+  k_ = law.k;
   capped_ = k_ < k;
-  a_ = k_ * dv * T / rho_;
+  a_ = law.a;
   mode_ = AxisMode::kItaug;
   n_minus_2_ = 1.0 / k_ - 2.0;
   one_plus_a_ = 1.0 + a_;

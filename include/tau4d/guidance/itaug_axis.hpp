@@ -25,12 +25,25 @@ struct AxisSample {
   double acceleration = 0.0;  ///< m/s²
 };
 
-/// Guards that decide when an axis is degenerate (ALGORITHMS.md §1.3 item 6).
+/// Guards that decide when an axis is degenerate (ALGORITHMS.md §1.3 item 6). An axis is
+/// degenerate when the requested k would make the gap |e| grow by more than `excursion_max`
+/// (an opening gap that is tiny against its rate: huge excursions), or close so fast that the
+/// feasibility-capped plan would brake violently (a < a_min). Degenerate axes fly the Hermite cubic.
 struct DegeneracyGuard {
-  double a_max = 10.0;        ///< |a| at the requested k above this is degenerate: huge
-                              ///< excursions when opening, a stiff plan when closing
-  double trivial_tol = 1e-12; ///< |ρ| and |Δẋ0|·T below this (m) make the axis trivial
+  double excursion_max = 3.0;  ///< largest growth factor max|e|/|e(0)| = σ_max^{1/k}, ≥ 1
+  double a_min = -4.0;         ///< a = k·Δẋ0·T/ρ below this is degenerate; in [a_min, −2) k is capped
+  double trivial_tol = 1e-12;  ///< |ρ| and |Δẋ0|·T below this (m) make the axis trivial
 };
+
+/// How one axis is to be flown for a requested k: the mode, the executed k and a.
+struct AxisLaw {
+  AxisMode mode = AxisMode::kTrivial;
+  double k = 0.0;  ///< executed coefficient (after the feasibility cap); the request for Hermite
+  double a = 0.0;  ///< k·Δẋ0·T/ρ at the executed k (0 unless I-tau-G)
+};
+/// Classifies an axis with gap ρ, velocity gap Δẋ0 and time to go T for the requested k.
+AxisLaw classify_axis(double rho, double velocity_gap, double duration, double k,
+                      const DegeneracyGuard& guard = {});
 
 /// Largest coupling coefficient for which σ stays positive on [0, 1) (a ≥ −2), §1.3 item 3:
 /// k_feas = 2|ρ|/(|Δẋ0|·T) when the gap is closing (ρ·Δẋ0 < 0), +∞ otherwise.
