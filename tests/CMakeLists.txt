@@ -1,1 +1,15 @@
+find_package(GTest REQUIRED)
+include(GoogleTest)
 
+add_executable(tau4d_tests
+  property_main.cpp test_guidance.cpp test_world.cpp test_io.cpp test_cli.cpp)
+target_link_libraries(tau4d_tests PRIVATE tau4d_options tau4d::guidance tau4d::world tau4d::planners
+  tau4d::io nlohmann_json::nlohmann_json GTest::gtest)
+target_compile_definitions(tau4d_tests PRIVATE TAU4D_BIN="$<TARGET_FILE:tau4d>")
+add_dependencies(tau4d_tests tau4d)
+
+set(TAU4D_TEST_CASES 100000 CACHE STRING "random cases per property test")
+gtest_discover_tests(tau4d_tests
+  EXTRA_ARGS --cases ${TAU4D_TEST_CASES}
+  DISCOVERY_TIMEOUT 60
+  PROPERTIES TIMEOUT 600)

@@ -53,44 +53,47 @@ bool ItaugTrajectory::speed_within(double v_max) const {
 
 template <typename Norm2>
 double ItaugTrajectory::norm_max(Norm2 norm2, bool velocity_candidates) const {
+  // Samples: a uniform grid plus every axis's own extremum times.
   constexpr int kGrid = 32;
-  double best_tau = 0.0;
-  double best = norm2(0.0);
-  auto consider = [&](double tau) {
-    const double value = norm2(tau);
-    if (value > best) {
-      best = value;
-      best_tau = tau;
-    }
-  };
-  for (int g = 1; g <= kGrid; ++g) consider(duration_ * g / kGrid);
+  std::array<std::pair<double, double>, kGrid + 1 + 15> samples{};
+  std::size_t count = 0;
+  for (int g = 0; g <= kGrid; ++g) samples[count++].first = duration_ * g / kGrid;
   for (const auto& axis : axes_) {
-    if (velocity_candidates) {
-      std::array<double, 4> times{};
-      const int n = axis.velocity_candidate_times(times);
-      for (int i = 0; i < n; ++i) consider(times[static_cast<std::size_t>(i)]);
-    } else {
-      std::array<double, 5> times{};
-      const int n = axis.acceleration_candidate_times(times);
-      for (int i = 0; i < n; ++i) consider(times[static_cast<std::size_t>(i)]);
+    std::array<double, 5> times{};
+    std::array<double, 4> vtimes{};
+    const int n = velocity_candidates ? axis.velocity_candidate_times(vtimes)
+                                      : axis.acceleration_candidate_times(times);
+    for (int i = 0; i < n; ++i) {
+      const double tau = velocity_candidates ? vtimes[static_cast<std::size_t>(i)] : times[static_cast<std::size_t>(i)];
+      if (tau > 0.0 && tau < duration_) samples[count++].first = tau;
     }
   }
-  // Golden-section refinement on the bracket of one grid cell either side of the best sample.
-  const double h = duration_ / kGrid;
-  double lo = std::max(0.0, best_tau - h), hi = std::min(duration_, best_tau + h);
+  std::sort(samples.begin(), samples.begin() + static_cast<std::ptrdiff_t>(count));
+  double best = 0.0;
+  for (std::size_t i = 0; i < count; ++i) {
+    samples[i].second = norm2(samples[i].first);
+    best = std::max(best, samples[i].second);
+  }
+  // Golden-section refinement inside the bracket of each local maximum of the samples (the ends
+  // included: a peak can sit between an end and its neighbour).
   constexpr double kInvPhi = 0.6180339887498949;
-  double x1 = hi - kInvPhi * (hi - lo), x2 = lo + kInvPhi * (hi - lo);
-  double f1 = norm2(x1), f2 = norm2(x2);
-  for (int it = 0; it < 24; ++it) {
-    if (f1 > f2) {
-      hi = x2, x2 = x1, f2 = f1;
-      x1 = hi - kInvPhi * (hi - lo), f1 = norm2(x1);
-    } else {
-      lo = x1, x1 = x2, f1 = f2;
-      x2 = lo + kInvPhi * (hi - lo), f2 = norm2(x2);
+  for (std::size_t i = 0; i < count; ++i) {
+    const std::size_t prev = i > 0 ? i - 1 : 0, next = i + 1 < count ? i + 1 : i;
+    if (samples[i].second < samples[prev].second || samples[i].second < samples[next].second) continue;
+    double lo = samples[prev].first, hi = samples[next].first;
+    double x1 = hi - kInvPhi * (hi - lo), x2 = lo + kInvPhi * (hi - lo);
+    double f1 = norm2(x1), f2 = norm2(x2);
+    for (int it = 0; it < 24; ++it) {
+      if (f1 > f2) {
+        hi = x2, x2 = x1, f2 = f1;
+        x1 = hi - kInvPhi * (hi - lo), f1 = norm2(x1);
+      } else {
+        lo = x1, x1 = x2, f1 = f2;
+        x2 = lo + kInvPhi * (hi - lo), f2 = norm2(x2);
+      }
     }
+    best = std::max({best, f1, f2});
   }
-  best = std::max({best, f1, f2});
   return std::sqrt(best);
 }
 

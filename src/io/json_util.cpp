@@ -1,8 +1,87 @@
 #include "json_util.hpp"
 
 #include <cmath>
+#include <vector>
 
 namespace tau4d::io {
+
+namespace {
+
+/// Builds the document like nlohmann's DOM parser, but knows where it is, so that a parse error
+/// (a number that overflows, a bad token) names the JSON path, and it rejects duplicate keys.
+class PathTrackingBuilder {
+ public:
+  explicit PathTrackingBuilder(const std::string& file) : file_(file) {}
+  Json take() { return std::move(root_); }
+
+  bool null() { return put(Json(nullptr)); }
+  bool boolean(bool v) { return put(Json(v)); }
+  bool number_integer(Json::number_integer_t v) { return put(Json(v)); }
+  bool number_unsigned(Json::number_unsigned_t v) { return put(Json(v)); }
+  bool number_float(Json::number_float_t v, const Json::string_t&) { return put(Json(v)); }
+  bool string(Json::string_t& v) { return put(Json(v)); }
+  bool binary(Json::binary_t& v) { return put(Json(v)); }
+  bool start_object(std::size_t) { return open(Json::object()); }
+  bool start_array(std::size_t) { return open(Json::array()); }
+  bool end_object() { return close(); }
+  bool end_array() { return close(); }
+  bool key(Json::string_t& k) {
+    if (stack_.back()->contains(k)) throw InputError(file_, path_to(k), "duplicate key");
+    key_ = k;
+    return true;
+  }
+  bool parse_error(std::size_t, const std::string&, const nlohmann::detail::exception& e) {
+    std::string what = e.what();
+    if (const auto pos = what.find("] "); pos != std::string::npos) what = what.substr(pos + 2);
+    throw InputError(file_, stack_.empty() ? "" : path_to(key_), "invalid JSON: " + what);
+  }
+
+ private:
+  std::string child_path(const Json& container) const {
+    return container.is_array() ? paths_.back() + "[" + std::to_string(container.size()) + "]"
+                                : path_to(key_);
+  }
+  std::string path_to(const std::string& k) const {
+    if (stack_.back()->is_array()) return paths_.back() + "[" + std::to_string(stack_.back()->size()) + "]";
+    return paths_.back().empty() ? k : paths_.back() + "." + k;
+  }
+  Json* place(Json&& v) {
+    if (stack_.empty()) {
+      root_ = std::move(v);
+      return &root_;
+    }
+    Json& top = *stack_.back();
+    if (top.is_array()) {
+      top.push_back(std::move(v));
+      return &top.back();
+    }
+    top[key_] = std::move(v);
+    return &top[key_];
+  }
+  bool put(Json&& v) {
+    place(std::move(v));
+    return true;
+  }
+  bool open(Json&& container) {
+    const std::string p = stack_.empty() ? std::string() : child_path(*stack_.back());
+    stack_.push_back(place(std::move(container)));
+    paths_.push_back(p);
+    return true;
+  }
+  bool close() {
+    stack_.pop_back();
+    paths_.pop_back();
+    return true;
+  }
+
+  const std::string& file_;
+  Json root_;
+  std::vector<Json*> stack_;
+  std::vector<std::string> paths_;
+  std::string key_;
+};
+
+}  // namespace
 
 Json parse_json(std::string_view text, const std::string& file, int max_depth) {
   bool blank = true;
@@ -25,13 +104,9 @@ Json parse_json(std::string_view text, const std::string& file, int max_depth) {
       --depth;
     }
   }
-  try {
-    return Json::parse(text.begin(), text.end());
-  } catch (const Json::parse_error& e) {
-    std::string what = e.what();
-    if (const auto pos = what.find("parse error"); pos != std::string::npos) what = what.substr(pos);
-    throw InputError(file, "", "invalid JSON: " + what);
-  }
+  PathTrackingBuilder builder(file);
+  Json::sax_parse(text.begin(), text.end(), &builder);
+  return builder.take();
 }
 
 namespace {

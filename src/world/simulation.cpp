@@ -72,6 +72,7 @@ struct Runtime {
   bool needs_decision = false;
   bool has_decided = false;   // a decision is open (observe() pending)
   double step_cost = 0.0;
+  CouplingCoefficients requested_k = CouplingCoefficients::Constant(-1.0);  // as the planner asked
   std::vector<double> weights;  // comm weights to the other UAVs at the last decision
   std::vector<char> uav_conflict;
   std::vector<char> obstacle_conflict;
@@ -177,8 +178,13 @@ SimulationResult simulate(const Scenario& sc, DecisionPolicy& policy, const Simu
       for (std::size_t d = 0; d < deciding.size(); ++d) {
         const std::size_t i = deciding[d];
         UavView& u = views[i];
-        u.plan = ItaugTrajectory(u.state, u.goal, decisions[d].k, cfg.guard);
-        u.k = u.plan.k();
+        // Repeating the same k on an undisturbed plan keeps the plan itself: by time consistency
+        // the replan would be the same trajectory, and keeping it makes that exact.
+        if (!(rt[i].plan_fresh && decisions[d].k == rt[i].requested_k)) {
+          u.plan = ItaugTrajectory(u.state, u.goal, decisions[d].k, cfg.guard);
+          u.k = u.plan.k();
+          rt[i].requested_k = decisions[d].k;
+        }
         rt[i].plan_fresh = true;
         rt[i].needs_decision = false;
         rt[i].has_decided = true;
@@ -209,7 +215,7 @@ SimulationResult simulate(const Scenario& sc, DecisionPolicy& policy, const Simu
       const bool hold = u.goal.time - t <= std::max(cfg.hold_time, cfg.hold_fraction * leg) + kTimeTol;
       bool free = !repulsion_acts || hold;
       if (!free) {
-        free = true;
+        free = true;  // unless a neighbour or an obstacle may come within R_avoid during the step
         const double vi = u.state.velocity.norm();
         for (std::size_t j = 0; j < n && free; ++j) {
           if (j == i || !views[j].active) continue;
@@ -367,6 +373,7 @@ SimulationResult simulate(const Scenario& sc, DecisionPolicy& policy, const Simu
         u.goal = sc.uavs[i].waypoints[u.leg];
         u.leg_start_time = t1;
         rt[i].needs_decision = true;
+        rt[i].plan_fresh = false;
       }
     }
   }

@@ -1,0 +1,198 @@
+// End-to-end tests of the tau4d program: exit codes, messages, atomic outputs, reproducible
+// generation and the closed-form match of `plan --planner itaug` for a lone UAV.
+#include <gtest/gtest.h>
+#include <sys/wait.h>
+
+#include <filesystem>
+#include <fstream>
+#include <nlohmann/json.hpp>
+#include <sstream>
+
+#include "property.hpp"
+#include "tau4d/core/random.hpp"
+#include "tau4d/guidance/itaug_trajectory.hpp"
+
+namespace fs = std::filesystem;
+using Json = nlohmann::ordered_json;
+
+namespace tau4d {
+namespace {
+
+struct RunResult {
+  int code;
+  std::string out, err;
+};
+
+std::string slurp(const fs::path& p) {
+  std::ifstream in(p, std::ios::binary);
+  std::stringstream ss;
+  ss << in.rdbuf();
+  return ss.str();
+}
+
+class Cli : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    dir_ = fs::temp_directory_path() /
+           ("tau4d-cli-" + std::string(::testing::UnitTest::GetInstance()->current_test_info()->name()) +
+            "-" + std::to_string(::getpid()));
+    fs::remove_all(dir_);
+    fs::create_directories(dir_);
+  }
+  void TearDown() override { fs::remove_all(dir_); }
+
+  RunResult run(const std::string& args) {
+    const std::string out = (dir_ / "stdout.txt").string(), err = (dir_ / "stderr.txt").string();
+    const std::string cmd = std::string(TAU4D_BIN) + " " + args + " >" + out + " 2>" + err;
+    const int status = std::system(cmd.c_str());
+    RunResult r{WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status), slurp(out), slurp(err)};
+    return r;
+  }
+  fs::path path(const std::string& name) const { return dir_ / name; }
+  void write(const std::string& name, const std::string& text) const {
+    std::ofstream(dir_ / name, std::ios::binary) << text;
+  }
+
+  fs::path dir_;
+};
+
+TEST_F(Cli, GenerateIsReproducibleAndValidates) {
+  ASSERT_EQ(run("generate --count 20 --seed 7 --out " + path("a").string()).code, 0);
+  ASSERT_EQ(run("generate --count 20 --seed 7 --out " + path("b").string()).code, 0);
+  ASSERT_EQ(run("generate --count 3 --seed 8 --out " + path("c").string()).code, 0);
+  for (int c = 0; c < 20; ++c) {
+    char name[32];
+    std::snprintf(name, sizeof name, "case-%03d.json", c);
+    ASSERT_TRUE(fs::exists(path("a") / name));
+    EXPECT_EQ(slurp(path("a") / name), slurp(path("b") / name)) << name;
+    const RunResult v = run("validate " + (path("a") / name).string());
+    EXPECT_EQ(v.code, 0) << v.err;
+    EXPECT_EQ(v.out, "ok " + (path("a") / name).string() + "\n");
+  }
+  EXPECT_NE(slurp(path("a") / "case-000.json"), slurp(path("c") / "case-000.json"));
+  for (const auto& entry : fs::directory_iterator(path("a"))) {
+    EXPECT_EQ(entry.path().extension(), ".json") << "stray file " << entry.path();
+  }
+}
+
+TEST_F(Cli, BadInputGetsExitTwoNamingTheFieldAndWritesNothing) {
+  ASSERT_EQ(run("generate --count 1 --seed 3 --out " + path("g").string()).code, 0);
+  const Json good = Json::parse(slurp(path("g") / "case-000.json"));
+  struct Bad {
+    std::string name, text, expect;
+  };
+  std::vector<Bad> cases;
+  auto edited = [&](auto&& f) {
+    Json d = good;
+    f(d);
+    return d.dump(1);
+  };
+  cases.push_back({"missing-field", edited([](Json& d) { d["uavs"][0].erase("start"); }), "uavs[0].start"});
+  cases.push_back({"wrong-type", edited([](Json& d) { d["v_max"] = "fast"; }), "v_max"});
+  cases.push_back({"radius", edited([](Json& d) { d["obstacles"][0]["radius"] = -1; }), "obstacles[0].radius"});
+  cases.push_back({"range", edited([](Json& d) { d["r_comm"] = 0; }), "r_comm"});
+  cases.push_back({"avoid", edited([](Json& d) { d["r_avoid"] = 0.5; }), "r_avoid"});
+  cases.push_back({"times", edited([](Json& d) { d["uavs"][2]["waypoints"][0]["time"] = -1; }),
+                   "uavs[2].waypoints[0].time: must be greater than start.time (0)"});
+  cases.push_back({"dup", edited([](Json& d) { d["uavs"][1]["id"] = d["uavs"][0]["id"]; }), "uavs[1].id"});
+  cases.push_back({"none", edited([](Json& d) { d["uavs"] = Json::array(); }), "uavs"});
+  cases.push_back({"outside", edited([](Json& d) { d["uavs"][0]["start"]["position"][0] = 99; }), "uavs[0].start.position"});
+  cases.push_back({"inside-obstacle", edited([](Json& d) { d["uavs"][0]["waypoints"][0]["position"] = d["obstacles"][1]["center"]; }),
+                   "uavs[0].waypoints[0].position"});
+  cases.push_back({"unknown-key", edited([](Json& d) { d["obstacle"] = Json::array(); }), "obstacle: unknown key"});
+  cases.push_back({"nonfinite", std::string(good.dump()).replace(good.dump().find("\"r_safe\":1.0"), 12, "\"r_safe\":-1e999"), "r_safe"});
+  cases.push_back({"broken", good.dump().substr(0, 200), "invalid JSON"});
+  cases.push_back({"empty", "", "empty"});
+  cases.push_back({"deep", std::string(200000, '['), "nested deeper"});
+  for (const Bad& b : cases) {
+    write(b.name + ".json", b.text);
+    const std::string file = path(b.name + ".json").string();
+    const RunResult v = run("validate " + file);
+    EXPECT_EQ(v.code, 2) << b.name << ": " << v.err;
+    EXPECT_NE(v.err.find(file + ": "), std::string::npos) << b.name << ": " << v.err;
+    EXPECT_NE(v.err.find(b.expect), std::string::npos) << b.name << ": " << v.err;
+    const std::string out = path(b.name + ".plan.json").string();
+    const RunResult p = run("plan --scenario " + file + " --planner itaug --out " + out);
+    EXPECT_EQ(p.code, 2) << b.name << ": " << p.err;
+    EXPECT_FALSE(fs::exists(out)) << b.name;
+  }
+  const RunResult missing = run("validate " + path("nope.json").string());
+  EXPECT_EQ(missing.code, 2);
+  EXPECT_NE(missing.err.find("nope.json"), std::string::npos);
+  const RunResult plan_missing = run("plan --scenario " + path("nope.json").string() + " --out " + path("p.json").string());
+  EXPECT_EQ(plan_missing.code, 2);
+  EXPECT_FALSE(fs::exists(path("p.json")));
+}
+
+TEST_F(Cli, UsageErrorsAndHelp) {
+  ASSERT_EQ(run("generate --count 1 --seed 3 --out " + path("g").string()).code, 0);
+  const std::string sc = (path("g") / "case-000.json").string();
+  EXPECT_EQ(run("plan --scenario " + sc + " --k 0.7 --out " + path("p.json").string()).code, 2);
+  EXPECT_EQ(run("plan --scenario " + sc + " --k a,b,c --out " + path("p.json").string()).code, 2);
+  EXPECT_EQ(run("plan --scenario " + sc + " --planner best --out " + path("p.json").string()).code, 2);
+  EXPECT_FALSE(fs::exists(path("p.json")));
+  EXPECT_EQ(run("frobnicate").code, 2);
+  EXPECT_EQ(run("").code, 2);
+  EXPECT_EQ(run("plan --help").code, 0);
+  const RunResult version = run("--version");
+  EXPECT_EQ(version.code, 0);
+  EXPECT_FALSE(version.out.empty());
+  write("cfg.json", R"({"sample_dt": -1})");
+  const RunResult bad_cfg = run("plan --scenario " + sc + " --config " + path("cfg.json").string() + " --out " + path("p.json").string());
+  EXPECT_EQ(bad_cfg.code, 2);
+  EXPECT_NE(bad_cfg.err.find("sample_dt"), std::string::npos);
+  EXPECT_EQ(run("generate --count 2 --seed 1 --out /proc/tau4d-cannot-write").code, 2);
+}
+
+TEST_F(Cli, LoneUavPlanMatchesTheClosedForm) {
+  Rng rng(mix_seed(test::seed(), 31));
+  for (int trial = 0; trial < 10; ++trial) {
+    KinematicState start;
+    start.time = uniform(rng, -20.0, 20.0);
+    Waypoint goal;
+    goal.time = start.time + uniform(rng, 5.0, 40.0);
+    for (int a = 0; a < 3; ++a) {
+      start.position[a] = uniform(rng, 2, 23);
+      start.velocity[a] = uniform(rng, -1, 1);
+      goal.position[a] = uniform(rng, 2, 23);
+      goal.velocity[a] = uniform(rng, -1, 1);
+    }
+    const Vec3 k(uniform(rng, 0.1, 0.45), uniform(rng, 0.1, 0.45), uniform(rng, 0.1, 0.45));
+    Json doc = {{"format", "tau4d.scenario/1"}, {"space", {{"min", {0, 0, 0}}, {"max", {25, 25, 25}}}},
+                {"v_max", 100.0}, {"r_safe", 1.0}, {"r_avoid", 15.0}, {"r_comm", 20.0},
+                {"uavs", Json::array({{{"id", "solo"},
+                                        {"start", {{"time", start.time},
+                                                   {"position", {start.position.x(), start.position.y(), start.position.z()}},
+                                                   {"velocity", {start.velocity.x(), start.velocity.y(), start.velocity.z()}}}},
+                                        {"waypoints", Json::array({{{"time", goal.time},
+                                                                    {"position", {goal.position.x(), goal.position.y(), goal.position.z()}},
+                                                                    {"velocity", {goal.velocity.x(), goal.velocity.y(), goal.velocity.z()}}}})}}})}};
+    write("solo.json", doc.dump());
+    char kk[96];
+    std::snprintf(kk, sizeof kk, "%.17g,%.17g,%.17g", k.x(), k.y(), k.z());
+    const RunResult r = run("plan --scenario " + path("solo.json").string() + " --planner itaug --k " + kk +
+                      " --out " + path("solo.plan.json").string());
+    ASSERT_EQ(r.code, 0) << r.err;
+    const Json plan = Json::parse(slurp(path("solo.plan.json")));
+    EXPECT_EQ(plan["format"], "tau4d.plan/1");
+    EXPECT_EQ(plan["planner"], "itaug");
+    const ItaugTrajectory reference(start, goal, k);
+    const Json& u = plan["uavs"][0];
+    ASSERT_GT(u["t"].size(), 10u);
+    for (std::size_t m = 0; m < u["t"].size(); ++m) {
+      const double t = u["t"][m];
+      const Vec3 p(u["position"][m][0], u["position"][m][1], u["position"][m][2]);
+      ASSERT_LE((p - reference.position(t)).norm(), 1e-6) << "trial " << trial << " sample " << m;
+    }
+    EXPECT_EQ(u["t"].front().get<double>(), start.time);
+    EXPECT_EQ(u["t"].back().get<double>(), goal.time);
+    EXPECT_LE(u["metrics"]["arrival_position_error"].get<double>(), 1e-9);
+    EXPECT_LE(u["metrics"]["arrival_velocity_error"].get<double>(), 1e-9);
+    const auto& last = u["position"].back();
+    EXPECT_LE((Vec3(last[0], last[1], last[2]) - goal.position).norm(), 1e-9);
+    EXPECT_EQ(plan["metrics"]["uav_conflicts"], 0);
+  }
+}
+
+}  // namespace
+}  // namespace tau4d
