@@ -1,1 +1,5 @@
-
+foreach(example 01_single_uav 02_simultaneous_arrival)
+  add_executable(example_${example} ${example}.cpp)
+  target_link_libraries(example_${example} PRIVATE tau4d_options tau4d::guidance tau4d::world tau4d::planners)
+  add_test(NAME example.${example} COMMAND example_${example})
+endforeach()

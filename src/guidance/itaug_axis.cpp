@@ -22,11 +22,13 @@ AxisLaw classify_axis(double rho, double dv, double T, double k, const Degenerac
   }
   // Judged at the requested k, before the feasibility cap.
   const double a = rho != 0.0 ? k * dv * T / rho : std::numeric_limits<double>::infinity();
-  if (!(a >= guard.a_min)) return {AxisMode::kHermite, k, 0.0};
+  if (!(a >= guard.a_min) || !std::isfinite(a)) return {AxisMode::kHermite, k, 0.0};
   if (a > 0.0) {
     // Opening gap: σ peaks at s = a/(2(1+a)) with σ_max = (2 + a)²/(4(1 + a)).
-    const double sigma_max = (2.0 + a) * (2.0 + a) / (4.0 * (1.0 + a));
-    if (!(std::log(sigma_max) / k <= std::log(guard.excursion_max))) return {AxisMode::kHermite, k, 0.0};
+    // σ_max = 1 + x with x = a²/(4(1 + a)); since ln(1 + x) ≤ x, the log is needed only near the limit.
+    const double x = a * a / (4.0 * (1.0 + a));
+    const double limit = k * std::log(guard.excursion_max);
+    if (x > limit && !(std::log1p(x) <= limit)) return {AxisMode::kHermite, k, 0.0};
     return {AxisMode::kItaug, k, a};
   }
   const double kk = project_k(k, rho, dv, T);

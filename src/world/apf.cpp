@@ -1,6 +1,7 @@
 #include "tau4d/world/apf.hpp"
 
 #include <algorithm>
+#include <cmath>
 
 namespace tau4d {
 
@@ -12,9 +13,16 @@ double repulsion_magnitude(double distance, double r_safe, double r_avoid, const
 }
 
 namespace {
-void add_push(Vec3& force, const Vec3& away, double magnitude) {
+/// Adds F(d)·n̂ for a source at `away` = p − source, at surface distance d = |away| − radius.
+void add_push(Vec3& force, const Vec3& away, double radius, double r_safe, double r_avoid,
+              double edge_term, const ApfParams& apf) {
+  const double reach = r_avoid + radius;
+  const double dist2 = away.squaredNorm();
+  if (dist2 >= reach * reach) return;
+  const double norm = std::sqrt(dist2);
+  const double gap = std::max(norm - radius - r_safe, 0.0);
+  const double magnitude = apf.zeta / (gap * gap + apf.epsilon) - edge_term;
   if (magnitude <= 0.0) return;
-  const double norm = away.norm();
   if (norm > 0.0) force += (magnitude / norm) * away;
   else force.z() += magnitude;  // coincident: push up, a fixed deterministic direction
 }
@@ -22,17 +30,11 @@ void add_push(Vec3& force, const Vec3& away, double magnitude) {
 
 Vec3 repulsion(const Vec3& position, std::span<const Vec3> others, std::span<const Sphere> obstacles,
                double r_safe, double r_avoid, const ApfParams& apf) {
+  const double edge = r_avoid - r_safe;
+  const double edge_term = apf.zeta / (edge * edge + apf.epsilon);
   Vec3 force = Vec3::Zero();
-  for (const Vec3& q : others) {
-    const Vec3 away = position - q;
-    const double d = away.norm();
-    if (d < r_avoid) add_push(force, away, repulsion_magnitude(d, r_safe, r_avoid, apf));
-  }
-  for (const Sphere& s : obstacles) {
-    const Vec3 away = position - s.center;
-    const double d = away.norm() - s.radius;
-    if (d < r_avoid) add_push(force, away, repulsion_magnitude(d, r_safe, r_avoid, apf));
-  }
+  for (const Vec3& q : others) add_push(force, position - q, 0.0, r_safe, r_avoid, edge_term, apf);
+  for (const Sphere& s : obstacles) add_push(force, position - s.center, s.radius, r_safe, r_avoid, edge_term, apf);
   return force;
 }
 

@@ -26,7 +26,8 @@ enum class RepulsionMode : std::uint8_t {
 struct SimulationConfig {
   double decision_interval = 1.0;  ///< s, Δt_d; a value ≥ the leg duration gives one decision per leg
   double sample_dt = 0.05;         ///< s, simulation and output sample step
-  int integration_substeps = 2;    ///< RK4 steps per sample step where repulsion acts, ≥ 1
+  int integration_substeps = 1;    ///< RK4 steps per sample step where repulsion acts, ≥ 1 (more
+                                   ///< are added near the waypoint, where the law stiffens)
   RepulsionMode repulsion = RepulsionMode::kAcceleration;
   ApfParams apf;
   CostWeights cost;

@@ -1,0 +1,19 @@
+#!/usr/bin/env bash
+# Installs what is missing, builds tau4d and runs every test: the Release suite (100,000 random
+# cases per property test), the examples, a benchmark smoke run, then the whole suite again under
+# AddressSanitizer + UndefinedBehaviorSanitizer with fewer random cases.
+set -euo pipefail
+cd "$(dirname "$0")/.."
+bash scripts/install-deps.sh
+jobs=$(nproc 2>/dev/null || echo 2)
+
+cmake -S . -B build -DCMAKE_BUILD_TYPE=Release >/dev/null
+cmake --build build -j"$jobs"
+ctest --test-dir build --output-on-failure -j"$jobs"
+build/tau4d_bench --benchmark_min_time=0.01 >/dev/null
+
+cmake -S . -B build-asan -DCMAKE_BUILD_TYPE=RelWithDebInfo -DTAU4D_SANITIZE=ON -DTAU4D_TEST_CASES=5000 >/dev/null
+cmake --build build-asan -j"$jobs"
+ASAN_OPTIONS=detect_leaks=1 UBSAN_OPTIONS=print_stacktrace=1 \
+  ctest --test-dir build-asan --output-on-failure -j"$jobs"
+echo "all tests passed"
