@@ -50,17 +50,26 @@ tau4d_module(world
           src/world/conflicts.cpp src/world/simulation.cpp src/world/generator.cpp
   PUBLIC_DEPS tau4d::core tau4d::guidance)
 
+tau4d_module(learning
+  SOURCES src/learning/mlp.cpp src/learning/wire_fitting.cpp src/learning/wolf_phc.cpp src/learning/wfnnq_agent.cpp
+  PUBLIC_DEPS tau4d::core)
+
 tau4d_module(planners
-  SOURCES src/planners/planner.cpp src/planners/itaug_planner.cpp
-  PUBLIC_DEPS tau4d::core tau4d::guidance tau4d::world)
+  SOURCES src/planners/planner.cpp src/planners/itaug_planner.cpp src/planners/maql_planner.cpp
+  PUBLIC_DEPS tau4d::core tau4d::guidance tau4d::world tau4d::learning)
+
+tau4d_module(experiments
+  SOURCES src/experiments/training.cpp
+  PUBLIC_DEPS tau4d::planners)
 
 tau4d_module(io
-  SOURCES src/io/json_util.cpp src/io/scenario_json.cpp src/io/config_json.cpp src/io/plan_json.cpp src/io/atomic_file.cpp
-  PUBLIC_DEPS tau4d::core tau4d::world
+  SOURCES src/io/json_util.cpp src/io/scenario_json.cpp src/io/config_json.cpp src/io/plan_json.cpp
+          src/io/atomic_file.cpp src/io/maql_json.cpp src/io/model_json.cpp
+  PUBLIC_DEPS tau4d::core tau4d::world tau4d::planners tau4d::experiments
   PRIVATE_DEPS nlohmann_json::nlohmann_json)
 
 add_executable(tau4d apps/cli/main.cpp)
-target_link_libraries(tau4d PRIVATE tau4d_options tau4d::io tau4d::planners tau4d::world CLI11::CLI11 fmt::fmt)
+target_link_libraries(tau4d PRIVATE tau4d_options tau4d::io tau4d::experiments tau4d::planners tau4d::world CLI11::CLI11 fmt::fmt)
 
 if(TAU4D_BUILD_TESTS)
   enable_testing()

@@ -2,8 +2,8 @@ find_package(GTest REQUIRED)
 include(GoogleTest)
 
 add_executable(tau4d_tests
-  property_main.cpp test_guidance.cpp test_world.cpp test_io.cpp test_cli.cpp)
-target_link_libraries(tau4d_tests PRIVATE tau4d_options tau4d::guidance tau4d::world tau4d::planners
+  property_main.cpp test_guidance.cpp test_world.cpp test_io.cpp test_cli.cpp test_learning.cpp test_maql.cpp)
+target_link_libraries(tau4d_tests PRIVATE tau4d_options tau4d::guidance tau4d::world tau4d::planners tau4d::learning tau4d::experiments
   tau4d::io nlohmann_json::nlohmann_json GTest::gtest)
 target_compile_definitions(tau4d_tests PRIVATE TAU4D_BIN="$<TARGET_FILE:tau4d>")
 add_dependencies(tau4d_tests tau4d)

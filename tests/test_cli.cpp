@@ -194,5 +194,36 @@ TEST_F(Cli, LoneUavPlanMatchesTheClosedForm) {
   }
 }
 
+TEST_F(Cli, TrainAndPlanWithTheLearnedPolicy) {
+  ASSERT_EQ(run("generate --count 4 --seed 2 --out " + path("c").string()).code, 0);
+  const std::string model = path("model.json").string(), again = path("again.json").string();
+  const RunResult t = run("train --cases " + path("c").string() + " --out " + model + " --first 2 --episodes 10 --seed 3");
+  ASSERT_EQ(t.code, 0) << t.err;
+  EXPECT_NE(t.err.find("train"), std::string::npos);  // progress on standard error
+  ASSERT_EQ(run("train --cases " + path("c").string() + " --out " + again + " --first 2 --episodes 10 --seed 3 --quiet").code, 0);
+  EXPECT_EQ(slurp(model), slurp(again));
+  const Json log = Json::parse(slurp(model + ".log.json"));
+  EXPECT_EQ(log["format"], "tau4d.trainlog/1");
+  EXPECT_EQ(log["episodes"].size(), 20u);
+  EXPECT_TRUE(log["converged"].is_boolean());
+  EXPECT_EQ(log["episodes"][13]["case"], 1);
+  const std::string sc = (path("c") / "case-003.json").string(), out = path("plan.json").string();
+  const RunResult p = run("plan --scenario " + sc + " --planner maql --model " + model + " --out " + out);
+  ASSERT_EQ(p.code, 0) << p.err;
+  const Json plan = Json::parse(slurp(out));
+  EXPECT_EQ(plan["planner"], "maql");
+  EXPECT_LE(plan["metrics"]["arrival_position_error_max"].get<double>(), 1e-6);
+  EXPECT_GT(plan["metrics"]["decision_time_mean_s"].get<double>(), 0.0);
+  fs::remove(out);
+  EXPECT_EQ(run("plan --scenario " + sc + " --planner maql --out " + out).code, 2);  // no model
+  write("bad-model.json", slurp(model).substr(0, 1000));
+  const RunResult bad = run("plan --scenario " + sc + " --planner maql --model " + path("bad-model.json").string() + " --out " + out);
+  EXPECT_EQ(bad.code, 2);
+  EXPECT_NE(bad.err.find("bad-model.json"), std::string::npos);
+  EXPECT_EQ(run("plan --scenario " + sc + " --planner maql --model " + sc + " --out " + out).code, 2);  // not a model
+  EXPECT_FALSE(fs::exists(out));
+  EXPECT_EQ(run("train --cases " + path("c").string() + " --out " + model + " --first 9").code, 2);
+}
+
 }  // namespace
 }  // namespace tau4d

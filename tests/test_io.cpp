@@ -142,13 +142,17 @@ TEST(ScenarioIo, RandomMutationsNeverCrash) {
 }
 
 TEST(ConfigIo, AppliesAndRejects) {
-  SimulationConfig cfg;
-  apply_config_text(R"({"decision_interval": 2, "apf": {"zeta": 0.5}, "repulsion": "feature"})", "c.json", cfg);
-  EXPECT_EQ(cfg.decision_interval, 2.0);
-  EXPECT_EQ(cfg.apf.zeta, 0.5);
-  EXPECT_EQ(cfg.repulsion, RepulsionMode::kFeatureOnly);
+  RunConfig run;
+  apply_config_text(R"({"decision_interval": 2, "apf": {"zeta": 0.5}, "repulsion": "feature",
+                        "maql": {"wires": 7, "hidden": [32], "shared_network": true}})", "c.json", run);
+  EXPECT_EQ(run.simulation.decision_interval, 2.0);
+  EXPECT_EQ(run.simulation.apf.zeta, 0.5);
+  EXPECT_EQ(run.simulation.repulsion, RepulsionMode::kFeatureOnly);
+  EXPECT_EQ(run.maql.learner.wires, 7);
+  EXPECT_EQ(run.maql.learner.hidden, std::vector<int>{32});
+  EXPECT_TRUE(run.maql.shared_network);
   auto path_of = [](const char* text) {
-    SimulationConfig c;
+    RunConfig c;
     try {
       apply_config_text(text, "c.json", c);
     } catch (const InputError& e) {
@@ -160,6 +164,9 @@ TEST(ConfigIo, AppliesAndRejects) {
   EXPECT_EQ(path_of(R"({"cost": {"w_lenght": 1}})"), "cost.w_lenght");
   EXPECT_EQ(path_of(R"({"repulsion": "sideways"})"), "repulsion");
   EXPECT_EQ(path_of(R"({"integration_substeps": 0.5})"), "integration_substeps");
+  EXPECT_EQ(path_of(R"({"maql": {"wires": 1}})"), "maql.wires");
+  EXPECT_EQ(path_of(R"({"maql": {"discount": 1.5}})"), "maql.discount");
+  EXPECT_EQ(path_of(R"({"maql": {"hidden": [0]}})"), "maql.hidden[0]");
 }
 
 }  // namespace

@@ -6,6 +6,7 @@
 #include <cstdio>
 #include <exception>
 #include <filesystem>
+#include <algorithm>
 #include <memory>
 #include <sstream>
 #include <string>
@@ -16,7 +17,11 @@
 #include "tau4d/io/errors.hpp"
 #include "tau4d/io/files.hpp"
 #include "tau4d/io/plan_io.hpp"
+#include "tau4d/io/model_io.hpp"
 #include "tau4d/io/scenario_io.hpp"
+#include "tau4d/experiments/training.hpp"
+#include "tau4d/planners/maql_planner.hpp"
+#include "progress.hpp"
 #include "tau4d/planners/itaug_planner.hpp"
 #include "tau4d/world/generator.hpp"
 
@@ -84,22 +89,28 @@ int cmd_validate(const std::vector<std::string>& files) {
 }
 
 int cmd_plan(const std::string& scenario_path, const std::string& planner_name, const std::string& out,
-             const std::string& k_text, const std::string& config_path, const std::string& model) {
+             const std::string& k_text, const std::string& config_path, const std::string& model_path) {
   const Scenario sc = read_scenario_file(scenario_path);
-  SimulationConfig cfg;
+  RunConfig cfg;
   if (!config_path.empty()) apply_config_file(config_path, cfg);
   std::unique_ptr<Planner> planner;
+  MaqlModel model;
   if (planner_name == "itaug") {
     planner = std::make_unique<ItaugPlanner>(parse_k(k_text));
-  } else if (planner_name == "maql" || planner_name == "drho") {
-    (void)model;
-    throw UsageError("--planner: '" + planner_name + "' is not available in this build yet");
+  } else if (planner_name == "maql") {
+    if (model_path.empty()) throw UsageError("--model: the maql planner needs a trained model (tau4d train)");
+    model = read_model_file(model_path);
+    planner = std::make_unique<MaqlPlanner>(model);
+  } else if (planner_name == "drho") {
+    throw UsageError("--planner: 'drho' is not available in this build yet");
   } else {
     throw UsageError("--planner: unknown planner '" + planner_name + "' (itaug, maql, drho)");
   }
-  const PlanOutcome outcome = plan_scenario(sc, *planner, cfg);
+  const SimulationConfig simulation =
+      planner_name == "maql" ? maql_simulation_config(cfg.simulation, model.config) : cfg.simulation;
+  const PlanOutcome outcome = plan_scenario(sc, *planner, simulation);
   if (outcome.status == PlanStatus::kInvalidInput) throw UsageError(scenario_path + ": invalid scenario");
-  write_file_atomic(out, plan_to_json(sc, planner->name(), cfg, outcome.result));
+  write_file_atomic(out, plan_to_json(sc, planner->name(), simulation, outcome.result));
   const PlanMetrics& m = outcome.result.metrics;
   std::fprintf(stderr,
                "wrote %s: cost_mean %.3f, min separation %.3f m, UAV conflicts %d, obstacle "
@@ -107,6 +118,51 @@ int cmd_plan(const std::string& scenario_path, const std::string& planner_name, 
                out.c_str(), m.cost_mean, m.min_separation >= 1e299 ? 0.0 : m.min_separation,
                m.uav_conflicts, m.obstacle_conflicts, m.arrival_position_error_max,
                m.speed_limit_exceeded ? ", SPEED LIMIT EXCEEDED" : "");
+  return 0;
+}
+
+/// The scenario files of a folder, sorted by name.
+std::vector<std::string> scenario_files(const std::string& dir) {
+  std::error_code ec;
+  if (!std::filesystem::is_directory(dir, ec)) throw UsageError("--cases: " + dir + " is not a folder");
+  std::vector<std::string> files;
+  for (const auto& entry : std::filesystem::directory_iterator(dir)) {
+    if (entry.is_regular_file() && entry.path().extension() == ".json") files.push_back(entry.path().string());
+  }
+  std::sort(files.begin(), files.end());
+  return files;
+}
+
+int cmd_train(const std::string& cases_dir, const std::string& out, int first, int episodes,
+              std::uint64_t seed, const std::string& config_path, bool quiet) {
+  if (first < 1) throw UsageError("--first: must be at least 1");
+  if (episodes < 1) throw UsageError("--episodes: must be at least 1");
+  RunConfig cfg;
+  if (!config_path.empty()) apply_config_file(config_path, cfg);
+  const std::vector<std::string> files = scenario_files(cases_dir);
+  if (static_cast<int>(files.size()) < first) {
+    throw UsageError(fmt::format("--cases: {} holds {} scenario file(s), --first asks for {}", cases_dir,
+                                 files.size(), first));
+  }
+  std::vector<Scenario> cases;
+  for (int i = 0; i < first; ++i) cases.push_back(read_scenario_file(files[static_cast<std::size_t>(i)]));
+  TrainOptions options;
+  options.episodes = episodes;
+  options.seed = seed;
+  options.maql = cfg.maql;
+  options.simulation = cfg.simulation;
+  cli::Progress progress("train", quiet);
+  const TrainResult result = train_maql(cases, options, [&](int done, int total) {
+    progress.update(done, total, fmt::format("case {}/{}", (done - 1) / episodes + 1, first));
+  });
+  write_file_atomic(out, model_to_json(result.model));
+  write_file_atomic(out + ".log.json", trainlog_to_json(result, options));
+  if (!quiet) {
+    std::fprintf(stderr, "wrote %s and %s.log.json: %d episodes in %.1f s; last case cost %.3f ± %.3f (std/mean %.3f, %s)\n",
+                 out.c_str(), out.c_str(), first * episodes, result.seconds, result.last_case_mean,
+                 result.last_case_std, result.last_case_std / result.last_case_mean,
+                 result.converged ? "converged" : "NOT converged");
+  }
   return 0;
 }
 
@@ -141,6 +197,20 @@ int run(int argc, char** argv) {
   plan->add_option("--model", model, "trained tau-MAQL model (maql)");
   plan->footer("Example: tau4d plan --scenario cases/case-005.json --planner itaug --k 0.3,0.3,0.3 --out plan.json");
 
+  std::string cases_dir, train_out, train_config;
+  int first = 5, episodes = 200;
+  std::uint64_t train_seed = 1;
+  bool quiet = false;
+  auto* train = app.add_subcommand("train", "train tau-MAQL on the first cases of a folder, one after another");
+  train->add_option("--cases", cases_dir, "folder of scenario files (sorted by name)")->required();
+  train->add_option("--out", train_out, "model file to write (the log goes to MODEL.log.json)")->required();
+  train->add_option("--first", first, "number of training cases")->capture_default_str();
+  train->add_option("--episodes", episodes, "episodes per case")->capture_default_str();
+  train->add_option("--seed", train_seed, "seed of the networks and the exploration")->capture_default_str();
+  train->add_option("--config", train_config, "run configuration (tau4d.config/1, its maql section)");
+  train->add_flag("--quiet", quiet, "no progress output");
+  train->footer("Example: tau4d train --cases cases --out model.json --first 5 --episodes 200 --seed 1");
+
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
@@ -150,6 +220,7 @@ int run(int argc, char** argv) {
   if (gen->parsed()) return cmd_generate(count, seed, out_dir, uavs, obstacles);
   if (val->parsed()) return cmd_validate(files);
   if (plan->parsed()) return cmd_plan(scenario, planner, out, k_text, config, model);
+  if (train->parsed()) return cmd_train(cases_dir, train_out, first, episodes, train_seed, train_config, quiet);
   return 2;
 }
 

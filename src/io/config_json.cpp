@@ -1,4 +1,5 @@
 #include "json_util.hpp"
+#include "maql_json.hpp"
 #include "tau4d/io/config_io.hpp"
 #include "tau4d/io/files.hpp"
 
@@ -19,11 +20,13 @@ void non_negative(const Node& n, double& out) {
 }
 }  // namespace
 
-void apply_config_text(std::string_view text, const std::string& file, SimulationConfig& cfg) {
+void apply_config_text(std::string_view text, const std::string& file, RunConfig& run) {
+  SimulationConfig& cfg = run.simulation;
   const io::Json doc = io::parse_json(text, file);
   const Node root(doc, "", file);
   root.expect_object({"format", "decision_interval", "sample_dt", "integration_substeps", "repulsion",
-                      "hold_time", "hold_fraction", "apf", "cost"});
+                      "hold_time", "hold_fraction", "apf", "cost", "maql"});
+  if (root.has("maql")) io::read_maql_config(root.child("maql"), run.maql);
   if (root.has("format") && root.child("format").string() != kConfigFormat) {
     root.child("format").fail("must be \"" + std::string(kConfigFormat) + "\"");
   }
@@ -63,7 +66,7 @@ void apply_config_text(std::string_view text, const std::string& file, Simulatio
   }
 }
 
-void apply_config_file(const std::string& path, SimulationConfig& cfg) {
+void apply_config_file(const std::string& path, RunConfig& cfg) {
   apply_config_text(read_text_file(path), path, cfg);
 }
 

@@ -1,0 +1,12 @@
+#pragma once
+// MaqlConfig ↔ JSON, shared by the run configuration and the model file (private to io).
+#include "json_util.hpp"
+#include "tau4d/planners/maql_planner.hpp"
+
+namespace tau4d::io {
+
+Json maql_config_json(const MaqlConfig& config);
+/// Applies the keys present in `node` (all optional, unknown keys rejected) to `config`.
+void read_maql_config(const Node& node, MaqlConfig& config);
+
+}  // namespace tau4d::io

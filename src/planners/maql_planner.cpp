@@ -1,0 +1,177 @@
+#include "tau4d/planners/maql_planner.hpp"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+
+#include "tau4d/guidance/itaug_axis.hpp"
+#include "tau4d/guidance/itaug_trajectory.hpp"
+
+namespace tau4d {
+
+MaqlModel MaqlModel::create(const MaqlConfig& config, std::uint64_t seed) {
+  MaqlModel model;
+  model.config = config;
+  model.config.learner.state_dim = config.time_to_go_input ? 13 : 12;
+  model.seed = seed;
+  const int count = config.shared_network ? 1 : std::max(1, config.networks);
+  for (int i = 0; i < count; ++i) {
+    Rng rng(mix_seed(seed, 1000 + static_cast<std::uint64_t>(i)));
+    model.agents.emplace_back(model.config.learner, rng);
+  }
+  return model;
+}
+
+SimulationConfig maql_simulation_config(const SimulationConfig& base, const MaqlConfig& config) {
+  SimulationConfig out = base;
+  out.decision_interval = config.decision_interval > 0.0 ? config.decision_interval : 1e12;
+  return out;
+}
+
+Eigen::VectorXd maql_state(const SimulationView& view, std::size_t i, const MaqlConfig& config) {
+  const UavView& u = view.uavs[i];
+  const double v_max = view.scenario->v_max;
+  const double t_go = u.goal.time - view.time;
+  const double leg = u.goal.time - u.leg_start_time;
+  Eigen::VectorXd s(config.time_to_go_input ? 13 : 12);
+  for (int a = 0; a < 3; ++a) {
+    s(a) = (u.goal.position[a] - u.state.position[a]) / config.position_scale;  // χ
+    s(3 + a) = (u.goal.velocity[a] - u.state.velocity[a]) / v_max;              // Δẋ
+    s(6 + a) = u.goal.velocity[a] / v_max;                                       // ẋ_T
+    const double f = u.repulsion[a];
+    s(9 + a) = std::copysign(std::log1p(std::abs(f)), f);                         // F_rep
+  }
+  if (config.time_to_go_input) s(12) = leg > 0.0 ? t_go / leg : 0.0;
+  return s;
+}
+
+MaqlPlanner::MaqlPlanner(MaqlModel& model) : model_(model) {}
+
+MaqlPlanner::MaqlPlanner(MaqlModel& model, Rng& rng, double progress) : model_(model), rng_(&rng) {
+  const MaqlConfig& c = model.config;
+  const double p = std::clamp(progress, 0.0, 1.0);
+  explore_ = c.explore_start * std::pow(c.explore_end / c.explore_start, p);
+  noise_ = c.noise_start * std::pow(c.noise_end / c.noise_start, p);
+}
+
+WfnnqAgent& MaqlPlanner::agent_for(std::size_t uav) { return model_.agents[uav % model_.agents.size()]; }
+
+double MaqlPlanner::to_k(double u) const {
+  const MaqlConfig& c = model_.config;
+  return c.k_min + 0.5 * (std::clamp(u, -1.0, 1.0) + 1.0) * (c.k_max - c.k_min);
+}
+
+double MaqlPlanner::to_u(double k) const {
+  const MaqlConfig& c = model_.config;
+  return std::clamp(2.0 * (k - c.k_min) / (c.k_max - c.k_min) - 1.0, -1.0, 1.0);
+}
+
+double MaqlPlanner::potential(const SimulationView& view, std::size_t i) const {
+  if (!model_.config.distance_shaping) return 0.0;
+  const UavView& u = view.uavs[i];
+  return view.config->cost.length * (u.goal.position - u.state.position).norm() / model_.config.reward_scale;
+}
+
+bool MaqlPlanner::plan_is_safe(const SimulationView& view, std::size_t i, const Vec3& u) const {
+  const UavView& uav = view.uavs[i];
+  const Scenario& sc = *view.scenario;
+  const ItaugTrajectory plan(uav.state, uav.goal, Vec3(to_k(u[0]), to_k(u[1]), to_k(u[2])), view.config->guard);
+  if (!plan.speed_within(sc.v_max)) return false;
+  constexpr int kSamples = 40;
+  const double needed = sc.r_safe + model_.config.shield_margin;
+  for (const Sphere& o : sc.obstacles) {
+    if (clearance(uav.state.position, o) > sc.r_avoid) continue;  // not sensed
+    for (int g = 1; g <= kSamples; ++g) {
+      const double t = plan.start_time() + plan.duration() * g / kSamples;
+      if (clearance(plan.position(t), o) < needed) return false;
+    }
+  }
+  return true;
+}
+
+std::size_t MaqlPlanner::shielded_wire(const SimulationView& view, std::size_t i, std::size_t first) const {
+  if (plan_is_safe(view, i, wires_.u[first])) return first;
+  std::vector<std::size_t> order(wires_.pi.size());
+  for (std::size_t w = 0; w < order.size(); ++w) order[w] = w;
+  std::sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) {
+    return wires_.pi[a] != wires_.pi[b] ? wires_.pi[a] > wires_.pi[b] : wires_.f[a] > wires_.f[b];
+  });
+  for (const std::size_t w : order) {
+    if (w != first && plan_is_safe(view, i, wires_.u[w])) return w;
+  }
+  return first;  // no wire is safe: keep the policy's choice (the repulsion still acts)
+}
+
+void MaqlPlanner::decide(const SimulationView& view, std::span<const std::size_t> deciding,
+                         std::span<Decision> out) {
+  if (pending_.size() < view.uavs.size()) pending_.resize(view.uavs.size());
+  for (std::size_t d = 0; d < deciding.size(); ++d) {
+    const std::size_t i = deciding[d];
+    WfnnqAgent& agent = agent_for(i);
+    Pending& p = pending_[i];
+    if (rng_ != nullptr && p.open && p.rewarded) {
+      const Eigen::VectorXd next = maql_state(view, i, model_.config);
+      // r' = r + γΦ(s') − Φ(s) with Φ = −(distance to go): the potentials enter with that sign.
+      const double shaped = p.reward - model_.config.learner.discount * potential(view, i) + p.potential;
+      agent.learn(p.state, p.action, shaped, &next);
+    }
+    const auto start = std::chrono::steady_clock::now();
+    Eigen::VectorXd s = maql_state(view, i, model_.config);
+    agent.evaluate(s, wires_);
+    std::size_t m = 0;
+    Vec3 u;
+    if (rng_ == nullptr) {
+      m = agent.test_wire(wires_);
+      if (model_.config.shield) m = shielded_wire(view, i, m);
+      u = wires_.u[m];
+    } else {
+      // m ~ (1 − ε)·π + ε/n, then Gaussian noise on ũ.
+      const double n = static_cast<double>(wires_.pi.size());
+      double draw = uniform01(*rng_), acc = 0.0;
+      m = wires_.pi.size() - 1;
+      for (std::size_t w = 0; w < wires_.pi.size(); ++w) {
+        acc += (1.0 - explore_) * wires_.pi[w] + explore_ / n;
+        if (draw < acc) {
+          m = w;
+          break;
+        }
+      }
+      u = wires_.u[m];
+      for (int a = 0; a < 3; ++a) u[a] = std::clamp(u[a] + noise_ * normal01(*rng_), -1.0, 1.0);
+    }
+    Vec3 k(to_k(u[0]), to_k(u[1]), to_k(u[2]));
+    out[d].k = k;
+    out[d].compute_time_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    if (rng_ != nullptr) {
+      // Store the executed action: the per-axis feasibility cap of the current state applies.
+      const UavView& uv = view.uavs[i];
+      const double t_go = uv.goal.time - view.time;
+      Vec3 executed;
+      for (int a = 0; a < 3; ++a) {
+        const double rho = uv.goal.position[a] - uv.state.position[a] - uv.goal.velocity[a] * t_go;
+        const double dv = uv.goal.velocity[a] - uv.state.velocity[a];
+        const AxisLaw law = classify_axis(rho, dv, t_go, k[a], view.config->guard);
+        executed[a] = to_u(law.k);
+      }
+      p.open = true;
+      p.rewarded = false;
+      p.state = std::move(s);
+      p.action = executed;
+      p.potential = potential(view, i);
+    }
+  }
+}
+
+void MaqlPlanner::observe(std::size_t uav, double step_cost, bool leg_done) {
+  if (rng_ == nullptr || uav >= pending_.size()) return;
+  Pending& p = pending_[uav];
+  if (!p.open) return;
+  p.reward = -step_cost / model_.config.reward_scale;
+  p.rewarded = true;
+  if (leg_done) {
+    agent_for(uav).learn(p.state, p.action, p.reward + p.potential, nullptr);  // Φ(end) = 0
+    p.open = false;
+  }
+}
+
+}  // namespace tau4d
