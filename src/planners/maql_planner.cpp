@@ -79,11 +79,13 @@ bool MaqlPlanner::plan_is_safe(const SimulationView& view, std::size_t i, const 
   if (!plan.speed_within(sc.v_max)) return false;
   constexpr int kSamples = 40;
   const double needed = sc.r_safe + model_.config.shield_margin;
-  for (const Sphere& o : sc.obstacles) {
-    if (clearance(uav.state.position, o) > sc.r_avoid) continue;  // not sensed
-    for (int g = 1; g <= kSamples; ++g) {
-      const double t = plan.start_time() + plan.duration() * g / kSamples;
-      if (clearance(plan.position(t), o) < needed) return false;
+  bool sensed = false;
+  for (const Sphere& o : sc.obstacles) sensed = sensed || clearance(uav.state.position, o) <= sc.r_avoid;
+  if (!sensed) return true;
+  for (int g = 1; g <= kSamples; ++g) {
+    const Vec3 p = plan.position(plan.start_time() + plan.duration() * g / kSamples);
+    for (const Sphere& o : sc.obstacles) {
+      if (clearance(uav.state.position, o) <= sc.r_avoid && clearance(p, o) < needed) return false;
     }
   }
   return true;
