@@ -17,6 +17,8 @@ find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_package(nlohmann_json 3.10 REQUIRED)
 find_package(CLI11 REQUIRED)
 find_package(fmt REQUIRED)
+find_package(NLopt CONFIG REQUIRED)
+find_package(TBB CONFIG REQUIRED)
 
 # Warnings and sanitizer flags live on one internal interface target.
 add_library(tau4d_options INTERFACE)
@@ -56,17 +58,20 @@ tau4d_module(learning
 
 tau4d_module(planners
   SOURCES src/planners/planner.cpp src/planners/itaug_planner.cpp src/planners/maql_planner.cpp
-  PUBLIC_DEPS tau4d::core tau4d::guidance tau4d::world tau4d::learning)
+          src/planners/box_optimizer.cpp src/planners/drho_planner.cpp
+  PUBLIC_DEPS tau4d::core tau4d::guidance tau4d::world tau4d::learning
+  PRIVATE_DEPS NLopt::nlopt)
 
 tau4d_module(experiments
-  SOURCES src/experiments/training.cpp
-  PUBLIC_DEPS tau4d::planners)
+  SOURCES src/experiments/training.cpp src/experiments/evaluation.cpp
+  PUBLIC_DEPS tau4d::planners
+  PRIVATE_DEPS TBB::tbb)
 
 tau4d_module(io
   SOURCES src/io/json_util.cpp src/io/scenario_json.cpp src/io/config_json.cpp src/io/plan_json.cpp
-          src/io/atomic_file.cpp src/io/maql_json.cpp src/io/model_json.cpp
+          src/io/atomic_file.cpp src/io/maql_json.cpp src/io/model_json.cpp src/io/eval_json.cpp
   PUBLIC_DEPS tau4d::core tau4d::world tau4d::planners tau4d::experiments
-  PRIVATE_DEPS nlohmann_json::nlohmann_json)
+  PRIVATE_DEPS nlohmann_json::nlohmann_json fmt::fmt)
 
 add_executable(tau4d apps/cli/main.cpp)
 target_link_libraries(tau4d PRIVATE tau4d_options tau4d::io tau4d::experiments tau4d::planners tau4d::world CLI11::CLI11 fmt::fmt)

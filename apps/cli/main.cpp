@@ -7,6 +7,7 @@
 #include <exception>
 #include <filesystem>
 #include <algorithm>
+#include <chrono>
 #include <memory>
 #include <sstream>
 #include <string>
@@ -17,11 +18,14 @@
 #include "tau4d/io/errors.hpp"
 #include "tau4d/io/files.hpp"
 #include "tau4d/io/plan_io.hpp"
+#include "tau4d/io/eval_io.hpp"
 #include "tau4d/io/model_io.hpp"
+#include "tau4d/experiments/evaluation.hpp"
 #include "tau4d/io/scenario_io.hpp"
 #include "tau4d/experiments/training.hpp"
 #include "tau4d/planners/maql_planner.hpp"
 #include "progress.hpp"
+#include "tau4d/planners/drho_planner.hpp"
 #include "tau4d/planners/itaug_planner.hpp"
 #include "tau4d/world/generator.hpp"
 
@@ -102,7 +106,7 @@ int cmd_plan(const std::string& scenario_path, const std::string& planner_name, 
     model = read_model_file(model_path);
     planner = std::make_unique<MaqlPlanner>(model);
   } else if (planner_name == "drho") {
-    throw UsageError("--planner: 'drho' is not available in this build yet");
+    planner = std::make_unique<DrhoPlanner>();
   } else {
     throw UsageError("--planner: unknown planner '" + planner_name + "' (itaug, maql, drho)");
   }
@@ -166,6 +170,90 @@ int cmd_train(const std::string& cases_dir, const std::string& out, int first, i
   return 0;
 }
 
+std::vector<std::string> split_list(const std::string& text) {
+  std::vector<std::string> out;
+  std::stringstream ss(text);
+  std::string item;
+  while (std::getline(ss, item, ',')) {
+    if (!item.empty()) out.push_back(item);
+  }
+  return out;
+}
+
+EvaluationResult run_evaluation(const std::vector<Scenario>& cases, EvaluationOptions& options, bool quiet) {
+  for (const std::string& p : options.planners) {
+    if (p != "maql" && p != "drho" && p != "itaug") {
+      throw UsageError("--planners: unknown planner '" + p + "' (maql, drho, itaug)");
+    }
+    if (p == "maql" && options.model == nullptr) throw UsageError("--model: evaluating maql needs a trained model");
+  }
+  if (options.planners.empty()) throw UsageError("--planners: name at least one planner");
+  cli::Progress progress("evaluate", quiet);
+  return evaluate_planners(cases, options, [&](int done, int total) { progress.update(done, total); });
+}
+
+int cmd_evaluate(const std::string& cases_dir, const std::string& out, const std::string& model_path, int skip,
+                 const std::string& planners, const std::string& k_text, const std::string& config_path,
+                 int threads, bool quiet) {
+  if (skip < 0) throw UsageError("--skip: must be at least 0");
+  RunConfig cfg;
+  if (!config_path.empty()) apply_config_file(config_path, cfg);
+  const std::vector<std::string> files = scenario_files(cases_dir);
+  if (static_cast<int>(files.size()) <= skip) {
+    throw UsageError(fmt::format("--cases: {} holds {} scenario file(s), nothing after --skip {}", cases_dir, files.size(), skip));
+  }
+  std::vector<Scenario> cases;
+  for (std::size_t i = static_cast<std::size_t>(skip); i < files.size(); ++i) cases.push_back(read_scenario_file(files[i]));
+  EvaluationOptions options;
+  options.planners = split_list(planners);
+  MaqlModel model;
+  if (!model_path.empty()) {
+    model = read_model_file(model_path);
+    options.model = &model;
+  }
+  options.itaug_k = parse_k(k_text);
+  options.simulation = cfg.simulation;
+  options.threads = threads;
+  const EvaluationResult result = run_evaluation(cases, options, quiet);
+  write_file_atomic(out, evaluation_to_json(result, options));
+  std::printf("%s", paper_tables(result).c_str());
+  if (!quiet) std::fprintf(stderr, "wrote %s (%zu cases, %.1f s)\n", out.c_str(), cases.size(), result.seconds);
+  return 0;
+}
+
+int cmd_paper(const std::string& out_dir, std::uint64_t seed, int count, int first, int episodes, int threads,
+              bool quiet) {
+  namespace fs = std::filesystem;
+  if (count <= first || first < 1) throw UsageError("--count must exceed --first, and --first be at least 1");
+  const auto start = std::chrono::steady_clock::now();
+  const std::string cases_dir = (fs::path(out_dir) / "cases").string();
+  if (!quiet) std::fprintf(stderr, "tau4d paper: %d cases (seed %llu), train on %d x %d episodes, evaluate %d\n",
+                           count, static_cast<unsigned long long>(seed), first, episodes, count - first);
+  std::error_code ec;
+  fs::remove_all(cases_dir, ec);  // a fresh case set: old files of another --count must not mix in
+  cmd_generate(count, seed, cases_dir, 5, 3);
+  const std::string model_path = (fs::path(out_dir) / "model.json").string();
+  cmd_train(cases_dir, model_path, first, episodes, seed, "", quiet);
+  const std::string eval_path = (fs::path(out_dir) / "eval.json").string();
+  const std::vector<std::string> files = scenario_files(cases_dir);
+  std::vector<Scenario> cases;
+  for (std::size_t i = static_cast<std::size_t>(first); i < files.size(); ++i) cases.push_back(read_scenario_file(files[i]));
+  const MaqlModel model = read_model_file(model_path);
+  EvaluationOptions options;
+  options.planners = {"maql", "drho", "itaug"};
+  options.model = &model;
+  options.threads = threads;
+  const EvaluationResult result = run_evaluation(cases, options, quiet);
+  write_file_atomic(eval_path, evaluation_to_json(result, options));
+  const std::string tables = paper_tables(result);
+  write_file_atomic((fs::path(out_dir) / "tables.txt").string(), tables);
+  std::printf("%s", tables.c_str());
+  const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  std::printf("\nAll results in %s (cases/, model.json, model.json.log.json, eval.json, tables.txt); %.1f s.\n",
+              out_dir.c_str(), seconds);
+  return 0;
+}
+
 int run(int argc, char** argv) {
   CLI::App app{"tau4d: multi-UAV 4D trajectory generation with I-tau-G guidance and tau-MAQL"};
   app.set_version_flag("--version", std::string(tau4d::version()));
@@ -211,6 +299,33 @@ int run(int argc, char** argv) {
   train->add_flag("--quiet", quiet, "no progress output");
   train->footer("Example: tau4d train --cases cases --out model.json --first 5 --episodes 200 --seed 1");
 
+  std::string eval_cases, eval_out, eval_model, eval_planners = "maql,drho", eval_k = "0.3,0.3,0.3", eval_config;
+  int skip = 5, threads = 0;
+  auto* evaluate = app.add_subcommand("evaluate", "plan every case after --skip with each planner: the paper's Tables 1-2");
+  evaluate->add_option("--cases", eval_cases, "folder of scenario files (sorted by name)")->required();
+  evaluate->add_option("--out", eval_out, "evaluation file to write (tau4d.eval/1)")->required();
+  evaluate->add_option("--model", eval_model, "trained tau-MAQL model (for maql)");
+  evaluate->add_option("--skip", skip, "cases to skip (the training cases)")->capture_default_str();
+  evaluate->add_option("--planners", eval_planners, "comma-separated: maql, drho, itaug")->capture_default_str();
+  evaluate->add_option("--k", eval_k, "coefficients of the itaug reference")->capture_default_str();
+  evaluate->add_option("--config", eval_config, "run configuration (tau4d.config/1)");
+  evaluate->add_option("--threads", threads, "worker threads (0: all cores); results do not depend on it");
+  evaluate->add_flag("--quiet", quiet, "no progress output");
+  evaluate->footer("Example: tau4d evaluate --cases cases --model model.json --planners maql,drho,itaug --out eval.json");
+
+  std::string paper_out = "out/paper";
+  std::uint64_t paper_seed = 1;
+  int paper_count = 100, paper_first = 5, paper_episodes = 200;
+  auto* paper = app.add_subcommand("paper", "the main job: generate, train, evaluate against DRHO, print Tables 1-2");
+  paper->add_option("--out", paper_out, "output folder")->capture_default_str();
+  paper->add_option("--seed", paper_seed, "seed of the cases and the training")->capture_default_str();
+  paper->add_option("--count", paper_count, "cases to generate")->capture_default_str();
+  paper->add_option("--first", paper_first, "training cases")->capture_default_str();
+  paper->add_option("--episodes", paper_episodes, "episodes per training case")->capture_default_str();
+  paper->add_option("--threads", threads, "worker threads of the evaluation (0: all cores)");
+  paper->add_flag("--quiet", quiet, "no progress output");
+  paper->footer("Example: tau4d paper --out out/paper");
+
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
@@ -221,6 +336,10 @@ int run(int argc, char** argv) {
   if (val->parsed()) return cmd_validate(files);
   if (plan->parsed()) return cmd_plan(scenario, planner, out, k_text, config, model);
   if (train->parsed()) return cmd_train(cases_dir, train_out, first, episodes, train_seed, train_config, quiet);
+  if (evaluate->parsed()) {
+    return cmd_evaluate(eval_cases, eval_out, eval_model, skip, eval_planners, eval_k, eval_config, threads, quiet);
+  }
+  if (paper->parsed()) return cmd_paper(paper_out, paper_seed, paper_count, paper_first, paper_episodes, threads, quiet);
   return 2;
 }
 

@@ -28,8 +28,15 @@ std::string plan_to_json(const Scenario& sc, std::string_view planner, const Sim
     }
     Json decisions = Json::array();
     for (const DecisionRecord& d : u.decisions) {
-      decisions.push_back({{"time", d.time}, {"k", io::to_json(d.k)}, {"group_size", d.group_size},
-                           {"decision_time_s", d.decision_time_s}});
+      Json rec = {{"time", d.time}, {"k", io::to_json(d.k)}, {"group_size", d.group_size},
+                  {"decision_time_s", d.decision_time_s}};
+      if (d.evaluations > 0) {
+        rec["evaluations"] = d.evaluations;
+        rec["constraint_violation"] = d.constraint_violation;
+        rec["feasible"] = d.feasible;
+        rec["stop_reason"] = d.stop_reason;
+      }
+      decisions.push_back(std::move(rec));
     }
     const UavMetrics& m = u.metrics;
     Json metrics = {{"cost", m.cost},
@@ -59,7 +66,8 @@ std::string plan_to_json(const Scenario& sc, std::string_view planner, const Sim
                     {"arrival_velocity_error_max", pm.arrival_velocity_error_max},
                     {"decision_time_mean_s", pm.decision_time_mean_s},
                     {"decisions", pm.decisions},
-                    {"fallbacks", pm.fallbacks}};
+                    {"fallbacks", pm.fallbacks},
+                    {"infeasible_decisions", pm.infeasible_decisions}};
   doc["config"] = {{"decision_interval", cfg.decision_interval},
                    {"sample_dt", cfg.sample_dt},
                    {"integration_substeps", cfg.integration_substeps},

@@ -6,6 +6,7 @@
 
 #include "tau4d/guidance/itaug_axis.hpp"
 #include "tau4d/guidance/itaug_trajectory.hpp"
+#include "tau4d/world/conflicts.hpp"
 
 namespace tau4d {
 
@@ -77,16 +78,18 @@ bool MaqlPlanner::plan_is_safe(const SimulationView& view, std::size_t i, const 
   const Scenario& sc = *view.scenario;
   const ItaugTrajectory plan(uav.state, uav.goal, Vec3(to_k(u[0]), to_k(u[1]), to_k(u[2])), view.config->guard);
   if (!plan.speed_within(sc.v_max)) return false;
-  constexpr int kSamples = 40;
+  constexpr int kSamples = 20;  // segments of the plan, checked in continuous time
   const double needed = sc.r_safe + model_.config.shield_margin;
   bool sensed = false;
   for (const Sphere& o : sc.obstacles) sensed = sensed || clearance(uav.state.position, o) <= sc.r_avoid;
   if (!sensed) return true;
+  Vec3 previous = uav.state.position;
   for (int g = 1; g <= kSamples; ++g) {
     const Vec3 p = plan.position(plan.start_time() + plan.duration() * g / kSamples);
     for (const Sphere& o : sc.obstacles) {
-      if (clearance(uav.state.position, o) <= sc.r_avoid && clearance(p, o) < needed) return false;
+      if (clearance(uav.state.position, o) <= sc.r_avoid && min_clearance_segment(previous, p, o) < needed) return false;
     }
+    previous = p;
   }
   return true;
 }

@@ -194,6 +194,10 @@ SimulationResult simulate(const Scenario& sc, DecisionPolicy& policy, const Simu
         rec.group_size = view.group_size(i);
         rec.decision_time_s = decisions[d].compute_time_s;
         rec.fallback_axes = u.plan.fallback_axes();
+        rec.evaluations = decisions[d].evaluations;
+        rec.constraint_violation = decisions[d].constraint_violation;
+        rec.feasible = decisions[d].feasible;
+        rec.stop_reason = decisions[d].stop_reason;
         result.uavs[i].decisions.push_back(rec);
         for (std::size_t j = 0; j < n; ++j) {
           rt[i].weights[j] = (j != i && views[j].active)
@@ -398,6 +402,7 @@ SimulationResult simulate(const Scenario& sc, DecisionPolicy& policy, const Simu
     for (const DecisionRecord& d : result.uavs[i].decisions) {
       decision_time_sum += d.decision_time_s;
       pm.fallbacks += d.fallback_axes;
+      pm.infeasible_decisions += d.feasible ? 0 : 1;
       ++pm.decisions;
     }
   }

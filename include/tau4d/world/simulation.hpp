@@ -61,6 +61,11 @@ struct SimulationView {
 struct Decision {
   CouplingCoefficients k = CouplingCoefficients::Constant(0.3);
   double compute_time_s = 0.0;  ///< wall time of this decision alone, s
+  // Optimiser diagnostics (DRHO); zero for planners that do not optimise.
+  int evaluations = 0;              ///< objective evaluations
+  double constraint_violation = 0;  ///< of the returned point (0 when feasible)
+  bool feasible = true;             ///< every constraint met within its tolerance
+  std::string stop_reason;          ///< the optimiser's stop reason
 };
 
 /// The planner side of the simulation: a planner implements this to choose k.
@@ -82,6 +87,10 @@ struct DecisionRecord {
   int group_size = 1;
   double decision_time_s = 0.0;
   int fallback_axes = 0;
+  int evaluations = 0;
+  double constraint_violation = 0.0;
+  bool feasible = true;
+  std::string stop_reason;
 };
 
 struct UavMetrics {
@@ -115,6 +124,7 @@ struct PlanMetrics {
   double decision_time_mean_s = 0.0;
   int decisions = 0;
   int fallbacks = 0;  ///< axes flown by the Hermite fallback, summed over decisions
+  int infeasible_decisions = 0;  ///< optimiser decisions that ended without a feasible point
 };
 
 struct SimulationResult {

@@ -1,0 +1,125 @@
+#include "tau4d/experiments/evaluation.hpp"
+
+#include <tbb/global_control.h>
+#include <tbb/parallel_for.h>
+
+#include <algorithm>
+#include <atomic>
+#include <chrono>
+#include <memory>
+#include <mutex>
+#include <stdexcept>
+
+#include "tau4d/planners/itaug_planner.hpp"
+
+namespace tau4d {
+
+namespace {
+
+CaseResult run_case(const Scenario& sc, const std::string& planner, const EvaluationOptions& o) {
+  SimulationResult r;
+  if (planner == "maql") {
+    MaqlModel model = *o.model;  // each case its own copy: the networks keep scratch state
+    MaqlPlanner p(model);
+    r = simulate(sc, p, maql_simulation_config(o.simulation, model.config));
+  } else if (planner == "drho") {
+    DrhoPlanner p(o.drho);
+    r = simulate(sc, p, o.simulation);
+  } else {
+    ItaugPlanner p(o.itaug_k);
+    r = simulate(sc, p, o.simulation);
+  }
+  CaseResult out;
+  out.metrics = r.metrics;
+  for (const UavResult& u : r.uavs) {
+    for (const DecisionRecord& d : u.decisions) {
+      auto& slot = out.decision_time_by_group[d.group_size];
+      slot.first += d.decision_time_s;
+      slot.second += 1;
+    }
+  }
+  return out;
+}
+
+}  // namespace
+
+EvaluationResult evaluate_planners(const std::vector<Scenario>& cases, const EvaluationOptions& o,
+                                   const std::function<void(int, int)>& progress) {
+  for (const std::string& p : o.planners) {
+    if (p != "maql" && p != "drho" && p != "itaug") throw std::invalid_argument("unknown planner " + p);
+    if (p == "maql" && o.model == nullptr) throw std::invalid_argument("maql needs a model");
+  }
+  const auto start = std::chrono::steady_clock::now();
+  EvaluationResult result;
+  const std::size_t n = cases.size(), m = o.planners.size();
+  result.per_case.assign(n, std::vector<CaseResult>(m));
+  for (const Scenario& sc : cases) result.case_names.push_back(sc.name);
+  std::atomic<int> done{0};
+  std::mutex progress_mutex;
+  const int total = static_cast<int>(n * m);
+  auto body = [&](std::size_t task) {
+    const std::size_t c = task / m, p = task % m;
+    result.per_case[c][p] = run_case(cases[c], o.planners[p], o);
+    const int now = ++done;
+    if (progress) {
+      std::lock_guard<std::mutex> lock(progress_mutex);
+      progress(now, total);
+    }
+  };
+  {
+    std::unique_ptr<tbb::global_control> limit;
+    if (o.threads > 0) {
+      limit = std::make_unique<tbb::global_control>(tbb::global_control::max_allowed_parallelism,
+                                                    static_cast<std::size_t>(o.threads));
+    }
+    tbb::parallel_for(std::size_t{0}, n * m, body);
+  }
+  // Reduce in case order: the same figures whatever the thread count.
+  for (std::size_t p = 0; p < m; ++p) {
+    PlannerSummary s;
+    s.name = o.planners[p];
+    std::map<int, std::pair<double, int>> by_group;
+    double time_sum = 0.0;
+    for (std::size_t c = 0; c < n; ++c) {
+      const CaseResult& r = result.per_case[c][p];
+      const PlanMetrics& pm = r.metrics;
+      s.cost_mean += pm.cost_mean / static_cast<double>(n);
+      const bool u = pm.uav_conflicts > 0, ob = pm.obstacle_conflicts > 0;
+      s.cases_conflict_uav_only += u && !ob;
+      s.cases_conflict_obstacle_only += ob && !u;
+      s.cases_conflict_both += u && ob;
+      s.cases_speed_limit_exceeded += pm.speed_limit_exceeded;
+      s.arrival_position_error_max = std::max(s.arrival_position_error_max, pm.arrival_position_error_max);
+      s.arrival_velocity_error_max = std::max(s.arrival_velocity_error_max, pm.arrival_velocity_error_max);
+      s.min_separation = std::min(s.min_separation, pm.min_separation);
+      s.min_obstacle_clearance = std::min(s.min_obstacle_clearance, pm.min_obstacle_clearance);
+      s.decisions += pm.decisions;
+      s.fallbacks += pm.fallbacks;
+      s.infeasible_decisions += pm.infeasible_decisions;
+      for (const auto& [g, v] : r.decision_time_by_group) {
+        by_group[g].first += v.first;
+        by_group[g].second += v.second;
+        time_sum += v.first;
+      }
+    }
+    s.decision_time_mean_s = s.decisions > 0 ? time_sum / s.decisions : 0.0;
+    for (const auto& [g, v] : by_group) {
+      s.decision_time_by_group_size_s[g] = v.first / v.second;
+      s.decisions_by_group_size[g] = v.second;
+    }
+    result.planners.push_back(std::move(s));
+  }
+  const auto find = [&](const char* name) -> const PlannerSummary* {
+    for (const auto& s : result.planners) {
+      if (s.name == name) return &s;
+    }
+    return nullptr;
+  };
+  if (const auto *a = find("maql"), *b = find("drho"); a && b && b->cost_mean > 0) {
+    result.cost_ratio = a->cost_mean / b->cost_mean;
+  }
+  result.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  return result;
+}
+
+}  // namespace tau4d

@@ -1,0 +1,223 @@
+#include "tau4d/planners/drho_planner.hpp"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+
+#include "tau4d/guidance/itaug_axis.hpp"
+#include "tau4d/world/comm_graph.hpp"
+#include "tau4d/world/conflicts.hpp"
+
+namespace tau4d {
+
+namespace {
+
+/// The predicted trajectory of one candidate k and what the objective and constraints need.
+struct Prediction {
+  double objective = 0.0;
+  double separation = 1e300;  // min distance to the neighbours' broadcast plans
+  double clearance = 1e300;   // min surface distance to the sensed obstacles
+  double speed_max = 0.0;
+};
+
+bool in_comm_range(const SimulationView& view, std::size_t i, std::size_t j) {
+  return j != i && view.uavs[j].active &&
+         (view.uavs[j].state.position - view.uavs[i].state.position).norm() <= view.scenario->r_comm;
+}
+
+bool sensed(const SimulationView& view, std::size_t i, const Sphere& o) {
+  return clearance(view.uavs[i].state.position, o) <= view.scenario->r_avoid;
+}
+
+}  // namespace
+
+BoxSolution DrhoPlanner::solve(const SimulationView& view, std::size_t i,
+                               const std::vector<ItaugTrajectory>& plans, bool grid_seed) const {
+  const Scenario& sc = *view.scenario;
+  const SimulationConfig& sim = *view.config;
+  const CostWeights& w = sim.cost;
+  const UavView& u = view.uavs[i];
+  const double t0 = view.time, t_go = u.goal.time - view.time;
+  const int n = std::max(2, config_.horizon_samples);
+
+  // Neighbours' predicted positions at the sample times (independent of this UAV's k).
+  std::vector<std::size_t> neighbours;
+  std::vector<double> weights;
+  for (std::size_t j = 0; j < view.uavs.size(); ++j) {
+    if (!in_comm_range(view, i, j)) continue;
+    neighbours.push_back(j);
+    weights.push_back(comm_weight((view.uavs[j].state.position - u.state.position).norm(), sc.r_comm, sc.r_safe));
+  }
+  std::vector<Vec3> neighbour_positions(neighbours.size() * static_cast<std::size_t>(n + 1));
+  for (std::size_t a = 0; a < neighbours.size(); ++a) {
+    for (int g = 0; g <= n; ++g) {
+      neighbour_positions[a * static_cast<std::size_t>(n + 1) + static_cast<std::size_t>(g)] =
+          plans[neighbours[a]].position(t0 + t_go * g / n);
+    }
+  }
+  std::vector<const Sphere*> obstacles;
+  for (const Sphere& o : sc.obstacles) {
+    if (sensed(view, i, o)) obstacles.push_back(&o);
+  }
+
+  Point3 cached_x{-1, -1, -1};
+  Prediction cached;
+  std::vector<Vec3> p(static_cast<std::size_t>(n + 1));
+  auto predict = [&](const Point3& x) -> const Prediction& {
+    if (x == cached_x) return cached;
+    cached_x = x;
+    cached = Prediction{};
+    const ItaugTrajectory traj(u.state, u.goal, Vec3(x[0], x[1], x[2]), sim.guard);
+    double length = 0.0, previous_speed = 0.0, vmax2 = 0.0;
+    const double dt = t_go / n;
+    for (int g = 0; g <= n; ++g) {
+      const KinematicState s = traj.evaluate(t0 + dt * g);
+      p[static_cast<std::size_t>(g)] = s.position;
+      const double speed = s.velocity.norm();
+      if (g > 0) length += 0.5 * dt * (speed + previous_speed);
+      previous_speed = speed;
+      vmax2 = std::max(vmax2, speed * speed);
+    }
+    double proximity = 0.0;
+    for (std::size_t a = 0; a < neighbours.size(); ++a) {
+      const Vec3* q = &neighbour_positions[a * static_cast<std::size_t>(n + 1)];
+      double integral = 0.0, previous = 0.0;
+      for (int g = 0; g <= n; ++g) {
+        const auto G = static_cast<std::size_t>(g);
+        const double value = 1.0 / ((p[G] - q[G]).squaredNorm() + w.proximity_eps);
+        if (g > 0) {
+          integral += 0.5 * dt * (value + previous);
+          cached.separation = std::min(cached.separation, min_distance_moving_points(p[G - 1], p[G], q[G - 1], q[G]));
+        }
+        previous = value;
+      }
+      proximity += weights[a] * integral;
+    }
+    for (const Sphere* o : obstacles) {
+      for (int g = 1; g <= n; ++g) {
+        const auto G = static_cast<std::size_t>(g);
+        cached.clearance = std::min(cached.clearance, min_clearance_segment(p[G - 1], p[G], *o));
+      }
+    }
+    cached.speed_max = std::sqrt(vmax2);
+    cached.objective = w.length * length + w.speed * vmax2 + w.proximity * proximity;
+    if (!config_.constraints) {
+      if (cached.separation < sc.r_safe) cached.objective += w.uav_conflict;
+      if (cached.clearance < sc.r_safe) cached.objective += w.obstacle_conflict;
+    }
+    return cached;
+  };
+
+  BoxProblem problem;
+  const double needed = sc.r_safe + config_.margin;
+  problem.objective = [&](const Point3& x) { return predict(x).objective; };
+  if (config_.constraints) {
+    if (!neighbours.empty()) problem.constraints.push_back([&](const Point3& x) { return needed - predict(x).separation; });
+    if (!obstacles.empty()) problem.constraints.push_back([&](const Point3& x) { return needed - predict(x).clearance; });
+    problem.constraints.push_back([&](const Point3& x) { return predict(x).speed_max - sc.v_max; });
+  }
+  // Bounds: the action box, tightened per axis by the feasibility cap (ALGORITHMS.md §6.2).
+  for (int a = 0; a < 3; ++a) {
+    const auto A = static_cast<std::size_t>(a);
+    const double rho = u.goal.position[a] - u.state.position[a] - u.goal.velocity[a] * t_go;
+    const double dv = u.goal.velocity[a] - u.state.velocity[a];
+    const double cap = (1.0 - 1e-6) * feasible_k_cap(rho, dv, t_go);
+    problem.upper[A] = std::min(config_.k_max, cap);
+    problem.lower[A] = std::min(config_.k_min, 0.5 * cap);
+  }
+  if (i < memory_.size() && memory_[i].known) {
+    problem.use_warm_start = true;
+    for (std::size_t a = 0; a < 3; ++a) problem.warm_start[a] = memory_[i].k[static_cast<Eigen::Index>(a)];
+  } else {
+    problem.use_warm_start = true;
+    problem.warm_start = {0.3, 0.3, 0.3};
+  }
+  problem.grid_points = grid_seed ? config_.grid_points : 0;
+  problem.max_evaluations = config_.max_evaluations;
+  return minimize_in_box(problem);
+}
+
+void DrhoPlanner::remember_ranges(const SimulationView& view, std::size_t i) {
+  Memory& m = memory_[i];
+  m.neighbours.assign(view.uavs.size(), 0);
+  for (std::size_t j = 0; j < view.uavs.size(); ++j) m.neighbours[j] = in_comm_range(view, i, j) ? 1 : 0;
+  m.obstacles.assign(view.scenario->obstacles.size(), 0);
+  for (std::size_t o = 0; o < view.scenario->obstacles.size(); ++o) {
+    m.obstacles[o] = sensed(view, i, view.scenario->obstacles[o]) ? 1 : 0;
+  }
+}
+
+void DrhoPlanner::decide(const SimulationView& view, std::span<const std::size_t> deciding,
+                         std::span<Decision> out) {
+  if (memory_.size() < view.uavs.size()) memory_.resize(view.uavs.size());
+  std::vector<ItaugTrajectory> plans(view.uavs.size());
+  for (std::size_t j = 0; j < view.uavs.size(); ++j) plans[j] = view.uavs[j].plan;
+  // UAVs deciding now have no valid broadcast plan yet at a leg start: predict them with their
+  // previous k (or 0.3) until they solve.
+  for (const std::size_t i : deciding) {
+    const UavView& u = view.uavs[i];
+    plans[i] = ItaugTrajectory(u.state, u.goal, memory_[i].known ? memory_[i].k : CouplingCoefficients::Constant(0.3),
+                               view.config->guard);
+  }
+  for (std::size_t d = 0; d < deciding.size(); ++d) out[d] = Decision{};
+  for (int sweep = 0; sweep < std::max(1, config_.max_sweeps); ++sweep) {
+    double change = 0.0;
+    for (std::size_t d = 0; d < deciding.size(); ++d) {
+      const std::size_t i = deciding[d];
+      const auto start = std::chrono::steady_clock::now();
+      const BoxSolution sol = solve(view, i, plans, sweep == 0);
+      const CouplingCoefficients k(sol.x[0], sol.x[1], sol.x[2]);
+      const UavView& u = view.uavs[i];
+      plans[i] = ItaugTrajectory(u.state, u.goal, k, view.config->guard);  // broadcast at once
+      out[d].compute_time_s += std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+      if (memory_[i].known) change = std::max(change, (k - memory_[i].k).cwiseAbs().maxCoeff());
+      else change = 1.0;
+      memory_[i].known = true;
+      memory_[i].k = k;
+      out[d].k = k;
+      out[d].evaluations += sol.evaluations;
+      out[d].constraint_violation = sol.violation;
+      out[d].feasible = sol.feasible;
+      out[d].stop_reason = sol.stop_reason;
+    }
+    if (change < config_.sweep_tolerance) break;
+  }
+  for (const std::size_t i : deciding) {
+    memory_[i].last_decision = view.time;
+    memory_[i].last_check = view.time;
+    remember_ranges(view, i);
+  }
+}
+
+bool DrhoPlanner::wants_replan(const SimulationView& view, std::size_t i) {
+  if (!config_.event_trigger || i >= memory_.size() || !memory_[i].known) return false;
+  Memory& m = memory_[i];
+  if (view.time - m.last_check < config_.event_check_interval - 1e-9) return false;
+  m.last_check = view.time;
+  const UavView& u = view.uavs[i];
+  // A new neighbour or a newly sensed obstacle.
+  for (std::size_t j = 0; j < view.uavs.size() && j < m.neighbours.size(); ++j) {
+    if (in_comm_range(view, i, j) && !m.neighbours[j]) return true;
+  }
+  for (std::size_t o = 0; o < view.scenario->obstacles.size() && o < m.obstacles.size(); ++o) {
+    if (sensed(view, i, view.scenario->obstacles[o]) && !m.obstacles[o]) return true;
+  }
+  // A predicted conflict of the current plans over the remaining horizon.
+  const double t_go = u.goal.time - view.time;
+  if (t_go <= 0.0) return false;
+  const int n = std::max(2, config_.event_samples);
+  const double needed = view.scenario->r_safe + config_.margin;
+  for (int g = 0; g <= n; ++g) {
+    const double t = view.time + t_go * g / n;
+    const Vec3 p = u.plan.position(t);
+    for (std::size_t j = 0; j < view.uavs.size(); ++j) {
+      if (in_comm_range(view, i, j) && (view.uavs[j].plan.position(t) - p).norm() < needed) return true;
+    }
+    for (const Sphere& o : view.scenario->obstacles) {
+      if (sensed(view, i, o) && clearance(p, o) < needed) return true;
+    }
+  }
+  return false;
+}
+
+}  // namespace tau4d
