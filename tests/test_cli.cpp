@@ -225,5 +225,38 @@ TEST_F(Cli, TrainAndPlanWithTheLearnedPolicy) {
   EXPECT_EQ(run("train --cases " + path("c").string() + " --out " + model + " --first 9").code, 2);
 }
 
+TEST_F(Cli, EvaluateWritesTheTablesAndPaperRunsTheWholePipeline) {
+  ASSERT_EQ(run("generate --count 7 --seed 5 --out " + path("c").string()).code, 0);
+  ASSERT_EQ(run("train --cases " + path("c").string() + " --out " + path("m.json").string() + " --first 2 --episodes 10 --quiet").code, 0);
+  const std::string out = path("eval.json").string();
+  const RunResult e = run("evaluate --cases " + path("c").string() + " --model " + path("m.json").string() +
+                          " --skip 2 --planners maql,drho,itaug --threads 2 --out " + out);
+  ASSERT_EQ(e.code, 0) << e.err;
+  EXPECT_NE(e.out.find("Table 1"), std::string::npos);
+  EXPECT_NE(e.out.find("Table 2"), std::string::npos);
+  const Json eval = Json::parse(slurp(out));
+  EXPECT_EQ(eval["format"], "tau4d.eval/1");
+  EXPECT_EQ(eval["cases"], 5);
+  EXPECT_EQ(eval["per_case"].size(), 5u);
+  for (const char* p : {"maql", "drho", "itaug"}) {
+    ASSERT_TRUE(eval["planners"].contains(p)) << p;
+    EXPECT_TRUE(eval["planners"][p].contains("decision_time_by_group_size_s"));
+    EXPECT_TRUE(eval["planners"][p]["cases_conflict_both"].is_number_integer());
+  }
+  EXPECT_NEAR(eval["cost_ratio"].get<double>(),
+              eval["planners"]["maql"]["cost_mean"].get<double>() / eval["planners"]["drho"]["cost_mean"].get<double>(), 1e-12);
+  EXPECT_EQ(run("evaluate --cases " + path("c").string() + " --planners maql --out " + path("x.json").string()).code, 2);
+  EXPECT_EQ(run("evaluate --cases " + path("c").string() + " --planners best --out " + path("x.json").string()).code, 2);
+  EXPECT_FALSE(fs::exists(path("x.json")));
+
+  const RunResult paper = run("paper --out " + path("paper").string() + " --count 8 --first 2 --episodes 5 --quiet");
+  ASSERT_EQ(paper.code, 0) << paper.err;
+  for (const char* f : {"model.json", "model.json.log.json", "eval.json", "tables.txt", "cases/case-007.json"}) {
+    EXPECT_TRUE(fs::exists(path("paper") / f)) << f;
+  }
+  EXPECT_EQ(Json::parse(slurp(path("paper") / "eval.json"))["cases"], 6);
+  EXPECT_NE(paper.out.find("I-tau-GDRHO (paper)"), std::string::npos);
+}
+
 }  // namespace
 }  // namespace tau4d
