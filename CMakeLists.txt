@@ -62,14 +62,18 @@ tau4d_module(planners
   PUBLIC_DEPS tau4d::core tau4d::guidance tau4d::world tau4d::learning
   PRIVATE_DEPS NLopt::nlopt)
 
+tau4d_module(dynamics
+  SOURCES src/dynamics/reference.cpp src/dynamics/quadrotor.cpp src/dynamics/fixedwing.cpp
+  PUBLIC_DEPS tau4d::core)
+
 tau4d_module(experiments
-  SOURCES src/experiments/training.cpp src/experiments/evaluation.cpp
-  PUBLIC_DEPS tau4d::planners
+  SOURCES src/experiments/training.cpp src/experiments/evaluation.cpp src/experiments/tracking.cpp
+  PUBLIC_DEPS tau4d::planners tau4d::dynamics
   PRIVATE_DEPS TBB::tbb)
 
 tau4d_module(io
   SOURCES src/io/json_util.cpp src/io/scenario_json.cpp src/io/config_json.cpp src/io/plan_json.cpp
-          src/io/atomic_file.cpp src/io/maql_json.cpp src/io/model_json.cpp src/io/eval_json.cpp
+          src/io/atomic_file.cpp src/io/maql_json.cpp src/io/model_json.cpp src/io/eval_json.cpp src/io/track_json.cpp
   PUBLIC_DEPS tau4d::core tau4d::world tau4d::planners tau4d::experiments
   PRIVATE_DEPS nlohmann_json::nlohmann_json fmt::fmt)
 

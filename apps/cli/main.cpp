@@ -19,6 +19,7 @@
 #include "tau4d/io/files.hpp"
 #include "tau4d/io/plan_io.hpp"
 #include "tau4d/io/eval_io.hpp"
+#include "tau4d/io/track_io.hpp"
 #include "tau4d/io/model_io.hpp"
 #include "tau4d/experiments/evaluation.hpp"
 #include "tau4d/io/scenario_io.hpp"
@@ -254,6 +255,27 @@ int cmd_paper(const std::string& out_dir, std::uint64_t seed, int count, int fir
   return 0;
 }
 
+int cmd_track(const std::string& plan_path, const std::string& vehicle, const std::string& out, std::uint64_t seed,
+              double wind, double noise) {
+  const PlanData plan = read_plan_file(plan_path);
+  TrackOptions options;
+  if (vehicle == "quadrotor") options.vehicle = Vehicle::kQuadrotor;
+  else if (vehicle == "fixedwing") options.vehicle = Vehicle::kFixedWing;
+  else throw UsageError("--vehicle: must be quadrotor or fixedwing, not '" + vehicle + "'");
+  if (wind < 0 || noise < 0) throw UsageError("--wind and --noise must be at least 0");
+  options.seed = seed;
+  options.quadrotor.wind_gust_std = wind;
+  options.quadrotor.position_noise_std = noise;
+  options.quadrotor.velocity_noise_std = noise;
+  const TrackResult result = track_plan(plan, options);
+  write_file_atomic(out, track_to_json(plan, options, result));
+  const TrackMetrics& m = result.metrics;
+  std::fprintf(stderr, "wrote %s: tracking error max %.3f m, arrival %.3f m / %.3f s, min separation %.3f m, %.0fx real time\n",
+               out.c_str(), m.tracking_error_max, m.arrival_position_error, m.arrival_time_error,
+               m.min_separation >= 1e299 ? 0.0 : m.min_separation, result.real_time_factor);
+  return 0;
+}
+
 int run(int argc, char** argv) {
   CLI::App app{"tau4d: multi-UAV 4D trajectory generation with I-tau-G guidance and tau-MAQL"};
   app.set_version_flag("--version", std::string(tau4d::version()));
@@ -326,6 +348,18 @@ int run(int argc, char** argv) {
   paper->add_flag("--quiet", quiet, "no progress output");
   paper->footer("Example: tau4d paper --out out/paper");
 
+  std::string track_plan_path, vehicle = "quadrotor", track_out;
+  std::uint64_t track_seed = 1;
+  double wind = 0.0, noise = 0.0;
+  auto* track = app.add_subcommand("track", "fly a plan with a vehicle model and its controller");
+  track->add_option("--plan", track_plan_path, "plan file (tau4d.plan/1)")->required();
+  track->add_option("--vehicle", vehicle, "quadrotor or fixedwing")->capture_default_str();
+  track->add_option("--out", track_out, "track file to write (tau4d.track/1)")->required();
+  track->add_option("--seed", track_seed, "seed of the wind and the sensor noise")->capture_default_str();
+  track->add_option("--wind", wind, "quadrotor: std of the wind gusts, m/s")->capture_default_str();
+  track->add_option("--noise", noise, "quadrotor: std of the position (m) and velocity (m/s) noise")->capture_default_str();
+  track->footer("Example: tau4d track --plan plan.json --vehicle quadrotor --out track.json");
+
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
@@ -339,6 +373,7 @@ int run(int argc, char** argv) {
   if (evaluate->parsed()) {
     return cmd_evaluate(eval_cases, eval_out, eval_model, skip, eval_planners, eval_k, eval_config, threads, quiet);
   }
+  if (track->parsed()) return cmd_track(track_plan_path, vehicle, track_out, track_seed, wind, noise);
   if (paper->parsed()) return cmd_paper(paper_out, paper_seed, paper_count, paper_first, paper_episodes, threads, quiet);
   return 2;
 }

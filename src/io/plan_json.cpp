@@ -1,4 +1,5 @@
 #include "json_util.hpp"
+#include "tau4d/io/files.hpp"
 #include "tau4d/io/plan_io.hpp"
 
 namespace tau4d {
@@ -17,8 +18,16 @@ std::string plan_to_json(const Scenario& sc, std::string_view planner, const Sim
   doc["scenario"] = sc.name;
   doc["planner"] = planner;
   doc["sample_dt"] = cfg.sample_dt;
+  // The scenario facts a checker needs, so that `track` and `verify` can work from the plan alone.
+  doc["r_safe"] = sc.r_safe;
+  doc["v_max"] = sc.v_max;
+  if (sc.a_max) doc["a_max"] = *sc.a_max;
+  Json obstacles = Json::array();
+  for (const Sphere& o : sc.obstacles) obstacles.push_back({{"center", io::to_json(o.center)}, {"radius", o.radius}});
+  doc["obstacles"] = std::move(obstacles);
   Json uavs = Json::array();
-  for (const UavResult& u : result.uavs) {
+  for (std::size_t ui = 0; ui < result.uavs.size(); ++ui) {
+    const UavResult& u = result.uavs[ui];
     Json t = Json::array(), p = Json::array(), v = Json::array(), a = Json::array();
     for (const KinematicState& s : u.samples) {
       t.push_back(s.time);
@@ -51,8 +60,12 @@ std::string plan_to_json(const Scenario& sc, std::string_view planner, const Sim
                                     {"proximity", m.terms.proximity},
                                     {"uav_conflicts", m.terms.uav_conflicts},
                                     {"obstacle_conflicts", m.terms.obstacle_conflicts}}}};
+    Json waypoints = Json::array();
+    for (const Waypoint& w : sc.uavs[ui].waypoints) {
+      waypoints.push_back({{"time", w.time}, {"position", io::to_json(w.position)}, {"velocity", io::to_json(w.velocity)}});
+    }
     uavs.push_back({{"id", u.id}, {"t", t}, {"position", p}, {"velocity", v}, {"acceleration", a},
-                    {"decisions", decisions}, {"metrics", metrics}});
+                    {"waypoints", waypoints}, {"decisions", decisions}, {"metrics", metrics}});
   }
   doc["uavs"] = uavs;
   const PlanMetrics& pm = result.metrics;
@@ -64,6 +77,8 @@ std::string plan_to_json(const Scenario& sc, std::string_view planner, const Sim
                     {"speed_limit_exceeded", pm.speed_limit_exceeded},
                     {"arrival_position_error_max", pm.arrival_position_error_max},
                     {"arrival_velocity_error_max", pm.arrival_velocity_error_max},
+                    {"acceleration_max", pm.acceleration_max},
+                    {"accel_limit_exceeded", pm.accel_limit_exceeded},
                     {"decision_time_mean_s", pm.decision_time_mean_s},
                     {"decisions", pm.decisions},
                     {"fallbacks", pm.fallbacks},
@@ -79,5 +94,70 @@ std::string plan_to_json(const Scenario& sc, std::string_view planner, const Sim
                              {"w_obstacle_conflict", cfg.cost.obstacle_conflict}}}};
   return doc.dump(1) + "\n";
 }
+
+}  // namespace tau4d
+
+namespace tau4d {
+
+PlanData parse_plan(std::string_view text, const std::string& file) {
+  const Json doc = io::parse_json(text, file);
+  const io::Node root(doc, "", file);
+  if (!root.value().is_object()) root.fail("must be an object");
+  const io::Node format = root.child("format");
+  if (format.string() != kPlanFormat) format.fail("must be \"" + std::string(kPlanFormat) + "\"");
+  PlanData plan;
+  if (root.has("scenario")) plan.scenario = root.child("scenario").string();
+  if (root.has("planner")) plan.planner = root.child("planner").string();
+  if (root.has("sample_dt")) plan.sample_dt = root.child("sample_dt").number();
+  if (root.has("r_safe")) plan.r_safe = root.child("r_safe").number();
+  if (root.has("obstacles")) {
+    const io::Node obs = root.child("obstacles");
+    obs.expect_array();
+    for (std::size_t i = 0; i < obs.size(); ++i) {
+      plan.obstacles.push_back({obs.at(i).child("center").vec3(), obs.at(i).child("radius").number()});
+    }
+  }
+  const io::Node uavs = root.child("uavs");
+  uavs.expect_array();
+  if (uavs.size() == 0) uavs.fail("must list at least one UAV");
+  for (std::size_t i = 0; i < uavs.size(); ++i) {
+    const io::Node u = uavs.at(i);
+    PlannedUav pu;
+    pu.id = u.child("id").string();
+    const io::Node t = u.child("t"), p = u.child("position"), v = u.child("velocity");
+    t.expect_array();
+    p.expect_array();
+    v.expect_array();
+    if (t.size() < 2) t.fail("must hold at least 2 samples");
+    if (p.size() != t.size()) p.fail("must have as many entries as t (" + std::to_string(t.size()) + ")");
+    if (v.size() != t.size()) v.fail("must have as many entries as t (" + std::to_string(t.size()) + ")");
+    const bool has_a = u.has("acceleration");
+    if (has_a) {
+      const io::Node a = u.child("acceleration");
+      a.expect_array();
+      if (a.size() != t.size()) a.fail("must have as many entries as t (" + std::to_string(t.size()) + ")");
+    }
+    for (std::size_t k = 0; k < t.size(); ++k) {
+      KinematicState s;
+      s.time = t.at(k).number();
+      if (k > 0 && !(s.time > pu.samples.back().time)) t.at(k).fail("sample times must increase");
+      s.position = p.at(k).vec3();
+      s.velocity = v.at(k).vec3();
+      if (has_a) s.acceleration = u.child("acceleration").at(k).vec3();
+      pu.samples.push_back(s);
+    }
+    if (u.has("waypoints")) {
+      const io::Node w = u.child("waypoints");
+      w.expect_array();
+      for (std::size_t k = 0; k < w.size(); ++k) {
+        pu.waypoints.push_back({w.at(k).child("time").number(), w.at(k).child("position").vec3(), w.at(k).child("velocity").vec3()});
+      }
+    }
+    plan.uavs.push_back(std::move(pu));
+  }
+  return plan;
+}
+
+PlanData read_plan_file(const std::string& path) { return parse_plan(read_text_file(path), path); }
 
 }  // namespace tau4d

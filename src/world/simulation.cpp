@@ -397,6 +397,8 @@ SimulationResult simulate(const Scenario& sc, DecisionPolicy& policy, const Simu
     conflict_pair_sum += mt.terms.uav_conflicts;
     pm.obstacle_conflicts += mt.terms.obstacle_conflicts;
     pm.speed_limit_exceeded = pm.speed_limit_exceeded || mt.speed_max > sc.v_max * (1.0 + 1e-9);
+    pm.acceleration_max = std::max(pm.acceleration_max, mt.acceleration_max);
+    pm.accel_limit_exceeded = pm.accel_limit_exceeded || (sc.a_max && mt.acceleration_max > *sc.a_max * (1.0 + 1e-9));
     pm.arrival_position_error_max = std::max(pm.arrival_position_error_max, mt.arrival_position_error);
     pm.arrival_velocity_error_max = std::max(pm.arrival_velocity_error_max, mt.arrival_velocity_error);
     for (const DecisionRecord& d : result.uavs[i].decisions) {

@@ -119,6 +119,8 @@ struct PlanMetrics {
   int uav_conflicts = 0;       ///< UAV pairs that ever came closer than R_safe
   int obstacle_conflicts = 0;  ///< (UAV, obstacle) pairs whose clearance fell below R_safe
   bool speed_limit_exceeded = false;
+  double acceleration_max = 0.0;      ///< m/s², over every UAV's samples
+  bool accel_limit_exceeded = false;  ///< acceleration_max > the scenario's a_max (if any)
   double arrival_position_error_max = 0.0;
   double arrival_velocity_error_max = 0.0;
   double decision_time_mean_s = 0.0;

@@ -1,0 +1,66 @@
+#pragma once
+/// Flying plans (paper §4.3 and §5): every UAV's planned samples are tracked by a vehicle model and
+/// its controller; the flown states are compared with the plan and with each other.
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "tau4d/dynamics/fixedwing.hpp"
+#include "tau4d/dynamics/quadrotor.hpp"
+#include "tau4d/world/scenario.hpp"
+
+namespace tau4d {
+
+/// A plan as read from a `tau4d.plan/1` file.
+struct PlannedUav {
+  std::string id;
+  std::vector<KinematicState> samples;
+  std::vector<Waypoint> waypoints;  ///< may be empty for plans that do not carry them
+};
+struct PlanData {
+  std::string scenario, planner;
+  double sample_dt = 0.05;
+  double r_safe = 1.0;
+  std::vector<Sphere> obstacles;
+  std::vector<PlannedUav> uavs;
+};
+
+enum class Vehicle { kQuadrotor, kFixedWing };
+
+struct TrackOptions {
+  Vehicle vehicle = Vehicle::kQuadrotor;
+  QuadrotorConfig quadrotor;
+  FixedWingConfig fixedwing;
+  std::uint64_t seed = 1;  ///< wind and sensor noise (quadrotor)
+};
+
+struct TrackMetrics {
+  double tracking_error_max = 0.0;       ///< m, flown vs planned at the samples
+  double arrival_position_error = 0.0;   ///< m, max over waypoints, at the waypoint time
+  double arrival_time_error = 0.0;       ///< s, max |closest passage time − waypoint time|
+  double min_separation = 1e300;         ///< m, flown, continuous between samples
+  double min_obstacle_clearance = 1e300; ///< m, flown
+  double planned_min_separation = 1e300; ///< m, the plan's own, for comparison
+};
+
+struct TrackedUav {
+  std::string id;
+  std::vector<KinematicState> states;
+  TrackMetrics metrics;
+  double waypoint_position_error_max = 0.0;  ///< m, at the closest passage (fixed-wing figure)
+};
+
+struct TrackResult {
+  std::vector<TrackedUav> uavs;
+  TrackMetrics metrics;
+  double flown_seconds = 0.0;  ///< simulated flight time, summed over UAVs
+  double wall_seconds = 0.0;
+  double real_time_factor = 0.0;  ///< flown_seconds / wall_seconds
+  double quadrotor_max_rotor_thrust = 0.0, quadrotor_max_tilt = 0.0;
+  double fixedwing_airspeed_min = 0.0, fixedwing_airspeed_max = 0.0, fixedwing_load_factor_max = 0.0,
+         fixedwing_bank_max = 0.0;
+};
+
+TrackResult track_plan(const PlanData& plan, const TrackOptions& options);
+
+}  // namespace tau4d

@@ -1,0 +1,117 @@
+#include "tau4d/experiments/tracking.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+#include "tau4d/core/random.hpp"
+#include "tau4d/world/conflicts.hpp"
+
+namespace tau4d {
+
+namespace {
+
+/// Time of closest passage to `target` within [lo, hi], from the flown samples (uniform motion
+/// between samples).
+double closest_passage(const std::vector<KinematicState>& s, const Vec3& target, double lo, double hi) {
+  double best_time = s.front().time, best = 1e300;
+  for (std::size_t k = 0; k < s.size(); ++k) {
+    if (s[k].time < lo || s[k].time > hi) continue;
+    const double d = (s[k].position - target).norm();
+    if (d < best) best = d, best_time = s[k].time;
+    if (k + 1 < s.size() && s[k + 1].time <= hi) {
+      const Vec3 r0 = s[k].position - target, dr = s[k + 1].position - s[k].position;
+      const double dd = dr.squaredNorm();
+      if (dd > 0) {
+        const double f = std::clamp(-r0.dot(dr) / dd, 0.0, 1.0);
+        const double dist = (r0 + f * dr).norm();
+        if (dist < best) best = dist, best_time = s[k].time + f * (s[k + 1].time - s[k].time);
+      }
+    }
+  }
+  return best_time;
+}
+
+/// Continuous minimum distance between two sampled tracks over their common sample times.
+double min_separation(const std::vector<KinematicState>& a, const std::vector<KinematicState>& b) {
+  double best = 1e300;
+  std::size_t j = 0;
+  for (std::size_t i = 0; i + 1 < a.size(); ++i) {
+    while (j < b.size() && b[j].time < a[i].time - 1e-9) ++j;
+    if (j + 1 >= b.size()) break;
+    if (std::abs(b[j].time - a[i].time) > 1e-9 || std::abs(b[j + 1].time - a[i + 1].time) > 1e-9) continue;
+    best = std::min(best, min_distance_moving_points(a[i].position, a[i + 1].position, b[j].position, b[j + 1].position));
+  }
+  return best;
+}
+
+}  // namespace
+
+TrackResult track_plan(const PlanData& plan, const TrackOptions& o) {
+  TrackResult result;
+  for (const PlannedUav& u : plan.uavs) {
+    TrackedUav t;
+    t.id = u.id;
+    const SampledReference reference(u.samples);
+    if (o.vehicle == Vehicle::kQuadrotor) {
+      const FlightResult f = fly_quadrotor(reference, o.quadrotor, mix_seed(o.seed, result.uavs.size()));
+      t.states = f.states;
+      result.wall_seconds += f.wall_seconds;
+      result.quadrotor_max_rotor_thrust = std::max(result.quadrotor_max_rotor_thrust, f.max_rotor_thrust);
+      result.quadrotor_max_tilt = std::max(result.quadrotor_max_tilt, f.max_tilt);
+    } else {
+      const FixedWingFlight f = fly_fixedwing(reference, o.fixedwing);
+      t.states = f.states;
+      result.wall_seconds += f.wall_seconds;
+      result.fixedwing_airspeed_min = result.uavs.empty() ? f.airspeed_min : std::min(result.fixedwing_airspeed_min, f.airspeed_min);
+      result.fixedwing_airspeed_max = std::max(result.fixedwing_airspeed_max, f.airspeed_max);
+      result.fixedwing_load_factor_max = std::max(result.fixedwing_load_factor_max, f.load_factor_max);
+      result.fixedwing_bank_max = std::max(result.fixedwing_bank_max, f.bank_max);
+    }
+    result.flown_seconds += u.samples.back().time - u.samples.front().time;
+    TrackMetrics& m = t.metrics;
+    for (std::size_t k = 0; k < u.samples.size(); ++k) {
+      m.tracking_error_max = std::max(m.tracking_error_max, (t.states[k].position - u.samples[k].position).norm());
+    }
+    for (std::size_t w = 0; w < u.waypoints.size(); ++w) {
+      const Waypoint& wp = u.waypoints[w];
+      const double previous = w == 0 ? u.samples.front().time : u.waypoints[w - 1].time;
+      const double next = w + 1 < u.waypoints.size() ? u.waypoints[w + 1].time : wp.time;
+      const SampledReference flown(t.states);
+      m.arrival_position_error = std::max(m.arrival_position_error, (flown.at(wp.time).position - wp.position).norm());
+      const double lo = 0.5 * (previous + wp.time), hi = 0.5 * (wp.time + next);
+      const double passage = closest_passage(t.states, wp.position, lo, std::max(hi, wp.time));
+      m.arrival_time_error = std::max(m.arrival_time_error, std::abs(passage - wp.time));
+      t.waypoint_position_error_max =
+          std::max(t.waypoint_position_error_max, (flown.at(passage).position - wp.position).norm());
+    }
+    for (std::size_t k = 0; k + 1 < t.states.size(); ++k) {
+      for (const Sphere& s : plan.obstacles) {
+        m.min_obstacle_clearance = std::min(m.min_obstacle_clearance, min_clearance_segment(t.states[k].position, t.states[k + 1].position, s));
+      }
+    }
+    result.uavs.push_back(std::move(t));
+  }
+  for (std::size_t i = 0; i < result.uavs.size(); ++i) {
+    for (std::size_t j = i + 1; j < result.uavs.size(); ++j) {
+      const double flown = min_separation(result.uavs[i].states, result.uavs[j].states);
+      const double planned = min_separation(plan.uavs[i].samples, plan.uavs[j].samples);
+      for (const std::size_t a : {i, j}) {
+        result.uavs[a].metrics.min_separation = std::min(result.uavs[a].metrics.min_separation, flown);
+        result.uavs[a].metrics.planned_min_separation = std::min(result.uavs[a].metrics.planned_min_separation, planned);
+      }
+    }
+  }
+  TrackMetrics& all = result.metrics;
+  for (const TrackedUav& t : result.uavs) {
+    all.tracking_error_max = std::max(all.tracking_error_max, t.metrics.tracking_error_max);
+    all.arrival_position_error = std::max(all.arrival_position_error, t.metrics.arrival_position_error);
+    all.arrival_time_error = std::max(all.arrival_time_error, t.metrics.arrival_time_error);
+    all.min_separation = std::min(all.min_separation, t.metrics.min_separation);
+    all.min_obstacle_clearance = std::min(all.min_obstacle_clearance, t.metrics.min_obstacle_clearance);
+    all.planned_min_separation = std::min(all.planned_min_separation, t.metrics.planned_min_separation);
+  }
+  result.real_time_factor = result.wall_seconds > 0 ? result.flown_seconds / result.wall_seconds : 0.0;
+  return result;
+}
+
+}  // namespace tau4d
