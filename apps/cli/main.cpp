@@ -223,7 +223,7 @@ int cmd_evaluate(const std::string& cases_dir, const std::string& out, const std
 }
 
 int cmd_paper(const std::string& out_dir, std::uint64_t seed, int count, int first, int episodes, int threads,
-              bool quiet) {
+              bool quiet, const std::string& mission_path) {
   namespace fs = std::filesystem;
   if (count <= first || first < 1) throw UsageError("--count must exceed --first, and --first be at least 1");
   const auto start = std::chrono::steady_clock::now();
@@ -244,13 +244,61 @@ int cmd_paper(const std::string& out_dir, std::uint64_t seed, int count, int fir
   options.planners = {"maql", "drho", "itaug"};
   options.model = &model;
   options.threads = threads;
+  options.keep_plans = true;
   const EvaluationResult result = run_evaluation(cases, options, quiet);
   write_file_atomic(eval_path, evaluation_to_json(result, options));
-  const std::string tables = paper_tables(result);
+  std::string tables = paper_tables(result);
+
+  // Paper §4.3: fly every test plan of tau-MAQL and of DRHO with the quadrotor model.
+  tables += "\nQuadrotor check (paper §4.3): every test plan flown by the 6-DOF quadrotor with its SE(3) controller\n";
+  tables += fmt::format("{:<22}{:>8}{:>16}{:>15}{:>15}{:>15}{:>12}{:>12}\n", "", "plans", "track err max", "arrival err",
+                        "arrival time", "min sep", "sep < R_safe", "real time");
+  for (const std::size_t p : {std::size_t{0}, std::size_t{1}}) {
+    std::vector<PlanData> flights;
+    for (std::size_t c = 0; c < cases.size(); ++c) flights.push_back(plan_data(cases[c], result.plans[c][p], options.planners[p]));
+    const FleetTrackSummary q = track_many(flights, TrackOptions{}, threads);
+    tables += fmt::format("{:<22}{:>8}{:>14.3f} m{:>13.3f} m{:>13.3f} s{:>13.3f} m{:>12}{:>11.0f}x\n",
+                          p == 0 ? "tau-MAQL plans" : "I-tau-GDRHO plans", q.plans, q.tracking_error_max,
+                          q.arrival_position_error_max, q.arrival_time_error_max, q.min_separation,
+                          q.separation_violations, q.real_time_factor);
+  }
+  tables += fmt::format("{:<22}{:>8}{:>16}{:>15}{:>15}\n", "target", "", "<= 0.2 m", "<= 0.1 m", "<= 0.05 s");
+
+  // Paper §5: the fixed-wing formation mission, planned and flown by the point-mass aircraft.
+  if (!mission_path.empty() && fs::exists(mission_path)) {
+    const Scenario mission = read_scenario_file(mission_path);
+    tables += "\nFixed-wing formation mission (paper §5): 3 UAVs, take-offs 30 s apart, rally side by side 500 m apart\n";
+    tables += "at 170 m/s, Δ then ∇ formation, lateral separation, return; flown by the 3-DOF aircraft model\n";
+    tables += fmt::format("{:<22}{:>16}{:>18}{:>16}{:>15}{:>14}\n", "", "waypoint time", "waypoint passage", "track err max",
+                          "min sep", "airspeed");
+    for (const char* name : {"itaug", "drho"}) {
+      std::unique_ptr<Planner> planner;
+      if (std::string(name) == "itaug") planner = std::make_unique<ItaugPlanner>();
+      else planner = std::make_unique<DrhoPlanner>();
+      const SimulationResult planned = simulate(mission, *planner, SimulationConfig{});
+      const PlanData pd = plan_data(mission, planned, name);
+      write_file_atomic((fs::path(out_dir) / (std::string("fixedwing-") + name + ".plan.json")).string(),
+                        plan_to_json(mission, name, SimulationConfig{}, planned));
+      TrackOptions to;
+      to.vehicle = Vehicle::kFixedWing;
+      const TrackResult flown = track_plan(pd, to);
+      write_file_atomic((fs::path(out_dir) / (std::string("fixedwing-") + name + ".track.json")).string(),
+                        track_to_json(pd, to, flown));
+      double passage = 0.0;
+      for (const TrackedUav& u : flown.uavs) passage = std::max(passage, u.waypoint_position_error_max);
+      tables += fmt::format("{:<22}{:>14.3f} s{:>16.2f} m{:>14.2f} m{:>13.1f} m{:>7.0f}-{:.0f} m/s\n",
+                            std::string(name) == "itaug" ? "itaug k = 0.3" : "I-tau-GDRHO", flown.metrics.arrival_time_error,
+                            passage, flown.metrics.tracking_error_max, flown.metrics.min_separation,
+                            flown.fixedwing_airspeed_min, flown.fixedwing_airspeed_max);
+    }
+    tables += fmt::format("{:<22}{:>16}{:>18}{:>16}{:>15}\n", "target (paper: 3.2 s)", "<= 0.5 s", "<= 20 m", "", ">= 100 m");
+  } else {
+    tables += "\n(fixed-wing mission skipped: " + mission_path + " not found)\n";
+  }
   write_file_atomic((fs::path(out_dir) / "tables.txt").string(), tables);
   std::printf("%s", tables.c_str());
   const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-  std::printf("\nAll results in %s (cases/, model.json, model.json.log.json, eval.json, tables.txt); %.1f s.\n",
+  std::printf("\nAll results in %s (cases/, model.json, model.json.log.json, eval.json, tables.txt, fixedwing-*.json); %.1f s.\n",
               out_dir.c_str(), seconds);
   return 0;
 }
@@ -346,6 +394,8 @@ int run(int argc, char** argv) {
   paper->add_option("--episodes", paper_episodes, "episodes per training case")->capture_default_str();
   paper->add_option("--threads", threads, "worker threads of the evaluation (0: all cores)");
   paper->add_flag("--quiet", quiet, "no progress output");
+  std::string mission = "scenarios/fixedwing-formation.json";
+  paper->add_option("--mission", mission, "fixed-wing mission scenario (paper §5)")->capture_default_str();
   paper->footer("Example: tau4d paper --out out/paper");
 
   std::string track_plan_path, vehicle = "quadrotor", track_out;
@@ -374,7 +424,9 @@ int run(int argc, char** argv) {
     return cmd_evaluate(eval_cases, eval_out, eval_model, skip, eval_planners, eval_k, eval_config, threads, quiet);
   }
   if (track->parsed()) return cmd_track(track_plan_path, vehicle, track_out, track_seed, wind, noise);
-  if (paper->parsed()) return cmd_paper(paper_out, paper_seed, paper_count, paper_first, paper_episodes, threads, quiet);
+  if (paper->parsed()) {
+    return cmd_paper(paper_out, paper_seed, paper_count, paper_first, paper_episodes, threads, quiet, mission);
+  }
   return 2;
 }
 

@@ -67,7 +67,7 @@ FixedWingFlight fly_fixedwing(const SampledReference& reference, const FixedWing
     const Vec3 normal = f - f.dot(t) * t;           // produced by lift
     Vec3 up = Vec3::UnitZ() - t.z() * t;            // the wings-level lift direction
     up.normalize();
-    const Vec3 left = t.cross(up);                  // bank toward +left turns left (ψ̇ > 0)
+    const Vec3 left = up.cross(t);                  // positive bank lifts toward the left: ψ̇ > 0
     const double lift_up = normal.dot(up), lift_left = normal.dot(left);
     Command c;
     c.tangential = a.dot(t);

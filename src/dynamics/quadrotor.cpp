@@ -96,21 +96,45 @@ FlightResult fly_quadrotor(const SampledReference& reference, const QuadrotorCon
     if (cfg.velocity_noise_std > 0) v += cfg.velocity_noise_std * Vec3(normal01(rng), normal01(rng), normal01(rng));
     const Eigen::Matrix3d R = get_q(s).normalized().toRotationMatrix();
     const Vec3 w = get3(s, 10);
-    const Vec3 F = P.mass * (-cfg.gains.position * (p - ref.position) - cfg.gains.velocity * (v - ref.velocity) +
-                             P.gravity * e3 + ref.acceleration);
-    const Vec3 b3 = F.norm() > 1e-9 ? Vec3(F.normalized()) : e3;
+    Vec3 F = P.mass * (-cfg.gains.position * (p - ref.position) - cfg.gains.velocity * (v - ref.velocity) +
+                       P.gravity * e3 + ref.acceleration);
+    // Tilt limit: keep the vertical component and shorten the horizontal one.
+    if (F.z() < 0.1 * P.mass * P.gravity) F.z() = 0.1 * P.mass * P.gravity;
+    const double horizontal = std::hypot(F.x(), F.y()), horizontal_max = F.z() * std::tan(cfg.gains.max_tilt);
+    if (horizontal > horizontal_max) {
+      F.x() *= horizontal_max / horizontal;
+      F.y() *= horizontal_max / horizontal;
+    }
+    const Vec3 b3 = F.normalized();
     Vec3 b2 = b3.cross(Vec3::UnitX());
     if (b2.norm() < 1e-6) b2 = b3.cross(Vec3::UnitY());
     b2.normalize();
     const Vec3 b1 = b2.cross(b3);
     Eigen::Matrix3d Rd;
     Rd.col(0) = b1, Rd.col(1) = b2, Rd.col(2) = b3;
-    const double thrust = F.dot(R * e3);
+    const double thrust = std::clamp(F.dot(R * e3), 4.0 * P.rotor_thrust_min, 4.0 * P.rotor_thrust_max);
     const Vec3 eR = 0.5 * vee(Rd.transpose() * R - R.transpose() * Rd);
-    const Vec3 moment = -cfg.gains.attitude * J.cwiseProduct(eR) - cfg.gains.rate * J.cwiseProduct(w) +
+    const Vec3 kR(cfg.gains.attitude, cfg.gains.attitude, cfg.gains.attitude_yaw);
+    const Vec3 kW(cfg.gains.rate, cfg.gains.rate, cfg.gains.rate_yaw);
+    const Vec3 moment = -kR.cwiseProduct(J.cwiseProduct(eR)) - kW.cwiseProduct(J.cwiseProduct(w)) +
                         w.cross(J.cwiseProduct(w));
-    const Eigen::Vector4d wanted = mixer.inverse * Eigen::Vector4d(thrust, moment.x(), moment.y(), moment.z());
-    bool saturated = false;
+    // Saturation: keep the thrust, give up yaw first, then scale roll and pitch together.
+    const Eigen::Vector4d base = mixer.inverse * Eigen::Vector4d(thrust, 0, 0, 0);
+    const Eigen::Vector4d roll_pitch = mixer.inverse * Eigen::Vector4d(0, moment.x(), moment.y(), 0);
+    const Eigen::Vector4d yaw = mixer.inverse * Eigen::Vector4d(0, 0, 0, moment.z());
+    auto largest_scale = [&](const Eigen::Vector4d& fixed, const Eigen::Vector4d& part) {
+      double scale = 1.0;
+      for (int i = 0; i < 4; ++i) {
+        if (part(i) > 1e-12) scale = std::min(scale, std::max(0.0, (P.rotor_thrust_max - fixed(i)) / part(i)));
+        if (part(i) < -1e-12) scale = std::min(scale, std::max(0.0, (P.rotor_thrust_min - fixed(i)) / part(i)));
+      }
+      return scale;
+    };
+    const double rp_scale = largest_scale(base, roll_pitch);
+    const Eigen::Vector4d with_rp = base + rp_scale * roll_pitch;
+    const double yaw_scale = largest_scale(with_rp, yaw);
+    const Eigen::Vector4d wanted = with_rp + yaw_scale * yaw;
+    bool saturated = rp_scale < 1.0 || yaw_scale < 1.0;
     for (int i = 0; i < 4; ++i) {
       const double c = std::clamp(wanted(i), P.rotor_thrust_min, P.rotor_thrust_max);
       saturated = saturated || c != wanted(i);

@@ -16,7 +16,8 @@ namespace tau4d {
 
 namespace {
 
-CaseResult run_case(const Scenario& sc, const std::string& planner, const EvaluationOptions& o) {
+CaseResult run_case(const Scenario& sc, const std::string& planner, const EvaluationOptions& o,
+                    SimulationResult* keep) {
   SimulationResult r;
   if (planner == "maql") {
     MaqlModel model = *o.model;  // each case its own copy: the networks keep scratch state
@@ -31,6 +32,7 @@ CaseResult run_case(const Scenario& sc, const std::string& planner, const Evalua
   }
   CaseResult out;
   out.metrics = r.metrics;
+  if (keep != nullptr) *keep = r;
   for (const UavResult& u : r.uavs) {
     for (const DecisionRecord& d : u.decisions) {
       auto& slot = out.decision_time_by_group[d.group_size];
@@ -53,13 +55,14 @@ EvaluationResult evaluate_planners(const std::vector<Scenario>& cases, const Eva
   EvaluationResult result;
   const std::size_t n = cases.size(), m = o.planners.size();
   result.per_case.assign(n, std::vector<CaseResult>(m));
+  if (o.keep_plans) result.plans.assign(n, std::vector<SimulationResult>(m));
   for (const Scenario& sc : cases) result.case_names.push_back(sc.name);
   std::atomic<int> done{0};
   std::mutex progress_mutex;
   const int total = static_cast<int>(n * m);
   auto body = [&](std::size_t task) {
     const std::size_t c = task / m, p = task % m;
-    result.per_case[c][p] = run_case(cases[c], o.planners[p], o);
+    result.per_case[c][p] = run_case(cases[c], o.planners[p], o, o.keep_plans ? &result.plans[c][p] : nullptr);
     const int now = ++done;
     if (progress) {
       std::lock_guard<std::mutex> lock(progress_mutex);

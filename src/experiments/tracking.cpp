@@ -1,6 +1,10 @@
 #include "tau4d/experiments/tracking.hpp"
 
+#include <tbb/global_control.h>
+#include <tbb/parallel_for.h>
+
 #include <algorithm>
+#include <memory>
 #include <cmath>
 
 #include "tau4d/core/random.hpp"
@@ -112,6 +116,50 @@ TrackResult track_plan(const PlanData& plan, const TrackOptions& o) {
   }
   result.real_time_factor = result.wall_seconds > 0 ? result.flown_seconds / result.wall_seconds : 0.0;
   return result;
+}
+
+PlanData plan_data(const Scenario& sc, const SimulationResult& r, const std::string& planner) {
+  PlanData plan;
+  plan.scenario = sc.name;
+  plan.planner = planner;
+  plan.r_safe = sc.r_safe;
+  plan.obstacles = sc.obstacles;
+  for (std::size_t i = 0; i < r.uavs.size(); ++i) plan.uavs.push_back({r.uavs[i].id, r.uavs[i].samples, sc.uavs[i].waypoints});
+  return plan;
+}
+
+FleetTrackSummary track_many(const std::vector<PlanData>& plans, const TrackOptions& options, int threads) {
+  std::vector<TrackResult> results(plans.size());
+  std::unique_ptr<tbb::global_control> limit;
+  if (threads > 0) {
+    limit = std::make_unique<tbb::global_control>(tbb::global_control::max_allowed_parallelism, static_cast<std::size_t>(threads));
+  }
+  tbb::parallel_for(std::size_t{0}, plans.size(), [&](std::size_t i) {
+    TrackOptions o = options;
+    o.seed = mix_seed(options.seed, i);
+    results[i] = track_plan(plans[i], o);
+  });
+  FleetTrackSummary s;
+  double flown = 0.0, wall = 0.0;
+  for (std::size_t i = 0; i < plans.size(); ++i) {
+    const TrackResult& r = results[i];
+    ++s.plans;
+    s.tracking_error_max = std::max(s.tracking_error_max, r.metrics.tracking_error_max);
+    s.arrival_position_error_max = std::max(s.arrival_position_error_max, r.metrics.arrival_position_error);
+    s.arrival_time_error_max = std::max(s.arrival_time_error_max, r.metrics.arrival_time_error);
+    s.min_separation = std::min(s.min_separation, r.metrics.min_separation);
+    for (std::size_t a = 0; a < r.uavs.size(); ++a) {
+      for (std::size_t b = a + 1; b < r.uavs.size(); ++b) {
+        const double planned = min_separation(plans[i].uavs[a].samples, plans[i].uavs[b].samples);
+        const double actual = min_separation(r.uavs[a].states, r.uavs[b].states);
+        if (planned >= plans[i].r_safe + 0.2 && actual < plans[i].r_safe) ++s.separation_violations;
+      }
+    }
+    flown += r.flown_seconds;
+    wall += r.wall_seconds;
+  }
+  s.real_time_factor = wall > 0 ? flown / wall : 0.0;
+  return s;
 }
 
 }  // namespace tau4d

@@ -18,6 +18,7 @@ struct Prediction {
   double separation = 1e300;  // min distance to the neighbours' broadcast plans
   double clearance = 1e300;   // min surface distance to the sensed obstacles
   double speed_max = 0.0;
+  double acceleration_max = 0.0;
 };
 
 bool in_comm_range(const SimulationView& view, std::size_t i, std::size_t j) {
@@ -68,7 +69,7 @@ BoxSolution DrhoPlanner::solve(const SimulationView& view, std::size_t i,
     cached_x = x;
     cached = Prediction{};
     const ItaugTrajectory traj(u.state, u.goal, Vec3(x[0], x[1], x[2]), sim.guard);
-    double length = 0.0, previous_speed = 0.0, vmax2 = 0.0;
+    double length = 0.0, previous_speed = 0.0, vmax2 = 0.0, amax2 = 0.0;
     const double dt = t_go / n;
     for (int g = 0; g <= n; ++g) {
       const KinematicState s = traj.evaluate(t0 + dt * g);
@@ -77,6 +78,7 @@ BoxSolution DrhoPlanner::solve(const SimulationView& view, std::size_t i,
       if (g > 0) length += 0.5 * dt * (speed + previous_speed);
       previous_speed = speed;
       vmax2 = std::max(vmax2, speed * speed);
+      amax2 = std::max(amax2, s.acceleration.squaredNorm());
     }
     double proximity = 0.0;
     for (std::size_t a = 0; a < neighbours.size(); ++a) {
@@ -100,6 +102,7 @@ BoxSolution DrhoPlanner::solve(const SimulationView& view, std::size_t i,
       }
     }
     cached.speed_max = std::sqrt(vmax2);
+    cached.acceleration_max = std::sqrt(amax2);
     cached.objective = w.length * length + w.speed * vmax2 + w.proximity * proximity;
     if (!config_.constraints) {
       if (cached.separation < sc.r_safe) cached.objective += w.uav_conflict;
@@ -115,6 +118,10 @@ BoxSolution DrhoPlanner::solve(const SimulationView& view, std::size_t i,
     if (!neighbours.empty()) problem.constraints.push_back([&](const Point3& x) { return needed - predict(x).separation; });
     if (!obstacles.empty()) problem.constraints.push_back([&](const Point3& x) { return needed - predict(x).clearance; });
     problem.constraints.push_back([&](const Point3& x) { return predict(x).speed_max - sc.v_max; });
+    if (sc.a_max) {
+      const double a_max = *sc.a_max;
+      problem.constraints.push_back([&, a_max](const Point3& x) { return predict(x).acceleration_max - a_max; });
+    }
   }
   // Bounds: the action box, tightened per axis by the feasibility cap (ALGORITHMS.md §6.2).
   for (int a = 0; a < 3; ++a) {

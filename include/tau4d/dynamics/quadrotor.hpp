@@ -26,10 +26,13 @@ struct QuadrotorParams {
 };
 
 struct QuadrotorGains {
-  double position = 16.0;   ///< k_x / m, 1/s² (position loop ω_n = 4 rad/s)
-  double velocity = 8.0;    ///< k_v / m, 1/s (ζ = 1)
+  double position = 25.0;   ///< k_x / m, 1/s² (position loop ω_n = 5 rad/s)
+  double velocity = 10.0;   ///< k_v / m, 1/s (ζ = 1)
   double attitude = 400.0;  ///< k_R / J per axis, 1/s² (attitude loop ω_n = 20 rad/s)
   double rate = 32.0;       ///< k_Ω / J per axis, 1/s (ζ = 0.8)
+  double attitude_yaw = 16.0;  ///< yaw: k_R / J_z, 1/s² (rotor drag gives little yaw authority)
+  double rate_yaw = 6.0;       ///< yaw: k_Ω / J_z, 1/s
+  double max_tilt = 1.0;       ///< rad, the commanded thrust direction is kept within this of vertical
 };
 
 struct QuadrotorConfig {

@@ -22,6 +22,7 @@ struct EvaluationOptions {
   DrhoConfig drho;
   SimulationConfig simulation;
   int threads = 0;  ///< 0: all cores
+  bool keep_plans = false;  ///< keep every simulated plan in EvaluationResult::plans
 };
 
 /// One planner on one case.
@@ -47,6 +48,7 @@ struct EvaluationResult {
   std::vector<std::string> case_names;
   std::vector<PlannerSummary> planners;
   std::vector<std::vector<CaseResult>> per_case;  ///< [case][planner]
+  std::vector<std::vector<SimulationResult>> plans;  ///< [case][planner], when keep_plans
   double cost_ratio = 0.0;                        ///< maql/drho when both ran, else 0
   double seconds = 0.0;
 };

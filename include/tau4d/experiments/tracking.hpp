@@ -8,6 +8,7 @@
 #include "tau4d/dynamics/fixedwing.hpp"
 #include "tau4d/dynamics/quadrotor.hpp"
 #include "tau4d/world/scenario.hpp"
+#include "tau4d/world/simulation.hpp"
 
 namespace tau4d {
 
@@ -62,5 +63,19 @@ struct TrackResult {
 };
 
 TrackResult track_plan(const PlanData& plan, const TrackOptions& options);
+
+/// The plan of a simulation as a tracking reference.
+PlanData plan_data(const Scenario& scenario, const SimulationResult& result, const std::string& planner);
+
+/// The quadrotor check of paper §4.3 over many plans (run in parallel).
+struct FleetTrackSummary {
+  int plans = 0;
+  double tracking_error_max = 0.0, arrival_position_error_max = 0.0, arrival_time_error_max = 0.0;
+  double min_separation = 1e300;
+  /// Pairs of UAVs flown closer than R_safe although the plan kept them above R_safe + 0.2 m.
+  int separation_violations = 0;
+  double real_time_factor = 0.0;  ///< simulated flight time / wall time, summed over all flights
+};
+FleetTrackSummary track_many(const std::vector<PlanData>& plans, const TrackOptions& options, int threads = 0);
 
 }  // namespace tau4d

@@ -39,7 +39,7 @@ struct MaqlConfig {
   /// the optimal policy unchanged and removes the large state-dependent part of Q, so the network
   /// learns the effect of the action rather than how far the UAV still has to go.
   bool distance_shaping = true;
-  /// Test-time safety shield: when the chosen wire's open-loop plan breaks v_max or comes within
+  /// Test-time safety shield: when the chosen wire's open-loop plan breaks v_max (or a_max) or comes within
   /// R_safe + shield_margin of a sensed obstacle (within R_avoid), the next wire by π is tried.
   bool shield = true;
   double shield_margin = 0.5;  ///< m
