@@ -1,3 +1,3 @@
 find_package(benchmark REQUIRED)
-add_executable(tau4d_bench bench_guidance.cpp bench_learning.cpp bench_drho.cpp)
-target_link_libraries(tau4d_bench PRIVATE tau4d_options tau4d::guidance tau4d::world tau4d::planners tau4d::learning benchmark::benchmark)
+add_executable(tau4d_bench bench_guidance.cpp bench_learning.cpp bench_drho.cpp bench_dynamics.cpp)
+target_link_libraries(tau4d_bench PRIVATE tau4d_options tau4d::guidance tau4d::world tau4d::planners tau4d::learning tau4d::dynamics benchmark::benchmark)

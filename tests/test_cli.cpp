@@ -256,6 +256,36 @@ TEST_F(Cli, EvaluateWritesTheTablesAndPaperRunsTheWholePipeline) {
   }
   EXPECT_EQ(Json::parse(slurp(path("paper") / "eval.json"))["cases"], 6);
   EXPECT_NE(paper.out.find("I-tau-GDRHO (paper)"), std::string::npos);
+  EXPECT_NE(paper.out.find("Quadrotor check"), std::string::npos);
+}
+
+TEST_F(Cli, TrackFliesAPlanWithEitherVehicle) {
+  ASSERT_EQ(run("generate --count 1 --seed 6 --out " + path("c").string()).code, 0);
+  const std::string plan = path("plan.json").string(), track = path("track.json").string();
+  ASSERT_EQ(run("plan --scenario " + (path("c") / "case-000.json").string() + " --planner itaug --out " + plan).code, 0);
+  const RunResult t = run("track --plan " + plan + " --vehicle quadrotor --out " + track + " --wind 0.5 --noise 0.005");
+  ASSERT_EQ(t.code, 0) << t.err;
+  const Json j = Json::parse(slurp(track));
+  EXPECT_EQ(j["format"], "tau4d.track/1");
+  EXPECT_EQ(j["uavs"].size(), 5u);
+  for (const char* key : {"tracking_error_max", "arrival_position_error", "arrival_time_error", "min_separation",
+                          "min_obstacle_clearance"}) {
+    EXPECT_TRUE(j["metrics"].contains(key)) << key;
+    EXPECT_TRUE(j["uavs"][0]["metrics"].contains(key)) << key;
+  }
+  EXPECT_LT(j["metrics"]["tracking_error_max"].get<double>(), 0.2);
+  EXPECT_EQ(j["uavs"][2]["t"].size(), j["uavs"][2]["planned_position"].size());
+  const std::string mission_plan = path("mission.json").string();
+  ASSERT_EQ(run("plan --scenario " TAU4D_SOURCE_DIR "/scenarios/fixedwing-formation.json --planner drho --out " + mission_plan).code, 0);
+  const RunResult f = run("track --plan " + mission_plan + " --vehicle fixedwing --out " + track);
+  ASSERT_EQ(f.code, 0) << f.err;
+  EXPECT_LT(Json::parse(slurp(track))["metrics"]["arrival_time_error"].get<double>(), 0.5);
+  EXPECT_EQ(run("track --plan " + mission_plan + " --vehicle boat --out " + path("x.json").string()).code, 2);
+  write("notaplan.json", "{\"format\": \"tau4d.plan/1\", \"uavs\": [{\"id\": \"a\", \"t\": [0, 1], \"position\": [[0,0,0]], \"velocity\": [[0,0,0],[0,0,0]]}]}");
+  const RunResult bad = run("track --plan " + path("notaplan.json").string() + " --vehicle quadrotor --out " + path("x.json").string());
+  EXPECT_EQ(bad.code, 2);
+  EXPECT_NE(bad.err.find("uavs[0].position"), std::string::npos) << bad.err;
+  EXPECT_FALSE(fs::exists(path("x.json")));
 }
 
 }  // namespace

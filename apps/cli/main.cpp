@@ -251,13 +251,13 @@ int cmd_paper(const std::string& out_dir, std::uint64_t seed, int count, int fir
 
   // Paper §4.3: fly every test plan of tau-MAQL and of DRHO with the quadrotor model.
   tables += "\nQuadrotor check (paper §4.3): every test plan flown by the 6-DOF quadrotor with its SE(3) controller\n";
-  tables += fmt::format("{:<22}{:>8}{:>16}{:>15}{:>15}{:>15}{:>12}{:>12}\n", "", "plans", "track err max", "arrival err",
+  tables += fmt::format("{:<22}{:>8}{:>16}{:>15}{:>15}{:>15}{:>14}{:>12}\n", "", "plans", "track err max", "arrival err",
                         "arrival time", "min sep", "sep < R_safe", "real time");
   for (const std::size_t p : {std::size_t{0}, std::size_t{1}}) {
     std::vector<PlanData> flights;
     for (std::size_t c = 0; c < cases.size(); ++c) flights.push_back(plan_data(cases[c], result.plans[c][p], options.planners[p]));
     const FleetTrackSummary q = track_many(flights, TrackOptions{}, threads);
-    tables += fmt::format("{:<22}{:>8}{:>14.3f} m{:>13.3f} m{:>13.3f} s{:>13.3f} m{:>12}{:>11.0f}x\n",
+    tables += fmt::format("{:<22}{:>8}{:>14.3f} m{:>13.3f} m{:>13.3f} s{:>13.3f} m{:>14}{:>11.0f}x\n",
                           p == 0 ? "tau-MAQL plans" : "I-tau-GDRHO plans", q.plans, q.tracking_error_max,
                           q.arrival_position_error_max, q.arrival_time_error_max, q.min_separation,
                           q.separation_violations, q.real_time_factor);

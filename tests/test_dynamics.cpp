@@ -1,0 +1,146 @@
+// Vehicle models: quadrotor hover and step responses, limits and energy; fixed-wing limits and
+// 4D tracking; the fixed-wing mission file.
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "tau4d/dynamics/fixedwing.hpp"
+#include "tau4d/dynamics/quadrotor.hpp"
+#include "tau4d/experiments/tracking.hpp"
+#include "tau4d/io/scenario_io.hpp"
+#include "tau4d/planners/itaug_planner.hpp"
+#include "tau4d/world/simulation.hpp"
+
+namespace tau4d {
+namespace {
+
+std::vector<KinematicState> constant_reference(const Vec3& p, double duration, double dt = 0.05) {
+  std::vector<KinematicState> out;
+  for (int k = 0; k * dt <= duration + 1e-9; ++k) {
+    KinematicState s;
+    s.time = k * dt;
+    s.position = p;
+    out.push_back(s);
+  }
+  return out;
+}
+
+TEST(Quadrotor, HoversInPlace) {
+  const FlightResult f = fly_quadrotor(SampledReference(constant_reference({1, 2, 3}, 10.0)));
+  for (const KinematicState& s : f.states) {
+    EXPECT_LT((s.position - Vec3(1, 2, 3)).norm(), 1e-6);
+    EXPECT_LT(s.velocity.norm(), 1e-6);
+  }
+  // Hover thrust: each rotor carries a quarter of the weight.
+  const QuadrotorParams p;
+  EXPECT_NEAR(f.max_rotor_thrust, p.mass * p.gravity / 4.0, 1e-6);
+  EXPECT_EQ(f.saturated_steps, 0);
+}
+
+TEST(Quadrotor, StepResponseSettlesWithoutBlowingUp) {
+  // The reference jumps 1 m east at t = 0 (an infeasible step): the closed loop must settle.
+  auto ref = constant_reference({1, 0, 5}, 8.0);
+  QuadrotorConfig cfg;
+  std::vector<KinematicState> start = ref;
+  start.front().position = Vec3(0, 0, 5);  // the vehicle starts 1 m away
+  const FlightResult g = fly_quadrotor(SampledReference(start), cfg);
+  double overshoot = 0.0;
+  for (const KinematicState& s : g.states) overshoot = std::max(overshoot, s.position.x() - 1.0);
+  EXPECT_LT(overshoot, 0.25);                               // damped: little overshoot
+  EXPECT_LT((g.states.back().position - Vec3(1, 0, 5)).norm(), 0.01);  // settled within 8 s
+  EXPECT_LT(std::abs(g.states.back().position.z() - 5.0), 0.01);
+  EXPECT_LE(g.max_tilt, cfg.gains.max_tilt + 0.15);         // the commanded tilt limit, plus overshoot
+  EXPECT_LE(g.max_rotor_thrust, cfg.params.rotor_thrust_max + 1e-12);
+}
+
+TEST(Quadrotor, FreeFallWithMotorsAtMinimumConservesEnergy) {
+  // With every rotor forced to zero thrust and no drag, kinetic + potential energy is constant.
+  QuadrotorConfig cfg;
+  cfg.params.rotor_thrust_max = 0.0;
+  cfg.params.linear_drag = 0.0;
+  std::vector<KinematicState> ref = constant_reference({0, 0, 100}, 2.0);
+  for (auto& s : ref) s.velocity = Vec3(2, 0, 0);
+  ref.front().velocity = Vec3(2, 0, 0);
+  const FlightResult f = fly_quadrotor(SampledReference(ref), cfg);
+  const double e0 = 0.5 * f.states.front().velocity.squaredNorm() + cfg.params.gravity * f.states.front().position.z();
+  for (const KinematicState& s : f.states) {
+    const double e = 0.5 * s.velocity.squaredNorm() + cfg.params.gravity * s.position.z();
+    EXPECT_NEAR(e, e0, 1e-3 * e0);  // the motors decay from hover thrust within a few τ, then coast
+  }
+  EXPECT_NEAR(f.states.back().position.z(), 100.0 - 0.5 * 9.81 * 4.0, 0.5);
+}
+
+TEST(Quadrotor, TracksAPlanWithinTheTargets) {
+  Scenario sc;
+  sc.name = "solo";
+  sc.space.max = Vec3::Constant(25);
+  UavSpec u;
+  u.id = "q";
+  u.start.position = Vec3(2, 3, 4);
+  u.waypoints.push_back({20.0, Vec3(20, 18, 15), Vec3(0.5, 0.2, 0)});
+  sc.uavs.push_back(u);
+  ItaugPlanner planner;
+  const SimulationResult plan = simulate(sc, planner);
+  const TrackResult r = track_plan(plan_data(sc, plan, "itaug"), TrackOptions{});
+  EXPECT_LT(r.metrics.tracking_error_max, 0.2);
+  EXPECT_LT(r.metrics.arrival_position_error, 0.1);
+  EXPECT_GT(r.real_time_factor, 100.0);
+}
+
+TEST(FixedWing, RespectsItsLimitsAndTracksAStraightClimb) {
+  std::vector<KinematicState> ref;
+  for (int k = 0; k <= 1200; ++k) {
+    KinematicState s;
+    s.time = 0.05 * k;
+    s.velocity = Vec3(170, 0, 5);
+    s.position = Vec3(0, 0, 1000) + s.time * s.velocity;
+    ref.push_back(s);
+  }
+  const FixedWingFlight f = fly_fixedwing(SampledReference(ref));
+  EXPECT_LT((f.states.back().position - ref.back().position).norm(), 1.0);
+  // A reference that demands a 10 g turn: the commands stay within the limits.
+  std::vector<KinematicState> turn;
+  for (int k = 0; k <= 400; ++k) {
+    KinematicState s;
+    s.time = 0.05 * k;
+    const double w = 0.5;  // rad/s at 170 m/s: 85 m/s² lateral
+    s.position = Vec3(340 * std::sin(w * s.time), 340 * (1 - std::cos(w * s.time)), 1000);
+    s.velocity = Vec3(170 * std::cos(w * s.time), 170 * std::sin(w * s.time), 0);
+    s.acceleration = Vec3(-85 * std::sin(w * s.time), 85 * std::cos(w * s.time), 0);
+    turn.push_back(s);
+  }
+  FixedWingConfig cfg;
+  const FixedWingFlight g = fly_fixedwing(SampledReference(turn), cfg);
+  EXPECT_LE(g.load_factor_max, cfg.params.load_factor_max + 1e-12);
+  EXPECT_LE(g.bank_max, cfg.params.bank_max + 1e-12);
+  EXPECT_GE(g.airspeed_min, cfg.params.airspeed_min - 1e-9);
+  EXPECT_LE(g.airspeed_max, cfg.params.airspeed_max + 1e-9);
+  EXPECT_GT(g.limited_steps, 0);
+}
+
+TEST(FixedWing, TheFormationMissionValidatesAndIsFlownOnTime) {
+  const Scenario mission = read_scenario_file(TAU4D_SOURCE_DIR "/scenarios/fixedwing-formation.json");
+  ASSERT_EQ(mission.uavs.size(), 3u);
+  EXPECT_EQ(mission.uavs[1].start.time - mission.uavs[0].start.time, 30.0);
+  ASSERT_TRUE(mission.a_max.has_value());
+  // The rally: side by side, 500 m apart, 170 m/s, all at the same time.
+  for (std::size_t i = 0; i < 3; ++i) {
+    EXPECT_EQ(mission.uavs[i].waypoints[0].time, mission.uavs[0].waypoints[0].time);
+    EXPECT_NEAR(mission.uavs[i].waypoints[0].velocity.norm(), 170.0, 1e-9);
+  }
+  EXPECT_NEAR((mission.uavs[1].waypoints[0].position - mission.uavs[0].waypoints[0].position).norm(), 500.0, 1e-9);
+  ItaugPlanner planner;
+  const SimulationResult plan = simulate(mission, planner);
+  EXPECT_FALSE(plan.metrics.accel_limit_exceeded);
+  EXPECT_FALSE(plan.metrics.speed_limit_exceeded);
+  TrackOptions o;
+  o.vehicle = Vehicle::kFixedWing;
+  const TrackResult r = track_plan(plan_data(mission, plan, "itaug"), o);
+  EXPECT_LT(r.metrics.arrival_time_error, 0.5);
+  for (const TrackedUav& u : r.uavs) EXPECT_LT(u.waypoint_position_error_max, 20.0);
+  EXPECT_GT(r.metrics.min_separation, 100.0);
+  EXPECT_GE(r.fixedwing_airspeed_min, 120.0);
+}
+
+}  // namespace
+}  // namespace tau4d
