@@ -68,8 +68,9 @@ tau4d_module(dynamics
 
 tau4d_module(experiments
   SOURCES src/experiments/training.cpp src/experiments/evaluation.cpp src/experiments/tracking.cpp
+          src/experiments/verification.cpp
   PUBLIC_DEPS tau4d::planners tau4d::dynamics
-  PRIVATE_DEPS TBB::tbb)
+  PRIVATE_DEPS TBB::tbb fmt::fmt)
 
 tau4d_module(io
   SOURCES src/io/json_util.cpp src/io/scenario_json.cpp src/io/config_json.cpp src/io/plan_json.cpp

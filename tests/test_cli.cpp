@@ -288,5 +288,61 @@ TEST_F(Cli, TrackFliesAPlanWithEitherVehicle) {
   EXPECT_FALSE(fs::exists(path("x.json")));
 }
 
+TEST_F(Cli, VerifyAcceptsPlannerPlansAndRejectsABrokenOne) {
+  ASSERT_EQ(run("generate --count 1 --seed 8 --out " + path("c").string()).code, 0);
+  const std::string sc = (path("c") / "case-000.json").string(), plan = path("plan.json").string();
+  for (const char* planner : {"itaug", "drho"}) {
+    ASSERT_EQ(run("plan --scenario " + sc + " --planner " + planner + " --out " + plan).code, 0);
+    const RunResult own = run("verify --plan " + plan);
+    EXPECT_EQ(own.code, 0) << planner << ": " << own.err;
+    EXPECT_EQ(run("verify --plan " + plan + " --scenario " + sc).code, 0) << planner;
+  }
+  // Move uav2 into uav1 for the whole flight: a separation failure and a missed waypoint.
+  Json doc = Json::parse(slurp(plan));
+  doc["uavs"][1]["position"] = doc["uavs"][0]["position"];
+  write("broken.json", doc.dump());
+  const RunResult broken = run("verify --plan " + path("broken.json").string() + " --scenario " + sc);
+  EXPECT_EQ(broken.code, 3);
+  EXPECT_NE(broken.err.find("uav1 and uav2: separation"), std::string::npos) << broken.err;
+  EXPECT_NE(broken.err.find("uav2: misses waypoints[0]"), std::string::npos) << broken.err;
+  // A plan in the format but written elsewhere, without tau4d's extra fields.
+  Json foreign = Json::parse(slurp(plan));
+  for (auto& u : foreign["uavs"]) {
+    u.erase("waypoints");
+    u.erase("decisions");
+    u.erase("metrics");
+  }
+  for (const char* k : {"r_safe", "v_max", "obstacles", "metrics", "config"}) foreign.erase(k);
+  write("foreign.json", foreign.dump());
+  EXPECT_EQ(run("verify --plan " + path("foreign.json").string() + " --scenario " + sc).code, 0);
+  EXPECT_EQ(run("verify --plan " + path("foreign.json").string()).code, 2);  // no limits to check against
+  EXPECT_EQ(run("verify --plan " + path("nothing.json").string()).code, 2);
+}
+
+TEST_F(Cli, PlansExportAsCsv) {
+  ASSERT_EQ(run("generate --count 1 --seed 8 --out " + path("c").string()).code, 0);
+  const std::string sc = (path("c") / "case-000.json").string();
+  ASSERT_EQ(run("plan --scenario " + sc + " --out " + path("p.csv").string() + " --format csv").code, 0);
+  ASSERT_EQ(run("plan --scenario " + sc + " --out " + path("p.json").string()).code, 0);
+  const std::string csv = slurp(path("p.csv"));
+  std::stringstream ss(csv);
+  std::string header, row;
+  std::getline(ss, header);
+  EXPECT_EQ(header, "t_s,uav,x_m,y_m,z_m,vx_mps,vy_mps,vz_mps,ax_mps2,ay_mps2,az_mps2");
+  const Json plan = Json::parse(slurp(path("p.json")));
+  std::size_t rows = 0;
+  while (std::getline(ss, row)) ++rows;
+  EXPECT_EQ(rows, 5 * plan["uavs"][0]["t"].size());
+  // The first row is uav1 at t = 0 and its x round-trips exactly.
+  std::stringstream first(csv.substr(csv.find('\n') + 1));
+  std::string t, id, x;
+  std::getline(first, t, ',');
+  std::getline(first, id, ',');
+  std::getline(first, x, ',');
+  EXPECT_EQ(id, "uav1");
+  EXPECT_EQ(std::stod(x), plan["uavs"][0]["position"][0][0].get<double>());
+  EXPECT_EQ(run("plan --scenario " + sc + " --out " + path("p.xml").string() + " --format xml").code, 2);
+}
+
 }  // namespace
 }  // namespace tau4d

@@ -19,6 +19,7 @@
 #include "tau4d/io/files.hpp"
 #include "tau4d/io/plan_io.hpp"
 #include "tau4d/io/eval_io.hpp"
+#include "tau4d/experiments/verification.hpp"
 #include "tau4d/io/track_io.hpp"
 #include "tau4d/io/model_io.hpp"
 #include "tau4d/experiments/evaluation.hpp"
@@ -94,7 +95,9 @@ int cmd_validate(const std::vector<std::string>& files) {
 }
 
 int cmd_plan(const std::string& scenario_path, const std::string& planner_name, const std::string& out,
-             const std::string& k_text, const std::string& config_path, const std::string& model_path) {
+             const std::string& k_text, const std::string& config_path, const std::string& model_path,
+             const std::string& format) {
+  if (format != "json" && format != "csv") throw UsageError("--format: must be json or csv, not '" + format + "'");
   const Scenario sc = read_scenario_file(scenario_path);
   RunConfig cfg;
   if (!config_path.empty()) apply_config_file(config_path, cfg);
@@ -115,7 +118,8 @@ int cmd_plan(const std::string& scenario_path, const std::string& planner_name, 
       planner_name == "maql" ? maql_simulation_config(cfg.simulation, model.config) : cfg.simulation;
   const PlanOutcome outcome = plan_scenario(sc, *planner, simulation);
   if (outcome.status == PlanStatus::kInvalidInput) throw UsageError(scenario_path + ": invalid scenario");
-  write_file_atomic(out, plan_to_json(sc, planner->name(), simulation, outcome.result));
+  write_file_atomic(out, format == "csv" ? plan_to_csv(outcome.result)
+                                         : plan_to_json(sc, planner->name(), simulation, outcome.result));
   const PlanMetrics& m = outcome.result.metrics;
   std::fprintf(stderr,
                "wrote %s: cost_mean %.3f, min separation %.3f m, UAV conflicts %d, obstacle "
@@ -324,6 +328,41 @@ int cmd_track(const std::string& plan_path, const std::string& vehicle, const st
   return 0;
 }
 
+int cmd_verify(const std::string& plan_path, const std::string& scenario_path, double tolerance) {
+  PlanData plan = read_plan_file(plan_path);
+  VerifyLimits limits;
+  if (!scenario_path.empty()) {
+    const Scenario sc = read_scenario_file(scenario_path);
+    limits = limits_from(sc);
+    for (PlannedUav& u : plan.uavs) {
+      const auto it = std::find_if(sc.uavs.begin(), sc.uavs.end(), [&](const UavSpec& s) { return s.id == u.id; });
+      if (it == sc.uavs.end()) throw UsageError(plan_path + ": UAV '" + u.id + "' is not in " + scenario_path);
+      u.waypoints = it->waypoints;
+    }
+  } else {
+    const PlanLimits embedded = read_plan_limits(plan_path);
+    limits.r_safe = embedded.r_safe;
+    limits.v_max = embedded.v_max;
+    limits.a_max = embedded.a_max;
+    limits.obstacles = plan.obstacles;
+    if (!embedded.complete) {
+      throw UsageError(plan_path + ": the plan does not carry r_safe and v_max; pass --scenario");
+    }
+  }
+  VerifyOptions options;
+  options.position_tolerance = options.velocity_tolerance = tolerance;
+  const VerifyReport r = verify_plan(plan, limits, options);
+  if (r.failures.empty()) {
+    std::printf("ok %s: min separation %.4f m, min clearance %.4f m, max speed %.4f m/s, max arrival error %.2e m\n",
+                plan_path.c_str(), r.min_separation >= 1e299 ? 0.0 : r.min_separation,
+                r.min_obstacle_clearance >= 1e299 ? 0.0 : r.min_obstacle_clearance, r.speed_max, r.arrival_position_error_max);
+    return 0;
+  }
+  std::fprintf(stderr, "%s fails %zu check(s):\n", plan_path.c_str(), r.failures.size());
+  for (const std::string& f : r.failures) std::fprintf(stderr, "  %s\n", f.c_str());
+  return 3;
+}
+
 int run(int argc, char** argv) {
   CLI::App app{"tau4d: multi-UAV 4D trajectory generation with I-tau-G guidance and tau-MAQL"};
   app.set_version_flag("--version", std::string(tau4d::version()));
@@ -353,6 +392,8 @@ int run(int argc, char** argv) {
   plan->add_option("--k", k_text, "itaug coupling coefficients KX,KY,KZ in (0, 0.5]")->capture_default_str();
   plan->add_option("--config", config, "run configuration (tau4d.config/1)");
   plan->add_option("--model", model, "trained tau-MAQL model (maql)");
+  std::string plan_format = "json";
+  plan->add_option("--format", plan_format, "json (tau4d.plan/1) or csv (one row per time and UAV)")->capture_default_str();
   plan->footer("Example: tau4d plan --scenario cases/case-005.json --planner itaug --k 0.3,0.3,0.3 --out plan.json");
 
   std::string cases_dir, train_out, train_config;
@@ -410,6 +451,14 @@ int run(int argc, char** argv) {
   track->add_option("--noise", noise, "quadrotor: std of the position (m) and velocity (m/s) noise")->capture_default_str();
   track->footer("Example: tau4d track --plan plan.json --vehicle quadrotor --out track.json");
 
+  std::string verify_plan_path, verify_scenario;
+  double verify_tolerance = 1e-3;
+  auto* verify = app.add_subcommand("verify", "re-check a plan against its scenario; exit 3 with the failures when it does not hold");
+  verify->add_option("--plan", verify_plan_path, "plan file (tau4d.plan/1)")->required();
+  verify->add_option("--scenario", verify_scenario, "scenario file (default: the facts the plan carries)");
+  verify->add_option("--tolerance", verify_tolerance, "allowed waypoint miss, m and m/s")->capture_default_str();
+  verify->footer("Example: tau4d verify --plan plan.json --scenario cases/case-005.json");
+
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
@@ -418,11 +467,12 @@ int run(int argc, char** argv) {
   }
   if (gen->parsed()) return cmd_generate(count, seed, out_dir, uavs, obstacles);
   if (val->parsed()) return cmd_validate(files);
-  if (plan->parsed()) return cmd_plan(scenario, planner, out, k_text, config, model);
+  if (plan->parsed()) return cmd_plan(scenario, planner, out, k_text, config, model, plan_format);
   if (train->parsed()) return cmd_train(cases_dir, train_out, first, episodes, train_seed, train_config, quiet);
   if (evaluate->parsed()) {
     return cmd_evaluate(eval_cases, eval_out, eval_model, skip, eval_planners, eval_k, eval_config, threads, quiet);
   }
+  if (verify->parsed()) return cmd_verify(verify_plan_path, verify_scenario, verify_tolerance);
   if (track->parsed()) return cmd_track(track_plan_path, vehicle, track_out, track_seed, wind, noise);
   if (paper->parsed()) {
     return cmd_paper(paper_out, paper_seed, paper_count, paper_first, paper_episodes, threads, quiet, mission);

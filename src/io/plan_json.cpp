@@ -1,3 +1,7 @@
+#include <fmt/core.h>
+
+#include <algorithm>
+
 #include "json_util.hpp"
 #include "tau4d/io/files.hpp"
 #include "tau4d/io/plan_io.hpp"
@@ -158,6 +162,37 @@ PlanData parse_plan(std::string_view text, const std::string& file) {
   return plan;
 }
 
+std::string plan_to_csv(const SimulationResult& result) {
+  struct Row {
+    double t;
+    std::size_t uav, k;
+  };
+  std::vector<Row> rows;
+  for (std::size_t i = 0; i < result.uavs.size(); ++i) {
+    for (std::size_t k = 0; k < result.uavs[i].samples.size(); ++k) rows.push_back({result.uavs[i].samples[k].time, i, k});
+  }
+  std::stable_sort(rows.begin(), rows.end(), [](const Row& a, const Row& b) { return a.t < b.t; });
+  std::string out = "t_s,uav,x_m,y_m,z_m,vx_mps,vy_mps,vz_mps,ax_mps2,ay_mps2,az_mps2\n";
+  for (const Row& r : rows) {
+    const KinematicState& s = result.uavs[r.uav].samples[r.k];
+    out += fmt::format("{},{},{},{},{},{},{},{},{},{},{}\n", s.time, result.uavs[r.uav].id, s.position.x(), s.position.y(),
+                       s.position.z(), s.velocity.x(), s.velocity.y(), s.velocity.z(), s.acceleration.x(),
+                       s.acceleration.y(), s.acceleration.z());
+  }
+  return out;
+}
+
 PlanData read_plan_file(const std::string& path) { return parse_plan(read_text_file(path), path); }
+
+PlanLimits read_plan_limits(const std::string& path) {
+  const Json doc = io::parse_json(read_text_file(path), path);
+  const io::Node root(doc, "", path);
+  PlanLimits l;
+  l.complete = root.has("r_safe") && root.has("v_max");
+  if (root.has("r_safe")) l.r_safe = root.child("r_safe").number();
+  if (root.has("v_max")) l.v_max = root.child("v_max").number();
+  if (root.has("a_max")) l.a_max = root.child("a_max").number();
+  return l;
+}
 
 }  // namespace tau4d
