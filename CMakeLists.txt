@@ -74,12 +74,34 @@ tau4d_module(experiments
 
 tau4d_module(io
   SOURCES src/io/json_util.cpp src/io/scenario_json.cpp src/io/config_json.cpp src/io/plan_json.cpp
-          src/io/atomic_file.cpp src/io/maql_json.cpp src/io/model_json.cpp src/io/eval_json.cpp src/io/track_json.cpp
+          src/io/atomic_file.cpp src/io/maql_json.cpp src/io/model_json.cpp src/io/eval_json.cpp src/io/track_json.cpp src/io/report_html.cpp
   PUBLIC_DEPS tau4d::core tau4d::world tau4d::planners tau4d::experiments
   PRIVATE_DEPS nlohmann_json::nlohmann_json fmt::fmt)
 
+find_package(Git QUIET)
+set(TAU4D_GIT_REVISION "unknown")
+if(GIT_FOUND AND EXISTS "${PROJECT_SOURCE_DIR}/.git")
+  execute_process(COMMAND ${GIT_EXECUTABLE} rev-parse --short HEAD WORKING_DIRECTORY ${PROJECT_SOURCE_DIR}
+                  OUTPUT_VARIABLE TAU4D_GIT_REVISION OUTPUT_STRIP_TRAILING_WHITESPACE ERROR_QUIET)
+endif()
+set_source_files_properties(src/io/report_html.cpp PROPERTIES COMPILE_DEFINITIONS
+  "TAU4D_REPORT_BUNDLE_PATH=\"${PROJECT_SOURCE_DIR}/report/web/dist/report.js\";TAU4D_GIT_REVISION=\"${TAU4D_GIT_REVISION}\"")
+
 add_executable(tau4d apps/cli/main.cpp)
 target_link_libraries(tau4d PRIVATE tau4d_options tau4d::io tau4d::experiments tau4d::planners tau4d::world CLI11::CLI11 fmt::fmt)
+
+# The report's web bundle (three.js + figures), built by esbuild when npm and the web part's
+# node_modules are there (scripts/install-deps.sh runs npm ci).
+find_program(TAU4D_NPM npm)
+set(TAU4D_WEB ${PROJECT_SOURCE_DIR}/report/web)
+if(TAU4D_NPM AND EXISTS ${TAU4D_WEB}/node_modules)
+  add_custom_command(OUTPUT ${TAU4D_WEB}/dist/report.js
+    COMMAND ${TAU4D_NPM} run --silent build
+    WORKING_DIRECTORY ${TAU4D_WEB}
+    DEPENDS ${TAU4D_WEB}/src/main.js ${TAU4D_WEB}/package.json ${TAU4D_WEB}/package-lock.json
+    COMMENT "Bundling the report's web part with esbuild")
+  add_custom_target(report_bundle ALL DEPENDS ${TAU4D_WEB}/dist/report.js)
+endif()
 
 if(TAU4D_BUILD_TESTS)
   enable_testing()

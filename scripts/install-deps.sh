@@ -1,14 +1,20 @@
 #!/usr/bin/env bash
-# Installs every Debian 12 package that tau4d's build, tests and main job need.
-# Safe to run again; quiet when everything is already there.
+# Installs every Debian 12 package that tau4d's build, tests and main job need, and the report's
+# web part (npm ci). Safe to run again; quiet when everything is already there.
 set -euo pipefail
+cd "$(dirname "$0")/.."
 
 packages=(
   build-essential cmake git pkg-config ca-certificates
   libeigen3-dev nlohmann-json3-dev libcli11-dev libfmt-dev libspdlog-dev
   libgtest-dev libgmock-dev libbenchmark-dev
   libnlopt-cxx-dev libboost-dev libtbb-dev
+  chromium
 )
+# Node.js and npm for the report's web part: Debian's, unless the machine already has them
+# (a Node.js from another source ships its own npm and conflicts with Debian's npm package).
+command -v node >/dev/null 2>&1 || packages+=(nodejs)
+command -v npm >/dev/null 2>&1 || packages+=(npm)
 
 missing=()
 for p in "${packages[@]}"; do
@@ -24,4 +30,11 @@ if [ ${#missing[@]} -gt 0 ]; then
   export DEBIAN_FRONTEND=noninteractive
   "${sudo_cmd[@]}" apt-get update -qq
   "${sudo_cmd[@]}" apt-get install -y -qq --no-install-recommends "${missing[@]}" >/dev/null
+fi
+
+# The web part: npm ci when node_modules is missing or older than the lock file.
+web=report/web
+if [ ! -f "$web/node_modules/.package-lock.json" ] || [ "$web/package-lock.json" -nt "$web/node_modules/.package-lock.json" ]; then
+  echo "install-deps: npm ci in $web" >&2
+  (cd "$web" && npm ci --no-audit --no-fund --loglevel=error >/dev/null)
 fi

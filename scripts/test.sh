@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # Installs what is missing, builds tau4d and runs every test: the Release suite (100,000 random
-# cases per property test), the examples, a benchmark smoke run, then the whole suite again under
-# AddressSanitizer + UndefinedBehaviorSanitizer with fewer random cases.
+# cases per property test), the examples, a benchmark smoke run, the report's browser test, then
+# the whole suite again under AddressSanitizer + UndefinedBehaviorSanitizer with fewer random cases.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 bash scripts/install-deps.sh
@@ -11,6 +11,10 @@ cmake -S . -B build -DCMAKE_BUILD_TYPE=Release >/dev/null
 cmake --build build -j"$jobs"
 ctest --test-dir build --output-on-failure -j"$jobs"
 build/tau4d_bench --benchmark_min_time=0.01 >/dev/null
+
+# The report in a real browser: a small paper run ends with its report; chromium checks it.
+build/tau4d paper --out build/paper-test --count 8 --first 2 --episodes 20 --quiet >/dev/null
+node report/web/test/browser-test.mjs build/paper-test/report.html build/paper-test/report.png
 
 cmake -S . -B build-asan -DCMAKE_BUILD_TYPE=RelWithDebInfo -DTAU4D_SANITIZE=ON -DTAU4D_TEST_CASES=5000 >/dev/null
 cmake --build build-asan -j"$jobs"

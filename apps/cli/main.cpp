@@ -19,6 +19,7 @@
 #include "tau4d/io/files.hpp"
 #include "tau4d/io/plan_io.hpp"
 #include "tau4d/io/eval_io.hpp"
+#include "tau4d/io/report_io.hpp"
 #include "tau4d/experiments/verification.hpp"
 #include "tau4d/io/track_io.hpp"
 #include "tau4d/io/model_io.hpp"
@@ -185,6 +186,21 @@ std::vector<std::string> split_list(const std::string& text) {
   return out;
 }
 
+int cmd_report(const std::string& out, const std::vector<std::string>& input_paths) {
+  std::vector<ReportInput> inputs;
+  for (const std::string& p : input_paths) inputs.push_back({p, read_text_file(p)});
+  const std::string bundle_path = report_bundle_path();
+  std::error_code ec;
+  if (!std::filesystem::exists(bundle_path, ec)) {
+    throw UsageError("the report's web bundle " + bundle_path +
+                     " is not built (run: cd report/web && npm ci && npm run build, or set TAU4D_REPORT_BUNDLE)");
+  }
+  const std::string bundle = read_text_file(bundle_path);
+  write_file_atomic(out, report_html(inputs, bundle));
+  std::fprintf(stderr, "wrote %s (%zu input(s))\n", out.c_str(), inputs.size());
+  return 0;
+}
+
 EvaluationResult run_evaluation(const std::vector<Scenario>& cases, EvaluationOptions& options, bool quiet) {
   for (const std::string& p : options.planners) {
     if (p != "maql" && p != "drho" && p != "itaug") {
@@ -301,9 +317,29 @@ int cmd_paper(const std::string& out_dir, std::uint64_t seed, int count, int fir
   }
   write_file_atomic((fs::path(out_dir) / "tables.txt").string(), tables);
   std::printf("%s", tables.c_str());
+
+  // The report: the first test case's tau-MAQL plan and its quadrotor flight, the training log,
+  // the evaluation, and the fixed-wing mission flown.
+  const std::string plan_path = (fs::path(out_dir) / (cases.front().name + ".maql.plan.json")).string();
+  const SimulationConfig maql_sim = maql_simulation_config(SimulationConfig{}, model.config);
+  write_file_atomic(plan_path, plan_to_json(cases.front(), "maql", maql_sim, result.plans.front()[0]));
+  const PlanData first_plan = plan_data(cases.front(), result.plans.front()[0], "maql");
+  const TrackResult first_flight = track_plan(first_plan, TrackOptions{});
+  const std::string track_path = (fs::path(out_dir) / (cases.front().name + ".maql.track.json")).string();
+  write_file_atomic(track_path, track_to_json(first_plan, TrackOptions{}, first_flight));
+  std::vector<std::string> report_inputs = {plan_path, track_path, model_path + ".log.json", eval_path};
+  const std::string mission_track = (fs::path(out_dir) / "fixedwing-drho.track.json").string();
+  if (fs::exists(mission_track)) report_inputs.push_back(mission_track);
+  const std::string report_path = (fs::path(out_dir) / "report.html").string();
+  std::error_code bundle_ec;
+  const bool have_bundle = fs::exists(report_bundle_path(), bundle_ec);
+  if (have_bundle) cmd_report(report_path, report_inputs);
   const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   std::printf("\nAll results in %s (cases/, model.json, model.json.log.json, eval.json, tables.txt, fixedwing-*.json); %.1f s.\n",
               out_dir.c_str(), seconds);
+  if (have_bundle) std::printf("Report: %s\n", report_path.c_str());
+  else std::printf("Report skipped: the web bundle %s is not built (cd report/web && npm ci && npm run build).\n",
+                   report_bundle_path().c_str());
   return 0;
 }
 
@@ -459,6 +495,13 @@ int run(int argc, char** argv) {
   verify->add_option("--tolerance", verify_tolerance, "allowed waypoint miss, m and m/s")->capture_default_str();
   verify->footer("Example: tau4d verify --plan plan.json --scenario cases/case-005.json");
 
+  std::string report_out;
+  std::vector<std::string> report_inputs;
+  auto* report = app.add_subcommand("report", "a self-contained HTML page from plan, track, train-log and evaluation files");
+  report->add_option("--out", report_out, "HTML file to write")->required();
+  report->add_option("inputs", report_inputs, "plan, track, train-log and evaluation files, any mix")->required();
+  report->footer("Example: tau4d report --out report.html plan.json track.json model.json.log.json eval.json");
+
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
@@ -472,6 +515,7 @@ int run(int argc, char** argv) {
   if (evaluate->parsed()) {
     return cmd_evaluate(eval_cases, eval_out, eval_model, skip, eval_planners, eval_k, eval_config, threads, quiet);
   }
+  if (report->parsed()) return cmd_report(report_out, report_inputs);
   if (verify->parsed()) return cmd_verify(verify_plan_path, verify_scenario, verify_tolerance);
   if (track->parsed()) return cmd_track(track_plan_path, vehicle, track_out, track_seed, wind, noise);
   if (paper->parsed()) {
