@@ -67,7 +67,8 @@ CouplingCoefficients parse_k(const std::string& text) {
   return {values[0], values[1], values[2]};
 }
 
-int cmd_generate(int count, std::uint64_t seed, const std::string& out_dir, int uavs, int obstacles) {
+int cmd_generate(int count, std::uint64_t seed, const std::string& out_dir, int uavs, int obstacles,
+                 bool quiet = false) {
   if (count < 0) throw UsageError("--count: must be at least 0");
   if (uavs < 1) throw UsageError("--uavs: must be at least 1");
   if (obstacles < 0) throw UsageError("--obstacles: must be at least 0");
@@ -83,7 +84,7 @@ int cmd_generate(int count, std::uint64_t seed, const std::string& out_dir, int 
     const std::string path = (std::filesystem::path(out_dir) / (sc->name + ".json")).string();
     write_file_atomic(path, scenario_to_json(*sc));
   }
-  std::fprintf(stderr, "wrote %d case(s) to %s\n", count, out_dir.c_str());
+  if (!quiet) std::fprintf(stderr, "wrote %d case(s) to %s\n", count, out_dir.c_str());
   return 0;
 }
 
@@ -186,7 +187,7 @@ std::vector<std::string> split_list(const std::string& text) {
   return out;
 }
 
-int cmd_report(const std::string& out, const std::vector<std::string>& input_paths) {
+int cmd_report(const std::string& out, const std::vector<std::string>& input_paths, bool quiet = false) {
   std::vector<ReportInput> inputs;
   for (const std::string& p : input_paths) inputs.push_back({p, read_text_file(p)});
   const std::string bundle_path = report_bundle_path();
@@ -197,7 +198,7 @@ int cmd_report(const std::string& out, const std::vector<std::string>& input_pat
   }
   const std::string bundle = read_text_file(bundle_path);
   write_file_atomic(out, report_html(inputs, bundle));
-  std::fprintf(stderr, "wrote %s (%zu input(s))\n", out.c_str(), inputs.size());
+  if (!quiet) std::fprintf(stderr, "wrote %s (%zu input(s))\n", out.c_str(), inputs.size());
   return 0;
 }
 
@@ -252,7 +253,7 @@ int cmd_paper(const std::string& out_dir, std::uint64_t seed, int count, int fir
                            count, static_cast<unsigned long long>(seed), first, episodes, count - first);
   std::error_code ec;
   fs::remove_all(cases_dir, ec);  // a fresh case set: old files of another --count must not mix in
-  cmd_generate(count, seed, cases_dir, 5, 3);
+  cmd_generate(count, seed, cases_dir, 5, 3, quiet);
   const std::string model_path = (fs::path(out_dir) / "model.json").string();
   cmd_train(cases_dir, model_path, first, episodes, seed, "", quiet);
   const std::string eval_path = (fs::path(out_dir) / "eval.json").string();
@@ -333,7 +334,7 @@ int cmd_paper(const std::string& out_dir, std::uint64_t seed, int count, int fir
   const std::string report_path = (fs::path(out_dir) / "report.html").string();
   std::error_code bundle_ec;
   const bool have_bundle = fs::exists(report_bundle_path(), bundle_ec);
-  if (have_bundle) cmd_report(report_path, report_inputs);
+  if (have_bundle) cmd_report(report_path, report_inputs, quiet);
   const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   std::printf("\nAll results in %s (cases/, model.json, model.json.log.json, eval.json, tables.txt, fixedwing-*.json); %.1f s.\n",
               out_dir.c_str(), seconds);
