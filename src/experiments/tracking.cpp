@@ -35,19 +35,6 @@ double closest_passage(const std::vector<KinematicState>& s, const Vec3& target,
   return best_time;
 }
 
-/// Continuous minimum distance between two sampled tracks over their common sample times.
-double min_separation(const std::vector<KinematicState>& a, const std::vector<KinematicState>& b) {
-  double best = 1e300;
-  std::size_t j = 0;
-  for (std::size_t i = 0; i + 1 < a.size(); ++i) {
-    while (j < b.size() && b[j].time < a[i].time - 1e-9) ++j;
-    if (j + 1 >= b.size()) break;
-    if (std::abs(b[j].time - a[i].time) > 1e-9 || std::abs(b[j + 1].time - a[i + 1].time) > 1e-9) continue;
-    best = std::min(best, min_distance_moving_points(a[i].position, a[i + 1].position, b[j].position, b[j + 1].position));
-  }
-  return best;
-}
-
 }  // namespace
 
 TrackResult track_plan(const PlanData& plan, const TrackOptions& o) {
@@ -97,8 +84,8 @@ TrackResult track_plan(const PlanData& plan, const TrackOptions& o) {
   }
   for (std::size_t i = 0; i < result.uavs.size(); ++i) {
     for (std::size_t j = i + 1; j < result.uavs.size(); ++j) {
-      const double flown = min_separation(result.uavs[i].states, result.uavs[j].states);
-      const double planned = min_separation(plan.uavs[i].samples, plan.uavs[j].samples);
+      const double flown = min_separation_of_tracks(result.uavs[i].states, result.uavs[j].states);
+      const double planned = min_separation_of_tracks(plan.uavs[i].samples, plan.uavs[j].samples);
       for (const std::size_t a : {i, j}) {
         result.uavs[a].metrics.min_separation = std::min(result.uavs[a].metrics.min_separation, flown);
         result.uavs[a].metrics.planned_min_separation = std::min(result.uavs[a].metrics.planned_min_separation, planned);
@@ -150,8 +137,8 @@ FleetTrackSummary track_many(const std::vector<PlanData>& plans, const TrackOpti
     s.min_separation = std::min(s.min_separation, r.metrics.min_separation);
     for (std::size_t a = 0; a < r.uavs.size(); ++a) {
       for (std::size_t b = a + 1; b < r.uavs.size(); ++b) {
-        const double planned = min_separation(plans[i].uavs[a].samples, plans[i].uavs[b].samples);
-        const double actual = min_separation(r.uavs[a].states, r.uavs[b].states);
+        const double planned = min_separation_of_tracks(plans[i].uavs[a].samples, plans[i].uavs[b].samples);
+        const double actual = min_separation_of_tracks(r.uavs[a].states, r.uavs[b].states);
         if (planned >= plans[i].r_safe + 0.2 && actual < plans[i].r_safe) ++s.separation_violations;
       }
     }

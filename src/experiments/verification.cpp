@@ -59,18 +59,8 @@ VerifyReport verify_plan(const PlanData& plan, const VerifyLimits& limits, const
   }
   for (std::size_t i = 0; i < plan.uavs.size(); ++i) {
     for (std::size_t j = i + 1; j < plan.uavs.size(); ++j) {
-      const auto& a = plan.uavs[i].samples;
-      const auto& b = plan.uavs[j].samples;
-      // Pair the samples by time; between samples the motion is taken as uniform.
-      double best = 1e300, when = 0.0;
-      std::size_t q = 0;
-      for (std::size_t k = 0; k + 1 < a.size(); ++k) {
-        while (q < b.size() && b[q].time < a[k].time - 1e-9) ++q;
-        if (q + 1 >= b.size()) break;
-        if (std::abs(b[q].time - a[k].time) > 1e-9 || std::abs(b[q + 1].time - a[k + 1].time) > 1e-9) continue;
-        const double d = min_distance_moving_points(a[k].position, a[k + 1].position, b[q].position, b[q + 1].position);
-        if (d < best) best = d, when = a[k].time;
-      }
+      double when = 0.0;
+      const double best = min_separation_of_tracks(plan.uavs[i].samples, plan.uavs[j].samples, &when);
       r.min_separation = std::min(r.min_separation, best);
       if (best < limits.r_safe) {
         fail(fmt::format("{} and {}: separation {:.4f} m is below r_safe {:.4f} (near t = {:.2f} s)", plan.uavs[i].id,

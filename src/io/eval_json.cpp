@@ -8,7 +8,6 @@ namespace tau4d {
 using io::Json;
 
 namespace {
-Json distance_or_null(double d) { return d >= 1e299 ? Json(nullptr) : Json(d); }
 
 const PlannerSummary* find(const EvaluationResult& r, const std::string& name) {
   for (const auto& s : r.planners) {
@@ -37,8 +36,8 @@ std::string evaluation_to_json(const EvaluationResult& r, const EvaluationOption
                   {"cases_speed_limit_exceeded", s.cases_speed_limit_exceeded},
                   {"arrival_position_error_max", s.arrival_position_error_max},
                   {"arrival_velocity_error_max", s.arrival_velocity_error_max},
-                  {"min_separation", distance_or_null(s.min_separation)},
-                  {"min_obstacle_clearance", distance_or_null(s.min_obstacle_clearance)},
+                  {"min_separation", io::distance_or_null(s.min_separation)},
+                  {"min_obstacle_clearance", io::distance_or_null(s.min_obstacle_clearance)},
                   {"decisions", s.decisions},
                   {"fallbacks", s.fallbacks},
                   {"infeasible_decisions", s.infeasible_decisions}};
@@ -57,8 +56,8 @@ std::string evaluation_to_json(const EvaluationResult& r, const EvaluationOption
                                    {"uav_conflicts", m.uav_conflicts},
                                    {"obstacle_conflicts", m.obstacle_conflicts},
                                    {"speed_limit_exceeded", m.speed_limit_exceeded},
-                                   {"min_separation", distance_or_null(m.min_separation)},
-                                   {"min_obstacle_clearance", distance_or_null(m.min_obstacle_clearance)},
+                                   {"min_separation", io::distance_or_null(m.min_separation)},
+                                   {"min_obstacle_clearance", io::distance_or_null(m.min_obstacle_clearance)},
                                    {"arrival_position_error_max", m.arrival_position_error_max}};
     }
     per_case.push_back(std::move(entry));

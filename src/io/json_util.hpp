@@ -48,4 +48,7 @@ class Node {
 /// Writes a Vec3 as a 3-element array.
 Json to_json(const Vec3& v);
 
+/// A continuous minimum that had nothing to measure against (+huge) is written as null.
+inline Json distance_or_null(double d) { return d >= 1e299 ? Json(nullptr) : Json(d); }
+
 }  // namespace tau4d::io

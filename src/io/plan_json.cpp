@@ -10,10 +10,6 @@ namespace tau4d {
 
 using io::Json;
 
-namespace {
-/// Continuous minima are +huge when there was nothing to measure against: written as null.
-Json distance_or_null(double d) { return d >= 1e299 ? Json(nullptr) : Json(d); }
-}  // namespace
 
 std::string plan_to_json(const Scenario& sc, std::string_view planner, const SimulationConfig& cfg,
                          const SimulationResult& result) {
@@ -56,8 +52,8 @@ std::string plan_to_json(const Scenario& sc, std::string_view planner, const Sim
                     {"length", m.length},
                     {"speed_max", m.speed_max},
                     {"acceleration_max", m.acceleration_max},
-                    {"min_separation", distance_or_null(m.min_separation)},
-                    {"min_obstacle_clearance", distance_or_null(m.min_obstacle_clearance)},
+                    {"min_separation", io::distance_or_null(m.min_separation)},
+                    {"min_obstacle_clearance", io::distance_or_null(m.min_obstacle_clearance)},
                     {"arrival_position_error", m.arrival_position_error},
                     {"arrival_velocity_error", m.arrival_velocity_error},
                     {"cost_terms", {{"length", m.terms.length}, {"speed_max", m.terms.speed_max},
@@ -74,8 +70,8 @@ std::string plan_to_json(const Scenario& sc, std::string_view planner, const Sim
   doc["uavs"] = uavs;
   const PlanMetrics& pm = result.metrics;
   doc["metrics"] = {{"cost_mean", pm.cost_mean},
-                    {"min_separation", distance_or_null(pm.min_separation)},
-                    {"min_obstacle_clearance", distance_or_null(pm.min_obstacle_clearance)},
+                    {"min_separation", io::distance_or_null(pm.min_separation)},
+                    {"min_obstacle_clearance", io::distance_or_null(pm.min_obstacle_clearance)},
                     {"uav_conflicts", pm.uav_conflicts},
                     {"obstacle_conflicts", pm.obstacle_conflicts},
                     {"speed_limit_exceeded", pm.speed_limit_exceeded},

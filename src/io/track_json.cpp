@@ -6,14 +6,13 @@ namespace tau4d {
 using io::Json;
 
 namespace {
-Json distance_or_null(double d) { return d >= 1e299 ? Json(nullptr) : Json(d); }
 Json metrics_json(const TrackMetrics& m) {
   return {{"tracking_error_max", m.tracking_error_max},
           {"arrival_position_error", m.arrival_position_error},
           {"arrival_time_error", m.arrival_time_error},
-          {"min_separation", distance_or_null(m.min_separation)},
-          {"min_obstacle_clearance", distance_or_null(m.min_obstacle_clearance)},
-          {"planned_min_separation", distance_or_null(m.planned_min_separation)}};
+          {"min_separation", io::distance_or_null(m.min_separation)},
+          {"min_obstacle_clearance", io::distance_or_null(m.min_obstacle_clearance)},
+          {"planned_min_separation", io::distance_or_null(m.planned_min_separation)}};
 }
 }  // namespace
 

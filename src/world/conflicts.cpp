@@ -1,6 +1,7 @@
 #include "tau4d/world/conflicts.hpp"
 
 #include <algorithm>
+#include <cmath>
 
 namespace tau4d {
 
@@ -10,6 +11,23 @@ double min_distance_moving_points(const Vec3& a0, const Vec3& a1, const Vec3& b0
   const double dd = dr.squaredNorm();
   const double s = dd > 0.0 ? std::clamp(-r0.dot(dr) / dd, 0.0, 1.0) : 0.0;
   return (r0 + s * dr).norm();
+}
+
+double min_separation_of_tracks(const std::vector<KinematicState>& a, const std::vector<KinematicState>& b,
+                                double* when) {
+  double best = 1e300;
+  std::size_t j = 0;
+  for (std::size_t i = 0; i + 1 < a.size(); ++i) {
+    while (j < b.size() && b[j].time < a[i].time - 1e-9) ++j;
+    if (j + 1 >= b.size()) break;
+    if (std::abs(b[j].time - a[i].time) > 1e-9 || std::abs(b[j + 1].time - a[i + 1].time) > 1e-9) continue;
+    const double d = min_distance_moving_points(a[i].position, a[i + 1].position, b[j].position, b[j + 1].position);
+    if (d < best) {
+      best = d;
+      if (when != nullptr) *when = a[i].time;
+    }
+  }
+  return best;
 }
 
 double min_clearance_segment(const Vec3& p0, const Vec3& p1, const Sphere& sphere) {
