@@ -116,7 +116,17 @@ FlightResult fly_quadrotor(const SampledReference& reference, const QuadrotorCon
     const Vec3 eR = 0.5 * vee(Rd.transpose() * R - R.transpose() * Rd);
     const Vec3 kR(cfg.gains.attitude, cfg.gains.attitude, cfg.gains.attitude_yaw);
     const Vec3 kW(cfg.gains.rate, cfg.gains.rate, cfg.gains.rate_yaw);
-    const Vec3 moment = -kR.cwiseProduct(J.cwiseProduct(eR)) - kW.cwiseProduct(J.cwiseProduct(w)) +
+    // Jerk feed-forward: the desired body rate from the turning of the desired thrust direction,
+    // Ω_d = R_dᵀ(b3 × ḃ3) with Ḟ ≈ m·j_ref (the reference's jerk).
+    const double h = 0.01;
+    const Vec3 jerk = (reference.at(t + h).acceleration - reference.at(t - h).acceleration) / (2 * h);
+    const Vec3 F_dot = P.mass * jerk;
+    const Vec3 b3_dot = (F_dot - F_dot.dot(b3) * b3) / F.norm();
+    Vec3 omega_d = Rd.transpose() * b3.cross(b3_dot);
+    // A plan's jerk can spike (the repulsion near an obstacle): feed forward at most this rate.
+    if (omega_d.norm() > cfg.gains.max_feedforward_rate) omega_d *= cfg.gains.max_feedforward_rate / omega_d.norm();
+    const Vec3 eW = w - R.transpose() * Rd * omega_d;
+    const Vec3 moment = -kR.cwiseProduct(J.cwiseProduct(eR)) - kW.cwiseProduct(J.cwiseProduct(eW)) +
                         w.cross(J.cwiseProduct(w));
     // Saturation: keep the thrust, give up yaw first, then scale roll and pitch together.
     const Eigen::Vector4d base = mixer.inverse * Eigen::Vector4d(thrust, 0, 0, 0);

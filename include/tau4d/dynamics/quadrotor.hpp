@@ -33,6 +33,7 @@ struct QuadrotorGains {
   double attitude_yaw = 16.0;  ///< yaw: k_R / J_z, 1/s² (rotor drag gives little yaw authority)
   double rate_yaw = 6.0;       ///< yaw: k_Ω / J_z, 1/s
   double max_tilt = 1.0;       ///< rad, the commanded thrust direction is kept within this of vertical
+  double max_feedforward_rate = 1.0;  ///< rad/s, cap on the jerk feed-forward body rate Ω_d
 };
 
 struct QuadrotorConfig {
