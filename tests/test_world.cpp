@@ -269,6 +269,26 @@ TEST(Generator, CasesAreValidFeasibleAndReproducible) {
   EXPECT_NE(generate_case(cfg, 1, 0)->uavs[0].start.position, generate_case(cfg, 2, 0)->uavs[0].start.position);
 }
 
+TEST(Generator, FixedWingPresetGivesCruisingFormationCases) {
+  const GeneratorConfig cfg = fixedwing_preset();
+  for (int c = 0; c < 5; ++c) {
+    const auto sc = generate_case(cfg, 3, c);
+    ASSERT_TRUE(sc.has_value());
+    EXPECT_TRUE(validate(*sc).empty());
+    ASSERT_TRUE(sc->a_max.has_value());
+    EXPECT_EQ(sc->uavs.size(), 3u);
+    for (const UavSpec& u : sc->uavs) {
+      EXPECT_NEAR(u.start.velocity.norm(), cfg.cruise_speed, 1e-9);
+      const Waypoint& g = u.waypoints[0];
+      const double average = (g.position - u.start.position).norm() / (g.time - u.start.time);
+      EXPECT_GE(average, cfg.average_speed_min);
+      EXPECT_LE(average, cfg.average_speed_max);
+      EXPECT_GE(g.velocity.norm(), cfg.goal_speed_min - 1e-9);
+      EXPECT_NEAR(g.velocity.z(), 0.0, 1e-12);  // level goal velocity
+    }
+  }
+}
+
 TEST(Generator, ImpossibleRequestsReturnNothing) {
   GeneratorConfig cfg;
   cfg.size = 5.0;

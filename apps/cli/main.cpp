@@ -68,13 +68,19 @@ CouplingCoefficients parse_k(const std::string& text) {
 }
 
 int cmd_generate(int count, std::uint64_t seed, const std::string& out_dir, int uavs, int obstacles,
-                 bool quiet = false) {
+                 bool quiet = false, const std::string& preset = "paper") {
   if (count < 0) throw UsageError("--count: must be at least 0");
   if (uavs < 1) throw UsageError("--uavs: must be at least 1");
   if (obstacles < 0) throw UsageError("--obstacles: must be at least 0");
   GeneratorConfig cfg;
-  cfg.uavs = uavs;
-  cfg.obstacles = obstacles;
+  if (preset == "fixedwing") {
+    cfg = fixedwing_preset();
+  } else if (preset == "paper") {
+    cfg.uavs = uavs;
+    cfg.obstacles = obstacles;
+  } else {
+    throw UsageError("--preset: must be paper or fixedwing, not '" + preset + "'");
+  }
   for (int c = 0; c < count; ++c) {
     const auto sc = generate_case(cfg, seed, c);
     if (!sc) {
@@ -414,6 +420,8 @@ int run(int argc, char** argv) {
   gen->add_option("--out", out_dir, "output folder")->required();
   gen->add_option("--uavs", uavs, "UAVs per case")->capture_default_str();
   gen->add_option("--obstacles", obstacles, "obstacles per case")->capture_default_str();
+  std::string preset = "paper";
+  gen->add_option("--preset", preset, "paper (§4 cases) or fixedwing (§5-scale cases: 3 UAVs at 150 m/s, km scale)")->capture_default_str();
   gen->footer("Example: tau4d generate --count 100 --seed 1 --out cases");
 
   std::vector<std::string> files;
@@ -509,7 +517,7 @@ int run(int argc, char** argv) {
     const int code = app.exit(e);
     return code == 0 ? 0 : 2;
   }
-  if (gen->parsed()) return cmd_generate(count, seed, out_dir, uavs, obstacles);
+  if (gen->parsed()) return cmd_generate(count, seed, out_dir, uavs, obstacles, false, preset);
   if (val->parsed()) return cmd_validate(files);
   if (plan->parsed()) return cmd_plan(scenario, planner, out, k_text, config, model, plan_format);
   if (train->parsed()) return cmd_train(cases_dir, train_out, first, episodes, train_seed, train_config, quiet);

@@ -63,6 +63,29 @@ bool speed_feasible_for_action_box(const Scenario& sc, double k_min, double k_ma
   return true;
 }
 
+GeneratorConfig fixedwing_preset() {
+  GeneratorConfig c;
+  c.uavs = 3;
+  c.obstacles = 0;
+  c.size = 30000.0;
+  c.arrival_time = 150.0;
+  c.v_max = 220.0;
+  c.r_safe = 100.0;
+  c.r_avoid = 400.0;
+  c.r_comm = 5000.0;
+  c.wall_margin = 500.0;
+  c.start_spacing = 1000.0;
+  c.formation_spacing_min = 400.0;
+  c.formation_spacing_max = 600.0;
+  c.cruise_speed = 150.0;
+  c.goal_speed_min = 150.0;
+  c.goal_speed_max = 190.0;
+  c.average_speed_min = 140.0;
+  c.average_speed_max = 190.0;
+  c.a_max = 10.0;
+  return c;
+}
+
 std::optional<Scenario> generate_case(const GeneratorConfig& cfg, std::uint64_t seed, int index) {
   Rng rng(mix_seed(seed, static_cast<std::uint64_t>(index)));
   const double lo = cfg.wall_margin, hi = cfg.size - cfg.wall_margin;
@@ -98,7 +121,15 @@ std::optional<Scenario> generate_case(const GeneratorConfig& cfg, std::uint64_t 
     if (((hi - lo) * Vec3::Ones() - 2.0 * extent).minCoeff() <= 0.0) continue;
     Vec3 centre;
     for (int a = 0; a < 3; ++a) centre[a] = uniform(rng, lo + extent[a], hi - extent[a]);
-    const Vec3 goal_velocity = uniform(rng, 0.0, cfg.goal_speed_max) * random_unit(rng);
+    Vec3 goal_velocity = uniform(rng, cfg.goal_speed_min, cfg.goal_speed_max) * random_unit(rng);
+    if (cfg.cruise_speed > 0.0) {
+      Vec3 centroid = Vec3::Zero();
+      for (const Vec3& p : starts) centroid += p / static_cast<double>(n);
+      Vec3 heading = centre - centroid;
+      heading.z() = 0.0;
+      if (heading.norm() < 1e-9) continue;
+      goal_velocity = uniform(rng, cfg.goal_speed_min, cfg.goal_speed_max) * heading.normalized();
+    }
 
     // Obstacles: spheres inside the cube, clear of every start and goal.
     std::vector<Vec3> anchors = starts;
@@ -115,14 +146,21 @@ std::optional<Scenario> generate_case(const GeneratorConfig& cfg, std::uint64_t 
     }
     if (static_cast<int>(sc.obstacles.size()) < cfg.obstacles) continue;
 
+    bool flyable = true;
     for (std::size_t i = 0; i < n; ++i) {
       UavSpec u;
       u.id = "uav" + std::to_string(i + 1);
       u.start.time = 0.0;
       u.start.position = starts[i];
-      u.waypoints.push_back({cfg.arrival_time, centre + slots[i], goal_velocity});
+      const Vec3 goal = centre + slots[i];
+      if (cfg.cruise_speed > 0.0) u.start.velocity = cfg.cruise_speed * (goal - starts[i]).normalized();
+      const double average = (goal - starts[i]).norm() / cfg.arrival_time;
+      flyable = flyable && average >= cfg.average_speed_min && average <= cfg.average_speed_max;
+      u.waypoints.push_back({cfg.arrival_time, goal, goal_velocity});
       sc.uavs.push_back(std::move(u));
     }
+    if (!flyable) continue;
+    sc.a_max = cfg.a_max;
     if (!speed_feasible_for_action_box(sc, cfg.k_min, cfg.k_max)) continue;
     if (!validate(sc).empty()) continue;
     return sc;

@@ -28,10 +28,22 @@ struct GeneratorConfig {
   double obstacle_radius_min = 1.5;  ///< m
   double obstacle_radius_max = 3.0;  ///< m
   double obstacle_margin = 1.0;    ///< m, extra clearance beyond r_safe from starts and goals
+  double cruise_speed = 0.0;       ///< m/s; 0: hovering starts (the paper). > 0: fixed-wing-like cases,
+                                   ///< each UAV starts at this speed toward its goal
+  double goal_speed_min = 0.0;     ///< m/s, ‖v_T‖ drawn in [min, max]; for cruise cases v_T points
+                                   ///< horizontally from the starts' centroid to the aggregation point
+  double average_speed_min = 0.0;  ///< m/s, a case is kept only if every UAV's ‖Δp‖/T is in
+  double average_speed_max = 1e300;///< [min, max] (keeps fixed-wing cases flyable above stall)
+  std::optional<double> a_max;     ///< m/s², written into the scenario when set
   double k_min = 0.05;             ///< action box checked for speed feasibility
   double k_max = 0.45;
   int max_attempts = 100000;
 };
+
+/// The fixed-wing preset (`tau4d generate --preset fixedwing`): three UAVs at 150 m/s in a 30 km
+/// cube, formation goals 400–600 m apart at 150–190 m/s after 150 s, r_safe 100 m, r_avoid 400 m,
+/// r_comm 5 km, v_max 220 m/s, a_max 10 m/s², no obstacles: missions of the §5 scale to train on.
+GeneratorConfig fixedwing_preset();
 
 /// Case `index` of the family with base seed `seed` (its RNG is seeded from both). Returns no value
 /// when no admissible case was found within max_attempts (e.g. a cube too small for N UAVs).
