@@ -7,17 +7,17 @@ cd "$(dirname "$0")/.."
 bash scripts/install-deps.sh
 jobs=$(nproc 2>/dev/null || echo 2)
 
-cmake -S . -B build -DCMAKE_BUILD_TYPE=Release >/dev/null
+cmake -S . -B build -DCMAKE_BUILD_TYPE=Release -DTAU4D_BUILD_TESTS=ON -DTAU4D_BUILD_BENCH=ON >/dev/null
 cmake --build build -j"$jobs"
-ctest --test-dir build --output-on-failure -j"$jobs"
+ctest --test-dir build --output-on-failure --no-tests=error -j"$jobs"
 build/tau4d_bench --benchmark_min_time=0.01 >/dev/null
 
 # The report in a real browser: a small paper run ends with its report; chromium checks it.
 build/tau4d paper --out build/paper-test --count 8 --first 2 --episodes 20 --quiet >/dev/null
 node report/web/test/browser-test.mjs build/paper-test/report.html build/paper-test/report.png
 
-cmake -S . -B build-asan -DCMAKE_BUILD_TYPE=RelWithDebInfo -DTAU4D_SANITIZE=ON -DTAU4D_TEST_CASES=5000 >/dev/null
+cmake -S . -B build-asan -DCMAKE_BUILD_TYPE=RelWithDebInfo -DTAU4D_SANITIZE=ON -DTAU4D_BUILD_TESTS=ON -DTAU4D_TEST_CASES=5000 >/dev/null
 cmake --build build-asan -j"$jobs"
 ASAN_OPTIONS=detect_leaks=1 UBSAN_OPTIONS=print_stacktrace=1 \
-  ctest --test-dir build-asan --output-on-failure -j"$jobs"
+  ctest --test-dir build-asan --output-on-failure --no-tests=error -j"$jobs"
 echo "all tests passed"

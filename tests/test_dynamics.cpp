@@ -8,7 +8,10 @@
 #include "tau4d/dynamics/quadrotor.hpp"
 #include "tau4d/experiments/tracking.hpp"
 #include "tau4d/io/scenario_io.hpp"
+#include "tau4d/experiments/training.hpp"
 #include "tau4d/planners/itaug_planner.hpp"
+#include "tau4d/planners/maql_planner.hpp"
+#include "tau4d/world/generator.hpp"
 #include "tau4d/world/simulation.hpp"
 
 namespace tau4d {
@@ -129,10 +132,12 @@ TEST(FixedWing, TheFormationMissionValidatesAndIsFlownOnTime) {
     EXPECT_NEAR(mission.uavs[i].waypoints[0].velocity.norm(), 170.0, 1e-9);
   }
   EXPECT_NEAR((mission.uavs[1].waypoints[0].position - mission.uavs[0].waypoints[0].position).norm(), 500.0, 1e-9);
+  ASSERT_TRUE(mission.v_min.has_value());
   ItaugPlanner planner;
   const SimulationResult plan = simulate(mission, planner);
   EXPECT_FALSE(plan.metrics.accel_limit_exceeded);
   EXPECT_FALSE(plan.metrics.speed_limit_exceeded);
+  EXPECT_FALSE(plan.metrics.speed_floor_violated);
   TrackOptions o;
   o.vehicle = Vehicle::kFixedWing;
   const TrackResult r = track_plan(plan_data(mission, plan, "itaug"), o);
@@ -140,6 +145,28 @@ TEST(FixedWing, TheFormationMissionValidatesAndIsFlownOnTime) {
   for (const TrackedUav& u : r.uavs) EXPECT_LT(u.waypoint_position_error_max, 20.0);
   EXPECT_GT(r.metrics.min_separation, 100.0);
   EXPECT_GE(r.fixedwing_airspeed_min, 120.0);
+}
+
+TEST(FixedWing, TauMaqlTrainedAtMissionScalePlansTheMissionWithinItsLimits) {
+  const Scenario mission = read_scenario_file(TAU4D_SOURCE_DIR "/scenarios/fixedwing-formation.json");
+  std::vector<Scenario> cases;
+  for (int c = 0; c < 3; ++c) cases.push_back(*generate_case(fixedwing_preset(), 2, c));
+  TrainOptions train;
+  train.episodes = 40;
+  train.maql.position_scale = fixedwing_preset().size;
+  MaqlModel model = train_maql(cases, train).model;
+  MaqlPlanner planner(model);
+  const SimulationResult plan = simulate(mission, planner, maql_simulation_config(SimulationConfig{}, model.config));
+  EXPECT_FALSE(plan.metrics.speed_limit_exceeded);
+  EXPECT_FALSE(plan.metrics.accel_limit_exceeded);
+  EXPECT_FALSE(plan.metrics.speed_floor_violated);
+  EXPECT_LE(plan.metrics.arrival_position_error_max, 1e-6);
+  TrackOptions o;
+  o.vehicle = Vehicle::kFixedWing;
+  const TrackResult r = track_plan(plan_data(mission, plan, "maql"), o);
+  EXPECT_LT(r.metrics.arrival_time_error, 0.5);
+  for (const TrackedUav& u : r.uavs) EXPECT_LT(u.waypoint_position_error_max, 20.0);
+  EXPECT_GT(r.metrics.min_separation, 100.0);
 }
 
 }  // namespace

@@ -84,6 +84,7 @@ TEST(ScenarioIo, RejectsEachMalformedField) {
   EXPECT_EQ(with([](Json& d) { d["v_max"] = 0; }), "v_max");
   EXPECT_EQ(with([](Json& d) { d["obstacles"][2]["radius"] = 0; }), "obstacles[2].radius");
   EXPECT_EQ(with([](Json& d) { d["a_max"] = -1; }), "a_max");
+  EXPECT_EQ(with([](Json& d) { d["v_min"] = 7.0; }), "v_min");  // ≥ v_max
   EXPECT_EQ(with([](Json& d) { d["r_avoid"] = 1.0; }), "r_avoid");  // ≤ r_safe
   // Times, ids, UAV count, positions.
   EXPECT_EQ(with([](Json& d) { d["uavs"][2]["waypoints"][0]["time"] = 0.0; }), "uavs[2].waypoints[0].time");

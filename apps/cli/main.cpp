@@ -298,14 +298,30 @@ int cmd_paper(const std::string& out_dir, std::uint64_t seed, int count, int fir
     tables += "at 170 m/s, Δ then ∇ formation, lateral separation, return; flown by the 3-DOF aircraft model\n";
     tables += fmt::format("{:<22}{:>16}{:>18}{:>16}{:>15}{:>14}\n", "", "waypoint time", "waypoint passage", "track err max",
                           "min sep", "airspeed");
-    for (const char* name : {"itaug", "drho"}) {
+    // tau-MAQL at the mission's scale: a model trained on fixed-wing preset cases.
+    std::vector<Scenario> fw_cases;
+    for (int c = 0; c < 5; ++c) fw_cases.push_back(*generate_case(fixedwing_preset(), seed, c));
+    TrainOptions fw_train;
+    fw_train.seed = seed;
+    fw_train.episodes = episodes;
+    fw_train.maql.position_scale = fixedwing_preset().size;
+    MaqlModel fw_model = train_maql(fw_cases, fw_train).model;
+    write_file_atomic((fs::path(out_dir) / "fixedwing-model.json").string(), model_to_json(fw_model));
+    for (const char* name : {"itaug", "drho", "maql"}) {
       std::unique_ptr<Planner> planner;
-      if (std::string(name) == "itaug") planner = std::make_unique<ItaugPlanner>();
-      else planner = std::make_unique<DrhoPlanner>();
-      const SimulationResult planned = simulate(mission, *planner, SimulationConfig{});
+      SimulationConfig sim;
+      if (std::string(name) == "itaug") {
+        planner = std::make_unique<ItaugPlanner>();
+      } else if (std::string(name) == "drho") {
+        planner = std::make_unique<DrhoPlanner>();
+      } else {
+        planner = std::make_unique<MaqlPlanner>(fw_model);
+        sim = maql_simulation_config(sim, fw_model.config);
+      }
+      const SimulationResult planned = simulate(mission, *planner, sim);
       const PlanData pd = plan_data(mission, planned, name);
       write_file_atomic((fs::path(out_dir) / (std::string("fixedwing-") + name + ".plan.json")).string(),
-                        plan_to_json(mission, name, SimulationConfig{}, planned));
+                        plan_to_json(mission, name, sim, planned));
       TrackOptions to;
       to.vehicle = Vehicle::kFixedWing;
       const TrackResult flown = track_plan(pd, to);
@@ -314,7 +330,8 @@ int cmd_paper(const std::string& out_dir, std::uint64_t seed, int count, int fir
       double passage = 0.0;
       for (const TrackedUav& u : flown.uavs) passage = std::max(passage, u.waypoint_position_error_max);
       tables += fmt::format("{:<22}{:>14.3f} s{:>16.2f} m{:>14.2f} m{:>13.1f} m{:>7.0f}-{:.0f} m/s\n",
-                            std::string(name) == "itaug" ? "itaug k = 0.3" : "I-tau-GDRHO", flown.metrics.arrival_time_error,
+                            std::string(name) == "itaug" ? "itaug k = 0.3" : std::string(name) == "drho" ? "I-tau-GDRHO" : "tau-MAQL (fw model)",
+                            flown.metrics.arrival_time_error,
                             passage, flown.metrics.tracking_error_max, flown.metrics.min_separation,
                             flown.fixedwing_airspeed_min, flown.fixedwing_airspeed_max);
     }

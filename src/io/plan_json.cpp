@@ -22,6 +22,7 @@ std::string plan_to_json(const Scenario& sc, std::string_view planner, const Sim
   doc["r_safe"] = sc.r_safe;
   doc["v_max"] = sc.v_max;
   if (sc.a_max) doc["a_max"] = *sc.a_max;
+  if (sc.v_min) doc["v_min"] = *sc.v_min;
   Json obstacles = Json::array();
   for (const Sphere& o : sc.obstacles) obstacles.push_back({{"center", io::to_json(o.center)}, {"radius", o.radius}});
   doc["obstacles"] = std::move(obstacles);
@@ -79,6 +80,8 @@ std::string plan_to_json(const Scenario& sc, std::string_view planner, const Sim
                     {"arrival_velocity_error_max", pm.arrival_velocity_error_max},
                     {"acceleration_max", pm.acceleration_max},
                     {"accel_limit_exceeded", pm.accel_limit_exceeded},
+                    {"speed_min", io::distance_or_null(pm.speed_min)},
+                    {"speed_floor_violated", pm.speed_floor_violated},
                     {"decision_time_mean_s", pm.decision_time_mean_s},
                     {"decisions", pm.decisions},
                     {"fallbacks", pm.fallbacks},

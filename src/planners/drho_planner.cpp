@@ -18,6 +18,7 @@ struct Prediction {
   double separation = 1e300;  // min distance to the neighbours' broadcast plans
   double clearance = 1e300;   // min surface distance to the sensed obstacles
   double speed_max = 0.0;
+  double speed_min = 1e300;
   double acceleration_max = 0.0;
 };
 
@@ -78,6 +79,7 @@ BoxSolution DrhoPlanner::solve(const SimulationView& view, std::size_t i,
       if (g > 0) length += 0.5 * dt * (speed + previous_speed);
       previous_speed = speed;
       vmax2 = std::max(vmax2, speed * speed);
+      cached.speed_min = std::min(cached.speed_min, speed);
       amax2 = std::max(amax2, s.acceleration.squaredNorm());
     }
     double proximity = 0.0;
@@ -118,6 +120,10 @@ BoxSolution DrhoPlanner::solve(const SimulationView& view, std::size_t i,
     if (!neighbours.empty()) problem.constraints.push_back([&](const Point3& x) { return needed - predict(x).separation; });
     if (!obstacles.empty()) problem.constraints.push_back([&](const Point3& x) { return needed - predict(x).clearance; });
     problem.constraints.push_back([&](const Point3& x) { return predict(x).speed_max - sc.v_max; });
+    if (sc.v_min) {
+      const double v_min = *sc.v_min;
+      problem.constraints.push_back([&, v_min](const Point3& x) { return v_min - predict(x).speed_min; });
+    }
     if (sc.a_max) {
       const double a_max = *sc.a_max;
       problem.constraints.push_back([&, a_max](const Point3& x) { return predict(x).acceleration_max - a_max; });

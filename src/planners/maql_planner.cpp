@@ -79,6 +79,12 @@ bool MaqlPlanner::plan_is_safe(const SimulationView& view, std::size_t i, const 
   const ItaugTrajectory plan(uav.state, uav.goal, Vec3(to_k(u[0]), to_k(u[1]), to_k(u[2])), view.config->guard);
   if (!plan.speed_within(sc.v_max)) return false;
   if (sc.a_max && plan.acceleration_max() > *sc.a_max) return false;
+  if (sc.v_min) {
+    constexpr int kSpeedSamples = 40;
+    for (int g = 0; g <= kSpeedSamples; ++g) {
+      if (plan.velocity(plan.start_time() + plan.duration() * g / kSpeedSamples).norm() < *sc.v_min) return false;
+    }
+  }
   constexpr int kSamples = 20;  // segments of the plan, checked in continuous time
   const double needed = sc.r_safe + model_.config.shield_margin;
   bool sensed = false;
@@ -95,7 +101,7 @@ bool MaqlPlanner::plan_is_safe(const SimulationView& view, std::size_t i, const 
   return true;
 }
 
-std::size_t MaqlPlanner::shielded_wire(const SimulationView& view, std::size_t i, std::size_t first) const {
+std::size_t MaqlPlanner::shielded_wire(const SimulationView& view, std::size_t i, std::size_t first) {
   if (plan_is_safe(view, i, wires_.u[first])) return first;
   std::vector<std::size_t> order(wires_.pi.size());
   for (std::size_t w = 0; w < order.size(); ++w) order[w] = w;
@@ -105,7 +111,25 @@ std::size_t MaqlPlanner::shielded_wire(const SimulationView& view, std::size_t i
   for (const std::size_t w : order) {
     if (w != first && plan_is_safe(view, i, wires_.u[w])) return w;
   }
-  return first;  // no wire is safe: keep the policy's choice (the repulsion still acts)
+  // No wire is safe: search the action box (a 3×3×3 grid, nearest to the policy's choice first)
+  // and move the chosen wire there; if nothing is safe, keep the policy's choice.
+  std::vector<Vec3> grid;
+  for (int a = -1; a <= 1; ++a) {
+    for (int b = -1; b <= 1; ++b) {
+      for (int c = -1; c <= 1; ++c) grid.emplace_back(a, b, c);
+    }
+  }
+  const Vec3 chosen = wires_.u[first];
+  std::stable_sort(grid.begin(), grid.end(), [&](const Vec3& p, const Vec3& q) {
+    return (p - chosen).squaredNorm() < (q - chosen).squaredNorm();
+  });
+  for (const Vec3& u : grid) {
+    if (plan_is_safe(view, i, u)) {
+      wires_.u[first] = u;
+      return first;
+    }
+  }
+  return first;
 }
 
 void MaqlPlanner::decide(const SimulationView& view, std::span<const std::size_t> deciding,

@@ -83,6 +83,11 @@ GeneratorConfig fixedwing_preset() {
   c.average_speed_min = 140.0;
   c.average_speed_max = 190.0;
   c.a_max = 10.0;
+  c.v_min = 120.0;
+  // Admit a case when the middle of the action box flies within v_max (the whole box at k = 0.05
+  // is far too aggressive for 150 s legs at 150–190 m/s; the tau-MAQL shield guards the rest).
+  c.k_min = 0.2;
+  c.k_max = 0.45;
   return c;
 }
 
@@ -161,6 +166,7 @@ std::optional<Scenario> generate_case(const GeneratorConfig& cfg, std::uint64_t 
     }
     if (!flyable) continue;
     sc.a_max = cfg.a_max;
+    sc.v_min = cfg.v_min;
     if (!speed_feasible_for_action_box(sc, cfg.k_min, cfg.k_max)) continue;
     if (!validate(sc).empty()) continue;
     return sc;

@@ -42,6 +42,12 @@ std::vector<ScenarioProblem> validate(const Scenario& sc) {
     bad("r_avoid", "must be greater than r_safe (" + fmt_num(sc.r_safe) + ")");
   }
   if (sc.a_max) positive("a_max", *sc.a_max);
+  if (sc.v_min) {
+    positive("v_min", *sc.v_min);
+    if (std::isfinite(*sc.v_min) && std::isfinite(sc.v_max) && *sc.v_min >= sc.v_max) {
+      bad("v_min", "must be below v_max (" + fmt_num(sc.v_max) + ")");
+    }
+  }
 
   for (std::size_t o = 0; o < sc.obstacles.size(); ++o) {
     const std::string p = "obstacles[" + std::to_string(o) + "]";

@@ -321,6 +321,7 @@ SimulationResult simulate(const Scenario& sc, DecisionPolicy& policy, const Simu
       rt[i].step_cost += w.speed * (vmax_new * vmax_new - mt.terms.speed_max * mt.terms.speed_max);
       mt.terms.speed_max = vmax_new;
       mt.acceleration_max = std::max({mt.acceleration_max, s0.acceleration.norm(), s1.acceleration.norm()});
+      mt.speed_min = std::min({mt.speed_min, s0.velocity.norm(), s1.velocity.norm()});
       for (std::size_t o = 0; o < sc.obstacles.size(); ++o) {
         const double c = min_clearance_segment(s0.position, s1.position, sc.obstacles[o]);
         mt.min_obstacle_clearance = std::min(mt.min_obstacle_clearance, c);
@@ -398,6 +399,8 @@ SimulationResult simulate(const Scenario& sc, DecisionPolicy& policy, const Simu
     pm.obstacle_conflicts += mt.terms.obstacle_conflicts;
     pm.speed_limit_exceeded = pm.speed_limit_exceeded || mt.speed_max > sc.v_max * (1.0 + 1e-9);
     pm.acceleration_max = std::max(pm.acceleration_max, mt.acceleration_max);
+    pm.speed_min = std::min(pm.speed_min, mt.speed_min);
+    pm.speed_floor_violated = pm.speed_floor_violated || (sc.v_min && mt.speed_min < *sc.v_min * (1.0 - 1e-9));
     pm.accel_limit_exceeded = pm.accel_limit_exceeded || (sc.a_max && mt.acceleration_max > *sc.a_max * (1.0 + 1e-9));
     pm.arrival_position_error_max = std::max(pm.arrival_position_error_max, mt.arrival_position_error);
     pm.arrival_velocity_error_max = std::max(pm.arrival_velocity_error_max, mt.arrival_velocity_error);

@@ -39,8 +39,9 @@ struct MaqlConfig {
   /// the optimal policy unchanged and removes the large state-dependent part of Q, so the network
   /// learns the effect of the action rather than how far the UAV still has to go.
   bool distance_shaping = true;
-  /// Test-time safety shield: when the chosen wire's open-loop plan breaks v_max (or a_max) or comes within
-  /// R_safe + shield_margin of a sensed obstacle (within R_avoid), the next wire by π is tried.
+  /// Test-time safety shield: when the chosen wire's open-loop plan breaks v_max (or a_max, v_min) or comes within
+  /// R_safe + shield_margin of a sensed obstacle (within R_avoid), the next wire by π is tried,
+  /// then a 3×3×3 grid of the action box, nearest first.
   bool shield = true;
   double shield_margin = 0.5;  ///< m
 };
@@ -87,7 +88,7 @@ class MaqlPlanner final : public Planner {
   [[nodiscard]] double to_u(double k) const;
   [[nodiscard]] double potential(const SimulationView& view, std::size_t uav) const;
   [[nodiscard]] bool plan_is_safe(const SimulationView& view, std::size_t uav, const Vec3& u) const;
-  [[nodiscard]] std::size_t shielded_wire(const SimulationView& view, std::size_t uav, std::size_t first) const;
+  [[nodiscard]] std::size_t shielded_wire(const SimulationView& view, std::size_t uav, std::size_t first);
 
   MaqlModel& model_;
   Rng* rng_ = nullptr;

@@ -35,6 +35,7 @@ struct GeneratorConfig {
   double average_speed_min = 0.0;  ///< m/s, a case is kept only if every UAV's ‖Δp‖/T is in
   double average_speed_max = 1e300;///< [min, max] (keeps fixed-wing cases flyable above stall)
   std::optional<double> a_max;     ///< m/s², written into the scenario when set
+  std::optional<double> v_min;     ///< m/s, written into the scenario when set
   double k_min = 0.05;             ///< action box checked for speed feasibility
   double k_max = 0.45;
   int max_attempts = 100000;

@@ -36,6 +36,7 @@ struct Scenario {
   double r_avoid = 15.0;   ///< m, sensing range of the repulsion (Eq. 8)
   double r_comm = 20.0;    ///< m, communication range R_c (Eq. 2)
   std::optional<double> a_max;  ///< m/s², acceleration limit; none when absent
+  std::optional<double> v_min;  ///< m/s, speed floor (a fixed-wing's stall margin); none when absent
   std::vector<Sphere> obstacles;
   std::vector<UavSpec> uavs;
 };

@@ -98,6 +98,7 @@ struct UavMetrics {
   CostTerms terms;
   double length = 0.0;
   double speed_max = 0.0;
+  double speed_min = 1e300;               ///< m/s, lowest sampled speed
   double acceleration_max = 0.0;
   double min_separation = 1e300;          ///< continuous-time minimum to any other UAV
   double min_obstacle_clearance = 1e300;  ///< continuous-time minimum surface distance
@@ -121,6 +122,8 @@ struct PlanMetrics {
   bool speed_limit_exceeded = false;
   double acceleration_max = 0.0;      ///< m/s², over every UAV's samples
   bool accel_limit_exceeded = false;  ///< acceleration_max > the scenario's a_max (if any)
+  double speed_min = 1e300;           ///< m/s, lowest sampled speed of any UAV
+  bool speed_floor_violated = false;  ///< speed_min < the scenario's v_min (if any)
   double arrival_position_error_max = 0.0;
   double arrival_velocity_error_max = 0.0;
   double decision_time_mean_s = 0.0;
