@@ -138,6 +138,13 @@ int cmd_plan(const std::string& scenario_path, const std::string& planner_name, 
   return 0;
 }
 
+/// The scenarios of `files` from index `from` on.
+std::vector<Scenario> read_cases(const std::vector<std::string>& files, std::size_t from) {
+  std::vector<Scenario> cases;
+  for (std::size_t i = from; i < files.size(); ++i) cases.push_back(read_scenario_file(files[i]));
+  return cases;
+}
+
 /// The scenario files of a folder, sorted by name.
 std::vector<std::string> scenario_files(const std::string& dir) {
   std::error_code ec;
@@ -230,8 +237,7 @@ int cmd_evaluate(const std::string& cases_dir, const std::string& out, const std
   if (static_cast<int>(files.size()) <= skip) {
     throw UsageError(fmt::format("--cases: {} holds {} scenario file(s), nothing after --skip {}", cases_dir, files.size(), skip));
   }
-  std::vector<Scenario> cases;
-  for (std::size_t i = static_cast<std::size_t>(skip); i < files.size(); ++i) cases.push_back(read_scenario_file(files[i]));
+  const std::vector<Scenario> cases = read_cases(files, static_cast<std::size_t>(skip));
   EvaluationOptions options;
   options.planners = split_list(planners);
   MaqlModel model;
@@ -264,8 +270,7 @@ int cmd_paper(const std::string& out_dir, std::uint64_t seed, int count, int fir
   cmd_train(cases_dir, model_path, first, episodes, seed, "", quiet);
   const std::string eval_path = (fs::path(out_dir) / "eval.json").string();
   const std::vector<std::string> files = scenario_files(cases_dir);
-  std::vector<Scenario> cases;
-  for (std::size_t i = static_cast<std::size_t>(first); i < files.size(); ++i) cases.push_back(read_scenario_file(files[i]));
+  const std::vector<Scenario> cases = read_cases(files, static_cast<std::size_t>(first));
   const MaqlModel model = read_model_file(model_path);
   EvaluationOptions options;
   options.planners = {"maql", "drho", "itaug"};

@@ -63,11 +63,11 @@ TrackResult track_plan(const PlanData& plan, const TrackOptions& o) {
     for (std::size_t k = 0; k < u.samples.size(); ++k) {
       m.tracking_error_max = std::max(m.tracking_error_max, (t.states[k].position - u.samples[k].position).norm());
     }
+    const SampledReference flown(t.states);
     for (std::size_t w = 0; w < u.waypoints.size(); ++w) {
       const Waypoint& wp = u.waypoints[w];
       const double previous = w == 0 ? u.samples.front().time : u.waypoints[w - 1].time;
       const double next = w + 1 < u.waypoints.size() ? u.waypoints[w + 1].time : wp.time;
-      const SampledReference flown(t.states);
       m.arrival_position_error = std::max(m.arrival_position_error, (flown.at(wp.time).position - wp.position).norm());
       const double lo = 0.5 * (previous + wp.time), hi = 0.5 * (wp.time + next);
       const double passage = closest_passage(t.states, wp.position, lo, std::max(hi, wp.time));

@@ -5,7 +5,6 @@
 #include <algorithm>
 #include <cmath>
 
-#include "tau4d/dynamics/reference.hpp"
 #include "tau4d/world/conflicts.hpp"
 
 namespace tau4d {
@@ -41,7 +40,6 @@ VerifyReport verify_plan(const PlanData& plan, const VerifyLimits& limits, const
                          u.id, c, ob.center.x(), ob.center.y(), ob.center.z(), limits.r_safe, when));
       }
     }
-    const SampledReference ref(u.samples);
     for (std::size_t w = 0; w < u.waypoints.size(); ++w) {
       const Waypoint& wp = u.waypoints[w];
       const auto it = std::find_if(u.samples.begin(), u.samples.end(),

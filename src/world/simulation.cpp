@@ -67,7 +67,6 @@ std::vector<GridPoint> make_grid(const Scenario& sc, const SimulationConfig& cfg
 
 struct Runtime {
   bool started = false;
-  bool finished = false;
   bool plan_fresh = false;    // the state lies on `plan` (no repulsion acted since it was made)
   bool needs_decision = false;
   bool has_decided = false;   // a decision is open (observe() pending)
@@ -373,7 +372,6 @@ SimulationResult simulate(const Scenario& sc, DecisionPolicy& policy, const Simu
       rt[i].has_decided = false;
       if (++u.leg >= sc.uavs[i].waypoints.size()) {
         u.active = false;
-        rt[i].finished = true;
       } else {
         u.goal = sc.uavs[i].waypoints[u.leg];
         u.leg_start_time = t1;
