@@ -50,6 +50,7 @@ tau4d_module(guidance
 tau4d_module(world
   SOURCES src/world/scenario.cpp src/world/comm_graph.cpp src/world/apf.cpp
           src/world/conflicts.cpp src/world/simulation.cpp src/world/generator.cpp
+          src/world/plan_data.cpp src/world/hermite_segment.cpp src/world/plan_check.cpp
   PUBLIC_DEPS tau4d::core tau4d::guidance)
 
 tau4d_module(learning
@@ -68,7 +69,6 @@ tau4d_module(dynamics
 
 tau4d_module(experiments
   SOURCES src/experiments/training.cpp src/experiments/evaluation.cpp src/experiments/tracking.cpp
-          src/experiments/verification.cpp
   PUBLIC_DEPS tau4d::planners tau4d::dynamics
   PRIVATE_DEPS TBB::tbb fmt::fmt)
 

@@ -93,7 +93,7 @@ TEST_F(Cli, BadInputGetsExitTwoNamingTheFieldAndWritesNothing) {
   cases.push_back({"range", edited([](Json& d) { d["r_comm"] = 0; }), "r_comm"});
   cases.push_back({"avoid", edited([](Json& d) { d["r_avoid"] = 0.5; }), "r_avoid"});
   cases.push_back({"times", edited([](Json& d) { d["uavs"][2]["waypoints"][0]["time"] = -1; }),
-                   "uavs[2].waypoints[0].time: must be greater than start.time (0)"});
+                   "uavs[2].waypoints[0].time: must be at least 0.1 s after start.time (0)"});
   cases.push_back({"dup", edited([](Json& d) { d["uavs"][1]["id"] = d["uavs"][0]["id"]; }), "uavs[1].id"});
   cases.push_back({"none", edited([](Json& d) { d["uavs"] = Json::array(); }), "uavs"});
   cases.push_back({"outside", edited([](Json& d) { d["uavs"][0]["start"]["position"][0] = 99; }), "uavs[0].start.position"});
@@ -158,7 +158,8 @@ TEST_F(Cli, LoneUavPlanMatchesTheClosedForm) {
       goal.velocity[a] = uniform(rng, -1, 1);
     }
     const Vec3 k(uniform(rng, 0.1, 0.45), uniform(rng, 0.1, 0.45), uniform(rng, 0.1, 0.45));
-    Json doc = {{"format", "tau4d.scenario/1"}, {"space", {{"min", {0, 0, 0}}, {"max", {25, 25, 25}}}},
+    // A space well beyond the endpoints: the closed form may overshoot them, and `plan` checks it.
+    Json doc = {{"format", "tau4d.scenario/1"}, {"space", {{"min", {-100, -100, -100}}, {"max", {125, 125, 125}}}},
                 {"v_max", 100.0}, {"r_safe", 1.0}, {"r_avoid", 15.0}, {"r_comm", 20.0},
                 {"uavs", Json::array({{{"id", "solo"},
                                         {"start", {{"time", start.time},
@@ -304,7 +305,7 @@ TEST_F(Cli, VerifyAcceptsPlannerPlansAndRejectsABrokenOne) {
   const RunResult broken = run("verify --plan " + path("broken.json").string() + " --scenario " + sc);
   EXPECT_EQ(broken.code, 3);
   EXPECT_NE(broken.err.find("uav1 and uav2: separation"), std::string::npos) << broken.err;
-  EXPECT_NE(broken.err.find("uav2: misses waypoints[0]"), std::string::npos) << broken.err;
+  EXPECT_NE(broken.err.find("uav2: arrival: waypoints[0].position"), std::string::npos) << broken.err;
   // A plan in the format but written elsewhere, without tau4d's extra fields.
   Json foreign = Json::parse(slurp(plan));
   for (auto& u : foreign["uavs"]) {

@@ -3,6 +3,7 @@
 #include <CLI/CLI.hpp>
 #include <fmt/core.h>
 
+#include <cmath>
 #include <cstdio>
 #include <exception>
 #include <filesystem>
@@ -20,7 +21,8 @@
 #include "tau4d/io/plan_io.hpp"
 #include "tau4d/io/eval_io.hpp"
 #include "tau4d/io/report_io.hpp"
-#include "tau4d/experiments/verification.hpp"
+#include "tau4d/world/plan_check.hpp"
+#include "tau4d/world/plan_data.hpp"
 #include "tau4d/io/track_io.hpp"
 #include "tau4d/io/model_io.hpp"
 #include "tau4d/experiments/evaluation.hpp"
@@ -102,6 +104,33 @@ int cmd_validate(const std::vector<std::string>& files) {
   return 0;
 }
 
+/// The resource bound of one plan, checked before anything is allocated (exit 2).
+void check_mission_size(const Scenario& sc, const SimulationConfig& sim, const std::string& path) {
+  const MissionSize size = mission_size(sc, sim);
+  if (size.samples > kMaxPlanSamples || size.grid_points > kMaxPlanSamples) {
+    throw UsageError(fmt::format("{}: the mission needs {:.3g} samples at sample_dt {} s ({:.3g} time steps); the "
+                                 "limit is {:.3g}: shorten it, split it, or raise --sample-dt",
+                                 path, size.samples, sim.sample_dt, size.grid_points, kMaxPlanSamples));
+  }
+}
+
+/// One violation as a line: "uav3: v_max: speed 6.52 > limit 6 at t = 3.250 s".
+std::string describe(const Violation& v) {
+  const std::string who = v.other.empty() ? v.uav : v.uav + " and " + v.other;
+  return fmt::format("{}: {}: {} {:.6g} (limit {:.6g}) at t = {:.3f} s", who, to_string(v.kind), v.quantity, v.value,
+                     v.limit, v.time);
+}
+
+/// Prints the first `max_lines` violations on stderr.
+void print_violations(const CheckReport& report, std::size_t max_lines = 20) {
+  for (std::size_t i = 0; i < report.violations.size() && i < max_lines; ++i) {
+    std::fprintf(stderr, "  %s\n", describe(report.violations[i]).c_str());
+  }
+  if (report.violations.size() > max_lines) {
+    std::fprintf(stderr, "  ... and %zu more (all of them in the plan file)\n", report.violations.size() - max_lines);
+  }
+}
+
 int cmd_plan(const std::string& scenario_path, const std::string& planner_name, const std::string& out,
              const std::string& k_text, const std::string& config_path, const std::string& model_path,
              const std::string& format) {
@@ -124,18 +153,22 @@ int cmd_plan(const std::string& scenario_path, const std::string& planner_name, 
   }
   const SimulationConfig simulation =
       planner_name == "maql" ? maql_simulation_config(cfg.simulation, model.config) : cfg.simulation;
+  check_mission_size(sc, simulation, scenario_path);
   const PlanOutcome outcome = plan_scenario(sc, *planner, simulation);
-  if (outcome.status == PlanStatus::kInvalidInput) throw UsageError(scenario_path + ": invalid scenario");
-  write_file_atomic(out, format == "csv" ? plan_to_csv(outcome.result)
-                                         : plan_to_json(sc, planner->name(), simulation, outcome.result));
+  if (outcome.verdict.status == PlanStatus::kInvalidInput) throw UsageError(scenario_path + ": invalid scenario");
+  if (format == "csv") write_file_atomic(out, plan_to_csv(outcome.result));
+  else write_plan_json(out, sc, planner->name(), simulation, outcome.result, outcome.verdict);
   const PlanMetrics& m = outcome.result.metrics;
-  std::fprintf(stderr,
-               "wrote %s: cost_mean %.3f, min separation %.3f m, UAV conflicts %d, obstacle "
-               "conflicts %d, arrival error %.2e m%s\n",
-               out.c_str(), m.cost_mean, m.min_separation >= 1e299 ? 0.0 : m.min_separation,
-               m.uav_conflicts, m.obstacle_conflicts, m.arrival_position_error_max,
-               m.speed_limit_exceeded ? ", SPEED LIMIT EXCEEDED" : "");
-  return 0;
+  const CheckReport& check = outcome.verdict.check;
+  std::fprintf(stderr, "wrote %s: status %s%s%s, cost_mean %.3f, min separation %.3f m, max speed %.3f m/s, max acceleration %.3f m/s², arrival error %.2e m\n",
+               out.c_str(), std::string(to_string(outcome.verdict.status)).c_str(), check.ok() ? "" : " (",
+               check.ok() ? "" : (violation_summary(check) + ")").c_str(), m.cost_mean,
+               std::isfinite(check.min_separation) ? check.min_separation : 0.0, check.speed_max,
+               check.acceleration_max, check.arrival_position_error_max);
+  for (const std::string& w : outcome.verdict.warnings) std::fprintf(stderr, "warning: %s\n", w.c_str());
+  if (check.ok()) return 0;
+  print_violations(check);
+  return 3;
 }
 
 /// The scenarios of `files` from index `from` on.
@@ -326,7 +359,7 @@ int cmd_paper(const std::string& out_dir, std::uint64_t seed, int count, int fir
       const SimulationResult planned = simulate(mission, *planner, sim);
       const PlanData pd = plan_data(mission, planned, name);
       write_file_atomic((fs::path(out_dir) / (std::string("fixedwing-") + name + ".plan.json")).string(),
-                        plan_to_json(mission, name, sim, planned));
+                        plan_to_json(mission, name, sim, planned, judge_plan(mission, planned)));
       TrackOptions to;
       to.vehicle = Vehicle::kFixedWing;
       const TrackResult flown = track_plan(pd, to);
@@ -351,7 +384,8 @@ int cmd_paper(const std::string& out_dir, std::uint64_t seed, int count, int fir
   // the evaluation, and the fixed-wing mission flown.
   const std::string plan_path = (fs::path(out_dir) / (cases.front().name + ".maql.plan.json")).string();
   const SimulationConfig maql_sim = maql_simulation_config(SimulationConfig{}, model.config);
-  write_file_atomic(plan_path, plan_to_json(cases.front(), "maql", maql_sim, result.plans.front()[0]));
+  write_file_atomic(plan_path, plan_to_json(cases.front(), "maql", maql_sim, result.plans.front()[0],
+                                            judge_plan(cases.front(), result.plans.front()[0])));
   const PlanData first_plan = plan_data(cases.front(), result.plans.front()[0], "maql");
   const TrackResult first_flight = track_plan(first_plan, TrackOptions{});
   const std::string track_path = (fs::path(out_dir) / (cases.front().name + ".maql.track.json")).string();
@@ -393,38 +427,38 @@ int cmd_track(const std::string& plan_path, const std::string& vehicle, const st
   return 0;
 }
 
-int cmd_verify(const std::string& plan_path, const std::string& scenario_path, double tolerance) {
-  PlanData plan = read_plan_file(plan_path);
-  VerifyLimits limits;
-  if (!scenario_path.empty()) {
-    const Scenario sc = read_scenario_file(scenario_path);
-    limits = limits_from(sc);
-    for (PlannedUav& u : plan.uavs) {
-      const auto it = std::find_if(sc.uavs.begin(), sc.uavs.end(), [&](const UavSpec& s) { return s.id == u.id; });
-      if (it == sc.uavs.end()) throw UsageError(plan_path + ": UAV '" + u.id + "' is not in " + scenario_path);
-      u.waypoints = it->waypoints;
-    }
-  } else {
-    const PlanLimits embedded = read_plan_limits(plan_path);
-    limits.r_safe = embedded.r_safe;
-    limits.v_max = embedded.v_max;
-    limits.a_max = embedded.a_max;
-    limits.obstacles = plan.obstacles;
-    if (!embedded.complete) {
-      throw UsageError(plan_path + ": the plan does not carry r_safe and v_max; pass --scenario");
-    }
+/// The scenario a plan is checked against: the scenario file, or the facts the plan carries,
+/// validated as a scenario's (exit 2 naming the plan's field).
+Scenario scenario_for_check(const PlanData& plan, const std::string& plan_path, const std::string& scenario_path) {
+  if (!scenario_path.empty()) return read_scenario_file(scenario_path);
+  if (!plan.limits.r_safe || !plan.limits.v_max) {
+    throw UsageError(plan_path + ": the plan does not carry r_safe and v_max; pass --scenario");
   }
-  VerifyOptions options;
-  options.position_tolerance = options.velocity_tolerance = tolerance;
-  const VerifyReport r = verify_plan(plan, limits, options);
-  if (r.failures.empty()) {
-    std::printf("ok %s: min separation %.4f m, min clearance %.4f m, max speed %.4f m/s, max arrival error %.2e m\n",
-                plan_path.c_str(), r.min_separation >= 1e299 ? 0.0 : r.min_separation,
-                r.min_obstacle_clearance >= 1e299 ? 0.0 : r.min_obstacle_clearance, r.speed_max, r.arrival_position_error_max);
+  const Scenario sc = embedded_scenario(plan);
+  const auto problems = validate(sc);
+  if (!problems.empty()) throw InputError(plan_path, problems.front().path, problems.front().message);
+  return sc;
+}
+
+int cmd_verify(const std::string& plan_path, const std::string& scenario_path, double tolerance, const std::string& format) {
+  if (!std::isfinite(tolerance) || tolerance < 0.0) throw UsageError("--tolerance: must be a finite number of at least 0");
+  if (format != "text" && format != "json") throw UsageError("--format: must be text or json, not '" + format + "'");
+  const PlanData plan = read_plan_file(plan_path);
+  const Scenario sc = scenario_for_check(plan, plan_path, scenario_path);
+  CheckOptions options;
+  options.arrival_tolerance = tolerance;
+  const CheckReport r = check_plan(plan, sc, options);
+  if (format == "json") std::printf("%s", violations_to_json(r).c_str());
+  if (r.ok()) {
+    if (format == "text") {
+      std::printf("ok %s: min separation %.4f m, min clearance %.4f m, max speed %.4f m/s, max arrival error %.2e m\n",
+                  plan_path.c_str(), std::isfinite(r.min_separation) ? r.min_separation : 0.0,
+                  std::isfinite(r.min_clearance) ? r.min_clearance : 0.0, r.speed_max, r.arrival_position_error_max);
+    }
     return 0;
   }
-  std::fprintf(stderr, "%s fails %zu check(s):\n", plan_path.c_str(), r.failures.size());
-  for (const std::string& f : r.failures) std::fprintf(stderr, "  %s\n", f.c_str());
+  std::fprintf(stderr, "%s fails %zu check(s): %s\n", plan_path.c_str(), r.violations.size(), violation_summary(r).c_str());
+  if (format == "text") print_violations(r, 1000);
   return 3;
 }
 
@@ -523,7 +557,9 @@ int run(int argc, char** argv) {
   auto* verify = app.add_subcommand("verify", "re-check a plan against its scenario; exit 3 with the failures when it does not hold");
   verify->add_option("--plan", verify_plan_path, "plan file (tau4d.plan/1)")->required();
   verify->add_option("--scenario", verify_scenario, "scenario file (default: the facts the plan carries)");
-  verify->add_option("--tolerance", verify_tolerance, "allowed waypoint miss, m and m/s")->capture_default_str();
+  verify->add_option("--tolerance", verify_tolerance, "allowed start and waypoint miss, m and m/s (finite, >= 0)")->capture_default_str();
+  std::string verify_format = "text";
+  verify->add_option("--format", verify_format, "text, or json: the violation list on stdout")->capture_default_str();
   verify->footer("Example: tau4d verify --plan plan.json --scenario cases/case-005.json");
 
   std::string report_out;
@@ -547,7 +583,7 @@ int run(int argc, char** argv) {
     return cmd_evaluate(eval_cases, eval_out, eval_model, skip, eval_planners, eval_k, eval_config, threads, quiet);
   }
   if (report->parsed()) return cmd_report(report_out, report_inputs);
-  if (verify->parsed()) return cmd_verify(verify_plan_path, verify_scenario, verify_tolerance);
+  if (verify->parsed()) return cmd_verify(verify_plan_path, verify_scenario, verify_tolerance, verify_format);
   if (track->parsed()) return cmd_track(track_plan_path, vehicle, track_out, track_seed, wind, noise);
   if (paper->parsed()) {
     return cmd_paper(paper_out, paper_seed, paper_count, paper_first, paper_episodes, threads, quiet, mission);

@@ -105,16 +105,6 @@ TrackResult track_plan(const PlanData& plan, const TrackOptions& o) {
   return result;
 }
 
-PlanData plan_data(const Scenario& sc, const SimulationResult& r, const std::string& planner) {
-  PlanData plan;
-  plan.scenario = sc.name;
-  plan.planner = planner;
-  plan.r_safe = sc.r_safe;
-  plan.obstacles = sc.obstacles;
-  for (std::size_t i = 0; i < r.uavs.size(); ++i) plan.uavs.push_back({r.uavs[i].id, r.uavs[i].samples, sc.uavs[i].waypoints});
-  return plan;
-}
-
 FleetTrackSummary track_many(const std::vector<PlanData>& plans, const TrackOptions& options, int threads) {
   std::vector<TrackResult> results(plans.size());
   std::unique_ptr<tbb::global_control> limit;

@@ -8,16 +8,17 @@ namespace tau4d {
 using io::Node;
 
 namespace {
-void positive(const Node& n, double& out) {
+/// Every number of a run configuration has a range, so that finite-but-huge values never reach
+/// the simulation (they would overflow to infinities there).
+constexpr double kMaxValue = 1e9;
+void in_range(const Node& n, double& out, double lo, double hi, bool open_low) {
   const double v = n.number();
-  if (v <= 0.0) n.fail("must be greater than 0");
+  if (open_low ? !(v > lo) : !(v >= lo)) n.fail(std::string("must be ") + (open_low ? "greater than " : "at least ") + io::number_text(lo));
+  if (v > hi) n.fail("must be at most " + io::number_text(hi));
   out = v;
 }
-void non_negative(const Node& n, double& out) {
-  const double v = n.number();
-  if (v < 0.0) n.fail("must be at least 0");
-  out = v;
-}
+void positive(const Node& n, double& out) { in_range(n, out, 0.0, kMaxValue, true); }
+void non_negative(const Node& n, double& out) { in_range(n, out, 0.0, kMaxValue, false); }
 }  // namespace
 
 void apply_config_text(std::string_view text, const std::string& file, RunConfig& run) {
@@ -30,8 +31,8 @@ void apply_config_text(std::string_view text, const std::string& file, RunConfig
   if (root.has("format") && root.child("format").string() != kConfigFormat) {
     root.child("format").fail("must be \"" + std::string(kConfigFormat) + "\"");
   }
-  if (root.has("decision_interval")) positive(root.child("decision_interval"), cfg.decision_interval);
-  if (root.has("sample_dt")) positive(root.child("sample_dt"), cfg.sample_dt);
+  if (root.has("decision_interval")) in_range(root.child("decision_interval"), cfg.decision_interval, 1e-3, 1e7, false);
+  if (root.has("sample_dt")) in_range(root.child("sample_dt"), cfg.sample_dt, 1e-3, 10.0, false);
   if (root.has("integration_substeps")) {
     const Node n = root.child("integration_substeps");
     const auto v = n.integer();
@@ -45,13 +46,18 @@ void apply_config_text(std::string_view text, const std::string& file, RunConfig
     else if (mode == "feature") cfg.repulsion = RepulsionMode::kFeatureOnly;
     else n.fail("must be \"acceleration\" or \"feature\"");
   }
-  if (root.has("hold_time")) non_negative(root.child("hold_time"), cfg.hold_time);
-  if (root.has("hold_fraction")) non_negative(root.child("hold_fraction"), cfg.hold_fraction);
+  if (root.has("hold_time")) in_range(root.child("hold_time"), cfg.hold_time, 0.0, 10.0, false);
+  if (root.has("hold_fraction")) in_range(root.child("hold_fraction"), cfg.hold_fraction, 0.0, 0.5, false);
   if (root.has("apf")) {
     const Node apf = root.child("apf");
-    apf.expect_object({"zeta", "epsilon"});
-    if (apf.has("zeta")) non_negative(apf.child("zeta"), cfg.apf.zeta);
-    if (apf.has("epsilon")) positive(apf.child("epsilon"), cfg.apf.epsilon);
+    apf.expect_object({"zeta", "epsilon", "speed_governor"});
+    if (apf.has("zeta")) in_range(apf.child("zeta"), cfg.apf.zeta, 0.0, 1e6, false);
+    if (apf.has("epsilon")) in_range(apf.child("epsilon"), cfg.apf.epsilon, 1e-6, 1e6, false);
+    if (apf.has("speed_governor")) {
+      const Node g = apf.child("speed_governor");
+      if (!g.value().is_boolean()) g.fail("must be true or false");
+      cfg.apf.speed_governor = g.value().get<bool>();
+    }
   }
   if (root.has("cost")) {
     const Node c = root.child("cost");
@@ -60,7 +66,7 @@ void apply_config_text(std::string_view text, const std::string& file, RunConfig
     if (c.has("w_length")) non_negative(c.child("w_length"), cfg.cost.length);
     if (c.has("w_speed")) non_negative(c.child("w_speed"), cfg.cost.speed);
     if (c.has("w_proximity")) non_negative(c.child("w_proximity"), cfg.cost.proximity);
-    if (c.has("eps_proximity")) positive(c.child("eps_proximity"), cfg.cost.proximity_eps);
+    if (c.has("eps_proximity")) in_range(c.child("eps_proximity"), cfg.cost.proximity_eps, 1e-6, kMaxValue, false);
     if (c.has("w_uav_conflict")) non_negative(c.child("w_uav_conflict"), cfg.cost.uav_conflict);
     if (c.has("w_obstacle_conflict")) non_negative(c.child("w_obstacle_conflict"), cfg.cost.obstacle_conflict);
   }

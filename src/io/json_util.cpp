@@ -1,3 +1,4 @@
+#include <cstdio>
 #include "json_util.hpp"
 
 #include <cmath>
@@ -164,6 +165,19 @@ std::string Node::string() const {
 Vec3 Node::vec3() const {
   if (!value_->is_array() || value_->size() != 3) fail("must be an array of 3 numbers");
   return {at(0).number(), at(1).number(), at(2).number()};
+}
+
+std::string number_text(double v) {
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%.12g", v);
+  return buf;
+}
+
+void require_finite(const Json& j, const char* where) {
+  if (j.is_number_float() && !std::isfinite(j.get<double>())) throw NonFiniteError(where);
+  if (j.is_structured()) {
+    for (const Json& child : j) require_finite(child, where);
+  }
 }
 
 Json to_json(const Vec3& v) { return Json::array({v.x(), v.y(), v.z()}); }

@@ -45,10 +45,16 @@ class Node {
   const std::string* file_;
 };
 
+/// A number as messages print it ("%.12g").
+std::string number_text(double v);
+
 /// Writes a Vec3 as a 3-element array.
 Json to_json(const Vec3& v);
 
+/// Throws NonFiniteError naming `where` when `j` holds a NaN or an infinity anywhere.
+void require_finite(const Json& j, const char* where);
+
 /// A continuous minimum that had nothing to measure against (+huge) is written as null.
-inline Json distance_or_null(double d) { return d >= 1e299 ? Json(nullptr) : Json(d); }
+inline Json distance_or_null(double d) { return d >= 1e299 ? Json(nullptr) : Json(d); }  // also +inf
 
 }  // namespace tau4d::io

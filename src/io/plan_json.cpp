@@ -1,6 +1,9 @@
 #include <fmt/core.h>
 
 #include <algorithm>
+#include <optional>
+#include <cmath>
+#include <iterator>
 
 #include "json_util.hpp"
 #include "tau4d/io/files.hpp"
@@ -11,96 +14,228 @@ namespace tau4d {
 using io::Json;
 
 
-std::string plan_to_json(const Scenario& sc, std::string_view planner, const SimulationConfig& cfg,
-                         const SimulationResult& result) {
+namespace {
+
+/// Appends a number that must be finite; `where` names the field for the error.
+void put_number(std::string& out, double v, const char* where) {
+  if (!std::isfinite(v)) throw NonFiniteError(std::string("the plan's ") + where);
+  fmt::format_to(std::back_inserter(out), "{}", v);
+}
+
+void put_vec3(std::string& out, const Vec3& v, const char* where) {
+  out += '[';
+  put_number(out, v.x(), where);
+  out += ',';
+  put_number(out, v.y(), where);
+  out += ',';
+  put_number(out, v.z(), where);
+  out += ']';
+}
+
+/// A JSON value of the small parts of the file, checked for non-finite numbers (nlohmann would
+/// write them as null).
+std::string dump_checked(const Json& j, const char* where) {
+  io::require_finite(j, where);
+  return j.dump();
+}
+
+Json header(const Scenario& sc, std::string_view planner, const SimulationConfig& cfg, const PlanVerdict& verdict) {
   Json doc;
   doc["format"] = kPlanFormat;
   doc["scenario"] = sc.name;
   doc["planner"] = planner;
+  doc["status"] = to_string(verdict.status);
   doc["sample_dt"] = cfg.sample_dt;
   // The scenario facts a checker needs, so that `track` and `verify` can work from the plan alone.
   doc["r_safe"] = sc.r_safe;
   doc["v_max"] = sc.v_max;
   if (sc.a_max) doc["a_max"] = *sc.a_max;
   if (sc.v_min) doc["v_min"] = *sc.v_min;
+  if (sc.j_max) doc["j_max"] = *sc.j_max;
+  doc["space"] = {{"min", io::to_json(sc.space.min)}, {"max", io::to_json(sc.space.max)}};
   Json obstacles = Json::array();
   for (const Sphere& o : sc.obstacles) obstacles.push_back({{"center", io::to_json(o.center)}, {"radius", o.radius}});
   doc["obstacles"] = std::move(obstacles);
-  Json uavs = Json::array();
+  return doc;
+}
+
+Json uav_facts(const UavSpec& spec, const UavResult& u) {
+  Json waypoints = Json::array();
+  for (const Waypoint& w : spec.waypoints) {
+    waypoints.push_back({{"time", w.time}, {"position", io::to_json(w.position)}, {"velocity", io::to_json(w.velocity)}});
+  }
+  Json decisions = Json::array();
+  for (const DecisionRecord& d : u.decisions) {
+    Json rec = {{"time", d.time}, {"k", io::to_json(d.k)}, {"group_size", d.group_size},
+                {"decision_time_s", d.decision_time_s}};
+    if (d.evaluations > 0) {
+      rec["evaluations"] = d.evaluations;
+      rec["constraint_violation"] = d.constraint_violation;
+      rec["feasible"] = d.feasible;
+      rec["stop_reason"] = d.stop_reason;
+    }
+    decisions.push_back(std::move(rec));
+  }
+  const UavMetrics& m = u.metrics;
+  Json metrics = {{"cost", m.cost},
+                  {"length", m.length},
+                  {"speed_max", m.speed_max},
+                  {"acceleration_max", m.acceleration_max},
+                  {"min_separation", io::distance_or_null(m.min_separation)},
+                  {"min_obstacle_clearance", io::distance_or_null(m.min_obstacle_clearance)},
+                  {"arrival_position_error", m.arrival_position_error},
+                  {"arrival_velocity_error", m.arrival_velocity_error},
+                  {"cost_terms", {{"length", m.terms.length}, {"speed_max", m.terms.speed_max},
+                                  {"proximity", m.terms.proximity},
+                                  {"uav_conflicts", m.terms.uav_conflicts},
+                                  {"obstacle_conflicts", m.terms.obstacle_conflicts}}}};
+  Json start = {{"time", spec.start.time}, {"position", io::to_json(spec.start.position)},
+                {"velocity", io::to_json(spec.start.velocity)}};
+  return {{"start", start}, {"waypoints", waypoints}, {"decisions", decisions}, {"metrics", metrics}};
+}
+
+Json plan_metrics(const PlanMetrics& pm) {
+  return {{"cost_mean", pm.cost_mean},
+          {"min_separation", io::distance_or_null(pm.min_separation)},
+          {"min_obstacle_clearance", io::distance_or_null(pm.min_obstacle_clearance)},
+          {"uav_conflicts", pm.uav_conflicts},
+          {"obstacle_conflicts", pm.obstacle_conflicts},
+          {"speed_limit_exceeded", pm.speed_limit_exceeded},
+          {"arrival_position_error_max", pm.arrival_position_error_max},
+          {"arrival_velocity_error_max", pm.arrival_velocity_error_max},
+          {"acceleration_max", pm.acceleration_max},
+          {"accel_limit_exceeded", pm.accel_limit_exceeded},
+          {"speed_min", io::distance_or_null(pm.speed_min)},
+          {"speed_floor_violated", pm.speed_floor_violated},
+          {"decision_time_mean_s", pm.decision_time_mean_s},
+          {"decisions", pm.decisions},
+          {"fallbacks", pm.fallbacks},
+          {"infeasible_decisions", pm.infeasible_decisions}};
+}
+
+Json config_json(const SimulationConfig& cfg) {
+  return {{"decision_interval", cfg.decision_interval},
+          {"sample_dt", cfg.sample_dt},
+          {"integration_substeps", cfg.integration_substeps},
+          {"repulsion", cfg.repulsion == RepulsionMode::kAcceleration ? "acceleration" : "feature"},
+          {"apf", {{"zeta", cfg.apf.zeta}, {"epsilon", cfg.apf.epsilon}, {"speed_governor", cfg.apf.speed_governor}}},
+          {"cost", {{"w_length", cfg.cost.length}, {"w_speed", cfg.cost.speed},
+                    {"w_proximity", cfg.cost.proximity}, {"eps_proximity", cfg.cost.proximity_eps},
+                    {"w_uav_conflict", cfg.cost.uav_conflict},
+                    {"w_obstacle_conflict", cfg.cost.obstacle_conflict}}}};
+}
+
+Json violations_json(const CheckReport& report) {
+  Json list = Json::array();
+  for (const Violation& v : report.violations) {
+    Json j = {{"uav", v.uav}, {"time", v.time}, {"kind", to_string(v.kind)}, {"limit", v.limit}, {"value", v.value},
+              {"quantity", v.quantity}};
+    if (!v.other.empty()) j["other"] = v.other;
+    list.push_back(std::move(j));
+  }
+  return list;
+}
+
+/// Streams the plan into `sink` in pieces of about a megabyte.
+template <class Sink>
+void emit_plan(Sink&& sink, const Scenario& sc, std::string_view planner, const SimulationConfig& cfg,
+               const SimulationResult& result, const PlanVerdict& verdict) {
+  std::string out = dump_checked(header(sc, planner, cfg, verdict), "header");
+  out.pop_back();  // reopen the object
+  out += ",\n\"uavs\":[";
   for (std::size_t ui = 0; ui < result.uavs.size(); ++ui) {
     const UavResult& u = result.uavs[ui];
-    Json t = Json::array(), p = Json::array(), v = Json::array(), a = Json::array();
-    for (const KinematicState& s : u.samples) {
-      t.push_back(s.time);
-      p.push_back(io::to_json(s.position));
-      v.push_back(io::to_json(s.velocity));
-      a.push_back(io::to_json(s.acceleration));
-    }
-    Json decisions = Json::array();
-    for (const DecisionRecord& d : u.decisions) {
-      Json rec = {{"time", d.time}, {"k", io::to_json(d.k)}, {"group_size", d.group_size},
-                  {"decision_time_s", d.decision_time_s}};
-      if (d.evaluations > 0) {
-        rec["evaluations"] = d.evaluations;
-        rec["constraint_violation"] = d.constraint_violation;
-        rec["feasible"] = d.feasible;
-        rec["stop_reason"] = d.stop_reason;
+    out += ui == 0 ? "\n{\"id\":" : ",\n{\"id\":";
+    out += Json(u.id).dump();
+    const std::pair<const char*, int> fields[] = {{"t", 0}, {"position", 1}, {"velocity", 2}, {"acceleration", 3}};
+    for (const auto& [name, which] : fields) {
+      fmt::format_to(std::back_inserter(out), ",\n \"{}\":[", name);
+      for (std::size_t k = 0; k < u.samples.size(); ++k) {
+        if (k > 0) out += ',';
+        const KinematicState& s = u.samples[k];
+        if (which == 0) put_number(out, s.time, "sample times");
+        else if (which == 1) put_vec3(out, s.position, "positions");
+        else if (which == 2) put_vec3(out, s.velocity, "velocities");
+        else put_vec3(out, s.acceleration, "accelerations");
+        if (out.size() > (1u << 20)) {
+          sink(out);
+          out.clear();
+        }
       }
-      decisions.push_back(std::move(rec));
+      out += ']';
     }
-    const UavMetrics& m = u.metrics;
-    Json metrics = {{"cost", m.cost},
-                    {"length", m.length},
-                    {"speed_max", m.speed_max},
-                    {"acceleration_max", m.acceleration_max},
-                    {"min_separation", io::distance_or_null(m.min_separation)},
-                    {"min_obstacle_clearance", io::distance_or_null(m.min_obstacle_clearance)},
-                    {"arrival_position_error", m.arrival_position_error},
-                    {"arrival_velocity_error", m.arrival_velocity_error},
-                    {"cost_terms", {{"length", m.terms.length}, {"speed_max", m.terms.speed_max},
-                                    {"proximity", m.terms.proximity},
-                                    {"uav_conflicts", m.terms.uav_conflicts},
-                                    {"obstacle_conflicts", m.terms.obstacle_conflicts}}}};
-    Json waypoints = Json::array();
-    for (const Waypoint& w : sc.uavs[ui].waypoints) {
-      waypoints.push_back({{"time", w.time}, {"position", io::to_json(w.position)}, {"velocity", io::to_json(w.velocity)}});
-    }
-    uavs.push_back({{"id", u.id}, {"t", t}, {"position", p}, {"velocity", v}, {"acceleration", a},
-                    {"waypoints", waypoints}, {"decisions", decisions}, {"metrics", metrics}});
+    std::string facts = dump_checked(uav_facts(sc.uavs[ui], u), "per-UAV metrics");
+    facts.front() = ',';
+    out += "\n ";
+    out += facts;
   }
-  doc["uavs"] = uavs;
-  const PlanMetrics& pm = result.metrics;
-  doc["metrics"] = {{"cost_mean", pm.cost_mean},
-                    {"min_separation", io::distance_or_null(pm.min_separation)},
-                    {"min_obstacle_clearance", io::distance_or_null(pm.min_obstacle_clearance)},
-                    {"uav_conflicts", pm.uav_conflicts},
-                    {"obstacle_conflicts", pm.obstacle_conflicts},
-                    {"speed_limit_exceeded", pm.speed_limit_exceeded},
-                    {"arrival_position_error_max", pm.arrival_position_error_max},
-                    {"arrival_velocity_error_max", pm.arrival_velocity_error_max},
-                    {"acceleration_max", pm.acceleration_max},
-                    {"accel_limit_exceeded", pm.accel_limit_exceeded},
-                    {"speed_min", io::distance_or_null(pm.speed_min)},
-                    {"speed_floor_violated", pm.speed_floor_violated},
-                    {"decision_time_mean_s", pm.decision_time_mean_s},
-                    {"decisions", pm.decisions},
-                    {"fallbacks", pm.fallbacks},
-                    {"infeasible_decisions", pm.infeasible_decisions}};
-  doc["config"] = {{"decision_interval", cfg.decision_interval},
-                   {"sample_dt", cfg.sample_dt},
-                   {"integration_substeps", cfg.integration_substeps},
-                   {"repulsion", cfg.repulsion == RepulsionMode::kAcceleration ? "acceleration" : "feature"},
-                   {"apf", {{"zeta", cfg.apf.zeta}, {"epsilon", cfg.apf.epsilon}}},
-                   {"cost", {{"w_length", cfg.cost.length}, {"w_speed", cfg.cost.speed},
-                             {"w_proximity", cfg.cost.proximity}, {"eps_proximity", cfg.cost.proximity_eps},
-                             {"w_uav_conflict", cfg.cost.uav_conflict},
-                             {"w_obstacle_conflict", cfg.cost.obstacle_conflict}}}};
-  return doc.dump(1) + "\n";
+  out += "\n],\n\"metrics\":" + dump_checked(plan_metrics(result.metrics), "metrics");
+  out += ",\n\"config\":" + dump_checked(config_json(cfg), "config");
+  out += ",\n\"violations\":" + dump_checked(violations_json(verdict.check), "violations");
+  out += ",\n\"warnings\":" + Json(verdict.warnings).dump() + "\n}\n";
+  sink(out);
 }
+
+}  // namespace
+
+std::string plan_to_json(const Scenario& sc, std::string_view planner, const SimulationConfig& cfg,
+                         const SimulationResult& result, const PlanVerdict& verdict) {
+  std::string text;
+  emit_plan([&](const std::string& piece) { text += piece; }, sc, planner, cfg, result, verdict);
+  return text;
+}
+
+void write_plan_json(const std::string& path, const Scenario& sc, std::string_view planner,
+                     const SimulationConfig& cfg, const SimulationResult& result, const PlanVerdict& verdict) {
+  AtomicFileWriter file(path);
+  emit_plan([&](const std::string& piece) { file.write(piece); }, sc, planner, cfg, result, verdict);
+  file.commit();
+}
+
+std::string violations_to_json(const CheckReport& report) { return dump_checked(violations_json(report), "violations") + "\n"; }
 
 }  // namespace tau4d
 
 namespace tau4d {
+
+namespace {
+
+std::optional<double> optional_number(const io::Node& root, const char* key) {
+  if (!root.has(key)) return std::nullopt;
+  return root.child(key).number();
+}
+
+/// The track arrays of one UAV: t, position, velocity and optionally acceleration, equal lengths.
+void read_samples(const io::Node& u, PlannedUav& pu) {
+  const io::Node t = u.child("t"), p = u.child("position"), v = u.child("velocity");
+  t.expect_array();
+  p.expect_array();
+  v.expect_array();
+  const std::string count = std::to_string(t.size());
+  if (p.size() != t.size()) p.fail("must have as many entries as t (" + count + ")");
+  if (v.size() != t.size()) v.fail("must have as many entries as t (" + count + ")");
+  pu.has_acceleration = u.has("acceleration");
+  if (pu.has_acceleration) {
+    const io::Node a = u.child("acceleration");
+    a.expect_array();
+    if (a.size() != t.size()) a.fail("must have as many entries as t (" + count + ")");
+  }
+  pu.samples.reserve(t.size());
+  for (std::size_t k = 0; k < t.size(); ++k) {
+    KinematicState s;
+    s.time = t.at(k).number();
+    s.position = p.at(k).vec3();
+    s.velocity = v.at(k).vec3();
+    if (pu.has_acceleration) s.acceleration = u.child("acceleration").at(k).vec3();
+    pu.samples.push_back(s);
+  }
+}
+
+Waypoint read_state(const io::Node& n) {
+  return {n.child("time").number(), n.child("position").vec3(), n.child("velocity").vec3()};
+}
+
+}  // namespace
 
 PlanData parse_plan(std::string_view text, const std::string& file) {
   const Json doc = io::parse_json(text, file);
@@ -112,7 +247,16 @@ PlanData parse_plan(std::string_view text, const std::string& file) {
   if (root.has("scenario")) plan.scenario = root.child("scenario").string();
   if (root.has("planner")) plan.planner = root.child("planner").string();
   if (root.has("sample_dt")) plan.sample_dt = root.child("sample_dt").number();
-  if (root.has("r_safe")) plan.r_safe = root.child("r_safe").number();
+  plan.limits.r_safe = optional_number(root, "r_safe");
+  plan.limits.v_max = optional_number(root, "v_max");
+  plan.limits.a_max = optional_number(root, "a_max");
+  plan.limits.v_min = optional_number(root, "v_min");
+  plan.limits.j_max = optional_number(root, "j_max");
+  if (plan.limits.r_safe) plan.r_safe = *plan.limits.r_safe;
+  if (root.has("space")) {
+    const io::Node space = root.child("space");
+    plan.limits.space = Box{space.child("min").vec3(), space.child("max").vec3()};
+  }
   if (root.has("obstacles")) {
     const io::Node obs = root.child("obstacles");
     obs.expect_array();
@@ -122,39 +266,19 @@ PlanData parse_plan(std::string_view text, const std::string& file) {
   }
   const io::Node uavs = root.child("uavs");
   uavs.expect_array();
-  if (uavs.size() == 0) uavs.fail("must list at least one UAV");
   for (std::size_t i = 0; i < uavs.size(); ++i) {
     const io::Node u = uavs.at(i);
     PlannedUav pu;
     pu.id = u.child("id").string();
-    const io::Node t = u.child("t"), p = u.child("position"), v = u.child("velocity");
-    t.expect_array();
-    p.expect_array();
-    v.expect_array();
-    if (t.size() < 2) t.fail("must hold at least 2 samples");
-    if (p.size() != t.size()) p.fail("must have as many entries as t (" + std::to_string(t.size()) + ")");
-    if (v.size() != t.size()) v.fail("must have as many entries as t (" + std::to_string(t.size()) + ")");
-    const bool has_a = u.has("acceleration");
-    if (has_a) {
-      const io::Node a = u.child("acceleration");
-      a.expect_array();
-      if (a.size() != t.size()) a.fail("must have as many entries as t (" + std::to_string(t.size()) + ")");
-    }
-    for (std::size_t k = 0; k < t.size(); ++k) {
-      KinematicState s;
-      s.time = t.at(k).number();
-      if (k > 0 && !(s.time > pu.samples.back().time)) t.at(k).fail("sample times must increase");
-      s.position = p.at(k).vec3();
-      s.velocity = v.at(k).vec3();
-      if (has_a) s.acceleration = u.child("acceleration").at(k).vec3();
-      pu.samples.push_back(s);
+    read_samples(u, pu);
+    if (u.has("start")) {
+      const Waypoint s = read_state(u.child("start"));
+      pu.start = KinematicState{s.time, s.position, s.velocity, Vec3::Zero()};
     }
     if (u.has("waypoints")) {
       const io::Node w = u.child("waypoints");
       w.expect_array();
-      for (std::size_t k = 0; k < w.size(); ++k) {
-        pu.waypoints.push_back({w.at(k).child("time").number(), w.at(k).child("position").vec3(), w.at(k).child("velocity").vec3()});
-      }
+      for (std::size_t k = 0; k < w.size(); ++k) pu.waypoints.push_back(read_state(w.at(k)));
     }
     plan.uavs.push_back(std::move(pu));
   }
@@ -182,16 +306,5 @@ std::string plan_to_csv(const SimulationResult& result) {
 }
 
 PlanData read_plan_file(const std::string& path) { return parse_plan(read_text_file(path), path); }
-
-PlanLimits read_plan_limits(const std::string& path) {
-  const Json doc = io::parse_json(read_text_file(path), path);
-  const io::Node root(doc, "", path);
-  PlanLimits l;
-  l.complete = root.has("r_safe") && root.has("v_max");
-  if (root.has("r_safe")) l.r_safe = root.child("r_safe").number();
-  if (root.has("v_max")) l.v_max = root.child("v_max").number();
-  if (root.has("a_max")) l.a_max = root.child("a_max").number();
-  return l;
-}
 
 }  // namespace tau4d

@@ -30,7 +30,7 @@ Waypoint read_waypoint(const Node& n) {
 Scenario parse_scenario(std::string_view text, const std::string& file) {
   const Json doc = io::parse_json(text, file);
   const Node root(doc, "", file);
-  root.expect_object({"format", "name", "space", "v_max", "r_safe", "r_avoid", "r_comm", "a_max", "v_min",
+  root.expect_object({"format", "name", "space", "v_max", "r_safe", "r_avoid", "r_comm", "a_max", "v_min", "j_max",
                       "obstacles", "uavs"});
   const Node format = root.child("format");
   if (format.string() != kScenarioFormat) {
@@ -49,6 +49,7 @@ Scenario parse_scenario(std::string_view text, const std::string& file) {
   sc.r_comm = root.child("r_comm").number();
   if (root.has("a_max")) sc.a_max = root.child("a_max").number();
   if (root.has("v_min")) sc.v_min = root.child("v_min").number();
+  if (root.has("j_max")) sc.j_max = root.child("j_max").number();
   if (root.has("obstacles")) {
     const Node obstacles = root.child("obstacles");
     obstacles.expect_array();
@@ -89,6 +90,7 @@ std::string scenario_to_json(const Scenario& sc) {
   doc["r_comm"] = sc.r_comm;
   if (sc.a_max) doc["a_max"] = *sc.a_max;
   if (sc.v_min) doc["v_min"] = *sc.v_min;
+  if (sc.j_max) doc["j_max"] = *sc.j_max;
   Json obstacles = Json::array();
   for (const Sphere& s : sc.obstacles) obstacles.push_back({{"center", io::to_json(s.center)}, {"radius", s.radius}});
   doc["obstacles"] = obstacles;

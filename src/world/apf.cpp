@@ -38,4 +38,15 @@ Vec3 repulsion(const Vec3& position, std::span<const Vec3> others, std::span<con
   return force;
 }
 
+Vec3 governed_repulsion(const Vec3& push, const Vec3& v, double v_max, const ApfParams& apf) {
+  if (!apf.speed_governor) return push;
+  const double speed = v.norm();
+  const double band = apf.governor_band * v_max;
+  if (speed <= 0.0 || speed < v_max - band) return push;
+  const double along = push.dot(v) / speed;
+  if (along <= 0.0) return push;
+  const double keep = std::clamp((v_max - speed) / band, 0.0, 1.0);
+  return push - ((1.0 - keep) * along / speed) * v;
+}
+
 }  // namespace tau4d

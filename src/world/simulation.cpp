@@ -83,6 +83,24 @@ struct Stage {
 
 }  // namespace
 
+MissionSize mission_size(const Scenario& sc, const SimulationConfig& cfg) {
+  MissionSize size;
+  double t_ref = std::numeric_limits<double>::infinity(), t_end = -t_ref;
+  for (const UavSpec& u : sc.uavs) {
+    if (u.waypoints.empty()) continue;
+    const double span = u.waypoints.back().time - u.start.time;
+    size.samples += span / cfg.sample_dt + 2.0 + static_cast<double>(u.waypoints.size());
+    t_ref = std::min(t_ref, u.start.time);
+    t_end = std::max(t_end, u.waypoints.back().time);
+  }
+  if (t_end > t_ref) {
+    size.grid_points = (t_end - t_ref) / cfg.sample_dt + (t_end - t_ref) / cfg.decision_interval +
+                       2.0 * static_cast<double>(sc.uavs.size()) + 2.0;
+    for (const UavSpec& u : sc.uavs) size.grid_points += static_cast<double>(u.waypoints.size());
+  }
+  return size;
+}
+
 SimulationResult simulate(const Scenario& sc, DecisionPolicy& policy, const SimulationConfig& cfg) {
   const std::size_t n = sc.uavs.size();
   SimulationResult result;
@@ -257,8 +275,8 @@ SimulationResult simulate(const Scenario& sc, DecisionPolicy& policy, const Simu
         for (std::size_t i = 0; i < n; ++i) {
           if (!integrated[i]) continue;
           const UavView& u = views[i];
-          const Vec3 acc = feedback_acceleration(s[i].p, s[i].v, u.goal, u.goal.time - ts, u.k, cfg.guard) +
-                           repulsion_on(i, s[i].p, stage_pos);
+          const Vec3 push = governed_repulsion(repulsion_on(i, s[i].p, stage_pos), s[i].v, sc.v_max, cfg.apf);
+          const Vec3 acc = feedback_acceleration(s[i].p, s[i].v, u.goal, u.goal.time - ts, u.k, cfg.guard) + push;
           out[i] = {s[i].v, acc};
         }
       };
@@ -303,7 +321,8 @@ SimulationResult simulate(const Scenario& sc, DecisionPolicy& policy, const Simu
       u.state.acceleration = (tgo > kTimeTol ? feedback_acceleration(u.state.position, u.state.velocity,
                                                                      u.goal, tgo, u.k, cfg.guard)
                                              : Vec3::Zero().eval()) +
-                             repulsion_on(i, u.state.position, positions);
+                             governed_repulsion(repulsion_on(i, u.state.position, positions), u.state.velocity,
+                                                sc.v_max, cfg.apf);
     }
 
     // 4. Accounting over [t, t1]: samples, Eq. 13 increments, continuous-time separation.

@@ -7,24 +7,11 @@
 
 #include "tau4d/dynamics/fixedwing.hpp"
 #include "tau4d/dynamics/quadrotor.hpp"
+#include "tau4d/world/plan_data.hpp"
 #include "tau4d/world/scenario.hpp"
 #include "tau4d/world/simulation.hpp"
 
 namespace tau4d {
-
-/// A plan as read from a `tau4d.plan/1` file.
-struct PlannedUav {
-  std::string id;
-  std::vector<KinematicState> samples;
-  std::vector<Waypoint> waypoints;  ///< may be empty for plans that do not carry them
-};
-struct PlanData {
-  std::string scenario, planner;
-  double sample_dt = 0.05;
-  double r_safe = 1.0;
-  std::vector<Sphere> obstacles;
-  std::vector<PlannedUav> uavs;
-};
 
 enum class Vehicle { kQuadrotor, kFixedWing };
 
@@ -64,8 +51,6 @@ struct TrackResult {
 
 TrackResult track_plan(const PlanData& plan, const TrackOptions& options);
 
-/// The plan of a simulation as a tracking reference.
-PlanData plan_data(const Scenario& scenario, const SimulationResult& result, const std::string& planner);
 
 /// The quadrotor check of paper §4.3 over many plans (run in parallel).
 struct FleetTrackSummary {

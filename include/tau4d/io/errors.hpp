@@ -24,4 +24,11 @@ class OutputError : public std::runtime_error {
   using std::runtime_error::runtime_error;
 };
 
+/// A non-finite number reached an output (exit code 1: a bug, caught before the write).
+class NonFiniteError : public std::runtime_error {
+ public:
+  explicit NonFiniteError(const std::string& where)
+      : std::runtime_error("non-finite value in " + where + " (nothing was written)") {}
+};
+
 }  // namespace tau4d

@@ -1,13 +1,43 @@
 #pragma once
+#include <cstddef>
 #include <string>
+#include <string_view>
 
 namespace tau4d {
 
-/// Reads a whole file; throws InputError naming it when it is missing or unreadable.
-std::string read_text_file(const std::string& path);
+/// Reads a whole file; throws InputError naming it when it is missing, unreadable or larger than
+/// `max_bytes` (checked before reading).
+std::string read_text_file(const std::string& path, std::size_t max_bytes = std::size_t{1} << 31);
 
-/// Writes `content` to a temporary file beside `path`, then renames it into place, so that `path`
-/// is either untouched or complete. Creates missing parent directories. Throws OutputError.
+/// A file written to a temporary beside its path and renamed into place by commit(), so that the
+/// path is either untouched or complete. The temporary is removed when the writer is destroyed
+/// without a commit, and by remove_pending_temporaries() (called from a signal handler).
+class AtomicFileWriter {
+ public:
+  explicit AtomicFileWriter(const std::string& path);  ///< creates missing parent folders
+  AtomicFileWriter(const AtomicFileWriter&) = delete;
+  AtomicFileWriter& operator=(const AtomicFileWriter&) = delete;
+  ~AtomicFileWriter();
+  void write(std::string_view text);
+  /// Flushes, syncs and renames into place. Throws OutputError.
+  void commit();
+  [[nodiscard]] const std::string& temporary() const { return tmp_; }
+
+ private:
+  std::string path_, tmp_;
+  int fd_ = -1;
+  int slot_ = -1;
+  bool committed_ = false;
+};
+
+/// Writes `content` atomically (AtomicFileWriter). Throws OutputError.
 void write_file_atomic(const std::string& path, const std::string& content);
+
+/// Unlinks every temporary of an uncommitted AtomicFileWriter. Async-signal-safe.
+void remove_pending_temporaries() noexcept;
+
+/// Installs SIGINT, SIGTERM and SIGHUP handlers that remove pending temporaries, then end the
+/// process with the signal's default action.
+void install_temporary_cleanup();
 
 }  // namespace tau4d

@@ -1,10 +1,10 @@
 #pragma once
-/// The plan file `tau4d.plan/1` (INTERFACES.md).
-#include <optional>
+/// The plan file `tau4d.plan/1` (docs/INTERFACES.md).
 #include <string>
 #include <string_view>
 
-#include "tau4d/experiments/tracking.hpp"
+#include "tau4d/world/plan_check.hpp"
+#include "tau4d/world/plan_data.hpp"
 #include "tau4d/world/scenario.hpp"
 #include "tau4d/world/simulation.hpp"
 
@@ -12,25 +12,27 @@ namespace tau4d {
 
 inline constexpr std::string_view kPlanFormat = "tau4d.plan/1";
 
-/// JSON text of a plan: samples, decisions and every metric of the plan file.
-std::string plan_to_json(const Scenario& scenario, std::string_view planner,
-                         const SimulationConfig& config, const SimulationResult& result);
+/// JSON text of a plan: the scenario's facts (limits, space, obstacles, starts, waypoints),
+/// samples, decisions, every metric, and the verdict ("status", "violations", "warnings").
+/// Throws NonFiniteError (naming the field) instead of writing a non-finite number.
+std::string plan_to_json(const Scenario& scenario, std::string_view planner, const SimulationConfig& config,
+                         const SimulationResult& result, const PlanVerdict& verdict);
+
+/// The same, streamed into `path` atomically (memory stays that of the samples).
+void write_plan_json(const std::string& path, const Scenario& scenario, std::string_view planner,
+                     const SimulationConfig& config, const SimulationResult& result, const PlanVerdict& verdict);
 
 /// CSV of a plan: one header row with units, one row per (time, UAV) in time order, round-trip
 /// doubles: t_s, uav, x_m, y_m, z_m, vx_mps, vy_mps, vz_mps, ax_mps2, ay_mps2, az_mps2.
 std::string plan_to_csv(const SimulationResult& result);
 
+/// The violation list as JSON text (an array of {"uav", "time", "kind", "limit", "value", ...}).
+std::string violations_to_json(const CheckReport& report);
+
 /// Reads a plan file (tau4d's, or anyone's with the same fields: t, position, velocity and
-/// optionally acceleration and waypoints per UAV). Throws InputError.
+/// optionally acceleration, waypoints, start and the limits). Only the structure is checked here
+/// (exit 2 with the JSON path); what the numbers mean is for check_plan(). Throws InputError.
 PlanData parse_plan(std::string_view text, const std::string& file);
 PlanData read_plan_file(const std::string& path);
-
-/// The limits a plan file carries (tau4d writes them): r_safe, v_max, a_max.
-struct PlanLimits {
-  bool complete = false;  ///< r_safe and v_max were present
-  double r_safe = 1.0, v_max = 1e300;
-  std::optional<double> a_max;
-};
-PlanLimits read_plan_limits(const std::string& path);
 
 }  // namespace tau4d

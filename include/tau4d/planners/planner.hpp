@@ -4,17 +4,11 @@
 /// plug in here; the simulation does not know which one is deciding.
 #include <string_view>
 
+#include "tau4d/world/plan_check.hpp"
 #include "tau4d/world/scenario.hpp"
 #include "tau4d/world/simulation.hpp"
 
 namespace tau4d {
-
-enum class PlanStatus {
-  kSuccess,       ///< planned; every UAV reached every waypoint
-  kInvalidInput,  ///< the scenario failed validation
-  kInfeasible,    ///< planned, but the plan breaks a limit (conflict, speed) the request demands
-};
-std::string_view to_string(PlanStatus status);
 
 class Planner : public DecisionPolicy {
  public:
@@ -22,11 +16,17 @@ class Planner : public DecisionPolicy {
 };
 
 struct PlanOutcome {
-  PlanStatus status = PlanStatus::kSuccess;
   SimulationResult result;
+  PlanVerdict verdict;  ///< the independent check of the plan (status ok or violations)
 };
 
-/// Validates the scenario, then simulates it with `planner` deciding.
-PlanOutcome plan_scenario(const Scenario& scenario, Planner& planner, const SimulationConfig& config = {});
+/// Validates the scenario, simulates it with `planner` deciding, and checks the plan it made
+/// with check_plan(): a plan is never called ok unless it passes every check.
+PlanOutcome plan_scenario(const Scenario& scenario, Planner& planner, const SimulationConfig& config = {},
+                          const CheckOptions& check = {});
+
+/// The verdict of check_plan() on a simulation's plan, with its warnings (accelerations above 2 g
+/// where the scenario sets no a_max).
+PlanVerdict judge_plan(const Scenario& scenario, const SimulationResult& result, const CheckOptions& check = {});
 
 }  // namespace tau4d

@@ -15,7 +15,15 @@ namespace tau4d {
 struct ApfParams {
   double zeta = 1.0;      ///< gain ζ, m³/s² (F has units of m/s² with d in m)
   double epsilon = 0.01;  ///< ε, m²; the magnitude saturates at ζ/ε inside R_safe
+  /// Speed governor: above (1 − governor_band)·v_max the part of the repulsion that speeds the
+  /// UAV up fades out linearly, and at v_max it is gone (the lateral push stays).
+  bool speed_governor = true;
+  double governor_band = 0.2;  ///< fraction of v_max, in (0, 1]
 };
+
+/// The repulsion `push` acting on a UAV of velocity `v`, governed so that it never drives the
+/// speed past v_max (ApfParams::speed_governor).
+Vec3 governed_repulsion(const Vec3& push, const Vec3& v, double v_max, const ApfParams& apf);
 
 /// |F| at surface distance d (≥ 0, exactly 0 at and beyond R_avoid).
 double repulsion_magnitude(double distance, double r_safe, double r_avoid, const ApfParams& apf);

@@ -137,6 +137,18 @@ struct SimulationResult {
   PlanMetrics metrics;
 };
 
+/// What a simulation of a scenario would hold, computed before anything is allocated: samples
+/// summed over UAVs, and points of the global time grid (from the first start to the last arrival).
+struct MissionSize {
+  double samples = 0.0;
+  double grid_points = 0.0;
+};
+MissionSize mission_size(const Scenario& scenario, const SimulationConfig& config);
+
+/// The resource bound of one plan: at most this many samples (UAVs × mission length / sample_dt)
+/// and as many grid points, about 1 GB of memory at the peak of writing the plan file.
+inline constexpr double kMaxPlanSamples = 4e6;
+
 /// Runs one episode of `scenario` with `policy` deciding. The scenario must be valid.
 SimulationResult simulate(const Scenario& scenario, DecisionPolicy& policy,
                           const SimulationConfig& config = {});

@@ -1,0 +1,64 @@
+#include "tau4d/world/plan_data.hpp"
+
+#include <limits>
+
+namespace tau4d {
+
+PlanData plan_data(const Scenario& sc, const SimulationResult& r, const std::string& planner) {
+  PlanData plan;
+  plan.scenario = sc.name;
+  plan.planner = planner;
+  plan.r_safe = sc.r_safe;
+  plan.obstacles = sc.obstacles;
+  plan.limits = {sc.r_safe, sc.v_max, sc.a_max, sc.v_min, sc.j_max, sc.space};
+  for (std::size_t i = 0; i < r.uavs.size(); ++i) {
+    PlannedUav u;
+    u.id = r.uavs[i].id;
+    u.samples = r.uavs[i].samples;
+    u.has_acceleration = true;
+    u.waypoints = sc.uavs[i].waypoints;
+    u.start = sc.uavs[i].start;
+    plan.uavs.push_back(std::move(u));
+  }
+  return plan;
+}
+
+Scenario embedded_scenario(const PlanData& plan) {
+  constexpr double kHuge = std::numeric_limits<double>::max();
+  Scenario sc;
+  sc.name = plan.scenario;
+  sc.r_safe = plan.limits.r_safe.value_or(plan.r_safe);
+  sc.v_max = plan.limits.v_max.value_or(1e6);
+  sc.a_max = plan.limits.a_max;
+  sc.v_min = plan.limits.v_min;
+  sc.j_max = plan.limits.j_max;
+  if (plan.limits.space) {
+    sc.space = *plan.limits.space;
+  } else {  // no stated space: the box around everything the plan holds, so no point lies outside
+    sc.space = {Vec3::Constant(kHuge), Vec3::Constant(-kHuge)};
+    auto grow = [&](const Vec3& p) {
+      if (!p.allFinite()) return;
+      sc.space.min = sc.space.min.cwiseMin(p - Vec3::Ones());
+      sc.space.max = sc.space.max.cwiseMax(p + Vec3::Ones());
+    };
+    for (const PlannedUav& u : plan.uavs) {
+      for (const KinematicState& s : u.samples) grow(s.position);
+      for (const Waypoint& w : u.waypoints) grow(w.position);
+      if (u.start) grow(u.start->position);
+    }
+    if (!(sc.space.max.array() > sc.space.min.array()).all()) sc.space = Box{};
+  }
+  sc.r_avoid = sc.r_comm = 2.0 * sc.r_safe + 1.0;
+  sc.obstacles = plan.obstacles;
+  for (const PlannedUav& u : plan.uavs) {
+    UavSpec spec;
+    spec.id = u.id;
+    if (u.start) spec.start = *u.start;
+    else if (!u.samples.empty()) spec.start = u.samples.front();
+    spec.waypoints = u.waypoints;
+    sc.uavs.push_back(std::move(spec));
+  }
+  return sc;
+}
+
+}  // namespace tau4d
