@@ -10,6 +10,7 @@
 #include <algorithm>
 #include <chrono>
 #include <memory>
+#include <optional>
 #include <sstream>
 #include <string>
 #include <vector>
@@ -32,6 +33,7 @@
 #include "progress.hpp"
 #include "tau4d/planners/drho_planner.hpp"
 #include "tau4d/planners/itaug_planner.hpp"
+#include "tau4d/planners/repair.hpp"
 #include "tau4d/world/generator.hpp"
 
 namespace {
@@ -77,14 +79,24 @@ int cmd_generate(int count, std::uint64_t seed, const std::string& out_dir, int 
   GeneratorConfig cfg;
   if (preset == "fixedwing") {
     cfg = fixedwing_preset();
-  } else if (preset == "paper") {
+  } else if (preset == "paper" || preset == "dense") {
+    cfg = preset == "dense" ? dense_preset(uavs) : GeneratorConfig{};
     cfg.uavs = uavs;
     cfg.obstacles = obstacles;
-  } else {
-    throw UsageError("--preset: must be paper or fixedwing, not '" + preset + "'");
+  } else if (preset != "crossing") {
+    throw UsageError("--preset: must be paper, dense, crossing or fixedwing, not '" + preset + "'");
   }
+  if (uavs > 10000) throw UsageError("--uavs: at most 10000");
   for (int c = 0; c < count; ++c) {
-    const auto sc = generate_case(cfg, seed, c);
+    std::optional<Scenario> sc;
+    if (preset == "crossing") {
+      CrossingConfig crossing;
+      crossing.uavs = std::max(2, uavs);
+      crossing.central_obstacle = obstacles > 0;
+      sc = crossing_case(crossing, seed, c);
+    } else {
+      sc = generate_case(cfg, seed, c);
+    }
     if (!sc) {
       throw InfeasibleError(fmt::format("case {}: no admissible case found in {} attempts "
                                         "(too many UAVs or obstacles for the cube?)", c, cfg.max_attempts));
@@ -133,7 +145,7 @@ void print_violations(const CheckReport& report, std::size_t max_lines = 20) {
 
 int cmd_plan(const std::string& scenario_path, const std::string& planner_name, const std::string& out,
              const std::string& k_text, const std::string& config_path, const std::string& model_path,
-             const std::string& format) {
+             const std::string& format, bool repair) {
   if (format != "json" && format != "csv") throw UsageError("--format: must be json or csv, not '" + format + "'");
   const Scenario sc = read_scenario_file(scenario_path);
   RunConfig cfg;
@@ -154,7 +166,13 @@ int cmd_plan(const std::string& scenario_path, const std::string& planner_name, 
   const SimulationConfig simulation =
       planner_name == "maql" ? maql_simulation_config(cfg.simulation, model.config) : cfg.simulation;
   check_mission_size(sc, simulation, scenario_path);
-  const PlanOutcome outcome = plan_scenario(sc, *planner, simulation);
+  RepairSummary repaired;
+  const PlanOutcome outcome = repair ? plan_with_repair(sc, *planner, simulation, RepairOptions{}, CheckOptions{}, &repaired)
+                                     : plan_scenario(sc, *planner, simulation);
+  if (repair && repaired.rounds > 0) {
+    std::fprintf(stderr, "repair: %d round(s), %zu UAV(s) re-decided by the optimiser\n", repaired.rounds,
+                 repaired.repaired.size());
+  }
   if (outcome.verdict.status == PlanStatus::kInvalidInput) throw UsageError(scenario_path + ": invalid scenario");
   if (format == "csv") write_file_atomic(out, plan_to_csv(outcome.result));
   else write_plan_json(out, sc, planner->name(), simulation, outcome.result, outcome.verdict);
@@ -212,8 +230,7 @@ int cmd_train(const std::string& cases_dir, const std::string& out, int first, i
   const TrainResult result = train_maql(cases, options, [&](int done, int total) {
     progress.update(done, total, fmt::format("case {}/{}", (done - 1) / episodes + 1, first));
   });
-  write_file_atomic(out, model_to_json(result.model));
-  write_file_atomic(out + ".log.json", trainlog_to_json(result, options));
+  write_pair_atomic(out, model_to_json(result.model), out + ".log.json", trainlog_to_json(result, options));
   if (!quiet) {
     std::fprintf(stderr, "wrote %s and %s.log.json: %d episodes in %.1f s; last case cost %.3f ± %.3f (std/mean %.3f, %s)\n",
                  out.c_str(), out.c_str(), first * episodes, result.seconds, result.last_case_mean,
@@ -477,7 +494,7 @@ int run(int argc, char** argv) {
   gen->add_option("--uavs", uavs, "UAVs per case")->capture_default_str();
   gen->add_option("--obstacles", obstacles, "obstacles per case")->capture_default_str();
   std::string preset = "paper";
-  gen->add_option("--preset", preset, "paper (§4 cases) or fixedwing (§5-scale cases: 3 UAVs at 150 m/s, km scale)")->capture_default_str();
+  gen->add_option("--preset", preset, "paper (§4 cases), dense (paper cube, lattice formations for many UAVs), crossing (antipodal swaps on a 10 m sphere; --obstacles > 0 puts a sphere at the centre) or fixedwing (§5-scale cases: 3 UAVs at 150 m/s, km scale)")->capture_default_str();
   gen->footer("Example: tau4d generate --count 100 --seed 1 --out cases");
 
   std::vector<std::string> files;
@@ -495,6 +512,8 @@ int run(int argc, char** argv) {
   plan->add_option("--model", model, "trained tau-MAQL model (maql)");
   std::string plan_format = "json";
   plan->add_option("--format", plan_format, "json (tau4d.plan/1) or csv (one row per time and UAV)")->capture_default_str();
+  bool plan_repair = false;
+  plan->add_flag("--repair", plan_repair, "re-plan the UAVs that break a limit with the optimiser until the plan verifies");
   plan->footer("Example: tau4d plan --scenario cases/case-005.json --planner itaug --k 0.3,0.3,0.3 --out plan.json");
 
   std::string cases_dir, train_out, train_config;
@@ -577,7 +596,7 @@ int run(int argc, char** argv) {
   }
   if (gen->parsed()) return cmd_generate(count, seed, out_dir, uavs, obstacles, false, preset);
   if (val->parsed()) return cmd_validate(files);
-  if (plan->parsed()) return cmd_plan(scenario, planner, out, k_text, config, model, plan_format);
+  if (plan->parsed()) return cmd_plan(scenario, planner, out, k_text, config, model, plan_format, plan_repair);
   if (train->parsed()) return cmd_train(cases_dir, train_out, first, episodes, train_seed, train_config, quiet);
   if (evaluate->parsed()) {
     return cmd_evaluate(eval_cases, eval_out, eval_model, skip, eval_planners, eval_k, eval_config, threads, quiet);
@@ -594,8 +613,15 @@ int run(int argc, char** argv) {
 }  // namespace
 
 int main(int argc, char** argv) {
+  tau4d::install_temporary_cleanup();
   try {
     return run(argc, argv);
+  } catch (const std::bad_alloc&) {
+    std::fputs("error: out of memory (nothing was written)\n", stderr);
+    return 1;
+  } catch (const tau4d::NonFiniteError& e) {
+    std::fprintf(stderr, "internal error: %s\n", e.what());
+    return 1;
   } catch (const InputError& e) {
     std::fprintf(stderr, "error: %s\n", e.what());
     return 2;

@@ -139,4 +139,17 @@ void write_file_atomic(const std::string& path, const std::string& content) {
   out.commit();
 }
 
+void write_pair_atomic(const std::string& path, const std::string& content, const std::string& companion_path,
+                       const std::string& companion_content) {
+  AtomicFileWriter main_file(path);
+  AtomicFileWriter companion(companion_path);
+  main_file.write(content);
+  companion.write(companion_content);
+  if (::unlink(companion_path.c_str()) != 0 && errno != ENOENT) {
+    throw OutputError(companion_path + ": cannot replace: " + std::strerror(errno));
+  }
+  main_file.commit();
+  companion.commit();
+}
+
 }  // namespace tau4d

@@ -23,6 +23,18 @@ std::string report_bundle_path() {
 
 namespace {
 
+/// JSON text that is safe inside <script>: every '<' (which JSON allows only inside strings)
+/// becomes \u003c, so no "</script>" and no "<!--" can change how the page parses.
+std::string json_script_safe(const std::string& json) {
+  std::string out;
+  out.reserve(json.size());
+  for (const char c : json) {
+    if (c == '<') out += "\\u003c";
+    else out += c;
+  }
+  return out;
+}
+
 /// Text that is safe inside <script>: no "</" can close the element early.
 std::string script_safe(const std::string& s) {
   std::string out;
@@ -93,7 +105,7 @@ dl { display: grid; grid-template-columns: max-content auto; gap: .2em 1em; } dt
 </head>
 <body>
 <h1>)" + html_escape(title) + "</h1>\n<main id=\"main\"></main>\n";
-  html += "<script type=\"application/json\" id=\"tau4d-data\">" + script_safe(doc.dump()) + "</script>\n";
+  html += "<script type=\"application/json\" id=\"tau4d-data\">" + json_script_safe(doc.dump()) + "</script>\n";
   html += "<script>" + script_safe(bundle_js) + "</script>\n</body>\n</html>\n";
   return html;
 }

@@ -20,6 +20,7 @@ struct Prediction {
   double speed_max = 0.0;
   double speed_min = 1e300;
   double acceleration_max = 0.0;
+  double space_excess = -1e300;  // max over samples of how far a coordinate lies beyond the box
 };
 
 bool in_comm_range(const SimulationView& view, std::size_t i, std::size_t j) {
@@ -81,6 +82,8 @@ BoxSolution DrhoPlanner::solve(const SimulationView& view, std::size_t i,
       vmax2 = std::max(vmax2, speed * speed);
       cached.speed_min = std::min(cached.speed_min, speed);
       amax2 = std::max(amax2, s.acceleration.squaredNorm());
+      cached.space_excess = std::max(cached.space_excess, std::max((sc.space.min - s.position).maxCoeff(),
+                                                                   (s.position - sc.space.max).maxCoeff()));
     }
     double proximity = 0.0;
     for (std::size_t a = 0; a < neighbours.size(); ++a) {
@@ -114,12 +117,17 @@ BoxSolution DrhoPlanner::solve(const SimulationView& view, std::size_t i,
   };
 
   BoxProblem problem;
-  const double needed = sc.r_safe + config_.margin;
+  const double extra = i < memory_.size() ? memory_[i].extra_margin : 0.0;
+  const double needed = sc.r_safe + config_.margin + extra;
   problem.objective = [&](const Point3& x) { return predict(x).objective; };
   if (config_.constraints) {
     if (!neighbours.empty()) problem.constraints.push_back([&](const Point3& x) { return needed - predict(x).separation; });
     if (!obstacles.empty()) problem.constraints.push_back([&](const Point3& x) { return needed - predict(x).clearance; });
     problem.constraints.push_back([&](const Point3& x) { return predict(x).speed_max - sc.v_max; });
+    if (config_.keep_in_space) {
+      const double space_margin = config_.space_margin;
+      problem.constraints.push_back([&, space_margin](const Point3& x) { return predict(x).space_excess + space_margin; });
+    }
     if (sc.v_min) {
       const double v_min = *sc.v_min;
       problem.constraints.push_back([&, v_min](const Point3& x) { return v_min - predict(x).speed_min; });
@@ -148,6 +156,17 @@ BoxSolution DrhoPlanner::solve(const SimulationView& view, std::size_t i,
   problem.grid_points = grid_seed ? config_.grid_points : 0;
   problem.max_evaluations = config_.max_evaluations;
   return minimize_in_box(problem);
+}
+
+void DrhoPlanner::warm_start(std::size_t uav, const CouplingCoefficients& k) {
+  if (memory_.size() <= uav) memory_.resize(uav + 1);
+  memory_[uav].known = true;
+  memory_[uav].k = k;
+}
+
+void DrhoPlanner::set_extra_margin(std::size_t uav, double margin) {
+  if (memory_.size() <= uav) memory_.resize(uav + 1);
+  memory_[uav].extra_margin = margin;
 }
 
 void DrhoPlanner::remember_ranges(const SimulationView& view, std::size_t i) {

@@ -39,7 +39,65 @@ std::vector<Vec3> formation_slots(int n, double spacing, bool ring, const Eigen:
   return slots;
 }
 
+/// Slots on a cubic lattice of the given spacing, centred on the origin and rotated.
+std::vector<Vec3> lattice_slots(int n, double spacing, const Eigen::Matrix3d& rot) {
+  const int side = static_cast<int>(std::ceil(std::cbrt(static_cast<double>(n)) - 1e-9));
+  std::vector<Vec3> slots;
+  for (int i = 0; i < side && static_cast<int>(slots.size()) < n; ++i) {
+    for (int j = 0; j < side && static_cast<int>(slots.size()) < n; ++j) {
+      for (int k = 0; k < side && static_cast<int>(slots.size()) < n; ++k) {
+        const Vec3 q = spacing * (Vec3(i, j, k) - Vec3::Constant(0.5 * (side - 1)));
+        slots.push_back(rot * q);
+      }
+    }
+  }
+  return slots;
+}
+
+Vec3 extent_of(const std::vector<Vec3>& slots) {
+  Vec3 extent = Vec3::Zero();
+  for (const Vec3& s : slots) extent = extent.cwiseMax(s.cwiseAbs());
+  return extent;
+}
+
 }  // namespace
+
+GeneratorConfig dense_preset(int uavs) {
+  GeneratorConfig c;
+  c.uavs = uavs;
+  c.lattice_fallback = true;
+  return c;
+}
+
+Scenario crossing_case(const CrossingConfig& cfg, std::uint64_t seed, int index) {
+  Rng rng(mix_seed(seed, static_cast<std::uint64_t>(index)));
+  Scenario sc;
+  char name[40];
+  std::snprintf(name, sizeof name, "crossing-%03d", index);
+  sc.name = name;
+  sc.space.min = Vec3::Zero();
+  sc.space.max = Vec3::Constant(cfg.size);
+  sc.v_max = cfg.v_max;
+  sc.r_safe = cfg.r_safe;
+  sc.r_avoid = cfg.r_avoid;
+  sc.r_comm = cfg.r_comm;
+  const Vec3 centre = Vec3::Constant(0.5 * cfg.size);
+  if (cfg.central_obstacle) sc.obstacles.push_back({centre, cfg.obstacle_radius});
+  const Eigen::Matrix3d rot = random_rotation(rng);
+  const double golden = std::numbers::pi * (3.0 - std::sqrt(5.0));
+  for (int i = 0; i < cfg.uavs; ++i) {
+    // Fibonacci points: evenly spread directions on the unit sphere.
+    const double z = 1.0 - 2.0 * (i + 0.5) / cfg.uavs;
+    const double r = std::sqrt(std::max(0.0, 1.0 - z * z));
+    const Vec3 dir = rot * Vec3(r * std::cos(golden * i), r * std::sin(golden * i), z);
+    UavSpec u;
+    u.id = "uav" + std::to_string(i + 1);
+    u.start.position = centre + cfg.radius * dir;
+    u.waypoints.push_back({cfg.arrival_time, centre - cfg.radius * dir, Vec3::Zero()});
+    sc.uavs.push_back(std::move(u));
+  }
+  return sc;
+}
 
 bool speed_feasible_for_action_box(const Scenario& sc, double k_min, double k_max) {
   constexpr int kGrid = 9;
@@ -120,9 +178,13 @@ std::optional<Scenario> generate_case(const GeneratorConfig& cfg, std::uint64_t 
     // Goals: formation slots around a random aggregation point, one common goal velocity.
     const double spacing = uniform(rng, cfg.formation_spacing_min, cfg.formation_spacing_max);
     const bool ring = uniform01(rng) < 0.5;
-    const std::vector<Vec3> slots = formation_slots(cfg.uavs, spacing, ring, random_rotation(rng));
-    Vec3 extent = Vec3::Zero();
-    for (const Vec3& s : slots) extent = extent.cwiseMax(s.cwiseAbs());
+    const Eigen::Matrix3d rot = random_rotation(rng);
+    std::vector<Vec3> slots = formation_slots(cfg.uavs, spacing, ring, rot);
+    Vec3 extent = extent_of(slots);
+    if (cfg.lattice_fallback && ((hi - lo) * Vec3::Ones() - 2.0 * extent).minCoeff() <= 0.0) {
+      slots = lattice_slots(cfg.uavs, spacing, rot);
+      extent = extent_of(slots);
+    }
     if (((hi - lo) * Vec3::Ones() - 2.0 * extent).minCoeff() <= 0.0) continue;
     Vec3 centre;
     for (int a = 0; a < 3; ++a) centre[a] = uniform(rng, lo + extent[a], hi - extent[a]);

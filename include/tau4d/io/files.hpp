@@ -33,6 +33,13 @@ class AtomicFileWriter {
 /// Writes `content` atomically (AtomicFileWriter). Throws OutputError.
 void write_file_atomic(const std::string& path, const std::string& content);
 
+/// Writes a file and its companion (a model and its training log) so that they always belong
+/// together: both are written to temporaries, then the old companion is removed, the main file
+/// renamed into place, then the companion. A kill at any point leaves the old pair, the new
+/// main file alone, or the new pair, never a new file beside an old companion.
+void write_pair_atomic(const std::string& path, const std::string& content, const std::string& companion_path,
+                       const std::string& companion_content);
+
 /// Unlinks every temporary of an uncommitted AtomicFileWriter. Async-signal-safe.
 void remove_pending_temporaries() noexcept;
 

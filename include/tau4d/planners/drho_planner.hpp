@@ -17,6 +17,8 @@ struct DrhoConfig {
   double k_max = 0.45;
   int horizon_samples = 30;     ///< samples of the predicted trajectory per evaluation
   double margin = 0.3;          ///< m, constraints ask for R_safe + margin
+  bool keep_in_space = true;    ///< the predicted trajectory stays inside the space box
+  double space_margin = 0.3;    ///< m, kept from the box's faces
   bool constraints = true;      ///< variant (ii); false: penalty-only variant (i) with ω_u, ω_o
   int grid_points = 5;          ///< grid seed per axis on the first sweep
   int max_evaluations = 150;    ///< COBYLA evaluations per solve
@@ -34,6 +36,10 @@ class DrhoPlanner final : public Planner {
   void decide(const SimulationView& view, std::span<const std::size_t> deciding,
               std::span<Decision> out) override;
   bool wants_replan(const SimulationView& view, std::size_t uav) override;
+  /// Starts UAV `uav`'s next solve from `k` (the repair layer passes the k its planner chose).
+  void warm_start(std::size_t uav, const CouplingCoefficients& k);
+  /// Extra margin (m) on UAV `uav`'s separation and clearance constraints.
+  void set_extra_margin(std::size_t uav, double margin);
 
  private:
   struct Memory {
@@ -41,6 +47,7 @@ class DrhoPlanner final : public Planner {
     CouplingCoefficients k = CouplingCoefficients::Constant(0.3);
     double last_decision = -1e300, last_check = -1e300;
     std::vector<char> neighbours, obstacles;  // what was in range at the last decision
+    double extra_margin = 0.0;
   };
   /// One UAV's optimisation against `plans` (the latest broadcast plan of every UAV).
   BoxSolution solve(const SimulationView& view, std::size_t uav, const std::vector<ItaugTrajectory>& plans,

@@ -38,8 +38,29 @@ struct GeneratorConfig {
   std::optional<double> v_min;     ///< m/s, written into the scenario when set
   double k_min = 0.05;             ///< action box checked for speed feasibility
   double k_max = 0.45;
+  bool lattice_fallback = false;   ///< goals on a cubic lattice when a ring or line does not fit
+                                   ///< (dense cases of 10–40 UAVs)
   int max_attempts = 100000;
 };
+
+/// The dense preset (`generate --preset dense`): the paper's cube and limits with `uavs` UAVs
+/// (10–40 in campaigns), formations that fall back to a lattice when a ring or a line does not fit.
+GeneratorConfig dense_preset(int uavs);
+
+/// Antipodal swaps (`generate --preset crossing`): N hovering UAVs on a sphere of `radius` around
+/// the centre of the paper's cube (evenly spread, randomly rotated), each flying to the opposite
+/// point in T, all arriving at once; optionally a sphere obstacle of `obstacle_radius` at the
+/// centre that every straight path would cross. The paper's limits otherwise.
+struct CrossingConfig {
+  int uavs = 8;                  ///< N ≥ 2
+  double radius = 10.0;          ///< m
+  bool central_obstacle = false;
+  double obstacle_radius = 2.5;  ///< m
+  double size = 25.0;            ///< m, cube edge
+  double arrival_time = 20.0;    ///< s
+  double v_max = 6.0, r_safe = 1.0, r_avoid = 15.0, r_comm = 20.0;
+};
+Scenario crossing_case(const CrossingConfig& config, std::uint64_t seed, int index);
 
 /// The fixed-wing preset (`tau4d generate --preset fixedwing`): three UAVs at 150 m/s in a 30 km
 /// cube, formation goals 400–600 m apart at 150–190 m/s after 150 s, r_safe 100 m, r_avoid 400 m,

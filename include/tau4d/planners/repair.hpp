@@ -1,0 +1,34 @@
+#pragma once
+/// The repair layer (docs/ALGORITHMS.md §7.3): a plan that breaks a limit is planned again with the
+/// UAVs at fault re-deciding by the I-tau-GDRHO optimiser from their last decision before the
+/// breach, warm-started at the k their own planner chose, against the neighbours' broadcast plans,
+/// every `decision_interval` seconds. The earliest breach is handled first; a UAV that breaks a
+/// limit again re-decides from its leg start with wider margins. The loop ends when the whole plan
+/// passes check_plan() or when the budget of rounds is spent: then the status is kInfeasible.
+#include <string>
+#include <vector>
+
+#include "tau4d/planners/drho_planner.hpp"
+#include "tau4d/planners/planner.hpp"
+
+namespace tau4d {
+
+struct RepairOptions {
+  int max_rounds = 4;             ///< re-plans after the first plan, ≥ 0 (the budget)
+  double decision_interval = 1.0; ///< s, how often a repaired UAV re-decides
+  double margin_step = 0.5;       ///< m of extra margin for each further round a UAV is at fault
+  DrhoConfig drho;                ///< the optimiser of the repaired UAVs
+};
+
+struct RepairSummary {
+  int rounds = 0;                     ///< re-plans made (0: the first plan held)
+  std::vector<std::string> repaired;  ///< ids of the UAVs that re-decided by the optimiser
+};
+
+/// Plans `scenario` with `base`, then repairs as above. `base` must be fresh (no episode run yet)
+/// and is reused for every round. The verdict's status is kOk, or kInfeasible with what is left.
+PlanOutcome plan_with_repair(const Scenario& scenario, Planner& base, const SimulationConfig& config = {},
+                             const RepairOptions& options = {}, const CheckOptions& check = {},
+                             RepairSummary* summary = nullptr);
+
+}  // namespace tau4d
