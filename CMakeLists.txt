@@ -59,7 +59,7 @@ tau4d_module(learning
 
 tau4d_module(planners
   SOURCES src/planners/planner.cpp src/planners/itaug_planner.cpp src/planners/maql_planner.cpp
-          src/planners/box_optimizer.cpp src/planners/drho_planner.cpp src/planners/repair.cpp
+          src/planners/box_optimizer.cpp src/planners/drho_planner.cpp src/planners/repair.cpp src/planners/registry.cpp
   PUBLIC_DEPS tau4d::core tau4d::guidance tau4d::world tau4d::learning
   PRIVATE_DEPS NLopt::nlopt)
 
@@ -69,12 +69,14 @@ tau4d_module(dynamics
 
 tau4d_module(experiments
   SOURCES src/experiments/training.cpp src/experiments/evaluation.cpp src/experiments/tracking.cpp
+          src/experiments/campaign.cpp
   PUBLIC_DEPS tau4d::planners tau4d::dynamics
   PRIVATE_DEPS TBB::tbb fmt::fmt)
 
 tau4d_module(io
   SOURCES src/io/json_util.cpp src/io/scenario_json.cpp src/io/config_json.cpp src/io/plan_json.cpp
           src/io/atomic_file.cpp src/io/maql_json.cpp src/io/model_json.cpp src/io/eval_json.cpp src/io/track_json.cpp src/io/report_html.cpp
+          src/io/campaign_json.cpp
   PUBLIC_DEPS tau4d::core tau4d::world tau4d::planners tau4d::experiments
   PRIVATE_DEPS nlohmann_json::nlohmann_json fmt::fmt)
 
@@ -87,8 +89,18 @@ endif()
 set_source_files_properties(src/io/report_html.cpp PROPERTIES COMPILE_DEFINITIONS
   "TAU4D_REPORT_BUNDLE_PATH=\"${PROJECT_SOURCE_DIR}/report/web/dist/report.js\";TAU4D_GIT_REVISION=\"${TAU4D_GIT_REVISION}\"")
 
-add_executable(tau4d apps/cli/main.cpp)
+add_executable(tau4d apps/cli/main.cpp apps/cli/ranks.cpp)
 target_link_libraries(tau4d PRIVATE tau4d_options tau4d::io tau4d::experiments tau4d::planners tau4d::world CLI11::CLI11 fmt::fmt)
+
+# Campaigns across the ranks of mpirun (OpenMPI), when it is installed.
+option(TAU4D_WITH_MPI "Split campaigns over MPI ranks (needs libopenmpi-dev)" ON)
+if(TAU4D_WITH_MPI)
+  find_package(MPI COMPONENTS CXX)
+  if(MPI_CXX_FOUND)
+    target_link_libraries(tau4d PRIVATE MPI::MPI_CXX)
+    target_compile_definitions(tau4d PRIVATE TAU4D_WITH_MPI)
+  endif()
+endif()
 
 # The report's web bundle (three.js + figures), built by esbuild when npm and the web part's
 # node_modules are there (scripts/install-deps.sh runs npm ci).

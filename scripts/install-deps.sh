@@ -5,9 +5,9 @@ set -euo pipefail
 cd "$(dirname "$0")/.."
 
 packages=(
-  build-essential cmake git pkg-config ca-certificates
-  libeigen3-dev nlohmann-json3-dev libcli11-dev libfmt-dev libspdlog-dev
-  libgtest-dev libgmock-dev libbenchmark-dev
+  build-essential cmake git ca-certificates
+  libeigen3-dev nlohmann-json3-dev libcli11-dev libfmt-dev
+  libgtest-dev libbenchmark-dev libopenmpi-dev openmpi-bin
   libnlopt-cxx-dev libboost-dev libtbb-dev
   chromium
 )

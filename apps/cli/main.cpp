@@ -10,6 +10,8 @@
 #include <algorithm>
 #include <chrono>
 #include <memory>
+#include <set>
+#include <tuple>
 #include <optional>
 #include <sstream>
 #include <string>
@@ -31,6 +33,10 @@
 #include "tau4d/experiments/training.hpp"
 #include "tau4d/planners/maql_planner.hpp"
 #include "progress.hpp"
+#include "ranks.hpp"
+#include "tau4d/experiments/campaign.hpp"
+#include "tau4d/io/campaign_io.hpp"
+#include "tau4d/planners/registry.hpp"
 #include "tau4d/planners/drho_planner.hpp"
 #include "tau4d/planners/itaug_planner.hpp"
 #include "tau4d/planners/repair.hpp"
@@ -479,6 +485,137 @@ int cmd_verify(const std::string& plan_path, const std::string& scenario_path, d
   return 3;
 }
 
+/// "I/N" of --shard.
+std::pair<int, int> parse_shard(const std::string& text) {
+  const auto slash = text.find('/');
+  try {
+    if (slash == std::string::npos) throw std::invalid_argument(text);
+    std::size_t a = 0, b = 0;
+    const int i = std::stoi(text.substr(0, slash), &a), n = std::stoi(text.substr(slash + 1), &b);
+    if (a != slash || b != text.size() - slash - 1 || n < 1 || i < 0 || i >= n) throw std::invalid_argument(text);
+    return {i, n};
+  } catch (const std::exception&) {
+    throw UsageError("--shard: expected I/N with 0 <= I < N, not '" + text + "'");
+  }
+}
+
+/// The records already in a results file; a torn last line (a kill mid-write) is dropped and
+/// the file rewritten without it.
+std::vector<CampaignRecord> read_campaign_results(const std::string& path, bool rewrite_torn) {
+  std::vector<CampaignRecord> records;
+  std::error_code ec;
+  if (!std::filesystem::exists(path, ec)) return records;
+  const std::string text = read_text_file(path);
+  std::string kept;
+  std::size_t start = 0;
+  bool torn = false;
+  while (start < text.size()) {
+    const std::size_t end = text.find('\n', start);
+    const std::string line = text.substr(start, end == std::string::npos ? std::string::npos : end - start);
+    start = end == std::string::npos ? text.size() : end + 1;
+    if (line.empty()) continue;
+    const auto record = end == std::string::npos ? std::nullopt : parse_campaign_line(line);
+    if (!record) {
+      torn = true;
+      continue;
+    }
+    records.push_back(*record);
+    kept += line + "\n";
+  }
+  if (torn && rewrite_torn) write_file_atomic(path, kept);
+  return records;
+}
+
+/// The independent check of a campaign plan: the plan file's text, read back and checked.
+CheckReport check_written_plan(const Scenario& sc, const std::string& planner, const SimulationConfig& sim,
+                               const PlanOutcome& outcome) {
+  const PlanData plan = parse_plan(plan_to_json(sc, planner, sim, outcome.result, outcome.verdict), sc.name + ".plan.json");
+  return check_plan(plan, sc);
+}
+
+struct CampaignArgs {
+  std::string preset = "mixed", planners = "itaug", model, out, shard = "0/1";
+  int count = 100, threads = 0;
+  std::uint64_t seed = 1;
+  bool repair = false, quiet = false;
+};
+
+int cmd_campaign(const CampaignArgs& a) {
+  cli::Ranks ranks;
+  if (!is_campaign_preset(a.preset)) throw UsageError("--preset: must be paper, dense, crossing or mixed, not '" + a.preset + "'");
+  if (a.count < 0 || a.count > 1000000) throw UsageError("--count: must be in [0, 1000000]");
+  CampaignOptions o;
+  o.preset = a.preset;
+  o.count = a.count;
+  o.seed = a.seed;
+  o.planners = split_list(a.planners);
+  o.repair = a.repair;
+  o.threads = a.threads;
+  std::tie(o.shard_index, o.shard_count) = parse_shard(a.shard);
+  if (o.planners.empty()) throw UsageError("--planners: name at least one planner");
+  MaqlModel model;
+  for (const std::string& p : o.planners) {
+    if (!is_planner_name(p)) throw UsageError("--planners: unknown planner '" + p + "' (itaug, maql, drho)");
+    if (p == "maql" && a.model.empty()) throw UsageError("--model: the maql planner needs a trained model");
+  }
+  if (!a.model.empty()) {
+    model = read_model_file(a.model);
+    o.model = &model;
+  }
+  std::vector<CampaignRecord> records = read_campaign_results(a.out, ranks.rank() == 0);
+  std::set<std::pair<int, std::string>> done;
+  for (const CampaignRecord& r : records) done.insert({r.case_index, r.planner});
+  const auto tasks = campaign_tasks(o, done);
+  cli::Progress progress("campaign", a.quiet || ranks.rank() != 0);
+  const std::size_t per_round = static_cast<std::size_t>(o.chunk) * static_cast<std::size_t>(ranks.size());
+  std::size_t finished = 0;
+  for (std::size_t first = 0; first < tasks.size(); first += per_round) {
+    // Rank r runs every size-th task of this round; rank 0 writes them back in task order.
+    std::vector<std::pair<int, std::string>> mine;
+    std::vector<std::size_t> mine_index;
+    for (std::size_t t = first + static_cast<std::size_t>(ranks.rank()); t < std::min(tasks.size(), first + per_round);
+         t += static_cast<std::size_t>(ranks.size())) {
+      mine.push_back(tasks[t]);
+      mine_index.push_back(t);
+    }
+    std::string lines;
+    run_campaign(o, mine, check_written_plan, [&](const std::vector<CampaignRecord>& chunk) {
+      for (const CampaignRecord& r : chunk) lines += campaign_record_to_json(r);
+    });
+    const std::vector<std::string> gathered = ranks.gather(lines);
+    if (ranks.rank() != 0) continue;
+    std::vector<std::pair<std::size_t, std::string>> ordered;
+    for (std::size_t r = 0; r < gathered.size(); ++r) {
+      std::size_t pos = 0, k = 0;
+      while (pos < gathered[r].size()) {
+        const std::size_t end = gathered[r].find('\n', pos);
+        ordered.emplace_back(first + r + k * gathered.size(), gathered[r].substr(pos, end - pos + 1));
+        pos = end + 1;
+        ++k;
+      }
+    }
+    std::sort(ordered.begin(), ordered.end());
+    std::string block;
+    for (const auto& [index, line] : ordered) {
+      block += line;
+      records.push_back(*parse_campaign_line(line.substr(0, line.size() - 1)));
+    }
+    append_to_file(a.out, block);
+    finished += ordered.size();
+    progress.update(static_cast<int>(finished), static_cast<int>(tasks.size()));
+  }
+  if (ranks.rank() != 0) return 0;
+  std::sort(records.begin(), records.end(), [&](const CampaignRecord& x, const CampaignRecord& y) {
+    return std::pair(x.case_index, x.planner) < std::pair(y.case_index, y.planner);
+  });
+  std::printf("%s", campaign_table(records).c_str());
+  if (!a.quiet) {
+    std::fprintf(stderr, "%s: %zu record(s), %zu new (%zu already there)\n", a.out.c_str(), records.size(), finished,
+                 done.size());
+  }
+  return 0;
+}
+
 int run(int argc, char** argv) {
   CLI::App app{"tau4d: multi-UAV 4D trajectory generation with I-tau-G guidance and tau-MAQL"};
   app.set_version_flag("--version", std::string(tau4d::version()));
@@ -581,6 +718,21 @@ int run(int argc, char** argv) {
   verify->add_option("--format", verify_format, "text, or json: the violation list on stdout")->capture_default_str();
   verify->footer("Example: tau4d verify --plan plan.json --scenario cases/case-005.json");
 
+  CampaignArgs camp;
+  auto* campaign = app.add_subcommand("campaign", "plan many generated cases with each planner, verify every plan, tabulate");
+  campaign->add_option("--preset", camp.preset, "paper, dense, crossing or mixed")->capture_default_str();
+  campaign->add_option("--count", camp.count, "cases")->capture_default_str();
+  campaign->add_option("--seed", camp.seed, "base seed of the cases")->capture_default_str();
+  campaign->add_option("--planners", camp.planners, "comma-separated: itaug, maql, drho")->capture_default_str();
+  campaign->add_option("--model", camp.model, "trained tau-MAQL model (for maql)");
+  campaign->add_flag("--repair", camp.repair, "plan with the repair layer");
+  campaign->add_option("--threads", camp.threads, "worker threads (0: all cores); results do not depend on it");
+  campaign->add_option("--shard", camp.shard, "I/N: run the I-th of N slices of the cases")->capture_default_str();
+  campaign->add_option("--out", camp.out, "results file (JSON Lines); finished pairs in it are skipped")->required();
+  campaign->add_flag("--quiet", camp.quiet, "no progress output");
+  campaign->footer("Example: tau4d campaign --preset mixed --count 200 --planners itaug,drho --repair --out results.jsonl\n"
+                   "         mpirun -np 2 tau4d campaign --preset dense --count 100 --out results.jsonl");
+
   std::string report_out;
   std::vector<std::string> report_inputs;
   auto* report = app.add_subcommand("report", "a self-contained HTML page from plan, track, train-log and evaluation files");
@@ -602,6 +754,7 @@ int run(int argc, char** argv) {
     return cmd_evaluate(eval_cases, eval_out, eval_model, skip, eval_planners, eval_k, eval_config, threads, quiet);
   }
   if (report->parsed()) return cmd_report(report_out, report_inputs);
+  if (campaign->parsed()) return cmd_campaign(camp);
   if (verify->parsed()) return cmd_verify(verify_plan_path, verify_scenario, verify_tolerance, verify_format);
   if (track->parsed()) return cmd_track(track_plan_path, vehicle, track_out, track_seed, wind, noise);
   if (paper->parsed()) {

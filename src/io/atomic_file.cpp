@@ -152,4 +152,21 @@ void write_pair_atomic(const std::string& path, const std::string& content, cons
   companion.commit();
 }
 
+void append_to_file(const std::string& path, const std::string& text) {
+  const int fd = ::open(path.c_str(), O_WRONLY | O_CREAT | O_APPEND | O_CLOEXEC, 0644);
+  if (fd < 0) throw OutputError(path + ": cannot write: " + std::strerror(errno));
+  std::string_view rest = text;
+  while (!rest.empty()) {
+    const ssize_t n = ::write(fd, rest.data(), rest.size());
+    if (n < 0 && errno == EINTR) continue;
+    if (n <= 0) {
+      ::close(fd);
+      throw OutputError(path + ": write failed: " + std::strerror(errno));
+    }
+    rest.remove_prefix(static_cast<std::size_t>(n));
+  }
+  ::fsync(fd);
+  ::close(fd);
+}
+
 }  // namespace tau4d

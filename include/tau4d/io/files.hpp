@@ -40,6 +40,10 @@ void write_file_atomic(const std::string& path, const std::string& content);
 void write_pair_atomic(const std::string& path, const std::string& content, const std::string& companion_path,
                        const std::string& companion_content);
 
+/// Appends `text` to `path` (created when missing) and syncs it: a results file grows by whole
+/// blocks. Throws OutputError.
+void append_to_file(const std::string& path, const std::string& text);
+
 /// Unlinks every temporary of an uncommitted AtomicFileWriter. Async-signal-safe.
 void remove_pending_temporaries() noexcept;
 

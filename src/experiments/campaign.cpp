@@ -1,0 +1,147 @@
+#include "tau4d/experiments/campaign.hpp"
+
+#include <fmt/core.h>
+#include <tbb/global_control.h>
+#include <tbb/parallel_for.h>
+
+#include <algorithm>
+#include <array>
+#include <chrono>
+#include <cmath>
+#include <stdexcept>
+#include <memory>
+
+#include "tau4d/core/random.hpp"
+#include "tau4d/planners/repair.hpp"
+#include "tau4d/world/generator.hpp"
+
+namespace tau4d {
+
+bool is_campaign_preset(const std::string& p) {
+  return p == "paper" || p == "dense" || p == "crossing" || p == "mixed";
+}
+
+std::pair<Scenario, std::string> campaign_case(const std::string& preset, std::uint64_t seed, int index) {
+  Rng rng(mix_seed(mix_seed(seed, 0xca3fa16ULL), static_cast<std::uint64_t>(index)));
+  std::string cls = preset;
+  if (preset == "mixed") cls = std::array<const char*, 3>{"paper", "dense", "crossing"}[rng() % 3];
+  std::optional<Scenario> sc;
+  if (cls == "paper") {
+    sc = generate_case(GeneratorConfig{}, seed, index);
+  } else if (cls == "dense") {
+    sc = generate_case(dense_preset(10 + static_cast<int>(rng() % 31)), seed, index);
+  } else {
+    CrossingConfig c;
+    c.uavs = 4 + static_cast<int>(rng() % 29);
+    c.central_obstacle = rng() % 2 == 0;
+    sc = crossing_case(c, seed, index);
+  }
+  if (!sc) throw std::runtime_error(fmt::format("campaign case {}: the generator found no admissible case", index));
+  sc->name = fmt::format("{}-{:05d}", cls, index);
+  return {std::move(*sc), cls};
+}
+
+std::vector<std::pair<int, std::string>> campaign_tasks(const CampaignOptions& o,
+                                                        const std::set<std::pair<int, std::string>>& done) {
+  std::vector<std::pair<int, std::string>> tasks;
+  for (int c = o.shard_index; c < o.count; c += std::max(1, o.shard_count)) {
+    for (const std::string& p : o.planners) {
+      if (!done.count({c, p})) tasks.emplace_back(c, p);
+    }
+  }
+  return tasks;
+}
+
+CampaignRecord run_campaign_task(const CampaignOptions& o, int case_index, const std::string& planner,
+                                 const IndependentCheck& check) {
+  const auto [sc, cls] = campaign_case(o.preset, o.seed, case_index);
+  PlannerChoice choice;
+  choice.name = planner;
+  choice.model = o.model;
+  PreparedPlanner prepared = make_planner(choice, SimulationConfig{});
+  const auto start = std::chrono::steady_clock::now();
+  const PlanOutcome outcome = o.repair ? plan_with_repair(sc, *prepared.planner, prepared.simulation)
+                                       : plan_scenario(sc, *prepared.planner, prepared.simulation);
+  CampaignRecord r;
+  r.plan_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  r.case_index = case_index;
+  r.case_name = sc.name;
+  r.case_class = cls;
+  r.planner = planner;
+  r.uavs = static_cast<int>(sc.uavs.size());
+  r.exit = outcome.verdict.status == PlanStatus::kOk ? 0 : 3;
+  r.cost_mean = outcome.result.metrics.cost_mean;
+  const CheckReport independent = check(sc, planner, prepared.simulation, outcome);
+  r.verified = independent.ok();
+  for (const Violation& v : independent.violations) ++r.violations[std::string(to_string(v.kind))];
+  return r;
+}
+
+void run_campaign(const CampaignOptions& o, const std::vector<std::pair<int, std::string>>& tasks,
+                  const IndependentCheck& check, const std::function<void(const std::vector<CampaignRecord>&)>& deliver) {
+  std::unique_ptr<tbb::global_control> limit;
+  if (o.threads > 0) {
+    limit = std::make_unique<tbb::global_control>(tbb::global_control::max_allowed_parallelism,
+                                                  static_cast<std::size_t>(o.threads));
+  }
+  const std::size_t chunk = static_cast<std::size_t>(std::max(1, o.chunk));
+  for (std::size_t first = 0; first < tasks.size(); first += chunk) {
+    const std::size_t n = std::min(chunk, tasks.size() - first);
+    std::vector<CampaignRecord> records(n);
+    tbb::parallel_for(std::size_t{0}, n, [&](std::size_t t) {
+      records[t] = run_campaign_task(o, tasks[first + t].first, tasks[first + t].second, check);
+    });
+    deliver(records);
+  }
+}
+
+namespace {
+
+double quantile(std::vector<double> v, double q) {
+  if (v.empty()) return 0.0;
+  std::sort(v.begin(), v.end());
+  const auto i = static_cast<std::size_t>(std::min<double>(v.size() - 1, std::ceil(q * v.size()) - 1));
+  return v[std::max<std::size_t>(i, 0)];
+}
+
+}  // namespace
+
+std::string campaign_table(const std::vector<CampaignRecord>& records) {
+  std::map<std::pair<int, std::string>, const CampaignRecord*> drho;
+  std::set<std::string> classes, planners;
+  for (const CampaignRecord& r : records) {
+    classes.insert(r.case_class);
+    planners.insert(r.planner);
+    if (r.planner == "drho") drho[{r.case_index, r.case_class}] = &r;
+  }
+  std::string out = fmt::format("{:<10}{:<8}{:>7}{:>9}{:>9}{:>14}{:>13}{:>13}\n", "class", "planner", "cases", "solved",
+                                "unsafe", "cost/drho", "time med", "time p99");
+  for (const std::string& cls : classes) {
+    for (const std::string& p : planners) {
+      int cases = 0, solved = 0, unsafe = 0;
+      double own = 0.0, ref = 0.0;
+      int paired = 0;
+      std::vector<double> times;
+      for (const CampaignRecord& r : records) {
+        if (r.case_class != cls || r.planner != p) continue;
+        ++cases;
+        times.push_back(r.plan_seconds);
+        if (r.exit == 0) ++solved;
+        if (r.exit == 0 && !r.verified) ++unsafe;
+        const auto it = drho.find({r.case_index, r.case_class});
+        if (r.exit == 0 && it != drho.end() && it->second->exit == 0) {
+          own += r.cost_mean;
+          ref += it->second->cost_mean;
+          ++paired;
+        }
+      }
+      if (cases == 0) continue;
+      const std::string ratio = paired > 0 && ref > 0 ? fmt::format("{:.3f}", own / ref) : "-";
+      out += fmt::format("{:<10}{:<8}{:>7}{:>8.1f}%{:>9}{:>14}{:>11.4f} s{:>11.4f} s\n", cls, p, cases,
+                         100.0 * solved / cases, unsafe, ratio, quantile(times, 0.5), quantile(times, 0.99));
+    }
+  }
+  return out;
+}
+
+}  // namespace tau4d
