@@ -87,7 +87,7 @@ TEST(Quadrotor, TracksAPlanWithinTheTargets) {
   const TrackResult r = track_plan(plan_data(sc, plan, "itaug"), TrackOptions{});
   EXPECT_LT(r.metrics.tracking_error_max, 0.2);
   EXPECT_LT(r.metrics.arrival_position_error, 0.1);
-  EXPECT_GT(r.real_time_factor, 100.0);
+  EXPECT_GT(r.flown_seconds, 0.0);  // speed is measured in bench/, never asserted here
 }
 
 TEST(FixedWing, RespectsItsLimitsAndTracksAStraightClimb) {

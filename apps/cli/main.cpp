@@ -72,7 +72,7 @@ CouplingCoefficients parse_k(const std::string& text) {
   if (values.size() == 1) values.assign(3, values[0]);
   if (values.size() != 3) throw UsageError("--k: expected KX,KY,KZ (or one value for all axes)");
   for (const double v : values) {
-    if (!(v > 0.0 && v <= 0.5)) throw UsageError(fmt::format("--k: {} is outside (0, 0.5]", v));
+    if (!(v >= 0.01 && v <= 0.5)) throw UsageError(fmt::format("--k: {} is outside [0.01, 0.5]", v));
   }
   return {values[0], values[1], values[2]};
 }
@@ -644,7 +644,7 @@ int run(int argc, char** argv) {
   plan->add_option("--scenario", scenario, "scenario file")->required();
   plan->add_option("--planner", planner, "itaug, maql or drho")->capture_default_str();
   plan->add_option("--out", out, "plan file to write")->required();
-  plan->add_option("--k", k_text, "itaug coupling coefficients KX,KY,KZ in (0, 0.5]")->capture_default_str();
+  plan->add_option("--k", k_text, "itaug coupling coefficients KX,KY,KZ in [0.01, 0.5]")->capture_default_str();
   plan->add_option("--config", config, "run configuration (tau4d.config/1)");
   plan->add_option("--model", model, "trained tau-MAQL model (maql)");
   std::string plan_format = "json";
