@@ -1,5 +1,5 @@
 #pragma once
-/// The repair layer (docs/ALGORITHMS.md §7.3): a plan that breaks a limit is planned again with the
+/// The repair layer (docs/DESIGN.md, "Repair"): a plan that breaks a limit is planned again with the
 /// UAVs at fault re-deciding by the I-tau-GDRHO optimiser from their last decision before the
 /// breach, warm-started at the k their own planner chose, against the neighbours' broadcast plans,
 /// every `decision_interval` seconds. The earliest breach is handled first; a UAV that breaks a

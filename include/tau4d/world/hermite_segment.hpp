@@ -1,5 +1,5 @@
 #pragma once
-/// The interpolation model of the plan checker (docs/ALGORITHMS.md §7.1): between two samples a
+/// The interpolation model of the plan checker (docs/DESIGN.md, "Plan checking"): between two samples a
 /// track is the cubic Hermite curve through both samples' positions and velocities. Written in
 /// Bézier form, P0 = p0, P1 = p0 + h·v0/3, P2 = p1 − h·v1/3, P3 = p1, the curve lies in the convex
 /// hull of its control points, and subdividing it (de Casteljau) shrinks that hull, so the extrema

@@ -1,5 +1,5 @@
 #pragma once
-/// The plan checker (docs/ALGORITHMS.md §7): an oracle that trusts nothing a plan says about
+/// The plan checker (docs/DESIGN.md, "Plan checking"): an oracle that trusts nothing a plan says about
 /// itself. Every check is re-derived from the samples and the scenario: which UAVs fly, their
 /// start states and waypoints, the limits, and continuous-time separation and clearance on the
 /// stated interpolation model (cubic Hermite from the sampled positions and velocities,
