@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # Installs what is missing, builds tau4d and runs every test: the Release suite (100,000 random
 # cases per property test), the examples, a benchmark smoke run, the report's browser test, then
-# the whole suite again under AddressSanitizer + UndefinedBehaviorSanitizer with fewer random cases.
+# the whole suite again under AddressSanitizer + UndefinedBehaviorSanitizer with fewer random cases
+# (without MPI there: OpenMPI's own allocations trip LeakSanitizer; the Release run tests two ranks).
 set -euo pipefail
 cd "$(dirname "$0")/.."
 bash scripts/install-deps.sh
@@ -16,7 +17,7 @@ build/tau4d_bench --benchmark_min_time=0.01 >/dev/null
 build/tau4d paper --out build/paper-test --count 8 --first 2 --episodes 20 --quiet >/dev/null
 node report/web/test/browser-test.mjs build/paper-test/report.html build/paper-test/report.png
 
-cmake -S . -B build-asan -DCMAKE_BUILD_TYPE=RelWithDebInfo -DTAU4D_SANITIZE=ON -DTAU4D_BUILD_TESTS=ON -DTAU4D_TEST_CASES=5000 >/dev/null
+cmake -S . -B build-asan -DCMAKE_BUILD_TYPE=RelWithDebInfo -DTAU4D_SANITIZE=ON -DTAU4D_WITH_MPI=OFF -DTAU4D_BUILD_TESTS=ON -DTAU4D_TEST_CASES=5000 >/dev/null
 cmake --build build-asan -j"$jobs"
 ASAN_OPTIONS=detect_leaks=1 UBSAN_OPTIONS=print_stacktrace=1 \
   ctest --test-dir build-asan --output-on-failure --no-tests=error -j"$jobs"

@@ -7,6 +7,9 @@ target_link_libraries(tau4d_tests PRIVATE tau4d_options tau4d::guidance tau4d::w
   tau4d::io nlohmann_json::nlohmann_json GTest::gtest)
 target_compile_definitions(tau4d_tests PRIVATE TAU4D_BIN="$<TARGET_FILE:tau4d>" TAU4D_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 add_dependencies(tau4d_tests tau4d)
+if(TAU4D_WITH_MPI AND MPI_CXX_FOUND)
+  target_compile_definitions(tau4d_tests PRIVATE TAU4D_TEST_MPI)
+endif()
 
 set(TAU4D_TEST_CASES 100000 CACHE STRING "random cases per property test")
 gtest_discover_tests(tau4d_tests

@@ -212,6 +212,9 @@ TEST_F(Trust, CampaignResumesAndSplitsOverShardsAndRanksIdentically) {
   ASSERT_EQ(run(args + " --shard 1/2 --out " + path("s1.jsonl").string()).code, 0);
   EXPECT_EQ(strip_times(slurp(path("s0.jsonl")) + slurp(path("s1.jsonl"))), reference);
   // Two MPI ranks: rank 0 writes the merged results.
+#ifndef TAU4D_TEST_MPI
+  GTEST_SKIP() << "tau4d built without MPI (the sanitizer build: OpenMPI's own allocations trip LeakSanitizer)";
+#endif
   if (std::system("command -v mpirun >/dev/null 2>&1") != 0) GTEST_SKIP() << "mpirun not installed";
   const std::string mpi = "OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1 OMPI_MCA_rmaps_base_oversubscribe=1 "
                           "mpirun -np 2 ";
