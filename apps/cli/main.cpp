@@ -156,32 +156,32 @@ int cmd_plan(const std::string& scenario_path, const std::string& planner_name, 
   const Scenario sc = read_scenario_file(scenario_path);
   RunConfig cfg;
   if (!config_path.empty()) apply_config_file(config_path, cfg);
-  std::unique_ptr<Planner> planner;
-  MaqlModel model;
-  if (planner_name == "itaug") {
-    planner = std::make_unique<ItaugPlanner>(parse_k(k_text));
-  } else if (planner_name == "maql") {
-    if (model_path.empty()) throw UsageError("--model: the maql planner needs a trained model (tau4d train)");
-    model = read_model_file(model_path);
-    planner = std::make_unique<MaqlPlanner>(model);
-  } else if (planner_name == "drho") {
-    planner = std::make_unique<DrhoPlanner>();
-  } else {
+  if (!is_planner_name(planner_name)) {
     throw UsageError("--planner: unknown planner '" + planner_name + "' (itaug, maql, drho)");
   }
-  const SimulationConfig simulation =
-      planner_name == "maql" ? maql_simulation_config(cfg.simulation, model.config) : cfg.simulation;
+  PlannerChoice choice;
+  choice.name = planner_name;
+  MaqlModel model;
+  if (planner_name == "itaug") choice.k = parse_k(k_text);
+  if (planner_name == "maql") {
+    if (model_path.empty()) throw UsageError("--model: the maql planner needs a trained model (tau4d train)");
+    model = read_model_file(model_path);
+    choice.model = &model;
+  }
+  const PreparedPlanner prepared = make_planner(choice, cfg.simulation);
+  Planner& planner = *prepared.planner;
+  const SimulationConfig& simulation = prepared.simulation;
   check_mission_size(sc, simulation, scenario_path);
   RepairSummary repaired;
-  const PlanOutcome outcome = repair ? plan_with_repair(sc, *planner, simulation, RepairOptions{}, CheckOptions{}, &repaired)
-                                     : plan_scenario(sc, *planner, simulation);
+  const PlanOutcome outcome = repair ? plan_with_repair(sc, planner, simulation, RepairOptions{}, CheckOptions{}, &repaired)
+                                     : plan_scenario(sc, planner, simulation);
   if (repair && repaired.rounds > 0) {
     std::fprintf(stderr, "repair: %d round(s), %zu UAV(s) re-decided by the optimiser\n", repaired.rounds,
                  repaired.repaired.size());
   }
   if (outcome.verdict.status == PlanStatus::kInvalidInput) throw UsageError(scenario_path + ": invalid scenario");
   if (format == "csv") write_file_atomic(out, plan_to_csv(outcome.result));
-  else write_plan_json(out, sc, planner->name(), simulation, outcome.result, outcome.verdict);
+  else write_plan_json(out, sc, planner.name(), simulation, outcome.result, outcome.verdict);
   const PlanMetrics& m = outcome.result.metrics;
   const CheckReport& check = outcome.verdict.check;
   std::fprintf(stderr, "wrote %s: status %s%s%s, cost_mean %.3f, min separation %.3f m, max speed %.3f m/s, max acceleration %.3f m/s², arrival error %.2e m\n",
@@ -369,17 +369,12 @@ int cmd_paper(const std::string& out_dir, std::uint64_t seed, int count, int fir
     MaqlModel fw_model = train_maql(fw_cases, fw_train).model;
     write_file_atomic((fs::path(out_dir) / "fixedwing-model.json").string(), model_to_json(fw_model));
     for (const char* name : {"itaug", "drho", "maql"}) {
-      std::unique_ptr<Planner> planner;
-      SimulationConfig sim;
-      if (std::string(name) == "itaug") {
-        planner = std::make_unique<ItaugPlanner>();
-      } else if (std::string(name) == "drho") {
-        planner = std::make_unique<DrhoPlanner>();
-      } else {
-        planner = std::make_unique<MaqlPlanner>(fw_model);
-        sim = maql_simulation_config(sim, fw_model.config);
-      }
-      const SimulationResult planned = simulate(mission, *planner, sim);
+      PlannerChoice choice;
+      choice.name = name;
+      choice.model = &fw_model;
+      const PreparedPlanner prepared = make_planner(choice, SimulationConfig{});
+      const SimulationConfig& sim = prepared.simulation;
+      const SimulationResult planned = simulate(mission, *prepared.planner, sim);
       const PlanData pd = plan_data(mission, planned, name);
       write_file_atomic((fs::path(out_dir) / (std::string("fixedwing-") + name + ".plan.json")).string(),
                         plan_to_json(mission, name, sim, planned, judge_plan(mission, planned)));

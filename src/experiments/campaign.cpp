@@ -100,8 +100,8 @@ namespace {
 double quantile(std::vector<double> v, double q) {
   if (v.empty()) return 0.0;
   std::sort(v.begin(), v.end());
-  const auto i = static_cast<std::size_t>(std::min<double>(v.size() - 1, std::ceil(q * v.size()) - 1));
-  return v[std::max<std::size_t>(i, 0)];
+  const double rank = std::ceil(q * static_cast<double>(v.size())) - 1.0;  // nearest-rank quantile
+  return v[static_cast<std::size_t>(std::clamp(rank, 0.0, static_cast<double>(v.size() - 1)))];
 }
 
 }  // namespace

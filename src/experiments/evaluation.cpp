@@ -10,7 +10,7 @@
 #include <mutex>
 #include <stdexcept>
 
-#include "tau4d/planners/itaug_planner.hpp"
+#include "tau4d/planners/registry.hpp"
 
 namespace tau4d {
 
@@ -18,18 +18,9 @@ namespace {
 
 CaseResult run_case(const Scenario& sc, const std::string& planner, const EvaluationOptions& o,
                     SimulationResult* keep) {
-  SimulationResult r;
-  if (planner == "maql") {
-    MaqlModel model = *o.model;  // each case its own copy: the networks keep scratch state
-    MaqlPlanner p(model);
-    r = simulate(sc, p, maql_simulation_config(o.simulation, model.config));
-  } else if (planner == "drho") {
-    DrhoPlanner p(o.drho);
-    r = simulate(sc, p, o.simulation);
-  } else {
-    ItaugPlanner p(o.itaug_k);
-    r = simulate(sc, p, o.simulation);
-  }
+  // Each case its own planner and model copy: the networks keep scratch state.
+  PreparedPlanner prepared = make_planner({planner, o.itaug_k, o.model, o.drho}, o.simulation);
+  const SimulationResult r = simulate(sc, *prepared.planner, prepared.simulation);
   CaseResult out;
   out.metrics = r.metrics;
   if (keep != nullptr) *keep = r;
@@ -48,7 +39,7 @@ CaseResult run_case(const Scenario& sc, const std::string& planner, const Evalua
 EvaluationResult evaluate_planners(const std::vector<Scenario>& cases, const EvaluationOptions& o,
                                    const std::function<void(int, int)>& progress) {
   for (const std::string& p : o.planners) {
-    if (p != "maql" && p != "drho" && p != "itaug") throw std::invalid_argument("unknown planner " + p);
+    if (!is_planner_name(p)) throw std::invalid_argument("unknown planner " + p);
     if (p == "maql" && o.model == nullptr) throw std::invalid_argument("maql needs a model");
   }
   const auto start = std::chrono::steady_clock::now();

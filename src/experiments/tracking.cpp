@@ -129,7 +129,7 @@ FleetTrackSummary track_many(const std::vector<PlanData>& plans, const TrackOpti
       for (std::size_t b = a + 1; b < r.uavs.size(); ++b) {
         const double planned = min_separation_of_tracks(plans[i].uavs[a].samples, plans[i].uavs[b].samples);
         const double actual = min_separation_of_tracks(r.uavs[a].states, r.uavs[b].states);
-        if (planned >= plans[i].r_safe + 0.2 && actual < plans[i].r_safe) ++s.separation_violations;
+        if (planned >= plans[i].r_safe() + 0.2 && actual < plans[i].r_safe()) ++s.separation_violations;
       }
     }
     flown += r.flown_seconds;

@@ -252,7 +252,6 @@ PlanData parse_plan(std::string_view text, const std::string& file) {
   plan.limits.a_max = optional_number(root, "a_max");
   plan.limits.v_min = optional_number(root, "v_min");
   plan.limits.j_max = optional_number(root, "j_max");
-  if (plan.limits.r_safe) plan.r_safe = *plan.limits.r_safe;
   if (root.has("space")) {
     const io::Node space = root.child("space");
     plan.limits.space = Box{space.child("min").vec3(), space.child("max").vec3()};

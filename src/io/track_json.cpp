@@ -22,7 +22,7 @@ std::string track_to_json(const PlanData& plan, const TrackOptions& o, const Tra
   doc["scenario"] = plan.scenario;
   doc["planner"] = plan.planner;
   doc["vehicle"] = o.vehicle == Vehicle::kQuadrotor ? "quadrotor" : "fixedwing";
-  doc["r_safe"] = plan.r_safe;
+  doc["r_safe"] = plan.r_safe();
   Json uavs = Json::array();
   for (std::size_t i = 0; i < r.uavs.size(); ++i) {
     const TrackedUav& u = r.uavs[i];

@@ -54,6 +54,22 @@ std::vector<Vec3> lattice_slots(int n, double spacing, const Eigen::Matrix3d& ro
   return slots;
 }
 
+/// A scenario named "<stem>-<index>" in the cube [0, size]³ with the given limits and no UAVs yet.
+Scenario empty_case(const char* stem, int index, double size, double v_max, double r_safe, double r_avoid,
+                    double r_comm) {
+  Scenario sc;
+  char name[48];
+  std::snprintf(name, sizeof name, "%s-%03d", stem, index);
+  sc.name = name;
+  sc.space.min = Vec3::Zero();
+  sc.space.max = Vec3::Constant(size);
+  sc.v_max = v_max;
+  sc.r_safe = r_safe;
+  sc.r_avoid = r_avoid;
+  sc.r_comm = r_comm;
+  return sc;
+}
+
 Vec3 extent_of(const std::vector<Vec3>& slots) {
   Vec3 extent = Vec3::Zero();
   for (const Vec3& s : slots) extent = extent.cwiseMax(s.cwiseAbs());
@@ -71,16 +87,7 @@ GeneratorConfig dense_preset(int uavs) {
 
 Scenario crossing_case(const CrossingConfig& cfg, std::uint64_t seed, int index) {
   Rng rng(mix_seed(seed, static_cast<std::uint64_t>(index)));
-  Scenario sc;
-  char name[40];
-  std::snprintf(name, sizeof name, "crossing-%03d", index);
-  sc.name = name;
-  sc.space.min = Vec3::Zero();
-  sc.space.max = Vec3::Constant(cfg.size);
-  sc.v_max = cfg.v_max;
-  sc.r_safe = cfg.r_safe;
-  sc.r_avoid = cfg.r_avoid;
-  sc.r_comm = cfg.r_comm;
+  Scenario sc = empty_case("crossing", index, cfg.size, cfg.v_max, cfg.r_safe, cfg.r_avoid, cfg.r_comm);
   const Vec3 centre = Vec3::Constant(0.5 * cfg.size);
   if (cfg.central_obstacle) sc.obstacles.push_back({centre, cfg.obstacle_radius});
   const Eigen::Matrix3d rot = random_rotation(rng);
@@ -154,16 +161,7 @@ std::optional<Scenario> generate_case(const GeneratorConfig& cfg, std::uint64_t 
   const double lo = cfg.wall_margin, hi = cfg.size - cfg.wall_margin;
   const auto n = static_cast<std::size_t>(cfg.uavs);
   for (int attempt = 0; attempt < cfg.max_attempts; ++attempt) {
-    Scenario sc;
-    char name[32];
-    std::snprintf(name, sizeof name, "case-%03d", index);
-    sc.name = name;
-    sc.space.min = Vec3::Zero();
-    sc.space.max = Vec3::Constant(cfg.size);
-    sc.v_max = cfg.v_max;
-    sc.r_safe = cfg.r_safe;
-    sc.r_avoid = cfg.r_avoid;
-    sc.r_comm = cfg.r_comm;
+    Scenario sc = empty_case("case", index, cfg.size, cfg.v_max, cfg.r_safe, cfg.r_avoid, cfg.r_comm);
 
     // Starts: hovering, uniform in the cube, pairwise apart.
     std::vector<Vec3> starts;

@@ -2,7 +2,6 @@
 
 #include <algorithm>
 #include <cmath>
-#include <vector>
 
 namespace tau4d {
 
@@ -83,18 +82,45 @@ std::array<Vec3, 4> HermiteSegment::minus(const HermiteSegment& o) const {
   return {ctrl[0] - o.ctrl[0], ctrl[1] - o.ctrl[1], ctrl[2] - o.ctrl[2], ctrl[3] - o.ctrl[3]};
 }
 
-NormExtremum min_norm(std::span<const Vec3> ctrl, const Vec3& q, double tol, double stop_above) {
-  Piece root{{}, std::min<std::size_t>(ctrl.size(), 4), 0.0, 1.0};
-  for (std::size_t i = 0; i < root.count; ++i) root.c[i] = ctrl[i] - q;
+namespace {
+
+/// Depth-first branch and bound over halvings of a Bézier curve. `bound(piece)` says whether a
+/// piece can still hold a better value than `best` (it prunes the rest); `better(a, b)` orders
+/// values. The stack never holds more than one piece per level, so it is a fixed array.
+template <class Bound, class Better>
+NormExtremum bezier_search(const Piece& root, Bound&& can_improve, Better&& better) {
   NormExtremum best{root.c[0].norm(), 0.0};
   const double end = root.c[root.count - 1].norm();
-  if (end < best.value) best = {end, 1.0};
-  // Depth-first branch and bound; the lower bound of a piece is min_i P_i·û with û toward its
-  // centroid (the hull lies in that half-space), never below 0.
-  std::vector<std::pair<Piece, int>> stack{{root, 0}};
-  while (!stack.empty()) {
-    auto [p, depth] = stack.back();
-    stack.pop_back();
+  if (better(end, best.value)) best = {end, 1.0};
+  std::array<std::pair<Piece, int>, kMaxDepth + 2> stack;
+  std::size_t top = 0;
+  stack[top++] = {root, 0};
+  while (top > 0) {
+    const auto [p, depth] = stack[--top];
+    if (!can_improve(p, best.value)) continue;
+    Piece a, b;
+    split(p, a, b);
+    const double mid = a.c[a.count - 1].norm();
+    if (better(mid, best.value)) best = {mid, a.s1};
+    if (depth >= kMaxDepth) continue;
+    stack[top++] = {b, depth + 1};
+    stack[top++] = {a, depth + 1};
+  }
+  return best;
+}
+
+Piece root_piece(std::span<const Vec3> ctrl, const Vec3& shift) {
+  Piece root{{}, std::min<std::size_t>(ctrl.size(), 4), 0.0, 1.0};
+  for (std::size_t i = 0; i < root.count; ++i) root.c[i] = ctrl[i] - shift;
+  return root;
+}
+
+}  // namespace
+
+NormExtremum min_norm(std::span<const Vec3> ctrl, const Vec3& q, double tol, double stop_above) {
+  // The lower bound of a piece is min_i P_i·û with û toward its centroid (the hull lies in that
+  // half-space), never below 0.
+  auto can_improve = [&](const Piece& p, double best) {
     const Vec3 m = centroid(p);
     const double mn = m.norm();
     double lower = 0.0;
@@ -103,42 +129,19 @@ NormExtremum min_norm(std::span<const Vec3> ctrl, const Vec3& q, double tol, dou
       for (std::size_t i = 0; i < p.count; ++i) lower = std::min(lower, p.c[i].dot(m) / mn);
       lower = std::max(lower, 0.0);
     }
-    if (lower >= std::min(best.value - tol, stop_above)) continue;
-    const double sm = 0.5 * (p.s0 + p.s1);
-    Piece a, b;
-    split(p, a, b);
-    const double mid = a.c[a.count - 1].norm();
-    if (mid < best.value) best = {mid, sm};
-    if (depth >= kMaxDepth) continue;
-    stack.push_back({b, depth + 1});
-    stack.push_back({a, depth + 1});
-  }
-  return best;
+    return lower < std::min(best - tol, stop_above);
+  };
+  return bezier_search(root_piece(ctrl, q), can_improve, [](double a, double b) { return a < b; });
 }
 
 NormExtremum max_norm(std::span<const Vec3> ctrl, double tol, double stop_below) {
-  Piece root{{}, std::min<std::size_t>(ctrl.size(), 4), 0.0, 1.0};
-  for (std::size_t i = 0; i < root.count; ++i) root.c[i] = ctrl[i];
-  NormExtremum best{root.c[0].norm(), 0.0};
-  const double end = root.c[root.count - 1].norm();
-  if (end > best.value) best = {end, 1.0};
-  std::vector<std::pair<Piece, int>> stack{{root, 0}};
-  while (!stack.empty()) {
-    auto [p, depth] = stack.back();
-    stack.pop_back();
-    double upper = 0.0;  // the hull lies in the ball of the farthest control point
+  // The hull lies in the ball of the farthest control point.
+  auto can_improve = [&](const Piece& p, double best) {
+    double upper = 0.0;
     for (std::size_t i = 0; i < p.count; ++i) upper = std::max(upper, p.c[i].norm());
-    if (upper <= std::max(best.value + tol, stop_below)) continue;
-    const double sm = 0.5 * (p.s0 + p.s1);
-    Piece a, b;
-    split(p, a, b);
-    const double mid = a.c[a.count - 1].norm();
-    if (mid > best.value) best = {mid, sm};
-    if (depth >= kMaxDepth) continue;
-    stack.push_back({b, depth + 1});
-    stack.push_back({a, depth + 1});
-  }
-  return best;
+    return upper > std::max(best + tol, stop_below);
+  };
+  return bezier_search(root_piece(ctrl, Vec3::Zero()), can_improve, [](double a, double b) { return a > b; });
 }
 
 }  // namespace tau4d

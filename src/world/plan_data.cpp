@@ -8,7 +8,6 @@ PlanData plan_data(const Scenario& sc, const SimulationResult& r, const std::str
   PlanData plan;
   plan.scenario = sc.name;
   plan.planner = planner;
-  plan.r_safe = sc.r_safe;
   plan.obstacles = sc.obstacles;
   plan.limits = {sc.r_safe, sc.v_max, sc.a_max, sc.v_min, sc.j_max, sc.space};
   for (std::size_t i = 0; i < r.uavs.size(); ++i) {
@@ -27,7 +26,7 @@ Scenario embedded_scenario(const PlanData& plan) {
   constexpr double kHuge = std::numeric_limits<double>::max();
   Scenario sc;
   sc.name = plan.scenario;
-  sc.r_safe = plan.limits.r_safe.value_or(plan.r_safe);
+  sc.r_safe = plan.r_safe();
   sc.v_max = plan.limits.v_max.value_or(1e6);
   sc.a_max = plan.limits.a_max;
   sc.v_min = plan.limits.v_min;

@@ -28,10 +28,11 @@ struct EmbeddedLimits {
 struct PlanData {
   std::string scenario, planner;
   double sample_dt = 0.05;
-  double r_safe = 1.0;  ///< the plan's own r_safe (1 m when it states none)
   std::vector<Sphere> obstacles;
   std::vector<PlannedUav> uavs;
   EmbeddedLimits limits;
+  /// The plan's own r_safe (1 m when it states none).
+  [[nodiscard]] double r_safe() const { return limits.r_safe.value_or(1.0); }
 };
 
 /// The plan of a simulation with its scenario's facts (limits, space, starts, waypoints).
