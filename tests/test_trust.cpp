@@ -4,7 +4,11 @@
 // and a campaign resumes from its results file and splits over MPI ranks identically.
 #include <nlohmann/json.hpp>
 
+#include <fcntl.h>
+#include <sys/file.h>
+
 #include "cli_fixture.hpp"
+#include "tau4d/world/apf.hpp"
 
 namespace tau4d {
 namespace {
@@ -223,6 +227,45 @@ TEST_F(Trust, CampaignResumesAndSplitsOverShardsAndRanksIdentically) {
                           path("mpi.err").string();
   ASSERT_EQ(std::system(cmd.c_str()), 0) << slurp(path("mpi.err"));
   EXPECT_EQ(strip_times(slurp(two)), reference);
+}
+
+TEST_F(Trust, EvaluateAddsRepairedRowsBesideTheRawOnes) {
+  ASSERT_EQ(run("generate --preset crossing --uavs 4 --obstacles 1 --count 2 --seed 3 --out " + path("c").string()).code, 0);
+  const RunResult r = run("evaluate --cases " + path("c").string() + " --skip 0 --planners itaug --repair --quiet --out " +
+                          path("e.json").string());
+  ASSERT_EQ(r.code, 0) << r.err;
+  const Json e = Json::parse(slurp(path("e.json")));
+  ASSERT_TRUE(e["planners"].contains("itaug"));
+  ASSERT_TRUE(e["planners"].contains("itaug+repair"));
+  EXPECT_EQ(e["planners"]["itaug"]["cases_verified"], 0);  // the raw planner breaks v_max in both
+  EXPECT_EQ(e["planners"]["itaug+repair"]["cases_verified"], 2);
+  EXPECT_NE(r.out.find("itaug+repair"), std::string::npos) << r.out;
+}
+
+TEST_F(Trust, ACampaignRefusesAResultsFileAnotherCampaignIsWriting) {
+  const std::string out = path("busy.jsonl").string();
+  const int fd = ::open((out + ".lock").c_str(), O_RDWR | O_CREAT, 0644);
+  ASSERT_GE(fd, 0);
+  ASSERT_EQ(::flock(fd, LOCK_EX | LOCK_NB), 0);
+  const RunResult r = run("campaign --preset paper --count 1 --planners itaug --quiet --out " + out);
+  EXPECT_EQ(r.code, 2);
+  EXPECT_NE(r.err.find("another campaign"), std::string::npos) << r.err;
+  ::close(fd);
+  EXPECT_EQ(run("campaign --preset paper --count 1 --planners itaug --quiet --out " + out).code, 0);
+}
+
+TEST(Geofence, FacesPushInwardWithinTheirRangeOnly) {
+  ApfParams apf;
+  const Box box{Vec3::Zero(), Vec3::Constant(10.0)};
+  EXPECT_EQ(wall_repulsion(Vec3::Constant(0.5), box, apf), Vec3::Zero());  // off by default
+  apf.wall_range = 2.0;
+  EXPECT_EQ(wall_repulsion(Vec3::Constant(5.0), box, apf), Vec3::Zero());
+  const Vec3 near_min = wall_repulsion(Vec3(0.5, 5.0, 9.5), box, apf);
+  EXPECT_GT(near_min.x(), 0.0);
+  EXPECT_EQ(near_min.y(), 0.0);
+  EXPECT_LT(near_min.z(), 0.0);
+  EXPECT_NEAR(near_min.x(), -near_min.z(), 1e-12);  // the same distance to opposite faces
+  EXPECT_GT(wall_repulsion(Vec3(0.2, 5, 5), box, apf).x(), near_min.x());  // stronger closer
 }
 
 }  // namespace

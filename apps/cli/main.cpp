@@ -285,7 +285,7 @@ EvaluationResult run_evaluation(const std::vector<Scenario>& cases, EvaluationOp
 
 int cmd_evaluate(const std::string& cases_dir, const std::string& out, const std::string& model_path, int skip,
                  const std::string& planners, const std::string& k_text, const std::string& config_path,
-                 int threads, bool quiet) {
+                 int threads, bool quiet, bool repair) {
   if (skip < 0) throw UsageError("--skip: must be at least 0");
   RunConfig cfg;
   if (!config_path.empty()) apply_config_file(config_path, cfg);
@@ -304,6 +304,7 @@ int cmd_evaluate(const std::string& cases_dir, const std::string& out, const std
   options.itaug_k = parse_k(k_text);
   options.simulation = cfg.simulation;
   options.threads = threads;
+  options.repair = repair;
   const EvaluationResult result = run_evaluation(cases, options, quiet);
   write_file_atomic(out, evaluation_to_json(result, options));
   std::printf("%s", paper_tables(result).c_str());
@@ -494,8 +495,8 @@ std::pair<int, int> parse_shard(const std::string& text) {
   }
 }
 
-/// The records already in a results file; a torn last line (a kill mid-write) is dropped and
-/// the file rewritten without it.
+/// The records already in a results file; a torn last line (a kill mid-write) and repeated
+/// (case, planner) pairs are dropped and the file rewritten without them.
 std::vector<CampaignRecord> read_campaign_results(const std::string& path, bool rewrite_torn) {
   std::vector<CampaignRecord> records;
   std::error_code ec;
@@ -504,13 +505,14 @@ std::vector<CampaignRecord> read_campaign_results(const std::string& path, bool 
   std::string kept;
   std::size_t start = 0;
   bool torn = false;
+  std::set<std::pair<int, std::string>> seen;
   while (start < text.size()) {
     const std::size_t end = text.find('\n', start);
     const std::string line = text.substr(start, end == std::string::npos ? std::string::npos : end - start);
     start = end == std::string::npos ? text.size() : end + 1;
     if (line.empty()) continue;
     const auto record = end == std::string::npos ? std::nullopt : parse_campaign_line(line);
-    if (!record) {
+    if (!record || !seen.insert({record->case_index, record->planner}).second) {
       torn = true;
       continue;
     }
@@ -537,6 +539,10 @@ struct CampaignArgs {
 
 int cmd_campaign(const CampaignArgs& a) {
   cli::Ranks ranks;
+  const FileLock lock = ranks.rank() == 0 ? FileLock(a.out + ".lock") : FileLock();
+  if (ranks.rank() == 0 && !lock.held()) {
+    throw UsageError("--out: another campaign is writing " + a.out + " (" + a.out + ".lock is taken)");
+  }
   if (!is_campaign_preset(a.preset)) throw UsageError("--preset: must be paper, dense, crossing or mixed, not '" + a.preset + "'");
   if (a.count < 0 || a.count > 1000000) throw UsageError("--count: must be in [0, 1000000]");
   CampaignOptions o;
@@ -674,6 +680,8 @@ int run(int argc, char** argv) {
   evaluate->add_option("--config", eval_config, "run configuration (tau4d.config/1)");
   evaluate->add_option("--threads", threads, "worker threads (0: all cores); results do not depend on it");
   evaluate->add_flag("--quiet", quiet, "no progress output");
+  bool eval_repair = false;
+  evaluate->add_flag("--repair", eval_repair, "add a row with the repair layer beside each planner");
   evaluate->footer("Example: tau4d evaluate --cases cases --model model.json --planners maql,drho,itaug --out eval.json");
 
   std::string paper_out = "out/paper";
@@ -746,7 +754,7 @@ int run(int argc, char** argv) {
   if (plan->parsed()) return cmd_plan(scenario, planner, out, k_text, config, model, plan_format, plan_repair);
   if (train->parsed()) return cmd_train(cases_dir, train_out, first, episodes, train_seed, train_config, quiet);
   if (evaluate->parsed()) {
-    return cmd_evaluate(eval_cases, eval_out, eval_model, skip, eval_planners, eval_k, eval_config, threads, quiet);
+    return cmd_evaluate(eval_cases, eval_out, eval_model, skip, eval_planners, eval_k, eval_config, threads, quiet, eval_repair);
   }
   if (report->parsed()) return cmd_report(report_out, report_inputs);
   if (campaign->parsed()) return cmd_campaign(camp);

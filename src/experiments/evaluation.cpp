@@ -11,18 +11,26 @@
 #include <stdexcept>
 
 #include "tau4d/planners/registry.hpp"
+#include "tau4d/planners/repair.hpp"
 
 namespace tau4d {
 
 namespace {
 
+constexpr std::string_view kRepairSuffix = "+repair";
+
 CaseResult run_case(const Scenario& sc, const std::string& planner, const EvaluationOptions& o,
                     SimulationResult* keep) {
   // Each case its own planner and model copy: the networks keep scratch state.
-  PreparedPlanner prepared = make_planner({planner, o.itaug_k, o.model, o.drho}, o.simulation);
-  const SimulationResult r = simulate(sc, *prepared.planner, prepared.simulation);
+  const bool repair = planner.ends_with(kRepairSuffix);
+  const std::string name = repair ? planner.substr(0, planner.size() - kRepairSuffix.size()) : planner;
+  PreparedPlanner prepared = make_planner({name, o.itaug_k, o.model, o.drho}, o.simulation);
+  const PlanOutcome outcome = repair ? plan_with_repair(sc, *prepared.planner, prepared.simulation)
+                                     : plan_scenario(sc, *prepared.planner, prepared.simulation);
+  const SimulationResult& r = outcome.result;
   CaseResult out;
   out.metrics = r.metrics;
+  out.verified = outcome.verdict.status == PlanStatus::kOk;
   if (keep != nullptr) *keep = r;
   for (const UavResult& u : r.uavs) {
     for (const DecisionRecord& d : u.decisions) {
@@ -44,7 +52,11 @@ EvaluationResult evaluate_planners(const std::vector<Scenario>& cases, const Eva
   }
   const auto start = std::chrono::steady_clock::now();
   EvaluationResult result;
-  const std::size_t n = cases.size(), m = o.planners.size();
+  std::vector<std::string> rows = o.planners;
+  if (o.repair) {
+    for (const std::string& p : o.planners) rows.push_back(p + std::string(kRepairSuffix));
+  }
+  const std::size_t n = cases.size(), m = rows.size();
   result.per_case.assign(n, std::vector<CaseResult>(m));
   if (o.keep_plans) result.plans.assign(n, std::vector<SimulationResult>(m));
   for (const Scenario& sc : cases) result.case_names.push_back(sc.name);
@@ -53,7 +65,7 @@ EvaluationResult evaluate_planners(const std::vector<Scenario>& cases, const Eva
   const int total = static_cast<int>(n * m);
   auto body = [&](std::size_t task) {
     const std::size_t c = task / m, p = task % m;
-    result.per_case[c][p] = run_case(cases[c], o.planners[p], o, o.keep_plans ? &result.plans[c][p] : nullptr);
+    result.per_case[c][p] = run_case(cases[c], rows[p], o, o.keep_plans ? &result.plans[c][p] : nullptr);
     const int now = ++done;
     if (progress) {
       std::lock_guard<std::mutex> lock(progress_mutex);
@@ -71,7 +83,7 @@ EvaluationResult evaluate_planners(const std::vector<Scenario>& cases, const Eva
   // Reduce in case order: the same figures whatever the thread count.
   for (std::size_t p = 0; p < m; ++p) {
     PlannerSummary s;
-    s.name = o.planners[p];
+    s.name = rows[p];
     std::map<int, std::pair<double, int>> by_group;
     double time_sum = 0.0;
     for (std::size_t c = 0; c < n; ++c) {
@@ -83,6 +95,7 @@ EvaluationResult evaluate_planners(const std::vector<Scenario>& cases, const Eva
       s.cases_conflict_obstacle_only += ob && !u;
       s.cases_conflict_both += u && ob;
       s.cases_speed_limit_exceeded += pm.speed_limit_exceeded;
+      s.cases_verified += r.verified;
       s.arrival_position_error_max = std::max(s.arrival_position_error_max, pm.arrival_position_error_max);
       s.arrival_velocity_error_max = std::max(s.arrival_velocity_error_max, pm.arrival_velocity_error_max);
       s.min_separation = std::min(s.min_separation, pm.min_separation);

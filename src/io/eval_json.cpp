@@ -34,6 +34,7 @@ std::string evaluation_to_json(const EvaluationResult& r, const EvaluationOption
                   {"cases_conflict_obstacle_only", s.cases_conflict_obstacle_only},
                   {"cases_conflict_both", s.cases_conflict_both},
                   {"cases_speed_limit_exceeded", s.cases_speed_limit_exceeded},
+                  {"cases_verified", s.cases_verified},
                   {"arrival_position_error_max", s.arrival_position_error_max},
                   {"arrival_velocity_error_max", s.arrival_velocity_error_max},
                   {"min_separation", io::distance_or_null(s.min_separation)},
@@ -104,6 +105,11 @@ std::string paper_tables(const EvaluationResult& r) {
   row2("itaug fixed k (tau4d)", itaug);
   out += fmt::format("{:<22}{:>6}{:>6}{:>6}\n", "tau-MAQL (paper)", 2, 1, 1);
   out += fmt::format("{:<22}{:>6}{:>6}{:>6}\n", "I-tau-GDRHO (paper)", 0, 0, 0);
+  out += fmt::format("\nPlans that pass every check of verify (status ok), of {}; +repair: with the repair layer\n", cases);
+  out += fmt::format("{:<22}{:>10}{:>12}\n", "", "verified", "cost/UAV");
+  for (const PlannerSummary& s : r.planners) {
+    out += fmt::format("{:<22}{:>10}{:>12.3f}\n", s.name, s.cases_verified, s.cost_mean);
+  }
   if (maql && drho && maql->decision_time_mean_s > 0) {
     out += fmt::format("\nDecision time: tau-MAQL {:.3g} s, I-tau-GDRHO {:.3g} s per UAV decision ({:.0f}x faster).\n",
                        maql->decision_time_mean_s, drho->decision_time_mean_s,

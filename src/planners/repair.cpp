@@ -74,6 +74,8 @@ PlanOutcome plan_with_repair(const Scenario& sc, Planner& base, const Simulation
   std::unordered_map<std::string, std::size_t> index;
   for (std::size_t i = 0; i < sc.uavs.size(); ++i) index.emplace(sc.uavs[i].id, i);
   std::vector<double> from(sc.uavs.size(), kNever), margins(sc.uavs.size(), 0.0);
+  SimulationConfig fenced = config;
+  fenced.apf.wall_range = std::max(config.apf.wall_range, options.wall_range);
   RepairSummary local;
   for (int round = 0; round < options.max_rounds; ++round) {
     // Earliest breach first: each UAV at fault re-decides from its last decision before it.
@@ -95,7 +97,7 @@ PlanOutcome plan_with_repair(const Scenario& sc, Planner& base, const Simulation
       }
     }
     RepairPolicy policy(base, options, from, margins);
-    outcome.result = simulate(sc, policy, config);
+    outcome.result = simulate(sc, policy, fenced);
     outcome.verdict = judge_plan(sc, outcome.result, check);
     local.rounds = round + 1;
     if (outcome.verdict.status == PlanStatus::kOk) break;

@@ -38,6 +38,19 @@ Vec3 repulsion(const Vec3& position, std::span<const Vec3> others, std::span<con
   return force;
 }
 
+Vec3 wall_repulsion(const Vec3& p, const Box& space, const ApfParams& apf) {
+  Vec3 push = Vec3::Zero();
+  if (apf.wall_range <= 0.0) return push;
+  const double edge_term = apf.zeta / (apf.wall_range * apf.wall_range + apf.epsilon);
+  auto magnitude = [&](double d) {
+    if (d >= apf.wall_range) return 0.0;
+    const double gap = std::max(d, 0.0);
+    return apf.zeta / (gap * gap + apf.epsilon) - edge_term;
+  };
+  for (int a = 0; a < 3; ++a) push[a] = magnitude(p[a] - space.min[a]) - magnitude(space.max[a] - p[a]);
+  return push;
+}
+
 Vec3 governed_repulsion(const Vec3& push, const Vec3& v, double v_max, const ApfParams& apf) {
   if (!apf.speed_governor) return push;
   const double speed = v.norm();

@@ -138,7 +138,7 @@ SimulationResult simulate(const Scenario& sc, DecisionPolicy& policy, const Simu
     for (std::size_t j = 0; j < n; ++j) {
       if (j != i && views[j].active) others.push_back(positions[j]);
     }
-    return repulsion(p, others, sc.obstacles, sc.r_safe, sc.r_avoid, cfg.apf);
+    return Vec3(repulsion(p, others, sc.obstacles, sc.r_safe, sc.r_avoid, cfg.apf) + wall_repulsion(p, sc.space, cfg.apf));
   };
   std::vector<Vec3> positions(n, Vec3::Zero());
   auto current_positions = [&]() {
@@ -245,6 +245,10 @@ SimulationResult simulate(const Scenario& sc, DecisionPolicy& policy, const Simu
         }
         for (const Sphere& s : sc.obstacles) {
           if (clearance(u.state.position, s) < sc.r_avoid + 1.5 * h * vi + 0.1) free = false;
+        }
+        if (cfg.apf.wall_range > 0.0) {
+          const Vec3 to_faces = (u.state.position - sc.space.min).cwiseMin(sc.space.max - u.state.position);
+          if (to_faces.minCoeff() < cfg.apf.wall_range + 1.5 * h * vi + 0.1) free = false;
         }
       }
       if (free) {

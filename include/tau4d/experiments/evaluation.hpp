@@ -23,11 +23,14 @@ struct EvaluationOptions {
   SimulationConfig simulation;
   int threads = 0;  ///< 0: all cores
   bool keep_plans = false;  ///< keep every simulated plan in EvaluationResult::plans
+  /// Adds, beside each planner P, a row "P+repair": the same planner with the repair layer.
+  bool repair = false;
 };
 
 /// One planner on one case.
 struct CaseResult {
   PlanMetrics metrics;
+  bool verified = false;  ///< the plan passed check_plan (status ok)
   std::map<int, std::pair<double, int>> decision_time_by_group;  ///< group size → (sum s, count)
 };
 
@@ -39,6 +42,7 @@ struct PlannerSummary {
   std::map<int, int> decisions_by_group_size;
   int cases_conflict_uav_only = 0, cases_conflict_obstacle_only = 0, cases_conflict_both = 0;
   int cases_speed_limit_exceeded = 0;
+  int cases_verified = 0;  ///< plans that pass every check of `verify` (status ok)
   double arrival_position_error_max = 0.0, arrival_velocity_error_max = 0.0;
   double min_separation = 1e300, min_obstacle_clearance = 1e300;
   int decisions = 0, fallbacks = 0, infeasible_decisions = 0;
@@ -46,7 +50,7 @@ struct PlannerSummary {
 
 struct EvaluationResult {
   std::vector<std::string> case_names;
-  std::vector<PlannerSummary> planners;
+  std::vector<PlannerSummary> planners;  ///< the raw planners, then the "+repair" rows
   std::vector<std::vector<CaseResult>> per_case;  ///< [case][planner]
   std::vector<std::vector<SimulationResult>> plans;  ///< [case][planner], when keep_plans
   double cost_ratio = 0.0;                        ///< maql/drho when both ran, else 0

@@ -44,6 +44,22 @@ void write_pair_atomic(const std::string& path, const std::string& content, cons
 /// blocks. Throws OutputError.
 void append_to_file(const std::string& path, const std::string& text);
 
+/// An exclusive advisory lock (flock) on a lock file, held for the object's lifetime; it ends
+/// with the process however that ends. A default-constructed lock holds nothing.
+class FileLock {
+ public:
+  FileLock() = default;
+  explicit FileLock(const std::string& path);  ///< tries once, never waits
+  FileLock(FileLock&& other) noexcept : fd_(other.fd_) { other.fd_ = -1; }
+  FileLock& operator=(FileLock&&) = delete;
+  FileLock(const FileLock&) = delete;
+  ~FileLock();
+  [[nodiscard]] bool held() const { return fd_ >= 0; }
+
+ private:
+  int fd_ = -1;
+};
+
 /// Unlinks every temporary of an uncommitted AtomicFileWriter. Async-signal-safe.
 void remove_pending_temporaries() noexcept;
 

@@ -17,6 +17,7 @@ struct RepairOptions {
   int max_rounds = 4;             ///< re-plans after the first plan, ≥ 0 (the budget)
   double decision_interval = 1.0; ///< s, how often a repaired UAV re-decides
   double margin_step = 0.5;       ///< m of extra margin for each further round a UAV is at fault
+  double wall_range = 2.0;        ///< m, the geofence the re-plans fly with (ApfParams::wall_range)
   DrhoConfig drho;                ///< the optimiser of the repaired UAVs
 };
 

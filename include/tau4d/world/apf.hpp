@@ -19,7 +19,14 @@ struct ApfParams {
   /// UAV up fades out linearly, and at v_max it is gone (the lateral push stays).
   bool speed_governor = true;
   double governor_band = 0.2;  ///< fraction of v_max, in (0, 1]
+  /// Geofence: > 0 makes the faces of the space box repel within this distance (m), with the
+  /// profile of Eq. 8 at R_safe = 0. 0 (the default, as in the paper): no walls. The repair
+  /// layer turns it on for its re-plans.
+  double wall_range = 0.0;
 };
+
+/// The geofence push on a UAV at `position` from the faces of `space` (ApfParams::wall_range).
+Vec3 wall_repulsion(const Vec3& position, const Box& space, const ApfParams& apf);
 
 /// The repulsion `push` acting on a UAV of velocity `v`, governed so that it never drives the
 /// speed past v_max (ApfParams::speed_governor).

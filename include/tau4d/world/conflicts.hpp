@@ -1,6 +1,7 @@
 #pragma once
 /// Continuous-time separation checks (ALGORITHMS.md §5.7): between samples the motion is taken
 /// as straight and uniform, and the closest approach inside the interval is found analytically.
+#include <algorithm>
 #include <vector>
 
 #include "tau4d/core/types.hpp"
@@ -10,7 +11,14 @@ namespace tau4d {
 
 /// Minimum over s ∈ [0, 1] of ‖(a0 + s(a1 − a0)) − (b0 + s(b1 − b0))‖: two points moving
 /// uniformly over the same interval.
-double min_distance_moving_points(const Vec3& a0, const Vec3& a1, const Vec3& b0, const Vec3& b1);
+/// Inline: the optimiser's predictions call it for every neighbour and sample of every evaluation.
+inline double min_distance_moving_points(const Vec3& a0, const Vec3& a1, const Vec3& b0, const Vec3& b1) {
+  const Vec3 r0 = a0 - b0;
+  const Vec3 dr = (a1 - a0) - (b1 - b0);
+  const double dd = dr.squaredNorm();
+  const double s = dd > 0.0 ? std::clamp(-r0.dot(dr) / dd, 0.0, 1.0) : 0.0;
+  return (r0 + s * dr).norm();
+}
 
 /// Continuous minimum distance between two sampled tracks over the intervals where both have the
 /// same pair of sample times; `when` (optional) receives the start of the closest interval.
