@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
 # Installs what is missing, builds tau4d and runs every test: the Release suite (100,000 random
-# cases per property test), the examples, a benchmark smoke run, the report's browser test, then
+# cases per property test), the examples, a benchmark smoke run, the README figures against a
+# fresh `tau4d paper`, the report's browser test, then
 # the whole suite again under AddressSanitizer + UndefinedBehaviorSanitizer with fewer random cases
 # (without MPI there: OpenMPI's own allocations trip LeakSanitizer; the Release run tests two ranks).
 set -euo pipefail
@@ -12,6 +13,7 @@ cmake -S . -B build -DCMAKE_BUILD_TYPE=Release -DTAU4D_BUILD_TESTS=ON -DTAU4D_BU
 cmake --build build -j"$jobs"
 ctest --test-dir build --output-on-failure --no-tests=error -j"$jobs"
 build/tau4d_bench --benchmark_min_time=0.01 >/dev/null
+bash scripts/readme-figures.sh --check  # the README's figures are those of the current code
 
 # The report in a real browser: a small paper run ends with its report; chromium checks it.
 build/tau4d paper --out build/paper-test --count 8 --first 2 --episodes 20 --quiet >/dev/null

@@ -334,6 +334,7 @@ int cmd_paper(const std::string& out_dir, std::uint64_t seed, int count, int fir
   options.model = &model;
   options.threads = threads;
   options.keep_plans = true;
+  options.repair = true;  // the repaired rows beside the raw planners (Table 2 keeps the raw ones)
   const EvaluationResult result = run_evaluation(cases, options, quiet);
   write_file_atomic(eval_path, evaluation_to_json(result, options));
   std::string tables = paper_tables(result);
