@@ -9,8 +9,13 @@ if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
 endif()
 set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})
 
-option(TAU4D_BUILD_TESTS "Build the tests" ON)
-option(TAU4D_BUILD_BENCH "Build the benchmarks" ON)
+# Tests and benchmarks build by default only when tau4d is the top-level project.
+set(TAU4D_TOP_LEVEL OFF)
+if(CMAKE_SOURCE_DIR STREQUAL PROJECT_SOURCE_DIR)
+  set(TAU4D_TOP_LEVEL ON)
+endif()
+option(TAU4D_BUILD_TESTS "Build the tests" ${TAU4D_TOP_LEVEL})
+option(TAU4D_BUILD_BENCH "Build the benchmarks" ${TAU4D_TOP_LEVEL})
 option(TAU4D_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
@@ -19,6 +24,7 @@ find_package(CLI11 REQUIRED)
 find_package(fmt REQUIRED)
 find_package(NLopt CONFIG REQUIRED)
 find_package(TBB CONFIG REQUIRED)
+find_package(Boost 1.74 REQUIRED)  # Boost.Odeint (header-only), inside the dynamics module
 
 # Warnings and sanitizer flags live on one internal interface target.
 add_library(tau4d_options INTERFACE)
@@ -35,6 +41,9 @@ function(tau4d_module name)
   add_library(tau4d::${name} ALIAS tau4d_${name})
   target_include_directories(tau4d_${name} PUBLIC
     $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/include> $<INSTALL_INTERFACE:include>)
+  target_compile_features(tau4d_${name} PUBLIC cxx_std_20)
+  set_target_properties(tau4d_${name} PROPERTIES EXPORT_NAME ${name})
+  set_property(GLOBAL APPEND PROPERTY TAU4D_MODULES tau4d_${name})
   target_link_libraries(tau4d_${name} PUBLIC ${M_PUBLIC_DEPS} PRIVATE tau4d_options ${M_PRIVATE_DEPS})
 endfunction()
 
@@ -65,7 +74,8 @@ tau4d_module(planners
 
 tau4d_module(dynamics
   SOURCES src/dynamics/reference.cpp src/dynamics/quadrotor.cpp src/dynamics/fixedwing.cpp
-  PUBLIC_DEPS tau4d::core)
+  PUBLIC_DEPS tau4d::core
+  PRIVATE_DEPS Boost::headers)
 
 tau4d_module(experiments
   SOURCES src/experiments/training.cpp src/experiments/evaluation.cpp src/experiments/tracking.cpp
@@ -114,6 +124,21 @@ if(TAU4D_NPM AND EXISTS ${TAU4D_WEB}/node_modules)
     COMMENT "Bundling the report's web part with esbuild")
   add_custom_target(report_bundle ALL DEPENDS ${TAU4D_WEB}/dist/report.js)
 endif()
+
+# Install and export: find_package(tau4d) gives tau4d::core ... tau4d::io.
+include(GNUInstallDirs)
+include(CMakePackageConfigHelpers)
+get_property(tau4d_modules GLOBAL PROPERTY TAU4D_MODULES)
+install(TARGETS ${tau4d_modules} tau4d_options EXPORT tau4dTargets
+        ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR} INCLUDES DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
+install(TARGETS tau4d RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+install(DIRECTORY include/tau4d DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
+install(EXPORT tau4dTargets NAMESPACE tau4d:: DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/tau4d)
+configure_package_config_file(cmake/tau4dConfig.cmake.in ${CMAKE_BINARY_DIR}/tau4dConfig.cmake
+                              INSTALL_DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/tau4d)
+write_basic_package_version_file(${CMAKE_BINARY_DIR}/tau4dConfigVersion.cmake COMPATIBILITY SameMinorVersion)
+install(FILES ${CMAKE_BINARY_DIR}/tau4dConfig.cmake ${CMAKE_BINARY_DIR}/tau4dConfigVersion.cmake
+        DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/tau4d)
 
 if(TAU4D_BUILD_TESTS)
   enable_testing()

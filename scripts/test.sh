@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # Installs what is missing, builds tau4d and runs every test: the Release suite (100,000 random
 # cases per property test), the examples, a benchmark smoke run, the README figures against a
-# fresh `tau4d paper`, the report's browser test, then
+# fresh `tau4d paper`, a consumer project built against the installed library, the report's
+# browser test, then
 # the whole suite again under AddressSanitizer + UndefinedBehaviorSanitizer with fewer random cases
 # (without MPI there: OpenMPI's own allocations trip LeakSanitizer; the Release run tests two ranks).
 set -euo pipefail
@@ -14,6 +15,13 @@ cmake --build build -j"$jobs"
 ctest --test-dir build --output-on-failure --no-tests=error -j"$jobs"
 build/tau4d_bench --benchmark_min_time=0.01 >/dev/null
 bash scripts/readme-figures.sh --check  # the README's figures are those of the current code
+
+# A project of a user's builds against the installed library (find_package(tau4d)) and runs.
+rm -rf build/install build/consumer
+cmake --install build --prefix build/install >/dev/null
+cmake -S tests/consumer -B build/consumer -DCMAKE_PREFIX_PATH="$PWD/build/install" >/dev/null
+cmake --build build/consumer -j"$jobs" >/dev/null
+build/consumer/consumer
 
 # The report in a real browser: a small paper run ends with its report; chromium checks it.
 build/tau4d paper --out build/paper-test --count 8 --first 2 --episodes 20 --quiet >/dev/null
