@@ -1,4 +1,4 @@
-// Property tests of the I-tau-G closed form (ALGORITHMS.md §1.6): boundary values, derivatives,
+// Property tests of the I-tau-G closed form (docs/ALGORITHMS.md §1.6): boundary values, derivatives,
 // time consistency, extrema, the feedback law and the edge cases k → 0.5, ρ → 0, a = −1, a → −2.
 #include <gtest/gtest.h>
 

@@ -1,4 +1,4 @@
-// Strict scenario reading: every rejection of INTERFACES.md names the JSON path; broken,
+// Strict scenario reading: every rejection of docs/INTERFACES.md names the JSON path; broken,
 // empty and absurdly deep documents are rejected, never crash; writing round-trips.
 #include <gtest/gtest.h>
 

@@ -202,7 +202,7 @@ GameRun self_play(const std::vector<std::vector<double>>& payoff1, std::vector<d
   const std::size_t n = p1.size();
   std::vector<double> avg1 = p1, avg2 = p2, q1(n, 0.0), q2(n, 0.0);
   WolfPhcParams params;
-  params.delta0 = delta0;  // 1e-4: δ_win = 1/(1e4 + t), as in ALGORITHMS.md §4.1's sanity check
+  params.delta0 = delta0;  // 1e-4: δ_win = 1/(1e4 + t), as in docs/ALGORITHMS.md §4.1's sanity check
   params.delta_decay = 1e4;
   params.lose_ratio = lose_ratio;
   params.average_cap = 1e12;  // the original algorithm's per-state count

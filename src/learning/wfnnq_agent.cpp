@@ -8,7 +8,7 @@ namespace tau4d {
 namespace {
 constexpr int kPerWire = 6;  // u (3), f, p (π), q (π̄)
 
-/// P of ALGORITHMS §4.3: clip to [π_min, 1], then normalise.
+/// P of docs/ALGORITHMS.md §4.3: clip to [π_min, 1], then normalise.
 void to_policy(std::vector<double>& p, double pi_min) {
   double sum = 0.0;
   for (double& x : p) sum += (x = std::clamp(x, pi_min, 1.0));

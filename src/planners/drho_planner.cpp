@@ -137,7 +137,7 @@ BoxSolution DrhoPlanner::solve(const SimulationView& view, std::size_t i,
       problem.constraints.push_back([&, a_max](const Point3& x) { return predict(x).acceleration_max - a_max; });
     }
   }
-  // Bounds: the action box, tightened per axis by the feasibility cap (ALGORITHMS.md §6.2).
+  // Bounds: the action box, tightened per axis by the feasibility cap (docs/ALGORITHMS.md §6.2).
   for (int a = 0; a < 3; ++a) {
     const auto A = static_cast<std::size_t>(a);
     const double rho = u.goal.position[a] - u.state.position[a] - u.goal.velocity[a] * t_go;

@@ -1,5 +1,5 @@
 #pragma once
-/// The paper's training protocol (§4.1, ALGORITHMS.md §5.8): the training cases one after another,
+/// The paper's training protocol (§4.1, docs/ALGORITHMS.md §5.8): the training cases one after another,
 /// `episodes` episodes each, continuing the same networks; every episode's mean Eq. 13 cost per UAV
 /// is logged, and the convergence test std/mean < 0.1 is applied to the last case's episodes.
 #include <functional>

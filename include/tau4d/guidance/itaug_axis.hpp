@@ -1,6 +1,6 @@
 #pragma once
 /// One axis of the improved intrinsic tau-gravity (I-tau-G) guidance law, paper Eqs. 4–6, in the
-/// g-free σ form of ALGORITHMS.md §1.2:
+/// g-free σ form of docs/ALGORITHMS.md §1.2:
 ///
 ///   a = k·Δẋ0·T/ρ,   σ(s) = (1 − s)(1 + (1 + a)s),   s = τ/T,
 ///   x(τ) = x_T + ẋ_T(τ − T) − ρ·σ^{1/k},   ρ = x_T − x0 − ẋ_T·T.
@@ -25,7 +25,7 @@ struct AxisSample {
   double acceleration = 0.0;  ///< m/s²
 };
 
-/// Guards that decide when an axis is degenerate (ALGORITHMS.md §1.3 item 6). An axis is
+/// Guards that decide when an axis is degenerate (docs/ALGORITHMS.md §1.3 item 6). An axis is
 /// degenerate when the requested k would make the gap |e| grow by more than `excursion_max`
 /// (an opening gap that is tiny against its rate: huge excursions), or close so fast that the
 /// feasibility-capped plan would brake violently (a < a_min). Degenerate axes fly the Hermite cubic.

@@ -1,5 +1,5 @@
 #pragma once
-/// The evaluation file `tau4d.eval/1` (INTERFACES.md) and the paper's Tables 1–2 as text.
+/// The evaluation file `tau4d.eval/1` (docs/INTERFACES.md) and the paper's Tables 1–2 as text.
 #include <string>
 #include <string_view>
 

@@ -1,5 +1,5 @@
 #pragma once
-/// The plan file `tau4d.plan/1` (the README's file formats).
+/// The plan file `tau4d.plan/1` (docs/INTERFACES.md).
 #include <string>
 #include <string_view>
 

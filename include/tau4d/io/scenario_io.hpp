@@ -1,5 +1,5 @@
 #pragma once
-/// The scenario file `tau4d.scenario/1` (INTERFACES.md): strict reading (unknown keys, wrong
+/// The scenario file `tau4d.scenario/1` (docs/INTERFACES.md): strict reading (unknown keys, wrong
 /// types, non-finite numbers and every semantic problem of validate() are errors naming the JSON
 /// path) and canonical writing.
 #include <string>

@@ -1,5 +1,5 @@
 #pragma once
-/// The track file `tau4d.track/1` (INTERFACES.md).
+/// The track file `tau4d.track/1` (docs/INTERFACES.md).
 #include <string>
 #include <string_view>
 

@@ -1,6 +1,6 @@
 #pragma once
 /// The wire-fitting neural-network Q-learner (WFNNQ, paper §3.1, Fig. 3) with WoLF-PHC over its
-/// wires (paper §3.2, ALGORITHMS.md §4.3). A network maps a state to n wires, each an action
+/// wires (paper §3.2, docs/ALGORITHMS.md §4.3). A network maps a state to n wires, each an action
 /// u_m ∈ [−1, 1]³, a value f_m and the policy heads π_m, π̄_m. One learning step (Eq. 10) moves the
 /// wires toward the Q-learning target (Eq. 12), updates π̄ and π (Eqs. 14–16), then trains the
 /// network toward the moved wires.

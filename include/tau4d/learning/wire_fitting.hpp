@@ -1,6 +1,6 @@
 #pragma once
 /// Wire fitting (Baird & Klopf; Gaskett et al.), paper Eqs. 9, 11 and 12 with the corrections of
-/// ALGORITHMS.md §3: n wires (u_m, f_m) interpolate Q(s, u) as a moving least-squares average,
+/// docs/ALGORITHMS.md §3: n wires (u_m, f_m) interpolate Q(s, u) as a moving least-squares average,
 ///
 ///   d_m(u) = ‖u − u_m‖² + c·(f_max − f_m) + ε,   Q(u) = Σ f_m/d_m / Σ 1/d_m.    (Eq. 9)
 ///

@@ -1,6 +1,6 @@
 #pragma once
 /// WoLF-PHC, "win or learn fast" policy hill climbing (Bowling & Veloso 2002), paper Eqs. 14–16 in
-/// the form of ALGORITHMS.md §4: a mixed policy π over n actions (wires), its running average π̄,
+/// the form of docs/ALGORITHMS.md §4: a mixed policy π over n actions (wires), its running average π̄,
 /// and a projected step toward the greedy action whose size is δ_win when π beats π̄ against the
 /// current values and δ_lose > δ_win otherwise.
 #include <span>

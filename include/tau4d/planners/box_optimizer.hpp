@@ -1,6 +1,6 @@
 #pragma once
 /// Derivative-free minimisation over a box with inequality constraints, as DRHO needs it
-/// (ALGORITHMS.md §6.3): a deterministic grid seed (the best feasible point, or the least violating
+/// (docs/ALGORITHMS.md §6.3): a deterministic grid seed (the best feasible point, or the least violating
 /// one), then NLopt's COBYLA from the better of the grid point and a warm start. NLopt stays inside
 /// the implementation.
 #include <array>

@@ -1,5 +1,5 @@
 #pragma once
-/// I-tau-GDRHO, the paper's baseline (Yang et al. 2016), reconstructed as ALGORITHMS.md §6.2: at
+/// I-tau-GDRHO, the paper's baseline (Yang et al. 2016), reconstructed as docs/ALGORITHMS.md §6.2: at
 /// every replanning instant each UAV optimises its coupling coefficients over the remaining
 /// horizon against its neighbours' latest broadcast plans (within R_c) and the obstacles it senses
 /// (within R_avoid); the UAVs solve one after another (Gauss–Seidel sweeps), each broadcasting at

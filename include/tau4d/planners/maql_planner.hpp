@@ -1,6 +1,6 @@
 #pragma once
 /// The tau-MAQL planner (paper §3): every UAV chooses its coupling coefficients with its own
-/// WFNNQ learner (or one shared network) from the 13-input state of ALGORITHMS.md §5.4. In training
+/// WFNNQ learner (or one shared network) from the 13-input state of docs/ALGORITHMS.md §5.4. In training
 /// mode it explores and learns from the per-step reward −(Eq. 13 increment)/κ; in greedy mode it
 /// only decides (and times each decision alone).
 #include <memory>
@@ -20,7 +20,7 @@ struct MaqlConfig {
   }
   WfnnqConfig learner;           ///< defaults here: 16×16 hidden, replay 5000 × 4 (see DESIGN.md)
   /// s between decisions; 0 (default) decides once per leg, so that each episode is a contextual
-  /// bandit (ALGORITHMS.md §5.2's one-shot reading). The simulation's own decision_interval is
+  /// bandit (docs/ALGORITHMS.md §5.2's one-shot reading). The simulation's own decision_interval is
   /// replaced by this one whenever the maql planner runs.
   double decision_interval = 0.0;
   double k_min = 0.05;          ///< action box [k_min, k_max]³ (ũ = −1 … 1)
@@ -59,7 +59,7 @@ struct MaqlModel {
 /// The simulation configuration the maql planner runs with: `base` with its decision interval.
 SimulationConfig maql_simulation_config(const SimulationConfig& base, const MaqlConfig& config);
 
-/// The state of ALGORITHMS.md §5.4 for UAV i: χ/L, Δv/v_max, v_T/v_max, sign·log1p|F_rep|, T_go/T.
+/// The state of docs/ALGORITHMS.md §5.4 for UAV i: χ/L, Δv/v_max, v_T/v_max, sign·log1p|F_rep|, T_go/T.
 Eigen::VectorXd maql_state(const SimulationView& view, std::size_t uav, const MaqlConfig& config);
 
 class MaqlPlanner final : public Planner {

@@ -1,5 +1,5 @@
 #pragma once
-/// Artificial potential field repulsion, paper Eq. 8, in the precise form of ALGORITHMS.md §2:
+/// Artificial potential field repulsion, paper Eq. 8, in the precise form of docs/ALGORITHMS.md §2:
 ///
 ///   F(d) = ζ/(max(d − R_safe, 0)² + ε) − ζ/((R_avoid − R_safe)² + ε)   for d ≤ R_avoid, else 0,
 ///

@@ -1,5 +1,5 @@
 #pragma once
-/// Continuous-time separation checks (ALGORITHMS.md §5.7): between samples the motion is taken
+/// Continuous-time separation checks (docs/ALGORITHMS.md §5.7): between samples the motion is taken
 /// as straight and uniform, and the closest approach inside the interval is found analytically.
 #include <algorithm>
 #include <vector>

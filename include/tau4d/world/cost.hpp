@@ -1,5 +1,5 @@
 #pragma once
-/// The trajectory cost of paper Eq. 13 (a cost, not a reward: ALGORITHMS.md §5.5):
+/// The trajectory cost of paper Eq. 13 (a cost, not a reward: docs/ALGORITHMS.md §5.5):
 ///
 ///   R_i = ω_l·L_i + ω_v·‖v_max,i‖² + Σ_j l_ij ∫ ω_d/(‖p_i − p_j‖² + ε_d) dt
 ///         + ω_u·Σ_j C_u,ij + ω_o·Σ_o C_o,io,

@@ -1,5 +1,5 @@
 #pragma once
-/// Random cases of the paper's §4 kind (ALGORITHMS.md §5.1): N hovering UAVs at random starts in a
+/// Random cases of the paper's §4 kind (docs/ALGORITHMS.md §5.1): N hovering UAVs at random starts in a
 /// cube, formation-aggregation goals with one common goal velocity, spherical obstacles kept clear
 /// of every start and goal. A case is kept only if no axis is degenerate and every coefficient
 /// vector in the action box flies within v_max, so the generator never emits an infeasible case.

@@ -1,6 +1,6 @@
 #pragma once
 /// A plan as data: every UAV's sampled states, and the scenario facts a plan file carries so that
-/// a checker or a vehicle can work from the plan alone (`tau4d.plan/1`, the README's file formats).
+/// a checker or a vehicle can work from the plan alone (`tau4d.plan/1`, docs/INTERFACES.md).
 #include <optional>
 #include <string>
 #include <vector>

@@ -57,7 +57,7 @@ struct ScenarioProblem {
   std::string message;
 };
 
-/// The semantic checks of the README's file formats: every number finite and in its range, waypoint
+/// The semantic checks of docs/INTERFACES.md: every number finite and in its range, waypoint
 /// times increasing by at least kMinLegDuration, unique ids, starts and waypoints inside the space,
 /// at least r_safe from every obstacle surface, speeds within v_max, and no two UAVs prescribed
 /// closer than r_safe at the same instant. Empty when the scenario is valid.

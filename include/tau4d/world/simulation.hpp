@@ -1,5 +1,5 @@
 #pragma once
-/// The multi-UAV simulation of ALGORITHMS.md §5.2: every UAV decides its coupling coefficients at
+/// The multi-UAV simulation of docs/ALGORITHMS.md §5.2: every UAV decides its coupling coefficients at
 /// every decision instant from its own state, replans I-tau-G from its actual state and flies the
 /// plan; the APF repulsion (Eq. 8) acts as an added acceleration (option B) integrated with RK4,
 /// and where no repulsion acts the exact closed form is flown. Eq. 13 is accumulated per step and
@@ -17,7 +17,7 @@
 
 namespace tau4d {
 
-/// How the repulsion of Eq. 8 enters (ALGORITHMS.md §2).
+/// How the repulsion of Eq. 8 enters (docs/ALGORITHMS.md §2).
 enum class RepulsionMode : std::uint8_t {
   kAcceleration,  ///< option B (default): added to the feedback law
   kFeatureOnly,   ///< option A: only a state feature; the UAVs fly the closed form
