@@ -10,6 +10,10 @@ cd "$(dirname "$0")/.."
 bash scripts/install-deps.sh
 jobs=$(nproc 2>/dev/null || echo 2)
 
+# The code keeps .clang-format's style (clang-format -i on the file mends it).
+git ls-files '*.cpp' '*.hpp' 2>/dev/null | xargs clang-format --dry-run --Werror \
+  || { echo "clang-format: the files above break .clang-format" >&2; exit 1; }
+
 cmake -S . -B build -DCMAKE_BUILD_TYPE=Release -DTAU4D_BUILD_TESTS=ON -DTAU4D_BUILD_BENCH=ON -DTAU4D_TEST_CASES=100000 >/dev/null
 cmake --build build -j"$jobs"
 ctest --test-dir build --output-on-failure --no-tests=error -j"$jobs"

@@ -30,8 +30,9 @@ class CliFixture : public ::testing::Test {
  protected:
   void SetUp() override {
     dir_ = fs::temp_directory_path() /
-           ("tau4d-cli-" + std::string(::testing::UnitTest::GetInstance()->current_test_info()->name()) +
-            "-" + std::to_string(::getpid()));
+           ("tau4d-cli-" +
+            std::string(::testing::UnitTest::GetInstance()->current_test_info()->name()) + "-" +
+            std::to_string(::getpid()));
     fs::remove_all(dir_);
     fs::create_directories(dir_);
   }
@@ -41,7 +42,8 @@ class CliFixture : public ::testing::Test {
     const std::string out = (dir_ / "stdout.txt").string(), err = (dir_ / "stderr.txt").string();
     const std::string cmd = std::string(TAU4D_BIN) + " " + args + " >" + out + " 2>" + err;
     const int status = std::system(cmd.c_str());
-    RunResult r{WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status), slurp(out), slurp(err)};
+    RunResult r{WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status), slurp(out),
+                slurp(err)};
     return r;
   }
   fs::path path(const std::string& name) const { return dir_ / name; }
@@ -51,7 +53,6 @@ class CliFixture : public ::testing::Test {
 
   fs::path dir_;
 };
-
 
 using Cli = CliFixture;
 

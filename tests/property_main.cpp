@@ -20,10 +20,12 @@ std::uint64_t seed() { return g_seed; }
 int main(int argc, char** argv) {
   ::testing::InitGoogleTest(&argc, argv);
   if (const char* env = std::getenv("TAU4D_CASES")) tau4d::test::g_cases = std::atol(env);
-  if (const char* env = std::getenv("TAU4D_SEED")) tau4d::test::g_seed = std::strtoull(env, nullptr, 10);
+  if (const char* env = std::getenv("TAU4D_SEED"))
+    tau4d::test::g_seed = std::strtoull(env, nullptr, 10);
   for (int i = 1; i + 1 < argc; ++i) {
     if (std::strcmp(argv[i], "--cases") == 0) tau4d::test::g_cases = std::atol(argv[i + 1]);
-    if (std::strcmp(argv[i], "--seed") == 0) tau4d::test::g_seed = std::strtoull(argv[i + 1], nullptr, 10);
+    if (std::strcmp(argv[i], "--seed") == 0)
+      tau4d::test::g_seed = std::strtoull(argv[i + 1], nullptr, 10);
   }
   return RUN_ALL_TESTS();
 }

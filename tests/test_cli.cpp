@@ -50,20 +50,30 @@ TEST_F(Cli, BadInputGetsExitTwoNamingTheFieldAndWritesNothing) {
     f(d);
     return d.dump(1);
   };
-  cases.push_back({"missing-field", edited([](Json& d) { d["uavs"][0].erase("start"); }), "uavs[0].start"});
+  cases.push_back(
+      {"missing-field", edited([](Json& d) { d["uavs"][0].erase("start"); }), "uavs[0].start"});
   cases.push_back({"wrong-type", edited([](Json& d) { d["v_max"] = "fast"; }), "v_max"});
-  cases.push_back({"radius", edited([](Json& d) { d["obstacles"][0]["radius"] = -1; }), "obstacles[0].radius"});
+  cases.push_back(
+      {"radius", edited([](Json& d) { d["obstacles"][0]["radius"] = -1; }), "obstacles[0].radius"});
   cases.push_back({"range", edited([](Json& d) { d["r_comm"] = 0; }), "r_comm"});
   cases.push_back({"avoid", edited([](Json& d) { d["r_avoid"] = 0.5; }), "r_avoid"});
   cases.push_back({"times", edited([](Json& d) { d["uavs"][2]["waypoints"][0]["time"] = -1; }),
                    "uavs[2].waypoints[0].time: must be at least 0.1 s after start.time (0)"});
-  cases.push_back({"dup", edited([](Json& d) { d["uavs"][1]["id"] = d["uavs"][0]["id"]; }), "uavs[1].id"});
+  cases.push_back(
+      {"dup", edited([](Json& d) { d["uavs"][1]["id"] = d["uavs"][0]["id"]; }), "uavs[1].id"});
   cases.push_back({"none", edited([](Json& d) { d["uavs"] = Json::array(); }), "uavs"});
-  cases.push_back({"outside", edited([](Json& d) { d["uavs"][0]["start"]["position"][0] = 99; }), "uavs[0].start.position"});
-  cases.push_back({"inside-obstacle", edited([](Json& d) { d["uavs"][0]["waypoints"][0]["position"] = d["obstacles"][1]["center"]; }),
+  cases.push_back({"outside", edited([](Json& d) { d["uavs"][0]["start"]["position"][0] = 99; }),
+                   "uavs[0].start.position"});
+  cases.push_back({"inside-obstacle", edited([](Json& d) {
+                     d["uavs"][0]["waypoints"][0]["position"] = d["obstacles"][1]["center"];
+                   }),
                    "uavs[0].waypoints[0].position"});
-  cases.push_back({"unknown-key", edited([](Json& d) { d["obstacle"] = Json::array(); }), "obstacle: unknown key"});
-  cases.push_back({"nonfinite", std::string(good.dump()).replace(good.dump().find("\"r_safe\":1.0"), 12, "\"r_safe\":-1e999"), "r_safe"});
+  cases.push_back({"unknown-key", edited([](Json& d) { d["obstacle"] = Json::array(); }),
+                   "obstacle: unknown key"});
+  cases.push_back({"nonfinite",
+                   std::string(good.dump())
+                       .replace(good.dump().find("\"r_safe\":1.0"), 12, "\"r_safe\":-1e999"),
+                   "r_safe"});
   cases.push_back({"broken", good.dump().substr(0, 200), "invalid JSON"});
   cases.push_back({"empty", "", "empty"});
   cases.push_back({"deep", std::string(200000, '['), "nested deeper"});
@@ -82,7 +92,8 @@ TEST_F(Cli, BadInputGetsExitTwoNamingTheFieldAndWritesNothing) {
   const RunResult missing = run("validate " + path("nope.json").string());
   EXPECT_EQ(missing.code, 2);
   EXPECT_NE(missing.err.find("nope.json"), std::string::npos);
-  const RunResult plan_missing = run("plan --scenario " + path("nope.json").string() + " --out " + path("p.json").string());
+  const RunResult plan_missing =
+      run("plan --scenario " + path("nope.json").string() + " --out " + path("p.json").string());
   EXPECT_EQ(plan_missing.code, 2);
   EXPECT_FALSE(fs::exists(path("p.json")));
 }
@@ -92,7 +103,8 @@ TEST_F(Cli, UsageErrorsAndHelp) {
   const std::string sc = (path("g") / "case-000.json").string();
   EXPECT_EQ(run("plan --scenario " + sc + " --k 0.7 --out " + path("p.json").string()).code, 2);
   EXPECT_EQ(run("plan --scenario " + sc + " --k a,b,c --out " + path("p.json").string()).code, 2);
-  EXPECT_EQ(run("plan --scenario " + sc + " --planner best --out " + path("p.json").string()).code, 2);
+  EXPECT_EQ(run("plan --scenario " + sc + " --planner best --out " + path("p.json").string()).code,
+            2);
   EXPECT_FALSE(fs::exists(path("p.json")));
   EXPECT_EQ(run("frobnicate").code, 2);
   EXPECT_EQ(run("").code, 2);
@@ -101,7 +113,8 @@ TEST_F(Cli, UsageErrorsAndHelp) {
   EXPECT_EQ(version.code, 0);
   EXPECT_FALSE(version.out.empty());
   write("cfg.json", R"({"sample_dt": -1})");
-  const RunResult bad_cfg = run("plan --scenario " + sc + " --config " + path("cfg.json").string() + " --out " + path("p.json").string());
+  const RunResult bad_cfg = run("plan --scenario " + sc + " --config " + path("cfg.json").string() +
+                                " --out " + path("p.json").string());
   EXPECT_EQ(bad_cfg.code, 2);
   EXPECT_NE(bad_cfg.err.find("sample_dt"), std::string::npos);
   EXPECT_EQ(run("generate --count 2 --seed 1 --out /proc/tau4d-cannot-write").code, 2);
@@ -122,20 +135,32 @@ TEST_F(Cli, LoneUavPlanMatchesTheClosedForm) {
     }
     const Vec3 k(uniform(rng, 0.1, 0.45), uniform(rng, 0.1, 0.45), uniform(rng, 0.1, 0.45));
     // A space well beyond the endpoints: the closed form may overshoot them, and `plan` checks it.
-    Json doc = {{"format", "tau4d.scenario/1"}, {"space", {{"min", {-100, -100, -100}}, {"max", {125, 125, 125}}}},
-                {"v_max", 100.0}, {"r_safe", 1.0}, {"r_avoid", 15.0}, {"r_comm", 20.0},
-                {"uavs", Json::array({{{"id", "solo"},
-                                        {"start", {{"time", start.time},
-                                                   {"position", {start.position.x(), start.position.y(), start.position.z()}},
-                                                   {"velocity", {start.velocity.x(), start.velocity.y(), start.velocity.z()}}}},
-                                        {"waypoints", Json::array({{{"time", goal.time},
-                                                                    {"position", {goal.position.x(), goal.position.y(), goal.position.z()}},
-                                                                    {"velocity", {goal.velocity.x(), goal.velocity.y(), goal.velocity.z()}}}})}}})}};
+    Json doc = {
+        {"format", "tau4d.scenario/1"},
+        {"space", {{"min", {-100, -100, -100}}, {"max", {125, 125, 125}}}},
+        {"v_max", 100.0},
+        {"r_safe", 1.0},
+        {"r_avoid", 15.0},
+        {"r_comm", 20.0},
+        {"uavs",
+         Json::array(
+             {{{"id", "solo"},
+               {"start",
+                {{"time", start.time},
+                 {"position", {start.position.x(), start.position.y(), start.position.z()}},
+                 {"velocity", {start.velocity.x(), start.velocity.y(), start.velocity.z()}}}},
+               {"waypoints",
+                Json::array(
+                    {{{"time", goal.time},
+                      {"position", {goal.position.x(), goal.position.y(), goal.position.z()}},
+                      {"velocity",
+                       {goal.velocity.x(), goal.velocity.y(), goal.velocity.z()}}}})}}})}};
     write("solo.json", doc.dump());
     char kk[96];
     std::snprintf(kk, sizeof kk, "%.17g,%.17g,%.17g", k.x(), k.y(), k.z());
-    const RunResult r = run("plan --scenario " + path("solo.json").string() + " --planner itaug --k " + kk +
-                      " --out " + path("solo.plan.json").string());
+    const RunResult r =
+        run("plan --scenario " + path("solo.json").string() + " --planner itaug --k " + kk +
+            " --out " + path("solo.plan.json").string());
     ASSERT_EQ(r.code, 0) << r.err;
     const Json plan = Json::parse(slurp(path("solo.plan.json")));
     EXPECT_EQ(plan["format"], "tau4d.plan/1");
@@ -161,10 +186,14 @@ TEST_F(Cli, LoneUavPlanMatchesTheClosedForm) {
 TEST_F(Cli, TrainAndPlanWithTheLearnedPolicy) {
   ASSERT_EQ(run("generate --count 4 --seed 2 --out " + path("c").string()).code, 0);
   const std::string model = path("model.json").string(), again = path("again.json").string();
-  const RunResult t = run("train --cases " + path("c").string() + " --out " + model + " --first 2 --episodes 10 --seed 3");
+  const RunResult t = run("train --cases " + path("c").string() + " --out " + model +
+                          " --first 2 --episodes 10 --seed 3");
   ASSERT_EQ(t.code, 0) << t.err;
   EXPECT_NE(t.err.find("train"), std::string::npos);  // progress on standard error
-  ASSERT_EQ(run("train --cases " + path("c").string() + " --out " + again + " --first 2 --episodes 10 --seed 3 --quiet").code, 0);
+  ASSERT_EQ(run("train --cases " + path("c").string() + " --out " + again +
+                " --first 2 --episodes 10 --seed 3 --quiet")
+                .code,
+            0);
   EXPECT_EQ(slurp(model), slurp(again));
   const Json log = Json::parse(slurp(model + ".log.json"));
   EXPECT_EQ(log["format"], "tau4d.trainlog/1");
@@ -172,7 +201,8 @@ TEST_F(Cli, TrainAndPlanWithTheLearnedPolicy) {
   EXPECT_TRUE(log["converged"].is_boolean());
   EXPECT_EQ(log["episodes"][13]["case"], 1);
   const std::string sc = (path("c") / "case-003.json").string(), out = path("plan.json").string();
-  const RunResult p = run("plan --scenario " + sc + " --planner maql --model " + model + " --out " + out);
+  const RunResult p =
+      run("plan --scenario " + sc + " --planner maql --model " + model + " --out " + out);
   ASSERT_EQ(p.code, 0) << p.err;
   const Json plan = Json::parse(slurp(out));
   EXPECT_EQ(plan["planner"], "maql");
@@ -181,20 +211,26 @@ TEST_F(Cli, TrainAndPlanWithTheLearnedPolicy) {
   fs::remove(out);
   EXPECT_EQ(run("plan --scenario " + sc + " --planner maql --out " + out).code, 2);  // no model
   write("bad-model.json", slurp(model).substr(0, 1000));
-  const RunResult bad = run("plan --scenario " + sc + " --planner maql --model " + path("bad-model.json").string() + " --out " + out);
+  const RunResult bad = run("plan --scenario " + sc + " --planner maql --model " +
+                            path("bad-model.json").string() + " --out " + out);
   EXPECT_EQ(bad.code, 2);
   EXPECT_NE(bad.err.find("bad-model.json"), std::string::npos);
-  EXPECT_EQ(run("plan --scenario " + sc + " --planner maql --model " + sc + " --out " + out).code, 2);  // not a model
+  EXPECT_EQ(run("plan --scenario " + sc + " --planner maql --model " + sc + " --out " + out).code,
+            2);  // not a model
   EXPECT_FALSE(fs::exists(out));
   EXPECT_EQ(run("train --cases " + path("c").string() + " --out " + model + " --first 9").code, 2);
 }
 
 TEST_F(Cli, EvaluateWritesTheTablesAndPaperRunsTheWholePipeline) {
   ASSERT_EQ(run("generate --count 7 --seed 5 --out " + path("c").string()).code, 0);
-  ASSERT_EQ(run("train --cases " + path("c").string() + " --out " + path("m.json").string() + " --first 2 --episodes 10 --quiet").code, 0);
+  ASSERT_EQ(run("train --cases " + path("c").string() + " --out " + path("m.json").string() +
+                " --first 2 --episodes 10 --quiet")
+                .code,
+            0);
   const std::string out = path("eval.json").string();
-  const RunResult e = run("evaluate --cases " + path("c").string() + " --model " + path("m.json").string() +
-                          " --skip 2 --planners maql,drho,itaug --threads 2 --out " + out);
+  const RunResult e =
+      run("evaluate --cases " + path("c").string() + " --model " + path("m.json").string() +
+          " --skip 2 --planners maql,drho,itaug --threads 2 --out " + out);
   ASSERT_EQ(e.code, 0) << e.err;
   EXPECT_NE(e.out.find("Table 1"), std::string::npos);
   EXPECT_NE(e.out.find("Table 2"), std::string::npos);
@@ -208,14 +244,24 @@ TEST_F(Cli, EvaluateWritesTheTablesAndPaperRunsTheWholePipeline) {
     EXPECT_TRUE(eval["planners"][p]["cases_conflict_both"].is_number_integer());
   }
   EXPECT_NEAR(eval["cost_ratio"].get<double>(),
-              eval["planners"]["maql"]["cost_mean"].get<double>() / eval["planners"]["drho"]["cost_mean"].get<double>(), 1e-12);
-  EXPECT_EQ(run("evaluate --cases " + path("c").string() + " --planners maql --out " + path("x.json").string()).code, 2);
-  EXPECT_EQ(run("evaluate --cases " + path("c").string() + " --planners best --out " + path("x.json").string()).code, 2);
+              eval["planners"]["maql"]["cost_mean"].get<double>() /
+                  eval["planners"]["drho"]["cost_mean"].get<double>(),
+              1e-12);
+  EXPECT_EQ(run("evaluate --cases " + path("c").string() + " --planners maql --out " +
+                path("x.json").string())
+                .code,
+            2);
+  EXPECT_EQ(run("evaluate --cases " + path("c").string() + " --planners best --out " +
+                path("x.json").string())
+                .code,
+            2);
   EXPECT_FALSE(fs::exists(path("x.json")));
 
-  const RunResult paper = run("paper --out " + path("paper").string() + " --count 8 --first 2 --episodes 5 --quiet");
+  const RunResult paper =
+      run("paper --out " + path("paper").string() + " --count 8 --first 2 --episodes 5 --quiet");
   ASSERT_EQ(paper.code, 0) << paper.err;
-  for (const char* f : {"model.json", "model.json.log.json", "eval.json", "tables.txt", "cases/case-007.json"}) {
+  for (const char* f :
+       {"model.json", "model.json.log.json", "eval.json", "tables.txt", "cases/case-007.json"}) {
     EXPECT_TRUE(fs::exists(path("paper") / f)) << f;
   }
   EXPECT_EQ(Json::parse(slurp(path("paper") / "eval.json"))["cases"], 6);
@@ -226,27 +272,40 @@ TEST_F(Cli, EvaluateWritesTheTablesAndPaperRunsTheWholePipeline) {
 TEST_F(Cli, TrackFliesAPlanWithEitherVehicle) {
   ASSERT_EQ(run("generate --count 1 --seed 6 --out " + path("c").string()).code, 0);
   const std::string plan = path("plan.json").string(), track = path("track.json").string();
-  ASSERT_EQ(run("plan --scenario " + (path("c") / "case-000.json").string() + " --planner itaug --out " + plan).code, 0);
-  const RunResult t = run("track --plan " + plan + " --vehicle quadrotor --out " + track + " --wind 0.5 --noise 0.005");
+  ASSERT_EQ(run("plan --scenario " + (path("c") / "case-000.json").string() +
+                " --planner itaug --out " + plan)
+                .code,
+            0);
+  const RunResult t = run("track --plan " + plan + " --vehicle quadrotor --out " + track +
+                          " --wind 0.5 --noise 0.005");
   ASSERT_EQ(t.code, 0) << t.err;
   const Json j = Json::parse(slurp(track));
   EXPECT_EQ(j["format"], "tau4d.track/1");
   EXPECT_EQ(j["uavs"].size(), 5u);
-  for (const char* key : {"tracking_error_max", "arrival_position_error", "arrival_time_error", "min_separation",
-                          "min_obstacle_clearance"}) {
+  for (const char* key : {"tracking_error_max", "arrival_position_error", "arrival_time_error",
+                          "min_separation", "min_obstacle_clearance"}) {
     EXPECT_TRUE(j["metrics"].contains(key)) << key;
     EXPECT_TRUE(j["uavs"][0]["metrics"].contains(key)) << key;
   }
   EXPECT_LT(j["metrics"]["tracking_error_max"].get<double>(), 0.2);
   EXPECT_EQ(j["uavs"][2]["t"].size(), j["uavs"][2]["planned_position"].size());
   const std::string mission_plan = path("mission.json").string();
-  ASSERT_EQ(run("plan --scenario " TAU4D_SOURCE_DIR "/scenarios/fixedwing-formation.json --planner drho --out " + mission_plan).code, 0);
+  ASSERT_EQ(run("plan --scenario " TAU4D_SOURCE_DIR
+                "/scenarios/fixedwing-formation.json --planner drho --out " +
+                mission_plan)
+                .code,
+            0);
   const RunResult f = run("track --plan " + mission_plan + " --vehicle fixedwing --out " + track);
   ASSERT_EQ(f.code, 0) << f.err;
   EXPECT_LT(Json::parse(slurp(track))["metrics"]["arrival_time_error"].get<double>(), 0.5);
-  EXPECT_EQ(run("track --plan " + mission_plan + " --vehicle boat --out " + path("x.json").string()).code, 2);
-  write("notaplan.json", "{\"format\": \"tau4d.plan/1\", \"uavs\": [{\"id\": \"a\", \"t\": [0, 1], \"position\": [[0,0,0]], \"velocity\": [[0,0,0],[0,0,0]]}]}");
-  const RunResult bad = run("track --plan " + path("notaplan.json").string() + " --vehicle quadrotor --out " + path("x.json").string());
+  EXPECT_EQ(
+      run("track --plan " + mission_plan + " --vehicle boat --out " + path("x.json").string()).code,
+      2);
+  write("notaplan.json",
+        "{\"format\": \"tau4d.plan/1\", \"uavs\": [{\"id\": \"a\", \"t\": [0, 1], \"position\": "
+        "[[0,0,0]], \"velocity\": [[0,0,0],[0,0,0]]}]}");
+  const RunResult bad = run("track --plan " + path("notaplan.json").string() +
+                            " --vehicle quadrotor --out " + path("x.json").string());
   EXPECT_EQ(bad.code, 2);
   EXPECT_NE(bad.err.find("uavs[0].position"), std::string::npos) << bad.err;
   EXPECT_FALSE(fs::exists(path("x.json")));
@@ -265,10 +324,12 @@ TEST_F(Cli, VerifyAcceptsPlannerPlansAndRejectsABrokenOne) {
   Json doc = Json::parse(slurp(plan));
   doc["uavs"][1]["position"] = doc["uavs"][0]["position"];
   write("broken.json", doc.dump());
-  const RunResult broken = run("verify --plan " + path("broken.json").string() + " --scenario " + sc);
+  const RunResult broken =
+      run("verify --plan " + path("broken.json").string() + " --scenario " + sc);
   EXPECT_EQ(broken.code, 3);
   EXPECT_NE(broken.err.find("uav1 and uav2: separation"), std::string::npos) << broken.err;
-  EXPECT_NE(broken.err.find("uav2: arrival: waypoints[0].position"), std::string::npos) << broken.err;
+  EXPECT_NE(broken.err.find("uav2: arrival: waypoints[0].position"), std::string::npos)
+      << broken.err;
   // A plan in the format but written elsewhere, without tau4d's extra fields.
   Json foreign = Json::parse(slurp(plan));
   for (auto& u : foreign["uavs"]) {
@@ -279,14 +340,16 @@ TEST_F(Cli, VerifyAcceptsPlannerPlansAndRejectsABrokenOne) {
   for (const char* k : {"r_safe", "v_max", "obstacles", "metrics", "config"}) foreign.erase(k);
   write("foreign.json", foreign.dump());
   EXPECT_EQ(run("verify --plan " + path("foreign.json").string() + " --scenario " + sc).code, 0);
-  EXPECT_EQ(run("verify --plan " + path("foreign.json").string()).code, 2);  // no limits to check against
+  EXPECT_EQ(run("verify --plan " + path("foreign.json").string()).code,
+            2);  // no limits to check against
   EXPECT_EQ(run("verify --plan " + path("nothing.json").string()).code, 2);
 }
 
 TEST_F(Cli, PlansExportAsCsv) {
   ASSERT_EQ(run("generate --count 1 --seed 8 --out " + path("c").string()).code, 0);
   const std::string sc = (path("c") / "case-000.json").string();
-  ASSERT_EQ(run("plan --scenario " + sc + " --out " + path("p.csv").string() + " --format csv").code, 0);
+  ASSERT_EQ(
+      run("plan --scenario " + sc + " --out " + path("p.csv").string() + " --format csv").code, 0);
   ASSERT_EQ(run("plan --scenario " + sc + " --out " + path("p.json").string()).code, 0);
   const std::string csv = slurp(path("p.csv"));
   std::stringstream ss(csv);
@@ -305,7 +368,8 @@ TEST_F(Cli, PlansExportAsCsv) {
   std::getline(first, x, ',');
   EXPECT_EQ(id, "uav1");
   EXPECT_EQ(std::stod(x), plan["uavs"][0]["position"][0][0].get<double>());
-  EXPECT_EQ(run("plan --scenario " + sc + " --out " + path("p.xml").string() + " --format xml").code, 2);
+  EXPECT_EQ(
+      run("plan --scenario " + sc + " --out " + path("p.xml").string() + " --format xml").code, 2);
 }
 
 }  // namespace

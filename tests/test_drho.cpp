@@ -40,7 +40,8 @@ TEST(BoxOptimizer, FindsTheKnownOptimumOfAConvexConstrainedProblem) {
   EXPECT_NEAR(t.x[2], 0.0, 1e-2);
   // An infeasible problem returns the least-violating point, flagged.
   BoxProblem r = p;
-  r.constraints = {[](const Point3& x) { return 2.0 - x[0] - x[1]; }};  // needs x0 + x1 ≥ 2 → (1, 1)
+  r.constraints = {
+      [](const Point3& x) { return 2.0 - x[0] - x[1]; }};  // needs x0 + x1 ≥ 2 → (1, 1)
   r.constraint_tol = 1e-9;
   const BoxSolution u = minimize_in_box(r);
   EXPECT_NEAR(u.x[0] + u.x[1], 2.0, 1e-3);

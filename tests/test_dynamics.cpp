@@ -7,8 +7,8 @@
 #include "tau4d/dynamics/fixedwing.hpp"
 #include "tau4d/dynamics/quadrotor.hpp"
 #include "tau4d/experiments/tracking.hpp"
-#include "tau4d/io/scenario_io.hpp"
 #include "tau4d/experiments/training.hpp"
+#include "tau4d/io/scenario_io.hpp"
 #include "tau4d/planners/itaug_planner.hpp"
 #include "tau4d/planners/maql_planner.hpp"
 #include "tau4d/world/generator.hpp"
@@ -49,10 +49,10 @@ TEST(Quadrotor, StepResponseSettlesWithoutBlowingUp) {
   const FlightResult g = fly_quadrotor(SampledReference(start), cfg);
   double overshoot = 0.0;
   for (const KinematicState& s : g.states) overshoot = std::max(overshoot, s.position.x() - 1.0);
-  EXPECT_LT(overshoot, 0.25);                               // damped: little overshoot
+  EXPECT_LT(overshoot, 0.25);                                          // damped: little overshoot
   EXPECT_LT((g.states.back().position - Vec3(1, 0, 5)).norm(), 0.01);  // settled within 8 s
   EXPECT_LT(std::abs(g.states.back().position.z() - 5.0), 0.01);
-  EXPECT_LE(g.max_tilt, cfg.gains.max_tilt + 0.15);         // the commanded tilt limit, plus overshoot
+  EXPECT_LE(g.max_tilt, cfg.gains.max_tilt + 0.15);  // the commanded tilt limit, plus overshoot
   EXPECT_LE(g.max_rotor_thrust, cfg.params.rotor_thrust_max + 1e-12);
 }
 
@@ -65,7 +65,8 @@ TEST(Quadrotor, FreeFallWithMotorsAtMinimumConservesEnergy) {
   for (auto& s : ref) s.velocity = Vec3(2, 0, 0);
   ref.front().velocity = Vec3(2, 0, 0);
   const FlightResult f = fly_quadrotor(SampledReference(ref), cfg);
-  const double e0 = 0.5 * f.states.front().velocity.squaredNorm() + cfg.params.gravity * f.states.front().position.z();
+  const double e0 = 0.5 * f.states.front().velocity.squaredNorm() +
+                    cfg.params.gravity * f.states.front().position.z();
   for (const KinematicState& s : f.states) {
     const double e = 0.5 * s.velocity.squaredNorm() + cfg.params.gravity * s.position.z();
     EXPECT_NEAR(e, e0, 1e-3 * e0);  // the motors decay from hover thrust within a few τ, then coast
@@ -122,7 +123,8 @@ TEST(FixedWing, RespectsItsLimitsAndTracksAStraightClimb) {
 }
 
 TEST(FixedWing, TheFormationMissionValidatesAndIsFlownOnTime) {
-  const Scenario mission = read_scenario_file(TAU4D_SOURCE_DIR "/scenarios/fixedwing-formation.json");
+  const Scenario mission =
+      read_scenario_file(TAU4D_SOURCE_DIR "/scenarios/fixedwing-formation.json");
   ASSERT_EQ(mission.uavs.size(), 3u);
   EXPECT_EQ(mission.uavs[1].start.time - mission.uavs[0].start.time, 30.0);
   ASSERT_TRUE(mission.a_max.has_value());
@@ -131,7 +133,9 @@ TEST(FixedWing, TheFormationMissionValidatesAndIsFlownOnTime) {
     EXPECT_EQ(mission.uavs[i].waypoints[0].time, mission.uavs[0].waypoints[0].time);
     EXPECT_NEAR(mission.uavs[i].waypoints[0].velocity.norm(), 170.0, 1e-9);
   }
-  EXPECT_NEAR((mission.uavs[1].waypoints[0].position - mission.uavs[0].waypoints[0].position).norm(), 500.0, 1e-9);
+  EXPECT_NEAR(
+      (mission.uavs[1].waypoints[0].position - mission.uavs[0].waypoints[0].position).norm(), 500.0,
+      1e-9);
   ASSERT_TRUE(mission.v_min.has_value());
   ItaugPlanner planner;
   const SimulationResult plan = simulate(mission, planner);
@@ -148,7 +152,8 @@ TEST(FixedWing, TheFormationMissionValidatesAndIsFlownOnTime) {
 }
 
 TEST(FixedWing, TauMaqlTrainedAtMissionScalePlansTheMissionWithinItsLimits) {
-  const Scenario mission = read_scenario_file(TAU4D_SOURCE_DIR "/scenarios/fixedwing-formation.json");
+  const Scenario mission =
+      read_scenario_file(TAU4D_SOURCE_DIR "/scenarios/fixedwing-formation.json");
   std::vector<Scenario> cases;
   for (int c = 0; c < 3; ++c) cases.push_back(*generate_case(fixedwing_preset(), 2, c));
   TrainOptions train;
@@ -156,7 +161,8 @@ TEST(FixedWing, TauMaqlTrainedAtMissionScalePlansTheMissionWithinItsLimits) {
   train.maql.position_scale = fixedwing_preset().size;
   MaqlModel model = train_maql(cases, train).model;
   MaqlPlanner planner(model);
-  const SimulationResult plan = simulate(mission, planner, maql_simulation_config(SimulationConfig{}, model.config));
+  const SimulationResult plan =
+      simulate(mission, planner, maql_simulation_config(SimulationConfig{}, model.config));
   EXPECT_FALSE(plan.metrics.speed_limit_exceeded);
   EXPECT_FALSE(plan.metrics.accel_limit_exceeded);
   EXPECT_FALSE(plan.metrics.speed_floor_violated);

@@ -1,5 +1,6 @@
-// Property tests of the I-tau-G closed form (docs/ALGORITHMS.md §1.6): boundary values, derivatives,
-// time consistency, extrema, the feedback law and the edge cases k → 0.5, ρ → 0, a = −1, a → −2.
+// Property tests of the I-tau-G closed form (docs/ALGORITHMS.md §1.6): boundary values,
+// derivatives, time consistency, extrema, the feedback law and the edge cases k → 0.5, ρ → 0, a =
+// −1, a → −2.
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -30,12 +31,15 @@ AxisCase random_case(Rng& rng) {
 }
 
 std::string describe(const AxisCase& c, long i) {
-  return "case " + std::to_string(i) + " seed " + std::to_string(test::seed()) + ": x0=" +
-         std::to_string(c.x0) + " v0=" + std::to_string(c.v0) + " xT=" + std::to_string(c.xT) +
-         " vT=" + std::to_string(c.vT) + " T=" + std::to_string(c.T) + " k=" + std::to_string(c.k);
+  return "case " + std::to_string(i) + " seed " + std::to_string(test::seed()) +
+         ": x0=" + std::to_string(c.x0) + " v0=" + std::to_string(c.v0) +
+         " xT=" + std::to_string(c.xT) + " vT=" + std::to_string(c.vT) +
+         " T=" + std::to_string(c.T) + " k=" + std::to_string(c.k);
 }
 
-double rel_err(double got, double want, double scale) { return std::abs(got - want) / std::max(1.0, scale); }
+double rel_err(double got, double want, double scale) {
+  return std::abs(got - want) / std::max(1.0, scale);
+}
 
 TEST(ItaugAxis, BoundaryValuesOnRandomCases) {
   Rng rng(mix_seed(test::seed(), 1));
@@ -70,7 +74,8 @@ TEST(ItaugAxis, DerivativesMatchFiniteDifferences) {
     const ItaugAxis axis(c.x0, c.v0, c.xT, c.vT, c.T, c.k);
     const double tau = uniform(rng, 0.05, 0.95) * c.T;
     const double h = 1e-5 * c.T;
-    const AxisSample s = axis.evaluate(tau), sp = axis.evaluate(tau + h), sm = axis.evaluate(tau - h);
+    const AxisSample s = axis.evaluate(tau), sp = axis.evaluate(tau + h),
+                     sm = axis.evaluate(tau - h);
     const double v_fd = (sp.position - sm.position) / (2 * h);
     const double a_fd = (sp.velocity - sm.velocity) / (2 * h);
     const double vscale = std::abs(s.velocity) + std::abs(c.v0) + std::abs(c.vT) + 1.0;
@@ -101,7 +106,8 @@ TEST(ItaugAxis, ReplanningFromTheTrajectoryIsTimeConsistent) {
       const double tau = f * (c.T - t1);
       const AxisSample a = axis.evaluate(t1 + tau), b = again.evaluate(tau);
       ASSERT_LE(std::abs(a.position - b.position) / std::max(1.0, scale), 1e-9) << describe(c, i);
-      ASSERT_LE(std::abs(a.velocity - b.velocity) / std::max(1.0, scale / c.T), 1e-9) << describe(c, i);
+      ASSERT_LE(std::abs(a.velocity - b.velocity) / std::max(1.0, scale / c.T), 1e-9)
+          << describe(c, i);
     }
   }
   EXPECT_GT(checked, test::cases() / 2);
@@ -146,7 +152,8 @@ TEST(ItaugTrajectory, SpeedMaximumMatchesADenseGrid) {
     const ItaugTrajectory traj(start, goal, k);
     double grid = 0.0;
     for (int g = 0; g <= 20000; ++g) {
-      grid = std::max(grid, traj.velocity(start.time + (goal.time - start.time) * g / 20000.0).norm());
+      grid =
+          std::max(grid, traj.velocity(start.time + (goal.time - start.time) * g / 20000.0).norm());
     }
     const double exact = traj.speed_max();
     ASSERT_GE(exact, grid * (1 - 1e-6)) << "case " << i;
@@ -169,7 +176,8 @@ TEST(FeedbackLaw, EqualsTheClosedFormAcceleration) {
     const ItaugAxis again(s.position, s.velocity, c.xT, c.vT, c.T - tau, axis.k());
     if (again.mode() != AxisMode::kItaug) continue;
     ++checked;
-    const double cmd = feedback_acceleration(s.position, s.velocity, c.xT, c.vT, c.T - tau, axis.k());
+    const double cmd =
+        feedback_acceleration(s.position, s.velocity, c.xT, c.vT, c.T - tau, axis.k());
     ASSERT_NEAR(cmd, s.acceleration, 1e-8 * (1.0 + std::abs(s.acceleration))) << describe(c, i);
   }
   EXPECT_GT(checked, test::cases() / 2);
@@ -189,7 +197,8 @@ TEST(ItaugAxis, EdgeCaseKNearOneHalf) {
   EXPECT_NEAR(half.acceleration(20.0), -10.0 * 8.0 / 400.0, 1e-12);
   // For k < 0.5 the terminal acceleration vanishes, slowly as k → 0.5 (§1.6 item 4).
   const ItaugAxis slow(0.0, 0.0, 10.0, 0.0, 20.0, 0.49);
-  EXPECT_GT(std::abs(slow.acceleration(20.0 * (1 - 1e-6))), 0.5 * std::abs(slow.acceleration(20.0 * (1 - 1e-2))));
+  EXPECT_GT(std::abs(slow.acceleration(20.0 * (1 - 1e-6))),
+            0.5 * std::abs(slow.acceleration(20.0 * (1 - 1e-2))));
 }
 
 TEST(ItaugAxis, EdgeCaseRhoToZero) {

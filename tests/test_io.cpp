@@ -67,9 +67,14 @@ TEST(ScenarioIo, RejectsEachMalformedField) {
   EXPECT_EQ(with([](Json& d) { d.erase("format"); }), "format");
   EXPECT_EQ(with([](Json& d) { d["format"] = "tau4d.scenario/9"; }), "format");
   EXPECT_EQ(with([](Json& d) { d["r_safe"] = "1"; }), "r_safe");
-  EXPECT_EQ(with([](Json& d) { d["uavs"][2]["waypoints"][0].erase("time"); }), "uavs[2].waypoints[0].time");
-  EXPECT_EQ(with([](Json& d) { d["uavs"][1]["start"]["position"] = Json::array({1, 2}); }), "uavs[1].start.position");
-  EXPECT_EQ(with([](Json& d) { d["uavs"][1]["start"]["velocity"][1] = nullptr; }), "uavs[1].start.velocity[1]");
+  EXPECT_EQ(with([](Json& d) { d["uavs"][2]["waypoints"][0].erase("time"); }),
+            "uavs[2].waypoints[0].time");
+  EXPECT_EQ(with([](Json& d) {
+              d["uavs"][1]["start"]["position"] = Json::array({1, 2});
+            }),
+            "uavs[1].start.position");
+  EXPECT_EQ(with([](Json& d) { d["uavs"][1]["start"]["velocity"][1] = nullptr; }),
+            "uavs[1].start.velocity[1]");
   EXPECT_EQ(with([](Json& d) { d["uavs"] = Json::object(); }), "uavs");
   EXPECT_EQ(with([](Json& d) { d["obstacles"][0]["center"] = 3; }), "obstacles[0].center");
   EXPECT_EQ(with([](Json& d) { d["uavs"][0]["id"] = 7; }), "uavs[0].id");
@@ -77,27 +82,32 @@ TEST(ScenarioIo, RejectsEachMalformedField) {
   EXPECT_EQ(with([](Json& d) { d["v_maxx"] = 3; }), "v_maxx");
   EXPECT_EQ(with([](Json& d) { d["uavs"][4]["start"]["tmie"] = 0; }), "uavs[4].start.tmie");
   // Non-finite numbers (JSON has no NaN; an overflowing literal parses to infinity).
-  EXPECT_EQ(rejected_at(good.dump().replace(good.dump().find("\"v_max\":6.0"), 11, "\"v_max\":1e999")), "v_max");
+  EXPECT_EQ(
+      rejected_at(good.dump().replace(good.dump().find("\"v_max\":6.0"), 11, "\"v_max\":1e999")),
+      "v_max");
   // Ranges.
   EXPECT_EQ(with([](Json& d) { d["r_safe"] = 0; }), "r_safe");
   EXPECT_EQ(with([](Json& d) { d["r_comm"] = -3; }), "r_comm");
   EXPECT_EQ(with([](Json& d) { d["v_max"] = 0; }), "v_max");
   EXPECT_EQ(with([](Json& d) { d["obstacles"][2]["radius"] = 0; }), "obstacles[2].radius");
   EXPECT_EQ(with([](Json& d) { d["a_max"] = -1; }), "a_max");
-  EXPECT_EQ(with([](Json& d) { d["v_min"] = 7.0; }), "v_min");  // ≥ v_max
+  EXPECT_EQ(with([](Json& d) { d["v_min"] = 7.0; }), "v_min");      // ≥ v_max
   EXPECT_EQ(with([](Json& d) { d["r_avoid"] = 1.0; }), "r_avoid");  // ≤ r_safe
   // Times, ids, UAV count, positions.
-  EXPECT_EQ(with([](Json& d) { d["uavs"][2]["waypoints"][0]["time"] = 0.0; }), "uavs[2].waypoints[0].time");
-  EXPECT_EQ(with([](Json& d) {
-              d["uavs"][0]["waypoints"].push_back(d["uavs"][0]["waypoints"][0]);
-            }),
-            "uavs[0].waypoints[1].time");
+  EXPECT_EQ(with([](Json& d) { d["uavs"][2]["waypoints"][0]["time"] = 0.0; }),
+            "uavs[2].waypoints[0].time");
+  EXPECT_EQ(
+      with([](Json& d) { d["uavs"][0]["waypoints"].push_back(d["uavs"][0]["waypoints"][0]); }),
+      "uavs[0].waypoints[1].time");
   EXPECT_EQ(with([](Json& d) { d["uavs"][3]["id"] = d["uavs"][1]["id"]; }), "uavs[3].id");
   EXPECT_EQ(with([](Json& d) { d["uavs"] = Json::array(); }), "uavs");
   EXPECT_EQ(with([](Json& d) { d["uavs"][0]["waypoints"] = Json::array(); }), "uavs[0].waypoints");
-  EXPECT_EQ(with([](Json& d) { d["uavs"][1]["start"]["position"][2] = 26.0; }), "uavs[1].start.position");
-  EXPECT_EQ(with([](Json& d) { d["uavs"][1]["waypoints"][0]["position"][0] = -0.5; }), "uavs[1].waypoints[0].position");
-  EXPECT_EQ(with([](Json& d) { d["uavs"][2]["start"]["position"] = d["obstacles"][0]["center"]; }), "uavs[2].start.position");
+  EXPECT_EQ(with([](Json& d) { d["uavs"][1]["start"]["position"][2] = 26.0; }),
+            "uavs[1].start.position");
+  EXPECT_EQ(with([](Json& d) { d["uavs"][1]["waypoints"][0]["position"][0] = -0.5; }),
+            "uavs[1].waypoints[0].position");
+  EXPECT_EQ(with([](Json& d) { d["uavs"][2]["start"]["position"] = d["obstacles"][0]["center"]; }),
+            "uavs[2].start.position");
   EXPECT_EQ(with([](Json& d) { d["space"]["max"][1] = -1.0; }), "space.max[1]");
 }
 
@@ -128,9 +138,15 @@ TEST(ScenarioIo, RandomMutationsNeverCrash) {
     for (int e = 0; e < edits; ++e) {
       const std::size_t pos = uniform_index(rng, text.size());
       switch (uniform_index(rng, 3)) {
-        case 0: text[pos] = alphabet[uniform_index(rng, alphabet.size())]; break;
-        case 1: text.erase(pos, 1 + uniform_index(rng, 8)); break;
-        default: text.insert(pos, 1, alphabet[uniform_index(rng, alphabet.size())]); break;
+        case 0:
+          text[pos] = alphabet[uniform_index(rng, alphabet.size())];
+          break;
+        case 1:
+          text.erase(pos, 1 + uniform_index(rng, 8));
+          break;
+        default:
+          text.insert(pos, 1, alphabet[uniform_index(rng, alphabet.size())]);
+          break;
       }
     }
     try {
@@ -145,7 +161,8 @@ TEST(ScenarioIo, RandomMutationsNeverCrash) {
 TEST(ConfigIo, AppliesAndRejects) {
   RunConfig run;
   apply_config_text(R"({"decision_interval": 2, "apf": {"zeta": 0.5}, "repulsion": "feature",
-                        "maql": {"wires": 7, "hidden": [32], "shared_network": true}})", "c.json", run);
+                        "maql": {"wires": 7, "hidden": [32], "shared_network": true}})",
+                    "c.json", run);
   EXPECT_EQ(run.simulation.decision_interval, 2.0);
   EXPECT_EQ(run.simulation.apf.zeta, 0.5);
   EXPECT_EQ(run.simulation.repulsion, RepulsionMode::kFeatureOnly);

@@ -111,14 +111,17 @@ TEST(WireFitting, PartialDerivativesMatchFiniteDifferences) {
     const double q = wire_q_gradient(c.u, c.f, c.action, c.params, df, du);
     ASSERT_NEAR(q, wire_q(c.u, c.f, c.action, c.params), 1e-12);
     // Finite differences hold f_max fixed, as Eq. 11 does: perturb a non-maximal wire's f.
-    const auto imax = static_cast<std::size_t>(std::max_element(c.f.begin(), c.f.end()) - c.f.begin());
+    const auto imax =
+        static_cast<std::size_t>(std::max_element(c.f.begin(), c.f.end()) - c.f.begin());
     const double h = 1e-6;
     for (std::size_t m = 0; m < c.u.size(); ++m) {
       for (int j = 0; j < 3; ++j) {
         WireCase p = c, q2 = c;
         p.u[m][j] += h;
         q2.u[m][j] -= h;
-        const double fd = (wire_q(p.u, p.f, c.action, c.params) - wire_q(q2.u, q2.f, c.action, c.params)) / (2 * h);
+        const double fd =
+            (wire_q(p.u, p.f, c.action, c.params) - wire_q(q2.u, q2.f, c.action, c.params)) /
+            (2 * h);
         ASSERT_NEAR(du[m][j], fd, 1e-5 * (1 + std::abs(fd))) << "case " << i;
       }
       if (m == imax) continue;
@@ -126,7 +129,8 @@ TEST(WireFitting, PartialDerivativesMatchFiniteDifferences) {
       p.f[m] += h;
       q2.f[m] -= h;
       if (p.f[m] >= c.f[imax]) continue;
-      const double fd = (wire_q(p.u, p.f, c.action, c.params) - wire_q(q2.u, q2.f, c.action, c.params)) / (2 * h);
+      const double fd =
+          (wire_q(p.u, p.f, c.action, c.params) - wire_q(q2.u, q2.f, c.action, c.params)) / (2 * h);
       ASSERT_NEAR(df[m], fd, 1e-5 * (1 + std::abs(fd))) << "case " << i;
     }
   }
@@ -159,7 +163,8 @@ TEST(WireFitting, UpdateReachesTheTarget) {
     WireCase c = random_wires(rng);
     const double q = wire_q(c.u, c.f, c.action, c.params);
     const double target = q + uniform(rng, -0.5, 0.5);
-    const double residual = wire_update(c.u, c.f, c.action, target, c.params, WireUpdateParams{1.0, 50, 1e-6});
+    const double residual =
+        wire_update(c.u, c.f, c.action, target, c.params, WireUpdateParams{1.0, 50, 1e-6});
     EXPECT_LT(residual, 1e-3) << "case " << i;
     for (const Vec3& w : c.u) EXPECT_LE(w.cwiseAbs().maxCoeff(), 1.0);
   }
@@ -196,13 +201,15 @@ struct GameRun {
   std::vector<double> p1, p2;
   double late_max_distance = 0.0;
 };
-GameRun self_play(const std::vector<std::vector<double>>& payoff1, std::vector<double> p1, std::vector<double> p2,
-                  const std::vector<double>& nash, double lose_ratio, long steps, double delta0 = 1e-4) {
+GameRun self_play(const std::vector<std::vector<double>>& payoff1, std::vector<double> p1,
+                  std::vector<double> p2, const std::vector<double>& nash, double lose_ratio,
+                  long steps, double delta0 = 1e-4) {
   Rng rng(46);
   const std::size_t n = p1.size();
   std::vector<double> avg1 = p1, avg2 = p2, q1(n, 0.0), q2(n, 0.0);
   WolfPhcParams params;
-  params.delta0 = delta0;  // 1e-4: δ_win = 1/(1e4 + t), as in docs/ALGORITHMS.md §4.1's sanity check
+  params.delta0 =
+      delta0;  // 1e-4: δ_win = 1/(1e4 + t), as in docs/ALGORITHMS.md §4.1's sanity check
   params.delta_decay = 1e4;
   params.lose_ratio = lose_ratio;
   params.average_cap = 1e12;  // the original algorithm's per-state count
@@ -270,7 +277,8 @@ TEST(Wfnnq, LearnsTheBestActionOfAContinuousBandit) {
   WireSet w;
   for (int it = 0; it < 4000; ++it) {
     agent.evaluate(s, w);
-    const std::size_t m = uniform01(rng) < 0.2 ? uniform_index(rng, w.u.size()) : WfnnqAgent::greedy_wire(w);
+    const std::size_t m =
+        uniform01(rng) < 0.2 ? uniform_index(rng, w.u.size()) : WfnnqAgent::greedy_wire(w);
     Vec3 u = w.u[m];
     for (int a = 0; a < 3; ++a) u[a] = std::clamp(u[a] + 0.1 * normal01(rng), -1.0, 1.0);
     agent.learn(s, u, -(u - best).squaredNorm(), nullptr);

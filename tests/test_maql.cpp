@@ -16,7 +16,8 @@ namespace {
 
 std::vector<Scenario> cases(std::uint64_t seed, int first, int count) {
   std::vector<Scenario> out;
-  for (int c = first; c < first + count; ++c) out.push_back(*generate_case(GeneratorConfig{}, seed, c));
+  for (int c = first; c < first + count; ++c)
+    out.push_back(*generate_case(GeneratorConfig{}, seed, c));
   return out;
 }
 
@@ -31,7 +32,8 @@ TEST(Maql, StateHasThirteenNormalisedInputs) {
   // Capture the state the planner sees at its first decision.
   struct Probe : DecisionPolicy {
     Eigen::VectorXd s;
-    void decide(const SimulationView& v, std::span<const std::size_t> d, std::span<Decision> out) override {
+    void decide(const SimulationView& v, std::span<const std::size_t> d,
+                std::span<Decision> out) override {
       if (s.size() == 0) s = maql_state(v, d[0], MaqlConfig{});
       for (auto& o : out) o.k = Vec3::Constant(0.3);
     }
@@ -40,8 +42,9 @@ TEST(Maql, StateHasThirteenNormalisedInputs) {
   ASSERT_EQ(probe.s.size(), 13);
   const UavSpec& u = sc.uavs[0];
   EXPECT_NEAR(probe.s(0), (u.waypoints[0].position.x() - u.start.position.x()) / 25.0, 1e-12);
-  EXPECT_NEAR(probe.s(3), u.waypoints[0].velocity.x() / sc.v_max, 1e-12);  // hovering start: Δv = v_T
-  EXPECT_NEAR(probe.s(12), 1.0, 1e-12);                                   // T_go/T at the start
+  EXPECT_NEAR(probe.s(3), u.waypoints[0].velocity.x() / sc.v_max,
+              1e-12);                    // hovering start: Δv = v_T
+  EXPECT_NEAR(probe.s(12), 1.0, 1e-12);  // T_go/T at the start
   EXPECT_LE(probe.s.cwiseAbs().maxCoeff(), 5.0);
 }
 
@@ -87,9 +90,11 @@ TEST(Maql, CorruptModelsAreRejectedWithAPath) {
             "networks[1].layers[0].weights[3]");
   EXPECT_EQ(path_of(edited([](auto& d) { d["networks"][0]["layers"][2]["bias"][0] = "x"; })),
             "networks[0].layers[2].bias[0]");
-  EXPECT_EQ(path_of(edited([](auto& d) { d["config"]["wires"] = 4; })), "networks[0].layers[2].weights");
+  EXPECT_EQ(path_of(edited([](auto& d) { d["config"]["wires"] = 4; })),
+            "networks[0].layers[2].weights");
   EXPECT_EQ(path_of(edited([](auto& d) { d["config"]["hiddn"] = 4; })), "config.hiddn");
-  EXPECT_NE(path_of(text.substr(0, text.size() / 2)), "<accepted>");  // truncated: rejected, no crash
+  EXPECT_NE(path_of(text.substr(0, text.size() / 2)),
+            "<accepted>");  // truncated: rejected, no crash
 }
 
 TEST(Maql, GreedyPlansArriveExactlyWithinTheSpeedLimitAndTimeEachDecision) {

@@ -18,7 +18,8 @@ namespace {
 /// A small model trained once for the maql runs (two paper cases, a few episodes).
 const MaqlModel& small_model() {
   static const MaqlModel model = [] {
-    std::vector<Scenario> cases{*generate_case(GeneratorConfig{}, 11, 0), *generate_case(GeneratorConfig{}, 11, 1)};
+    std::vector<Scenario> cases{*generate_case(GeneratorConfig{}, 11, 0),
+                                *generate_case(GeneratorConfig{}, 11, 1)};
     TrainOptions options;
     options.episodes = 10;
     return train_maql(cases, options).model;
@@ -38,7 +39,8 @@ Scenario lone_uav(const KinematicState& start, const Waypoint& goal) {
 bool finite(const SimulationResult& r) {
   for (const UavResult& u : r.uavs) {
     for (const KinematicState& s : u.samples) {
-      if (!std::isfinite(s.time) || !s.position.allFinite() || !s.velocity.allFinite() || !s.acceleration.allFinite()) {
+      if (!std::isfinite(s.time) || !s.position.allFinite() || !s.velocity.allFinite() ||
+          !s.acceleration.allFinite()) {
         return false;
       }
     }
@@ -48,7 +50,8 @@ bool finite(const SimulationResult& r) {
 
 class EveryPlanner : public ::testing::TestWithParam<std::string> {
  protected:
-  PlanOutcome plan(const Scenario& sc, const CouplingCoefficients& k = CouplingCoefficients::Constant(0.3)) {
+  PlanOutcome plan(const Scenario& sc,
+                   const CouplingCoefficients& k = CouplingCoefficients::Constant(0.3)) {
     PlannerChoice choice;
     choice.name = GetParam();
     choice.k = k;
@@ -80,12 +83,14 @@ TEST_P(EveryPlanner, LoneUavArrivesExactly) {
     }
     const PlanOutcome o = plan(lone_uav(start, goal));
     expect_exact_arrival(o, "case " + std::to_string(c));
-    EXPECT_EQ(o.verdict.status, PlanStatus::kOk) << "case " << c << ": " << violation_summary(o.verdict.check);
+    EXPECT_EQ(o.verdict.status, PlanStatus::kOk)
+        << "case " << c << ": " << violation_summary(o.verdict.check);
   }
 }
 
 TEST_P(EveryPlanner, NearZeroGapWithAVelocityGapFallsBackAndArrives) {
-  // x: ρ = xT − x0 − vT·T = 1e-9 m with Δv = 1 m/s, no I-tau-G trajectory exists (docs/ALGORITHMS.md §1.3).
+  // x: ρ = xT − x0 − vT·T = 1e-9 m with Δv = 1 m/s, no I-tau-G trajectory exists
+  // (docs/ALGORITHMS.md §1.3).
   KinematicState start;
   start.position = Vec3(0.0, 0.0, 0.0);
   start.velocity = Vec3(0.0, 0.0, 0.0);

@@ -2,10 +2,10 @@
 // itself, `plan` never calls an unsafe plan a success, degenerate and huge inputs are refused
 // with exit 2 before anything is allocated, the repair layer fixes what the raw planner breaks,
 // and a campaign resumes from its results file and splits over MPI ranks identically.
-#include <nlohmann/json.hpp>
-
 #include <fcntl.h>
 #include <sys/file.h>
+
+#include <nlohmann/json.hpp>
 
 #include "cli_fixture.hpp"
 #include "tau4d/world/apf.hpp"
@@ -18,12 +18,19 @@ using Json = nlohmann::ordered_json;
 /// A valid two-UAV scenario (hovering starts, hovering goals), as JSON to edit.
 Json two_uavs() {
   auto uav = [](const char* id, double x) {
-    return Json{{"id", id},
-                {"start", {{"time", 0.0}, {"position", {x, 5.0, 5.0}}, {"velocity", {0, 0, 0}}}},
-                {"waypoints", Json::array({{{"time", 20.0}, {"position", {x, 15.0, 5.0}}, {"velocity", {0, 0, 0}}}})}};
+    return Json{
+        {"id", id},
+        {"start", {{"time", 0.0}, {"position", {x, 5.0, 5.0}}, {"velocity", {0, 0, 0}}}},
+        {"waypoints",
+         Json::array({{{"time", 20.0}, {"position", {x, 15.0, 5.0}}, {"velocity", {0, 0, 0}}}})}};
   };
-  return {{"format", "tau4d.scenario/1"}, {"name", "two"}, {"space", {{"min", {0, 0, 0}}, {"max", {25, 25, 25}}}},
-          {"v_max", 6.0}, {"r_safe", 1.0}, {"r_avoid", 15.0}, {"r_comm", 20.0},
+  return {{"format", "tau4d.scenario/1"},
+          {"name", "two"},
+          {"space", {{"min", {0, 0, 0}}, {"max", {25, 25, 25}}}},
+          {"v_max", 6.0},
+          {"r_safe", 1.0},
+          {"r_avoid", 15.0},
+          {"r_comm", 20.0},
           {"uavs", Json::array({uav("a", 5.0), uav("b", 12.0)})}};
 }
 
@@ -32,8 +39,8 @@ class Trust : public CliFixture {
   /// Plans `scenario` with itaug and returns (exit code, plan document).
   std::pair<int, Json> plan(const Json& scenario, const std::string& extra = "") {
     write("s.json", scenario.dump());
-    const RunResult r = run("plan --scenario " + path("s.json").string() + " --planner itaug " + extra + " --out " +
-                            path("p.json").string());
+    const RunResult r = run("plan --scenario " + path("s.json").string() + " --planner itaug " +
+                            extra + " --out " + path("p.json").string());
     last_err_ = r.err;
     return {r.code, fs::exists(path("p.json")) ? Json::parse(slurp(path("p.json"))) : Json()};
   }
@@ -97,7 +104,8 @@ TEST_F(Trust, VerifyRejectsEveryHandBrokenPlan) {
   const Json list = Json::parse(json.out);
   ASSERT_FALSE(list.empty());
   EXPECT_EQ(list[0]["kind"], "samples");
-  for (const char* key : {"uav", "time", "kind", "limit", "value"}) EXPECT_TRUE(list[0].contains(key)) << key;
+  for (const char* key : {"uav", "time", "kind", "limit", "value"})
+    EXPECT_TRUE(list[0].contains(key)) << key;
 }
 
 TEST_F(Trust, PlanExitsThreeAndSaysWhyWhenALimitBreaks) {
@@ -121,13 +129,24 @@ TEST_F(Trust, DegenerateAndHugeInputsAreRefusedBeforePlanning) {
     const char* field;
   };
   const Case cases[] = {
-      {"short leg", [](Json& d) { d["uavs"][0]["waypoints"][0]["time"] = 0.05; }, "uavs[0].waypoints[0].time"},
-      {"huge velocity", [](Json& d) { d["uavs"][0]["waypoints"][0]["velocity"][0] = -1e300; }, "uavs[0].waypoints[0].velocity"},
-      {"huge space", [](Json& d) { d["space"]["min"] = {-1e300, -1e300, -1e300}; }, "space.min"},
-      {"huge time", [](Json& d) { d["uavs"][0]["waypoints"][0]["time"] = 1e300; }, "uavs[0].waypoints[0].time"},
-      {"shared start", [](Json& d) { d["uavs"][1]["start"]["position"] = d["uavs"][0]["start"]["position"]; },
+      {"short leg", [](Json& d) { d["uavs"][0]["waypoints"][0]["time"] = 0.05; },
+       "uavs[0].waypoints[0].time"},
+      {"huge velocity", [](Json& d) { d["uavs"][0]["waypoints"][0]["velocity"][0] = -1e300; },
+       "uavs[0].waypoints[0].velocity"},
+      {"huge space",
+       [](Json& d) {
+         d["space"]["min"] = {-1e300, -1e300, -1e300};
+       },
+       "space.min"},
+      {"huge time", [](Json& d) { d["uavs"][0]["waypoints"][0]["time"] = 1e300; },
+       "uavs[0].waypoints[0].time"},
+      {"shared start",
+       [](Json& d) { d["uavs"][1]["start"]["position"] = d["uavs"][0]["start"]["position"]; },
        "uavs[1].start.position"},
-      {"start at an obstacle", [](Json& d) { d["obstacles"] = Json::array({{{"center", {5, 5, 6.5}}, {"radius", 1.0}}}); },
+      {"start at an obstacle",
+       [](Json& d) {
+         d["obstacles"] = Json::array({{{"center", {5, 5, 6.5}}, {"radius", 1.0}}});
+       },
        "uavs[0].start.position"},
   };
   for (const Case& c : cases) {
@@ -149,13 +168,19 @@ TEST_F(Trust, DegenerateAndHugeInputsAreRefusedBeforePlanning) {
 }
 
 TEST_F(Trust, OversizedModelIsRejectedBeforeAllocation) {
-  Json model = {{"format", "tau4d.model/1"}, {"seed", 1}, {"state_dim", 13}, {"action_dim", 3},
-                {"config", {{"hidden", Json::array({4096, 4096, 4096, 4096, 4096, 4096, 4096, 4096})}, {"shared_network", true}}},
+  Json model = {{"format", "tau4d.model/1"},
+                {"seed", 1},
+                {"state_dim", 13},
+                {"action_dim", 3},
+                {"config",
+                 {{"hidden", Json::array({4096, 4096, 4096, 4096, 4096, 4096, 4096, 4096})},
+                  {"shared_network", true}}},
                 {"networks", Json::array({{{"updates", 0}, {"layers", Json::array()}}})}};
   write("m.json", model.dump());
   write("s.json", two_uavs().dump());
-  const RunResult r = run("plan --scenario " + path("s.json").string() + " --planner maql --model " +
-                          path("m.json").string() + " --out " + path("p.json").string());
+  const RunResult r =
+      run("plan --scenario " + path("s.json").string() + " --planner maql --model " +
+          path("m.json").string() + " --out " + path("p.json").string());
   EXPECT_EQ(r.code, 2) << r.err;
   EXPECT_NE(r.err.find("exceed the limit"), std::string::npos) << r.err;
   EXPECT_FALSE(fs::exists(path("p.json")));
@@ -165,8 +190,10 @@ TEST_F(Trust, ReportEscapesEveryLessThanInEmbeddedJson) {
   Json sc = two_uavs();
   sc["name"] = "<!--<script>";
   ASSERT_EQ(plan(sc).first, 0) << last_err_;
-  const RunResult r = run("report --out " + path("r.html").string() + " " + path("p.json").string());
-  if (r.code == 2 && r.err.find("web bundle") != std::string::npos) GTEST_SKIP() << "report bundle not built";
+  const RunResult r =
+      run("report --out " + path("r.html").string() + " " + path("p.json").string());
+  if (r.code == 2 && r.err.find("web bundle") != std::string::npos)
+    GTEST_SKIP() << "report bundle not built";
   ASSERT_EQ(r.code, 0) << r.err;
   const std::string html = slurp(path("r.html"));
   EXPECT_EQ(html.find("<!--<script>"), std::string::npos);
@@ -174,18 +201,24 @@ TEST_F(Trust, ReportEscapesEveryLessThanInEmbeddedJson) {
 }
 
 TEST_F(Trust, RepairFixesWhatTheRawPlannerBreaks) {
-  ASSERT_EQ(run("generate --preset crossing --uavs 4 --obstacles 1 --count 1 --seed 3 --out " + path("c").string()).code, 0);
+  ASSERT_EQ(run("generate --preset crossing --uavs 4 --obstacles 1 --count 1 --seed 3 --out " +
+                path("c").string())
+                .code,
+            0);
   const std::string sc = (path("c") / "crossing-000.json").string();
-  const RunResult raw = run("plan --scenario " + sc + " --planner itaug --out " + path("raw.json").string());
+  const RunResult raw =
+      run("plan --scenario " + sc + " --planner itaug --out " + path("raw.json").string());
   EXPECT_EQ(raw.code, 3) << raw.err;
-  const RunResult fixed = run("plan --scenario " + sc + " --planner itaug --repair --out " + path("fixed.json").string());
+  const RunResult fixed = run("plan --scenario " + sc + " --planner itaug --repair --out " +
+                              path("fixed.json").string());
   ASSERT_EQ(fixed.code, 0) << fixed.err;
   EXPECT_EQ(Json::parse(slurp(path("fixed.json")))["status"], "ok");
   EXPECT_EQ(run("verify --plan " + path("fixed.json").string() + " --scenario " + sc).code, 0);
 }
 
 TEST_F(Trust, CampaignResumesAndSplitsOverShardsAndRanksIdentically) {
-  const std::string args = "campaign --preset mixed --count 6 --seed 5 --planners itaug --repair --quiet --threads 2";
+  const std::string args =
+      "campaign --preset mixed --count 6 --seed 5 --planners itaug --repair --quiet --threads 2";
   const std::string one = path("one.jsonl").string();
   const RunResult first = run(args + " --out " + one);
   ASSERT_EQ(first.code, 0) << first.err;
@@ -199,12 +232,14 @@ TEST_F(Trust, CampaignResumesAndSplitsOverShardsAndRanksIdentically) {
       j.erase("plan_seconds");
       rows.push_back(j);
     }
-    std::sort(rows.begin(), rows.end(), [](const Json& a, const Json& b) { return a["case"] < b["case"]; });
+    std::sort(rows.begin(), rows.end(),
+              [](const Json& a, const Json& b) { return a["case"] < b["case"]; });
     return rows;
   };
   const auto reference = strip_times(text);
   ASSERT_EQ(reference.size(), 6u);
-  for (const Json& r : reference) EXPECT_TRUE(!(r["exit"] == 0) || r["verified"] == true) << r.dump();
+  for (const Json& r : reference)
+    EXPECT_TRUE(!(r["exit"] == 0) || r["verified"] == true) << r.dump();
   // A second run finds every pair done; a torn last line is dropped and redone.
   EXPECT_EQ(run(args + " --out " + one).code, 0);
   EXPECT_EQ(slurp(one), text);
@@ -217,22 +252,29 @@ TEST_F(Trust, CampaignResumesAndSplitsOverShardsAndRanksIdentically) {
   EXPECT_EQ(strip_times(slurp(path("s0.jsonl")) + slurp(path("s1.jsonl"))), reference);
   // Two MPI ranks: rank 0 writes the merged results.
 #ifndef TAU4D_TEST_MPI
-  GTEST_SKIP() << "tau4d built without MPI (the sanitizer build: OpenMPI's own allocations trip LeakSanitizer)";
+  GTEST_SKIP() << "tau4d built without MPI (the sanitizer build: OpenMPI's own allocations trip "
+                  "LeakSanitizer)";
 #endif
   if (std::system("command -v mpirun >/dev/null 2>&1") != 0) GTEST_SKIP() << "mpirun not installed";
-  const std::string mpi = "OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1 OMPI_MCA_rmaps_base_oversubscribe=1 "
-                          "mpirun -np 2 ";
+  const std::string mpi =
+      "OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1 "
+      "OMPI_MCA_rmaps_base_oversubscribe=1 "
+      "mpirun -np 2 ";
   const std::string two = path("two.jsonl").string();
-  const std::string cmd = mpi + std::string(TAU4D_BIN) + " " + args + " --out " + two + " >/dev/null 2>" +
-                          path("mpi.err").string();
+  const std::string cmd = mpi + std::string(TAU4D_BIN) + " " + args + " --out " + two +
+                          " >/dev/null 2>" + path("mpi.err").string();
   ASSERT_EQ(std::system(cmd.c_str()), 0) << slurp(path("mpi.err"));
   EXPECT_EQ(strip_times(slurp(two)), reference);
 }
 
 TEST_F(Trust, EvaluateAddsRepairedRowsBesideTheRawOnes) {
-  ASSERT_EQ(run("generate --preset crossing --uavs 4 --obstacles 1 --count 2 --seed 3 --out " + path("c").string()).code, 0);
-  const RunResult r = run("evaluate --cases " + path("c").string() + " --skip 0 --planners itaug --repair --quiet --out " +
-                          path("e.json").string());
+  ASSERT_EQ(run("generate --preset crossing --uavs 4 --obstacles 1 --count 2 --seed 3 --out " +
+                path("c").string())
+                .code,
+            0);
+  const RunResult r =
+      run("evaluate --cases " + path("c").string() +
+          " --skip 0 --planners itaug --repair --quiet --out " + path("e.json").string());
   ASSERT_EQ(r.code, 0) << r.err;
   const Json e = Json::parse(slurp(path("e.json")));
   ASSERT_TRUE(e["planners"].contains("itaug"));
@@ -247,7 +289,8 @@ TEST_F(Trust, ACampaignRefusesAResultsFileAnotherCampaignIsWriting) {
   const int fd = ::open((out + ".lock").c_str(), O_RDWR | O_CREAT, 0644);
   ASSERT_GE(fd, 0);
   ASSERT_EQ(::flock(fd, LOCK_EX | LOCK_NB), 0);
-  const RunResult r = run("campaign --preset paper --count 1 --planners itaug --quiet --out " + out);
+  const RunResult r =
+      run("campaign --preset paper --count 1 --planners itaug --quiet --out " + out);
   EXPECT_EQ(r.code, 2);
   EXPECT_NE(r.err.find("another campaign"), std::string::npos) << r.err;
   ::close(fd);

@@ -22,7 +22,7 @@ TEST(CommGraph, WeightsFollowEquationTwoWithTheSeedsSign) {
   EXPECT_DOUBLE_EQ(comm_weight(20.0, 20.0, 1.0), 0.0);  // at R_c
   EXPECT_DOUBLE_EQ(comm_weight(20.5, 20.0, 1.0), 0.0);  // out of range
   EXPECT_DOUBLE_EQ(comm_weight(10.5, 20.0, 1.0), 0.5);
-  EXPECT_GT(comm_weight(0.5, 20.0, 1.0), 1.0);          // keeps growing inside R_safe
+  EXPECT_GT(comm_weight(0.5, 20.0, 1.0), 1.0);  // keeps growing inside R_safe
   const std::vector<Vec3> p = {{0, 0, 0}, {10.5, 0, 0}, {40, 0, 0}};
   const Eigen::MatrixXd L = comm_laplacian(p, 20.0, 1.0);
   EXPECT_DOUBLE_EQ(L(0, 1), 0.5);
@@ -114,7 +114,8 @@ TEST(Simulation, LoneUavFliesTheExactClosedForm) {
       ASSERT_LE((s.position - reference.position(s.time)).norm(), 1e-6)
           << "trial " << trial << " t=" << s.time << " fallbacks " << r.metrics.fallbacks << " k "
           << r.uavs[0].decisions.back().k.transpose() << " ref k " << reference.k().transpose()
-          << " modes " << int(reference.axis(0).mode()) << int(reference.axis(1).mode()) << int(reference.axis(2).mode());
+          << " modes " << int(reference.axis(0).mode()) << int(reference.axis(1).mode())
+          << int(reference.axis(2).mode());
     }
     EXPECT_LE((samples.back().position - goal.position).norm(), 1e-9);
     EXPECT_LE((samples.back().velocity - goal.velocity).norm(), 1e-9);
@@ -127,7 +128,8 @@ class RecordingPlanner final : public Planner {
  public:
   explicit RecordingPlanner(Vec3 k) : inner_(k) {}
   std::string_view name() const override { return "recording"; }
-  void decide(const SimulationView& v, std::span<const std::size_t> d, std::span<Decision> out) override {
+  void decide(const SimulationView& v, std::span<const std::size_t> d,
+              std::span<Decision> out) override {
     inner_.decide(v, d, out);
     for (const std::size_t i : d) decisions[i]++;
   }
@@ -256,7 +258,8 @@ TEST(Generator, CasesAreValidFeasibleAndReproducible) {
       EXPECT_EQ(a->uavs[i].waypoints[0].velocity, vt);     // one common goal velocity
       EXPECT_LE(vt.norm(), cfg.goal_speed_max);
       for (std::size_t j = 0; j < i; ++j) {
-        EXPECT_GE((a->uavs[i].start.position - a->uavs[j].start.position).norm(), cfg.start_spacing);
+        EXPECT_GE((a->uavs[i].start.position - a->uavs[j].start.position).norm(),
+                  cfg.start_spacing);
         EXPECT_GE((a->uavs[i].waypoints[0].position - a->uavs[j].waypoints[0].position).norm(),
                   cfg.formation_spacing_min - 1e-9);
       }
@@ -266,7 +269,8 @@ TEST(Generator, CasesAreValidFeasibleAndReproducible) {
       }
     }
   }
-  EXPECT_NE(generate_case(cfg, 1, 0)->uavs[0].start.position, generate_case(cfg, 2, 0)->uavs[0].start.position);
+  EXPECT_NE(generate_case(cfg, 1, 0)->uavs[0].start.position,
+            generate_case(cfg, 2, 0)->uavs[0].start.position);
 }
 
 TEST(Generator, FixedWingPresetGivesCruisingFormationCases) {

@@ -1,46 +1,46 @@
 // tau4d: multi-UAV 4D trajectory generation (Zhao, Fang & Yang, tau-MAQL) from the command line.
 // Exit codes: 0 success, 1 internal error, 2 bad input or usage, 3 valid input but infeasible.
-#include <CLI/CLI.hpp>
 #include <fmt/core.h>
 
+#include <CLI/CLI.hpp>
+#include <algorithm>
+#include <chrono>
 #include <cmath>
 #include <cstdio>
 #include <exception>
 #include <filesystem>
-#include <algorithm>
-#include <chrono>
 #include <memory>
-#include <set>
-#include <tuple>
 #include <optional>
+#include <set>
 #include <sstream>
 #include <string>
+#include <tuple>
 #include <vector>
 
-#include "tau4d/core/version.hpp"
-#include "tau4d/io/config_io.hpp"
-#include "tau4d/io/errors.hpp"
-#include "tau4d/io/files.hpp"
-#include "tau4d/io/plan_io.hpp"
-#include "tau4d/io/eval_io.hpp"
-#include "tau4d/io/report_io.hpp"
-#include "tau4d/world/plan_check.hpp"
-#include "tau4d/world/plan_data.hpp"
-#include "tau4d/io/track_io.hpp"
-#include "tau4d/io/model_io.hpp"
-#include "tau4d/experiments/evaluation.hpp"
-#include "tau4d/io/scenario_io.hpp"
-#include "tau4d/experiments/training.hpp"
-#include "tau4d/planners/maql_planner.hpp"
 #include "progress.hpp"
 #include "ranks.hpp"
+#include "tau4d/core/version.hpp"
 #include "tau4d/experiments/campaign.hpp"
+#include "tau4d/experiments/evaluation.hpp"
+#include "tau4d/experiments/training.hpp"
 #include "tau4d/io/campaign_io.hpp"
-#include "tau4d/planners/registry.hpp"
+#include "tau4d/io/config_io.hpp"
+#include "tau4d/io/errors.hpp"
+#include "tau4d/io/eval_io.hpp"
+#include "tau4d/io/files.hpp"
+#include "tau4d/io/model_io.hpp"
+#include "tau4d/io/plan_io.hpp"
+#include "tau4d/io/report_io.hpp"
+#include "tau4d/io/scenario_io.hpp"
+#include "tau4d/io/track_io.hpp"
 #include "tau4d/planners/drho_planner.hpp"
 #include "tau4d/planners/itaug_planner.hpp"
+#include "tau4d/planners/maql_planner.hpp"
+#include "tau4d/planners/registry.hpp"
 #include "tau4d/planners/repair.hpp"
 #include "tau4d/world/generator.hpp"
+#include "tau4d/world/plan_check.hpp"
+#include "tau4d/world/plan_data.hpp"
 
 namespace {
 
@@ -72,7 +72,8 @@ CouplingCoefficients parse_k(const std::string& text) {
   if (values.size() == 1) values.assign(3, values[0]);
   if (values.size() != 3) throw UsageError("--k: expected KX,KY,KZ (or one value for all axes)");
   for (const double v : values) {
-    if (!(v >= 0.01 && v <= 0.5)) throw UsageError(fmt::format("--k: {} is outside [0.01, 0.5]", v));
+    if (!(v >= 0.01 && v <= 0.5))
+      throw UsageError(fmt::format("--k: {} is outside [0.01, 0.5]", v));
   }
   return {values[0], values[1], values[2]};
 }
@@ -104,8 +105,10 @@ int cmd_generate(int count, std::uint64_t seed, const std::string& out_dir, int 
       sc = generate_case(cfg, seed, c);
     }
     if (!sc) {
-      throw InfeasibleError(fmt::format("case {}: no admissible case found in {} attempts "
-                                        "(too many UAVs or obstacles for the cube?)", c, cfg.max_attempts));
+      throw InfeasibleError(
+          fmt::format("case {}: no admissible case found in {} attempts "
+                      "(too many UAVs or obstacles for the cube?)",
+                      c, cfg.max_attempts));
     }
     const std::string path = (std::filesystem::path(out_dir) / (sc->name + ".json")).string();
     write_file_atomic(path, scenario_to_json(*sc));
@@ -126,17 +129,18 @@ int cmd_validate(const std::vector<std::string>& files) {
 void check_mission_size(const Scenario& sc, const SimulationConfig& sim, const std::string& path) {
   const MissionSize size = mission_size(sc, sim);
   if (size.samples > kMaxPlanSamples || size.grid_points > kMaxPlanSamples) {
-    throw UsageError(fmt::format("{}: the mission needs {:.3g} samples at sample_dt {} s ({:.3g} time steps); the "
-                                 "limit is {:.3g}: shorten it, split it, or raise --sample-dt",
-                                 path, size.samples, sim.sample_dt, size.grid_points, kMaxPlanSamples));
+    throw UsageError(fmt::format(
+        "{}: the mission needs {:.3g} samples at sample_dt {} s ({:.3g} time steps); the "
+        "limit is {:.3g}: shorten it, split it, or raise --sample-dt",
+        path, size.samples, sim.sample_dt, size.grid_points, kMaxPlanSamples));
   }
 }
 
 /// One violation as a line: "uav3: v_max: speed 6.52 > limit 6 at t = 3.250 s".
 std::string describe(const Violation& v) {
   const std::string who = v.other.empty() ? v.uav : v.uav + " and " + v.other;
-  return fmt::format("{}: {}: {} {:.6g} (limit {:.6g}) at t = {:.3f} s", who, to_string(v.kind), v.quantity, v.value,
-                     v.limit, v.time);
+  return fmt::format("{}: {}: {} {:.6g} (limit {:.6g}) at t = {:.3f} s", who, to_string(v.kind),
+                     v.quantity, v.value, v.limit, v.time);
 }
 
 /// Prints the first `max_lines` violations on stderr.
@@ -145,14 +149,16 @@ void print_violations(const CheckReport& report, std::size_t max_lines = 20) {
     std::fprintf(stderr, "  %s\n", describe(report.violations[i]).c_str());
   }
   if (report.violations.size() > max_lines) {
-    std::fprintf(stderr, "  ... and %zu more (all of them in the plan file)\n", report.violations.size() - max_lines);
+    std::fprintf(stderr, "  ... and %zu more (all of them in the plan file)\n",
+                 report.violations.size() - max_lines);
   }
 }
 
-int cmd_plan(const std::string& scenario_path, const std::string& planner_name, const std::string& out,
-             const std::string& k_text, const std::string& config_path, const std::string& model_path,
-             const std::string& format, bool repair) {
-  if (format != "json" && format != "csv") throw UsageError("--format: must be json or csv, not '" + format + "'");
+int cmd_plan(const std::string& scenario_path, const std::string& planner_name,
+             const std::string& out, const std::string& k_text, const std::string& config_path,
+             const std::string& model_path, const std::string& format, bool repair) {
+  if (format != "json" && format != "csv")
+    throw UsageError("--format: must be json or csv, not '" + format + "'");
   const Scenario sc = read_scenario_file(scenario_path);
   RunConfig cfg;
   if (!config_path.empty()) apply_config_file(config_path, cfg);
@@ -164,7 +170,8 @@ int cmd_plan(const std::string& scenario_path, const std::string& planner_name, 
   MaqlModel model;
   if (planner_name == "itaug") choice.k = parse_k(k_text);
   if (planner_name == "maql") {
-    if (model_path.empty()) throw UsageError("--model: the maql planner needs a trained model (tau4d train)");
+    if (model_path.empty())
+      throw UsageError("--model: the maql planner needs a trained model (tau4d train)");
     model = read_model_file(model_path);
     choice.model = &model;
   }
@@ -173,23 +180,30 @@ int cmd_plan(const std::string& scenario_path, const std::string& planner_name, 
   const SimulationConfig& simulation = prepared.simulation;
   check_mission_size(sc, simulation, scenario_path);
   RepairSummary repaired;
-  const PlanOutcome outcome = repair ? plan_with_repair(sc, planner, simulation, RepairOptions{}, CheckOptions{}, &repaired)
-                                     : plan_scenario(sc, planner, simulation);
+  const PlanOutcome outcome =
+      repair ? plan_with_repair(sc, planner, simulation, RepairOptions{}, CheckOptions{}, &repaired)
+             : plan_scenario(sc, planner, simulation);
   if (repair && repaired.rounds > 0) {
-    std::fprintf(stderr, "repair: %d round(s), %zu UAV(s) re-decided by the optimiser\n", repaired.rounds,
-                 repaired.repaired.size());
+    std::fprintf(stderr, "repair: %d round(s), %zu UAV(s) re-decided by the optimiser\n",
+                 repaired.rounds, repaired.repaired.size());
   }
-  if (outcome.verdict.status == PlanStatus::kInvalidInput) throw UsageError(scenario_path + ": invalid scenario");
-  if (format == "csv") write_file_atomic(out, plan_to_csv(outcome.result));
-  else write_plan_json(out, sc, planner.name(), simulation, outcome.result, outcome.verdict);
+  if (outcome.verdict.status == PlanStatus::kInvalidInput)
+    throw UsageError(scenario_path + ": invalid scenario");
+  if (format == "csv")
+    write_file_atomic(out, plan_to_csv(outcome.result));
+  else
+    write_plan_json(out, sc, planner.name(), simulation, outcome.result, outcome.verdict);
   const PlanMetrics& m = outcome.result.metrics;
   const CheckReport& check = outcome.verdict.check;
-  std::fprintf(stderr, "wrote %s: status %s%s%s, cost_mean %.3f, min separation %.3f m, max speed %.3f m/s, max acceleration %.3f m/s², arrival error %.2e m\n",
-               out.c_str(), std::string(to_string(outcome.verdict.status)).c_str(), check.ok() ? "" : " (",
-               check.ok() ? "" : (violation_summary(check) + ")").c_str(), m.cost_mean,
-               std::isfinite(check.min_separation) ? check.min_separation : 0.0, check.speed_max,
-               check.acceleration_max, check.arrival_position_error_max);
-  for (const std::string& w : outcome.verdict.warnings) std::fprintf(stderr, "warning: %s\n", w.c_str());
+  std::fprintf(stderr,
+               "wrote %s: status %s%s%s, cost_mean %.3f, min separation %.3f m, max speed %.3f "
+               "m/s, max acceleration %.3f m/s², arrival error %.2e m\n",
+               out.c_str(), std::string(to_string(outcome.verdict.status)).c_str(),
+               check.ok() ? "" : " (", check.ok() ? "" : (violation_summary(check) + ")").c_str(),
+               m.cost_mean, std::isfinite(check.min_separation) ? check.min_separation : 0.0,
+               check.speed_max, check.acceleration_max, check.arrival_position_error_max);
+  for (const std::string& w : outcome.verdict.warnings)
+    std::fprintf(stderr, "warning: %s\n", w.c_str());
   if (check.ok()) return 0;
   print_violations(check);
   return 3;
@@ -205,10 +219,12 @@ std::vector<Scenario> read_cases(const std::vector<std::string>& files, std::siz
 /// The scenario files of a folder, sorted by name.
 std::vector<std::string> scenario_files(const std::string& dir) {
   std::error_code ec;
-  if (!std::filesystem::is_directory(dir, ec)) throw UsageError("--cases: " + dir + " is not a folder");
+  if (!std::filesystem::is_directory(dir, ec))
+    throw UsageError("--cases: " + dir + " is not a folder");
   std::vector<std::string> files;
   for (const auto& entry : std::filesystem::directory_iterator(dir)) {
-    if (entry.is_regular_file() && entry.path().extension() == ".json") files.push_back(entry.path().string());
+    if (entry.is_regular_file() && entry.path().extension() == ".json")
+      files.push_back(entry.path().string());
   }
   std::sort(files.begin(), files.end());
   return files;
@@ -222,11 +238,12 @@ int cmd_train(const std::string& cases_dir, const std::string& out, int first, i
   if (!config_path.empty()) apply_config_file(config_path, cfg);
   const std::vector<std::string> files = scenario_files(cases_dir);
   if (static_cast<int>(files.size()) < first) {
-    throw UsageError(fmt::format("--cases: {} holds {} scenario file(s), --first asks for {}", cases_dir,
-                                 files.size(), first));
+    throw UsageError(fmt::format("--cases: {} holds {} scenario file(s), --first asks for {}",
+                                 cases_dir, files.size(), first));
   }
   std::vector<Scenario> cases;
-  for (int i = 0; i < first; ++i) cases.push_back(read_scenario_file(files[static_cast<std::size_t>(i)]));
+  for (int i = 0; i < first; ++i)
+    cases.push_back(read_scenario_file(files[static_cast<std::size_t>(i)]));
   TrainOptions options;
   options.episodes = episodes;
   options.seed = seed;
@@ -236,9 +253,12 @@ int cmd_train(const std::string& cases_dir, const std::string& out, int first, i
   const TrainResult result = train_maql(cases, options, [&](int done, int total) {
     progress.update(done, total, fmt::format("case {}/{}", (done - 1) / episodes + 1, first));
   });
-  write_pair_atomic(out, model_to_json(result.model), out + ".log.json", trainlog_to_json(result, options));
+  write_pair_atomic(out, model_to_json(result.model), out + ".log.json",
+                    trainlog_to_json(result, options));
   if (!quiet) {
-    std::fprintf(stderr, "wrote %s and %s.log.json: %d episodes in %.1f s; last case cost %.3f ± %.3f (std/mean %.3f, %s)\n",
+    std::fprintf(stderr,
+                 "wrote %s and %s.log.json: %d episodes in %.1f s; last case cost %.3f ± %.3f "
+                 "(std/mean %.3f, %s)\n",
                  out.c_str(), out.c_str(), first * episodes, result.seconds, result.last_case_mean,
                  result.last_case_std, result.last_case_std / result.last_case_mean,
                  result.converged ? "converged" : "NOT converged");
@@ -256,14 +276,16 @@ std::vector<std::string> split_list(const std::string& text) {
   return out;
 }
 
-int cmd_report(const std::string& out, const std::vector<std::string>& input_paths, bool quiet = false) {
+int cmd_report(const std::string& out, const std::vector<std::string>& input_paths,
+               bool quiet = false) {
   std::vector<ReportInput> inputs;
   for (const std::string& p : input_paths) inputs.push_back({p, read_text_file(p)});
   const std::string bundle_path = report_bundle_path();
   std::error_code ec;
   if (!std::filesystem::exists(bundle_path, ec)) {
     throw UsageError("the report's web bundle " + bundle_path +
-                     " is not built (run: cd report/web && npm ci && npm run build, or set TAU4D_REPORT_BUNDLE)");
+                     " is not built (run: cd report/web && npm ci && npm run build, or set "
+                     "TAU4D_REPORT_BUNDLE)");
   }
   const std::string bundle = read_text_file(bundle_path);
   write_file_atomic(out, report_html(inputs, bundle));
@@ -271,27 +293,32 @@ int cmd_report(const std::string& out, const std::vector<std::string>& input_pat
   return 0;
 }
 
-EvaluationResult run_evaluation(const std::vector<Scenario>& cases, EvaluationOptions& options, bool quiet) {
+EvaluationResult run_evaluation(const std::vector<Scenario>& cases, EvaluationOptions& options,
+                                bool quiet) {
   for (const std::string& p : options.planners) {
     if (p != "maql" && p != "drho" && p != "itaug") {
       throw UsageError("--planners: unknown planner '" + p + "' (maql, drho, itaug)");
     }
-    if (p == "maql" && options.model == nullptr) throw UsageError("--model: evaluating maql needs a trained model");
+    if (p == "maql" && options.model == nullptr)
+      throw UsageError("--model: evaluating maql needs a trained model");
   }
   if (options.planners.empty()) throw UsageError("--planners: name at least one planner");
   cli::Progress progress("evaluate", quiet);
-  return evaluate_planners(cases, options, [&](int done, int total) { progress.update(done, total); });
+  return evaluate_planners(cases, options,
+                           [&](int done, int total) { progress.update(done, total); });
 }
 
-int cmd_evaluate(const std::string& cases_dir, const std::string& out, const std::string& model_path, int skip,
-                 const std::string& planners, const std::string& k_text, const std::string& config_path,
-                 int threads, bool quiet, bool repair) {
+int cmd_evaluate(const std::string& cases_dir, const std::string& out,
+                 const std::string& model_path, int skip, const std::string& planners,
+                 const std::string& k_text, const std::string& config_path, int threads, bool quiet,
+                 bool repair) {
   if (skip < 0) throw UsageError("--skip: must be at least 0");
   RunConfig cfg;
   if (!config_path.empty()) apply_config_file(config_path, cfg);
   const std::vector<std::string> files = scenario_files(cases_dir);
   if (static_cast<int>(files.size()) <= skip) {
-    throw UsageError(fmt::format("--cases: {} holds {} scenario file(s), nothing after --skip {}", cases_dir, files.size(), skip));
+    throw UsageError(fmt::format("--cases: {} holds {} scenario file(s), nothing after --skip {}",
+                                 cases_dir, files.size(), skip));
   }
   const std::vector<Scenario> cases = read_cases(files, static_cast<std::size_t>(skip));
   EvaluationOptions options;
@@ -308,18 +335,23 @@ int cmd_evaluate(const std::string& cases_dir, const std::string& out, const std
   const EvaluationResult result = run_evaluation(cases, options, quiet);
   write_file_atomic(out, evaluation_to_json(result, options));
   std::printf("%s", paper_tables(result).c_str());
-  if (!quiet) std::fprintf(stderr, "wrote %s (%zu cases, %.1f s)\n", out.c_str(), cases.size(), result.seconds);
+  if (!quiet)
+    std::fprintf(stderr, "wrote %s (%zu cases, %.1f s)\n", out.c_str(), cases.size(),
+                 result.seconds);
   return 0;
 }
 
-int cmd_paper(const std::string& out_dir, std::uint64_t seed, int count, int first, int episodes, int threads,
-              bool quiet, const std::string& mission_path) {
+int cmd_paper(const std::string& out_dir, std::uint64_t seed, int count, int first, int episodes,
+              int threads, bool quiet, const std::string& mission_path) {
   namespace fs = std::filesystem;
-  if (count <= first || first < 1) throw UsageError("--count must exceed --first, and --first be at least 1");
+  if (count <= first || first < 1)
+    throw UsageError("--count must exceed --first, and --first be at least 1");
   const auto start = std::chrono::steady_clock::now();
   const std::string cases_dir = (fs::path(out_dir) / "cases").string();
-  if (!quiet) std::fprintf(stderr, "tau4d paper: %d cases (seed %llu), train on %d x %d episodes, evaluate %d\n",
-                           count, static_cast<unsigned long long>(seed), first, episodes, count - first);
+  if (!quiet)
+    std::fprintf(stderr,
+                 "tau4d paper: %d cases (seed %llu), train on %d x %d episodes, evaluate %d\n",
+                 count, static_cast<unsigned long long>(seed), first, episodes, count - first);
   std::error_code ec;
   fs::remove_all(cases_dir, ec);  // a fresh case set: old files of another --count must not mix in
   cmd_generate(count, seed, cases_dir, 5, 3, quiet);
@@ -340,27 +372,37 @@ int cmd_paper(const std::string& out_dir, std::uint64_t seed, int count, int fir
   std::string tables = paper_tables(result);
 
   // Paper §4.3: fly every test plan of tau-MAQL and of DRHO with the quadrotor model.
-  tables += "\nQuadrotor check (paper §4.3): every test plan flown by the 6-DOF quadrotor with its SE(3) controller\n";
-  tables += fmt::format("{:<22}{:>8}{:>16}{:>15}{:>15}{:>15}{:>14}{:>12}\n", "", "plans", "track err max", "arrival err",
-                        "arrival time", "min sep", "sep < R_safe", "real time");
+  tables +=
+      "\nQuadrotor check (paper §4.3): every test plan flown by the 6-DOF quadrotor with its SE(3) "
+      "controller\n";
+  tables +=
+      fmt::format("{:<22}{:>8}{:>16}{:>15}{:>15}{:>15}{:>14}{:>12}\n", "", "plans", "track err max",
+                  "arrival err", "arrival time", "min sep", "sep < R_safe", "real time");
   for (const std::size_t p : {std::size_t{0}, std::size_t{1}}) {
     std::vector<PlanData> flights;
-    for (std::size_t c = 0; c < cases.size(); ++c) flights.push_back(plan_data(cases[c], result.plans[c][p], options.planners[p]));
+    for (std::size_t c = 0; c < cases.size(); ++c)
+      flights.push_back(plan_data(cases[c], result.plans[c][p], options.planners[p]));
     const FleetTrackSummary q = track_many(flights, TrackOptions{}, threads);
-    tables += fmt::format("{:<22}{:>8}{:>14.3f} m{:>13.3f} m{:>13.3f} s{:>13.3f} m{:>14}{:>11.0f}x\n",
-                          p == 0 ? "tau-MAQL plans" : "I-tau-GDRHO plans", q.plans, q.tracking_error_max,
-                          q.arrival_position_error_max, q.arrival_time_error_max, q.min_separation,
-                          q.separation_violations, q.real_time_factor);
+    tables +=
+        fmt::format("{:<22}{:>8}{:>14.3f} m{:>13.3f} m{:>13.3f} s{:>13.3f} m{:>14}{:>11.0f}x\n",
+                    p == 0 ? "tau-MAQL plans" : "I-tau-GDRHO plans", q.plans, q.tracking_error_max,
+                    q.arrival_position_error_max, q.arrival_time_error_max, q.min_separation,
+                    q.separation_violations, q.real_time_factor);
   }
-  tables += fmt::format("{:<22}{:>8}{:>16}{:>15}{:>15}\n", "target", "", "<= 0.2 m", "<= 0.1 m", "<= 0.05 s");
+  tables += fmt::format("{:<22}{:>8}{:>16}{:>15}{:>15}\n", "target", "", "<= 0.2 m", "<= 0.1 m",
+                        "<= 0.05 s");
 
   // Paper §5: the fixed-wing formation mission, planned and flown by the point-mass aircraft.
   if (!mission_path.empty() && fs::exists(mission_path)) {
     const Scenario mission = read_scenario_file(mission_path);
-    tables += "\nFixed-wing formation mission (paper §5): 3 UAVs, take-offs 30 s apart, rally side by side 500 m apart\n";
-    tables += "at 170 m/s, Δ then ∇ formation, lateral separation, return; flown by the 3-DOF aircraft model\n";
-    tables += fmt::format("{:<22}{:>16}{:>18}{:>16}{:>15}{:>14}\n", "", "waypoint time", "waypoint passage", "track err max",
-                          "min sep", "airspeed");
+    tables +=
+        "\nFixed-wing formation mission (paper §5): 3 UAVs, take-offs 30 s apart, rally side by "
+        "side 500 m apart\n";
+    tables +=
+        "at 170 m/s, Δ then ∇ formation, lateral separation, return; flown by the 3-DOF aircraft "
+        "model\n";
+    tables += fmt::format("{:<22}{:>16}{:>18}{:>16}{:>15}{:>14}\n", "", "waypoint time",
+                          "waypoint passage", "track err max", "min sep", "airspeed");
     // tau-MAQL at the mission's scale: a model trained on fixed-wing preset cases.
     std::vector<Scenario> fw_cases;
     for (int c = 0; c < 5; ++c) fw_cases.push_back(*generate_case(fixedwing_preset(), seed, c));
@@ -369,7 +411,8 @@ int cmd_paper(const std::string& out_dir, std::uint64_t seed, int count, int fir
     fw_train.episodes = episodes;
     fw_train.maql.position_scale = fixedwing_preset().size;
     MaqlModel fw_model = train_maql(fw_cases, fw_train).model;
-    write_file_atomic((fs::path(out_dir) / "fixedwing-model.json").string(), model_to_json(fw_model));
+    write_file_atomic((fs::path(out_dir) / "fixedwing-model.json").string(),
+                      model_to_json(fw_model));
     for (const char* name : {"itaug", "drho", "maql"}) {
       PlannerChoice choice;
       choice.name = name;
@@ -378,22 +421,28 @@ int cmd_paper(const std::string& out_dir, std::uint64_t seed, int count, int fir
       const SimulationConfig& sim = prepared.simulation;
       const SimulationResult planned = simulate(mission, *prepared.planner, sim);
       const PlanData pd = plan_data(mission, planned, name);
-      write_file_atomic((fs::path(out_dir) / (std::string("fixedwing-") + name + ".plan.json")).string(),
-                        plan_to_json(mission, name, sim, planned, judge_plan(mission, planned)));
+      write_file_atomic(
+          (fs::path(out_dir) / (std::string("fixedwing-") + name + ".plan.json")).string(),
+          plan_to_json(mission, name, sim, planned, judge_plan(mission, planned)));
       TrackOptions to;
       to.vehicle = Vehicle::kFixedWing;
       const TrackResult flown = track_plan(pd, to);
-      write_file_atomic((fs::path(out_dir) / (std::string("fixedwing-") + name + ".track.json")).string(),
-                        track_to_json(pd, to, flown));
+      write_file_atomic(
+          (fs::path(out_dir) / (std::string("fixedwing-") + name + ".track.json")).string(),
+          track_to_json(pd, to, flown));
       double passage = 0.0;
-      for (const TrackedUav& u : flown.uavs) passage = std::max(passage, u.waypoint_position_error_max);
-      tables += fmt::format("{:<22}{:>14.3f} s{:>16.2f} m{:>14.2f} m{:>13.1f} m{:>7.0f}-{:.0f} m/s\n",
-                            std::string(name) == "itaug" ? "itaug k = 0.3" : std::string(name) == "drho" ? "I-tau-GDRHO" : "tau-MAQL (fw model)",
-                            flown.metrics.arrival_time_error,
-                            passage, flown.metrics.tracking_error_max, flown.metrics.min_separation,
-                            flown.fixedwing_airspeed_min, flown.fixedwing_airspeed_max);
+      for (const TrackedUav& u : flown.uavs)
+        passage = std::max(passage, u.waypoint_position_error_max);
+      tables += fmt::format(
+          "{:<22}{:>14.3f} s{:>16.2f} m{:>14.2f} m{:>13.1f} m{:>7.0f}-{:.0f} m/s\n",
+          std::string(name) == "itaug"  ? "itaug k = 0.3"
+          : std::string(name) == "drho" ? "I-tau-GDRHO"
+                                        : "tau-MAQL (fw model)",
+          flown.metrics.arrival_time_error, passage, flown.metrics.tracking_error_max,
+          flown.metrics.min_separation, flown.fixedwing_airspeed_min, flown.fixedwing_airspeed_max);
     }
-    tables += fmt::format("{:<22}{:>16}{:>18}{:>16}{:>15}\n", "target (paper: 3.2 s)", "<= 0.5 s", "<= 20 m", "", ">= 100 m");
+    tables += fmt::format("{:<22}{:>16}{:>18}{:>16}{:>15}\n", "target (paper: 3.2 s)", "<= 0.5 s",
+                          "<= 20 m", "", ">= 100 m");
   } else {
     tables += "\n(fixed-wing mission skipped: " + mission_path + " not found)\n";
   }
@@ -402,37 +451,51 @@ int cmd_paper(const std::string& out_dir, std::uint64_t seed, int count, int fir
 
   // The report: the first test case's tau-MAQL plan and its quadrotor flight, the training log,
   // the evaluation, and the fixed-wing mission flown.
-  const std::string plan_path = (fs::path(out_dir) / (cases.front().name + ".maql.plan.json")).string();
+  const std::string plan_path =
+      (fs::path(out_dir) / (cases.front().name + ".maql.plan.json")).string();
   const SimulationConfig maql_sim = maql_simulation_config(SimulationConfig{}, model.config);
-  write_file_atomic(plan_path, plan_to_json(cases.front(), "maql", maql_sim, result.plans.front()[0],
-                                            judge_plan(cases.front(), result.plans.front()[0])));
+  write_file_atomic(plan_path,
+                    plan_to_json(cases.front(), "maql", maql_sim, result.plans.front()[0],
+                                 judge_plan(cases.front(), result.plans.front()[0])));
   const PlanData first_plan = plan_data(cases.front(), result.plans.front()[0], "maql");
   const TrackResult first_flight = track_plan(first_plan, TrackOptions{});
-  const std::string track_path = (fs::path(out_dir) / (cases.front().name + ".maql.track.json")).string();
+  const std::string track_path =
+      (fs::path(out_dir) / (cases.front().name + ".maql.track.json")).string();
   write_file_atomic(track_path, track_to_json(first_plan, TrackOptions{}, first_flight));
-  std::vector<std::string> report_inputs = {plan_path, track_path, model_path + ".log.json", eval_path};
+  std::vector<std::string> report_inputs = {plan_path, track_path, model_path + ".log.json",
+                                            eval_path};
   const std::string mission_track = (fs::path(out_dir) / "fixedwing-drho.track.json").string();
   if (fs::exists(mission_track)) report_inputs.push_back(mission_track);
   const std::string report_path = (fs::path(out_dir) / "report.html").string();
   std::error_code bundle_ec;
   const bool have_bundle = fs::exists(report_bundle_path(), bundle_ec);
   if (have_bundle) cmd_report(report_path, report_inputs, quiet);
-  const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-  std::printf("\nAll results in %s (cases/, model.json, model.json.log.json, eval.json, tables.txt, fixedwing-*.json); %.1f s.\n",
-              out_dir.c_str(), seconds);
-  if (have_bundle) std::printf("Report: %s\n", report_path.c_str());
-  else std::printf("Report skipped: the web bundle %s is not built (cd report/web && npm ci && npm run build).\n",
-                   report_bundle_path().c_str());
+  const double seconds =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  std::printf(
+      "\nAll results in %s (cases/, model.json, model.json.log.json, eval.json, tables.txt, "
+      "fixedwing-*.json); %.1f s.\n",
+      out_dir.c_str(), seconds);
+  if (have_bundle)
+    std::printf("Report: %s\n", report_path.c_str());
+  else
+    std::printf(
+        "Report skipped: the web bundle %s is not built (cd report/web && npm ci && npm run "
+        "build).\n",
+        report_bundle_path().c_str());
   return 0;
 }
 
-int cmd_track(const std::string& plan_path, const std::string& vehicle, const std::string& out, std::uint64_t seed,
-              double wind, double noise) {
+int cmd_track(const std::string& plan_path, const std::string& vehicle, const std::string& out,
+              std::uint64_t seed, double wind, double noise) {
   const PlanData plan = read_plan_file(plan_path);
   TrackOptions options;
-  if (vehicle == "quadrotor") options.vehicle = Vehicle::kQuadrotor;
-  else if (vehicle == "fixedwing") options.vehicle = Vehicle::kFixedWing;
-  else throw UsageError("--vehicle: must be quadrotor or fixedwing, not '" + vehicle + "'");
+  if (vehicle == "quadrotor")
+    options.vehicle = Vehicle::kQuadrotor;
+  else if (vehicle == "fixedwing")
+    options.vehicle = Vehicle::kFixedWing;
+  else
+    throw UsageError("--vehicle: must be quadrotor or fixedwing, not '" + vehicle + "'");
   if (wind < 0 || noise < 0) throw UsageError("--wind and --noise must be at least 0");
   options.seed = seed;
   options.quadrotor.wind_gust_std = wind;
@@ -441,7 +504,9 @@ int cmd_track(const std::string& plan_path, const std::string& vehicle, const st
   const TrackResult result = track_plan(plan, options);
   write_file_atomic(out, track_to_json(plan, options, result));
   const TrackMetrics& m = result.metrics;
-  std::fprintf(stderr, "wrote %s: tracking error max %.3f m, arrival %.3f m / %.3f s, min separation %.3f m, %.0fx real time\n",
+  std::fprintf(stderr,
+               "wrote %s: tracking error max %.3f m, arrival %.3f m / %.3f s, min separation %.3f "
+               "m, %.0fx real time\n",
                out.c_str(), m.tracking_error_max, m.arrival_position_error, m.arrival_time_error,
                m.min_separation >= 1e299 ? 0.0 : m.min_separation, result.real_time_factor);
   return 0;
@@ -449,20 +514,25 @@ int cmd_track(const std::string& plan_path, const std::string& vehicle, const st
 
 /// The scenario a plan is checked against: the scenario file, or the facts the plan carries,
 /// validated as a scenario's (exit 2 naming the plan's field).
-Scenario scenario_for_check(const PlanData& plan, const std::string& plan_path, const std::string& scenario_path) {
+Scenario scenario_for_check(const PlanData& plan, const std::string& plan_path,
+                            const std::string& scenario_path) {
   if (!scenario_path.empty()) return read_scenario_file(scenario_path);
   if (!plan.limits.r_safe || !plan.limits.v_max) {
     throw UsageError(plan_path + ": the plan does not carry r_safe and v_max; pass --scenario");
   }
   const Scenario sc = embedded_scenario(plan);
   const auto problems = validate(sc);
-  if (!problems.empty()) throw InputError(plan_path, problems.front().path, problems.front().message);
+  if (!problems.empty())
+    throw InputError(plan_path, problems.front().path, problems.front().message);
   return sc;
 }
 
-int cmd_verify(const std::string& plan_path, const std::string& scenario_path, double tolerance, const std::string& format) {
-  if (!std::isfinite(tolerance) || tolerance < 0.0) throw UsageError("--tolerance: must be a finite number of at least 0");
-  if (format != "text" && format != "json") throw UsageError("--format: must be text or json, not '" + format + "'");
+int cmd_verify(const std::string& plan_path, const std::string& scenario_path, double tolerance,
+               const std::string& format) {
+  if (!std::isfinite(tolerance) || tolerance < 0.0)
+    throw UsageError("--tolerance: must be a finite number of at least 0");
+  if (format != "text" && format != "json")
+    throw UsageError("--format: must be text or json, not '" + format + "'");
   const PlanData plan = read_plan_file(plan_path);
   const Scenario sc = scenario_for_check(plan, plan_path, scenario_path);
   CheckOptions options;
@@ -471,13 +541,17 @@ int cmd_verify(const std::string& plan_path, const std::string& scenario_path, d
   if (format == "json") std::printf("%s", violations_to_json(r).c_str());
   if (r.ok()) {
     if (format == "text") {
-      std::printf("ok %s: min separation %.4f m, min clearance %.4f m, max speed %.4f m/s, max arrival error %.2e m\n",
-                  plan_path.c_str(), std::isfinite(r.min_separation) ? r.min_separation : 0.0,
-                  std::isfinite(r.min_clearance) ? r.min_clearance : 0.0, r.speed_max, r.arrival_position_error_max);
+      std::printf(
+          "ok %s: min separation %.4f m, min clearance %.4f m, max speed %.4f m/s, max arrival "
+          "error %.2e m\n",
+          plan_path.c_str(), std::isfinite(r.min_separation) ? r.min_separation : 0.0,
+          std::isfinite(r.min_clearance) ? r.min_clearance : 0.0, r.speed_max,
+          r.arrival_position_error_max);
     }
     return 0;
   }
-  std::fprintf(stderr, "%s fails %zu check(s): %s\n", plan_path.c_str(), r.violations.size(), violation_summary(r).c_str());
+  std::fprintf(stderr, "%s fails %zu check(s): %s\n", plan_path.c_str(), r.violations.size(),
+               violation_summary(r).c_str());
   if (format == "text") print_violations(r, 1000);
   return 3;
 }
@@ -489,7 +563,8 @@ std::pair<int, int> parse_shard(const std::string& text) {
     if (slash == std::string::npos) throw std::invalid_argument(text);
     std::size_t a = 0, b = 0;
     const int i = std::stoi(text.substr(0, slash), &a), n = std::stoi(text.substr(slash + 1), &b);
-    if (a != slash || b != text.size() - slash - 1 || n < 1 || i < 0 || i >= n) throw std::invalid_argument(text);
+    if (a != slash || b != text.size() - slash - 1 || n < 1 || i < 0 || i >= n)
+      throw std::invalid_argument(text);
     return {i, n};
   } catch (const std::exception&) {
     throw UsageError("--shard: expected I/N with 0 <= I < N, not '" + text + "'");
@@ -509,7 +584,8 @@ std::vector<CampaignRecord> read_campaign_results(const std::string& path, bool 
   std::set<std::pair<int, std::string>> seen;
   while (start < text.size()) {
     const std::size_t end = text.find('\n', start);
-    const std::string line = text.substr(start, end == std::string::npos ? std::string::npos : end - start);
+    const std::string line =
+        text.substr(start, end == std::string::npos ? std::string::npos : end - start);
     start = end == std::string::npos ? text.size() : end + 1;
     if (line.empty()) continue;
     const auto record = end == std::string::npos ? std::nullopt : parse_campaign_line(line);
@@ -525,9 +601,10 @@ std::vector<CampaignRecord> read_campaign_results(const std::string& path, bool 
 }
 
 /// The independent check of a campaign plan: the plan file's text, read back and checked.
-CheckReport check_written_plan(const Scenario& sc, const std::string& planner, const SimulationConfig& sim,
-                               const PlanOutcome& outcome) {
-  const PlanData plan = parse_plan(plan_to_json(sc, planner, sim, outcome.result, outcome.verdict), sc.name + ".plan.json");
+CheckReport check_written_plan(const Scenario& sc, const std::string& planner,
+                               const SimulationConfig& sim, const PlanOutcome& outcome) {
+  const PlanData plan = parse_plan(plan_to_json(sc, planner, sim, outcome.result, outcome.verdict),
+                                   sc.name + ".plan.json");
   return check_plan(plan, sc);
 }
 
@@ -542,9 +619,11 @@ int cmd_campaign(const CampaignArgs& a) {
   cli::Ranks ranks;
   const FileLock lock = ranks.rank() == 0 ? FileLock(a.out + ".lock") : FileLock();
   if (ranks.rank() == 0 && !lock.held()) {
-    throw UsageError("--out: another campaign is writing " + a.out + " (" + a.out + ".lock is taken)");
+    throw UsageError("--out: another campaign is writing " + a.out + " (" + a.out +
+                     ".lock is taken)");
   }
-  if (!is_campaign_preset(a.preset)) throw UsageError("--preset: must be paper, dense, crossing or mixed, not '" + a.preset + "'");
+  if (!is_campaign_preset(a.preset))
+    throw UsageError("--preset: must be paper, dense, crossing or mixed, not '" + a.preset + "'");
   if (a.count < 0 || a.count > 1000000) throw UsageError("--count: must be in [0, 1000000]");
   CampaignOptions o;
   o.preset = a.preset;
@@ -557,8 +636,10 @@ int cmd_campaign(const CampaignArgs& a) {
   if (o.planners.empty()) throw UsageError("--planners: name at least one planner");
   MaqlModel model;
   for (const std::string& p : o.planners) {
-    if (!is_planner_name(p)) throw UsageError("--planners: unknown planner '" + p + "' (itaug, maql, drho)");
-    if (p == "maql" && a.model.empty()) throw UsageError("--model: the maql planner needs a trained model");
+    if (!is_planner_name(p))
+      throw UsageError("--planners: unknown planner '" + p + "' (itaug, maql, drho)");
+    if (p == "maql" && a.model.empty())
+      throw UsageError("--model: the maql planner needs a trained model");
   }
   if (!a.model.empty()) {
     model = read_model_file(a.model);
@@ -569,13 +650,15 @@ int cmd_campaign(const CampaignArgs& a) {
   for (const CampaignRecord& r : records) done.insert({r.case_index, r.planner});
   const auto tasks = campaign_tasks(o, done);
   cli::Progress progress("campaign", a.quiet || ranks.rank() != 0);
-  const std::size_t per_round = static_cast<std::size_t>(o.chunk) * static_cast<std::size_t>(ranks.size());
+  const std::size_t per_round =
+      static_cast<std::size_t>(o.chunk) * static_cast<std::size_t>(ranks.size());
   std::size_t finished = 0;
   for (std::size_t first = 0; first < tasks.size(); first += per_round) {
     // Rank r runs every size-th task of this round; rank 0 writes them back in task order.
     std::vector<std::pair<int, std::string>> mine;
     std::vector<std::size_t> mine_index;
-    for (std::size_t t = first + static_cast<std::size_t>(ranks.rank()); t < std::min(tasks.size(), first + per_round);
+    for (std::size_t t = first + static_cast<std::size_t>(ranks.rank());
+         t < std::min(tasks.size(), first + per_round);
          t += static_cast<std::size_t>(ranks.size())) {
       mine.push_back(tasks[t]);
       mine_index.push_back(t);
@@ -591,7 +674,8 @@ int cmd_campaign(const CampaignArgs& a) {
       std::size_t pos = 0, k = 0;
       while (pos < gathered[r].size()) {
         const std::size_t end = gathered[r].find('\n', pos);
-        ordered.emplace_back(first + r + k * gathered.size(), gathered[r].substr(pos, end - pos + 1));
+        ordered.emplace_back(first + r + k * gathered.size(),
+                             gathered[r].substr(pos, end - pos + 1));
         pos = end + 1;
         ++k;
       }
@@ -612,8 +696,8 @@ int cmd_campaign(const CampaignArgs& a) {
   });
   std::printf("%s", campaign_table(records).c_str());
   if (!a.quiet) {
-    std::fprintf(stderr, "%s: %zu record(s), %zu new (%zu already there)\n", a.out.c_str(), records.size(), finished,
-                 done.size());
+    std::fprintf(stderr, "%s: %zu record(s), %zu new (%zu already there)\n", a.out.c_str(),
+                 records.size(), finished, done.size());
   }
   return 0;
 }
@@ -633,7 +717,11 @@ int run(int argc, char** argv) {
   gen->add_option("--uavs", uavs, "UAVs per case")->capture_default_str();
   gen->add_option("--obstacles", obstacles, "obstacles per case")->capture_default_str();
   std::string preset = "paper";
-  gen->add_option("--preset", preset, "paper (§4 cases), dense (paper cube, lattice formations for many UAVs), crossing (antipodal swaps on a 10 m sphere; --obstacles > 0 puts a sphere at the centre) or fixedwing (§5-scale cases: 3 UAVs at 150 m/s, km scale)")->capture_default_str();
+  gen->add_option("--preset", preset,
+                  "paper (§4 cases), dense (paper cube, lattice formations for many UAVs), "
+                  "crossing (antipodal swaps on a 10 m sphere; --obstacles > 0 puts a sphere at "
+                  "the centre) or fixedwing (§5-scale cases: 3 UAVs at 150 m/s, km scale)")
+      ->capture_default_str();
   gen->footer("Example: tau4d generate --count 100 --seed 1 --out cases");
 
   std::vector<std::string> files;
@@ -646,58 +734,80 @@ int run(int argc, char** argv) {
   plan->add_option("--scenario", scenario, "scenario file")->required();
   plan->add_option("--planner", planner, "itaug, maql or drho")->capture_default_str();
   plan->add_option("--out", out, "plan file to write")->required();
-  plan->add_option("--k", k_text, "itaug coupling coefficients KX,KY,KZ in [0.01, 0.5]")->capture_default_str();
+  plan->add_option("--k", k_text, "itaug coupling coefficients KX,KY,KZ in [0.01, 0.5]")
+      ->capture_default_str();
   plan->add_option("--config", config, "run configuration (tau4d.config/1)");
   plan->add_option("--model", model, "trained tau-MAQL model (maql)");
   std::string plan_format = "json";
-  plan->add_option("--format", plan_format, "json (tau4d.plan/1) or csv (one row per time and UAV)")->capture_default_str();
+  plan->add_option("--format", plan_format, "json (tau4d.plan/1) or csv (one row per time and UAV)")
+      ->capture_default_str();
   bool plan_repair = false;
-  plan->add_flag("--repair", plan_repair, "re-plan the UAVs that break a limit with the optimiser until the plan verifies");
-  plan->footer("Example: tau4d plan --scenario cases/case-005.json --planner itaug --k 0.3,0.3,0.3 --out plan.json");
+  plan->add_flag("--repair", plan_repair,
+                 "re-plan the UAVs that break a limit with the optimiser until the plan verifies");
+  plan->footer(
+      "Example: tau4d plan --scenario cases/case-005.json --planner itaug --k 0.3,0.3,0.3 --out "
+      "plan.json");
 
   std::string cases_dir, train_out, train_config;
   int first = 5, episodes = 200;
   std::uint64_t train_seed = 1;
   bool quiet = false;
-  auto* train = app.add_subcommand("train", "train tau-MAQL on the first cases of a folder, one after another");
+  auto* train = app.add_subcommand(
+      "train", "train tau-MAQL on the first cases of a folder, one after another");
   train->add_option("--cases", cases_dir, "folder of scenario files (sorted by name)")->required();
-  train->add_option("--out", train_out, "model file to write (the log goes to MODEL.log.json)")->required();
+  train->add_option("--out", train_out, "model file to write (the log goes to MODEL.log.json)")
+      ->required();
   train->add_option("--first", first, "number of training cases")->capture_default_str();
   train->add_option("--episodes", episodes, "episodes per case")->capture_default_str();
-  train->add_option("--seed", train_seed, "seed of the networks and the exploration")->capture_default_str();
-  train->add_option("--config", train_config, "run configuration (tau4d.config/1, its maql section)");
+  train->add_option("--seed", train_seed, "seed of the networks and the exploration")
+      ->capture_default_str();
+  train->add_option("--config", train_config,
+                    "run configuration (tau4d.config/1, its maql section)");
   train->add_flag("--quiet", quiet, "no progress output");
-  train->footer("Example: tau4d train --cases cases --out model.json --first 5 --episodes 200 --seed 1");
+  train->footer(
+      "Example: tau4d train --cases cases --out model.json --first 5 --episodes 200 --seed 1");
 
-  std::string eval_cases, eval_out, eval_model, eval_planners = "maql,drho", eval_k = "0.3,0.3,0.3", eval_config;
+  std::string eval_cases, eval_out, eval_model, eval_planners = "maql,drho", eval_k = "0.3,0.3,0.3",
+                                                eval_config;
   int skip = 5, threads = 0;
-  auto* evaluate = app.add_subcommand("evaluate", "plan every case after --skip with each planner: the paper's Tables 1-2");
-  evaluate->add_option("--cases", eval_cases, "folder of scenario files (sorted by name)")->required();
+  auto* evaluate = app.add_subcommand(
+      "evaluate", "plan every case after --skip with each planner: the paper's Tables 1-2");
+  evaluate->add_option("--cases", eval_cases, "folder of scenario files (sorted by name)")
+      ->required();
   evaluate->add_option("--out", eval_out, "evaluation file to write (tau4d.eval/1)")->required();
   evaluate->add_option("--model", eval_model, "trained tau-MAQL model (for maql)");
   evaluate->add_option("--skip", skip, "cases to skip (the training cases)")->capture_default_str();
-  evaluate->add_option("--planners", eval_planners, "comma-separated: maql, drho, itaug")->capture_default_str();
+  evaluate->add_option("--planners", eval_planners, "comma-separated: maql, drho, itaug")
+      ->capture_default_str();
   evaluate->add_option("--k", eval_k, "coefficients of the itaug reference")->capture_default_str();
   evaluate->add_option("--config", eval_config, "run configuration (tau4d.config/1)");
-  evaluate->add_option("--threads", threads, "worker threads (0: all cores); results do not depend on it");
+  evaluate->add_option("--threads", threads,
+                       "worker threads (0: all cores); results do not depend on it");
   evaluate->add_flag("--quiet", quiet, "no progress output");
   bool eval_repair = false;
-  evaluate->add_flag("--repair", eval_repair, "add a row with the repair layer beside each planner");
-  evaluate->footer("Example: tau4d evaluate --cases cases --model model.json --planners maql,drho,itaug --out eval.json");
+  evaluate->add_flag("--repair", eval_repair,
+                     "add a row with the repair layer beside each planner");
+  evaluate->footer(
+      "Example: tau4d evaluate --cases cases --model model.json --planners maql,drho,itaug --out "
+      "eval.json");
 
   std::string paper_out = "out/paper";
   std::uint64_t paper_seed = 1;
   int paper_count = 100, paper_first = 5, paper_episodes = 200;
-  auto* paper = app.add_subcommand("paper", "the main job: generate, train, evaluate against DRHO, print Tables 1-2");
+  auto* paper = app.add_subcommand(
+      "paper", "the main job: generate, train, evaluate against DRHO, print Tables 1-2");
   paper->add_option("--out", paper_out, "output folder")->capture_default_str();
-  paper->add_option("--seed", paper_seed, "seed of the cases and the training")->capture_default_str();
+  paper->add_option("--seed", paper_seed, "seed of the cases and the training")
+      ->capture_default_str();
   paper->add_option("--count", paper_count, "cases to generate")->capture_default_str();
   paper->add_option("--first", paper_first, "training cases")->capture_default_str();
-  paper->add_option("--episodes", paper_episodes, "episodes per training case")->capture_default_str();
+  paper->add_option("--episodes", paper_episodes, "episodes per training case")
+      ->capture_default_str();
   paper->add_option("--threads", threads, "worker threads of the evaluation (0: all cores)");
   paper->add_flag("--quiet", quiet, "no progress output");
   std::string mission = "scenarios/fixedwing-formation.json";
-  paper->add_option("--mission", mission, "fixed-wing mission scenario (paper §5)")->capture_default_str();
+  paper->add_option("--mission", mission, "fixed-wing mission scenario (paper §5)")
+      ->capture_default_str();
   paper->footer("Example: tau4d paper --out out/paper");
 
   std::string track_plan_path, vehicle = "quadrotor", track_out;
@@ -707,42 +817,64 @@ int run(int argc, char** argv) {
   track->add_option("--plan", track_plan_path, "plan file (tau4d.plan/1)")->required();
   track->add_option("--vehicle", vehicle, "quadrotor or fixedwing")->capture_default_str();
   track->add_option("--out", track_out, "track file to write (tau4d.track/1)")->required();
-  track->add_option("--seed", track_seed, "seed of the wind and the sensor noise")->capture_default_str();
+  track->add_option("--seed", track_seed, "seed of the wind and the sensor noise")
+      ->capture_default_str();
   track->add_option("--wind", wind, "quadrotor: std of the wind gusts, m/s")->capture_default_str();
-  track->add_option("--noise", noise, "quadrotor: std of the position (m) and velocity (m/s) noise")->capture_default_str();
+  track->add_option("--noise", noise, "quadrotor: std of the position (m) and velocity (m/s) noise")
+      ->capture_default_str();
   track->footer("Example: tau4d track --plan plan.json --vehicle quadrotor --out track.json");
 
   std::string verify_plan_path, verify_scenario;
   double verify_tolerance = 1e-3;
-  auto* verify = app.add_subcommand("verify", "re-check a plan against its scenario; exit 3 with the failures when it does not hold");
+  auto* verify = app.add_subcommand(
+      "verify",
+      "re-check a plan against its scenario; exit 3 with the failures when it does not hold");
   verify->add_option("--plan", verify_plan_path, "plan file (tau4d.plan/1)")->required();
-  verify->add_option("--scenario", verify_scenario, "scenario file (default: the facts the plan carries)");
-  verify->add_option("--tolerance", verify_tolerance, "allowed start and waypoint miss, m and m/s (finite, >= 0)")->capture_default_str();
+  verify->add_option("--scenario", verify_scenario,
+                     "scenario file (default: the facts the plan carries)");
+  verify
+      ->add_option("--tolerance", verify_tolerance,
+                   "allowed start and waypoint miss, m and m/s (finite, >= 0)")
+      ->capture_default_str();
   std::string verify_format = "text";
-  verify->add_option("--format", verify_format, "text, or json: the violation list on stdout")->capture_default_str();
+  verify->add_option("--format", verify_format, "text, or json: the violation list on stdout")
+      ->capture_default_str();
   verify->footer("Example: tau4d verify --plan plan.json --scenario cases/case-005.json");
 
   CampaignArgs camp;
-  auto* campaign = app.add_subcommand("campaign", "plan many generated cases with each planner, verify every plan, tabulate");
-  campaign->add_option("--preset", camp.preset, "paper, dense, crossing or mixed")->capture_default_str();
+  auto* campaign = app.add_subcommand(
+      "campaign", "plan many generated cases with each planner, verify every plan, tabulate");
+  campaign->add_option("--preset", camp.preset, "paper, dense, crossing or mixed")
+      ->capture_default_str();
   campaign->add_option("--count", camp.count, "cases")->capture_default_str();
   campaign->add_option("--seed", camp.seed, "base seed of the cases")->capture_default_str();
-  campaign->add_option("--planners", camp.planners, "comma-separated: itaug, maql, drho")->capture_default_str();
+  campaign->add_option("--planners", camp.planners, "comma-separated: itaug, maql, drho")
+      ->capture_default_str();
   campaign->add_option("--model", camp.model, "trained tau-MAQL model (for maql)");
   campaign->add_flag("--repair", camp.repair, "plan with the repair layer");
-  campaign->add_option("--threads", camp.threads, "worker threads (0: all cores); results do not depend on it");
-  campaign->add_option("--shard", camp.shard, "I/N: run the I-th of N slices of the cases")->capture_default_str();
-  campaign->add_option("--out", camp.out, "results file (JSON Lines); finished pairs in it are skipped")->required();
+  campaign->add_option("--threads", camp.threads,
+                       "worker threads (0: all cores); results do not depend on it");
+  campaign->add_option("--shard", camp.shard, "I/N: run the I-th of N slices of the cases")
+      ->capture_default_str();
+  campaign
+      ->add_option("--out", camp.out, "results file (JSON Lines); finished pairs in it are skipped")
+      ->required();
   campaign->add_flag("--quiet", camp.quiet, "no progress output");
-  campaign->footer("Example: tau4d campaign --preset mixed --count 200 --planners itaug,drho --repair --out results.jsonl\n"
-                   "         mpirun -np 2 tau4d campaign --preset dense --count 100 --out results.jsonl");
+  campaign->footer(
+      "Example: tau4d campaign --preset mixed --count 200 --planners itaug,drho --repair --out "
+      "results.jsonl\n"
+      "         mpirun -np 2 tau4d campaign --preset dense --count 100 --out results.jsonl");
 
   std::string report_out;
   std::vector<std::string> report_inputs;
-  auto* report = app.add_subcommand("report", "a self-contained HTML page from plan, track, train-log and evaluation files");
+  auto* report = app.add_subcommand(
+      "report", "a self-contained HTML page from plan, track, train-log and evaluation files");
   report->add_option("--out", report_out, "HTML file to write")->required();
-  report->add_option("inputs", report_inputs, "plan, track, train-log and evaluation files, any mix")->required();
-  report->footer("Example: tau4d report --out report.html plan.json track.json model.json.log.json eval.json");
+  report
+      ->add_option("inputs", report_inputs, "plan, track, train-log and evaluation files, any mix")
+      ->required();
+  report->footer(
+      "Example: tau4d report --out report.html plan.json track.json model.json.log.json eval.json");
 
   try {
     app.parse(argc, argv);
@@ -752,17 +884,23 @@ int run(int argc, char** argv) {
   }
   if (gen->parsed()) return cmd_generate(count, seed, out_dir, uavs, obstacles, false, preset);
   if (val->parsed()) return cmd_validate(files);
-  if (plan->parsed()) return cmd_plan(scenario, planner, out, k_text, config, model, plan_format, plan_repair);
-  if (train->parsed()) return cmd_train(cases_dir, train_out, first, episodes, train_seed, train_config, quiet);
+  if (plan->parsed())
+    return cmd_plan(scenario, planner, out, k_text, config, model, plan_format, plan_repair);
+  if (train->parsed())
+    return cmd_train(cases_dir, train_out, first, episodes, train_seed, train_config, quiet);
   if (evaluate->parsed()) {
-    return cmd_evaluate(eval_cases, eval_out, eval_model, skip, eval_planners, eval_k, eval_config, threads, quiet, eval_repair);
+    return cmd_evaluate(eval_cases, eval_out, eval_model, skip, eval_planners, eval_k, eval_config,
+                        threads, quiet, eval_repair);
   }
   if (report->parsed()) return cmd_report(report_out, report_inputs);
   if (campaign->parsed()) return cmd_campaign(camp);
-  if (verify->parsed()) return cmd_verify(verify_plan_path, verify_scenario, verify_tolerance, verify_format);
-  if (track->parsed()) return cmd_track(track_plan_path, vehicle, track_out, track_seed, wind, noise);
+  if (verify->parsed())
+    return cmd_verify(verify_plan_path, verify_scenario, verify_tolerance, verify_format);
+  if (track->parsed())
+    return cmd_track(track_plan_path, vehicle, track_out, track_seed, wind, noise);
   if (paper->parsed()) {
-    return cmd_paper(paper_out, paper_seed, paper_count, paper_first, paper_episodes, threads, quiet, mission);
+    return cmd_paper(paper_out, paper_seed, paper_count, paper_first, paper_episodes, threads,
+                     quiet, mission);
   }
   return 2;
 }

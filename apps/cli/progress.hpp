@@ -10,7 +10,8 @@ namespace tau4d::cli {
 
 class Progress {
  public:
-  Progress(std::string label, bool quiet) : label_(std::move(label)), quiet_(quiet), tty_(::isatty(2) != 0) {}
+  Progress(std::string label, bool quiet)
+      : label_(std::move(label)), quiet_(quiet), tty_(::isatty(2) != 0) {}
   void update(int done, int total, const std::string& detail = {}) {
     if (quiet_) return;
     const auto now = std::chrono::steady_clock::now();
@@ -23,11 +24,13 @@ class Progress {
     if (tty_) {
       constexpr int kWidth = 30;
       const int filled = static_cast<int>(frac * kWidth);
-      std::fprintf(stderr, "\r%s [%s%s] %3.0f%% %d/%d %.1fs %s", label_.c_str(), std::string(filled, '#').c_str(),
-                   std::string(kWidth - filled, '.').c_str(), 100 * frac, done, total, elapsed, detail.c_str());
+      std::fprintf(stderr, "\r%s [%s%s] %3.0f%% %d/%d %.1fs %s", label_.c_str(),
+                   std::string(filled, '#').c_str(), std::string(kWidth - filled, '.').c_str(),
+                   100 * frac, done, total, elapsed, detail.c_str());
       if (finished) std::fprintf(stderr, "\n");
     } else {
-      std::fprintf(stderr, "%s: %d/%d (%.0f%%) %.1fs %s\n", label_.c_str(), done, total, 100 * frac, elapsed, detail.c_str());
+      std::fprintf(stderr, "%s: %d/%d (%.0f%%) %.1fs %s\n", label_.c_str(), done, total, 100 * frac,
+                   elapsed, detail.c_str());
     }
     std::fflush(stderr);
   }

@@ -35,15 +35,18 @@ std::vector<std::string> Ranks::gather(const std::string& mine) const {
   if (!mpi_) return {mine};
 #ifdef TAU4D_WITH_MPI
   const int length = static_cast<int>(mine.size());
-  std::vector<int> lengths(static_cast<std::size_t>(size_), 0), offsets(static_cast<std::size_t>(size_), 0);
+  std::vector<int> lengths(static_cast<std::size_t>(size_), 0),
+      offsets(static_cast<std::size_t>(size_), 0);
   MPI_Gather(&length, 1, MPI_INT, lengths.data(), 1, MPI_INT, 0, MPI_COMM_WORLD);
   std::string all;
   if (rank_ == 0) {
     int total = 0;
-    for (int r = 0; r < size_; ++r) offsets[static_cast<std::size_t>(r)] = total, total += lengths[static_cast<std::size_t>(r)];
+    for (int r = 0; r < size_; ++r)
+      offsets[static_cast<std::size_t>(r)] = total, total += lengths[static_cast<std::size_t>(r)];
     all.resize(static_cast<std::size_t>(total));
   }
-  MPI_Gatherv(mine.data(), length, MPI_CHAR, all.data(), lengths.data(), offsets.data(), MPI_CHAR, 0, MPI_COMM_WORLD);
+  MPI_Gatherv(mine.data(), length, MPI_CHAR, all.data(), lengths.data(), offsets.data(), MPI_CHAR,
+              0, MPI_COMM_WORLD);
   std::vector<std::string> out;
   if (rank_ == 0) {
     for (int r = 0; r < size_; ++r) {

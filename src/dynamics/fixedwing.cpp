@@ -17,7 +17,8 @@ struct Command {
 };
 
 Vec3 velocity_of(const State& s) {
-  return {s[3] * std::cos(s[4]) * std::cos(s[5]), s[3] * std::cos(s[4]) * std::sin(s[5]), s[3] * std::sin(s[4])};
+  return {s[3] * std::cos(s[4]) * std::cos(s[5]), s[3] * std::cos(s[4]) * std::sin(s[5]),
+          s[3] * std::sin(s[4])};
 }
 
 }  // namespace
@@ -28,8 +29,12 @@ FixedWingFlight fly_fixedwing(const SampledReference& reference, const FixedWing
   const double g = P.gravity;
   FixedWingFlight result;
   const KinematicState s0 = reference.samples().front();
-  State x{s0.position.x(), s0.position.y(), s0.position.z(),
-          std::clamp(s0.velocity.norm(), P.airspeed_min, P.airspeed_max), 0.0, 0.0};
+  State x{s0.position.x(),
+          s0.position.y(),
+          s0.position.z(),
+          std::clamp(s0.velocity.norm(), P.airspeed_min, P.airspeed_max),
+          0.0,
+          0.0};
   if (s0.velocity.norm() > 1e-9) {
     x[4] = std::asin(std::clamp(s0.velocity.z() / s0.velocity.norm(), -1.0, 1.0));
     x[5] = std::atan2(s0.velocity.y(), s0.velocity.x());
@@ -38,7 +43,8 @@ FixedWingFlight fly_fixedwing(const SampledReference& reference, const FixedWing
   auto system = [&](const State& s, State& ds, double) {
     const double V = s[3], gamma = s[4], psi = s[5];
     double dV = cmd.tangential;
-    if ((V <= P.airspeed_min && dV < 0) || (V >= P.airspeed_max && dV > 0)) dV = 0.0;  // speed envelope
+    if ((V <= P.airspeed_min && dV < 0) || (V >= P.airspeed_max && dV > 0))
+      dV = 0.0;  // speed envelope
     ds[0] = V * std::cos(gamma) * std::cos(psi);
     ds[1] = V * std::cos(gamma) * std::sin(psi);
     ds[2] = V * std::sin(gamma);
@@ -52,7 +58,8 @@ FixedWingFlight fly_fixedwing(const SampledReference& reference, const FixedWing
     const double V = s[3], gamma = s[4], psi = s[5];
     // d/dt of the velocity vector from (V̇, γ̇, ψ̇).
     const Vec3 t(std::cos(gamma) * std::cos(psi), std::cos(gamma) * std::sin(psi), std::sin(gamma));
-    const Vec3 dt_dgamma(-std::sin(gamma) * std::cos(psi), -std::sin(gamma) * std::sin(psi), std::cos(gamma));
+    const Vec3 dt_dgamma(-std::sin(gamma) * std::cos(psi), -std::sin(gamma) * std::sin(psi),
+                         std::cos(gamma));
     const Vec3 dt_dpsi(-std::cos(gamma) * std::sin(psi), std::cos(gamma) * std::cos(psi), 0.0);
     return Vec3(ds[3] * t + V * (ds[4] * dt_dgamma + ds[5] * dt_dpsi));
   };
@@ -61,13 +68,14 @@ FixedWingFlight fly_fixedwing(const SampledReference& reference, const FixedWing
     const KinematicState ref = reference.at(time);
     const Vec3 p(s[0], s[1], s[2]);
     const Vec3 v = velocity_of(s);
-    const Vec3 a = ref.acceleration + cfg.gains.position * (ref.position - p) + cfg.gains.velocity * (ref.velocity - v);
+    const Vec3 a = ref.acceleration + cfg.gains.position * (ref.position - p) +
+                   cfg.gains.velocity * (ref.velocity - v);
     const Vec3 t = v / s[3];
-    const Vec3 f = a + g * Vec3::UnitZ();          // specific force the aircraft must produce
-    const Vec3 normal = f - f.dot(t) * t;           // produced by lift
-    Vec3 up = Vec3::UnitZ() - t.z() * t;            // the wings-level lift direction
+    const Vec3 f = a + g * Vec3::UnitZ();  // specific force the aircraft must produce
+    const Vec3 normal = f - f.dot(t) * t;  // produced by lift
+    Vec3 up = Vec3::UnitZ() - t.z() * t;   // the wings-level lift direction
     up.normalize();
-    const Vec3 left = up.cross(t);                  // positive bank lifts toward the left: ψ̇ > 0
+    const Vec3 left = up.cross(t);  // positive bank lifts toward the left: ψ̇ > 0
     const double lift_up = normal.dot(up), lift_left = normal.dot(left);
     Command c;
     c.tangential = a.dot(t);
@@ -119,7 +127,8 @@ FixedWingFlight fly_fixedwing(const SampledReference& reference, const FixedWing
     time = target;
     record(time);
   }
-  result.wall_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
+  result.wall_seconds =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
   return result;
 }
 

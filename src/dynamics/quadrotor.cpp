@@ -43,7 +43,8 @@ struct Mixer {
 
 }  // namespace
 
-FlightResult fly_quadrotor(const SampledReference& reference, const QuadrotorConfig& cfg, std::uint64_t seed) {
+FlightResult fly_quadrotor(const SampledReference& reference, const QuadrotorConfig& cfg,
+                           std::uint64_t seed) {
   const auto wall_start = std::chrono::steady_clock::now();
   const QuadrotorParams& P = cfg.params;
   const Mixer mixer(P);
@@ -70,7 +71,8 @@ FlightResult fly_quadrotor(const SampledReference& reference, const QuadrotorCon
     const Vec3 v = get3(s, 3), w = get3(s, 10);
     const Eigen::Vector4d f(s[13], s[14], s[15], s[16]);
     const Eigen::Vector4d tm = mixer.allocation * f;  // thrust, Mx, My, Mz
-    const Vec3 acc = -P.gravity * e3 + (tm(0) / P.mass) * (R * e3) - (P.linear_drag / P.mass) * (v - wind);
+    const Vec3 acc =
+        -P.gravity * e3 + (tm(0) / P.mass) * (R * e3) - (P.linear_drag / P.mass) * (v - wind);
     const Vec3 moment(tm(1), tm(2), tm(3));
     const Vec3 Jw = J.cwiseProduct(w);
     const Vec3 dw = (moment - w.cross(Jw)).cwiseQuotient(J);
@@ -80,7 +82,9 @@ FlightResult fly_quadrotor(const SampledReference& reference, const QuadrotorCon
     set3(ds, 3, acc);
     ds[6] = 0.5 * dq.w(), ds[7] = 0.5 * dq.x(), ds[8] = 0.5 * dq.y(), ds[9] = 0.5 * dq.z();
     set3(ds, 10, dw);
-    for (std::size_t i = 0; i < 4; ++i) ds[13 + i] = (rotor_command(static_cast<Eigen::Index>(i)) - s[13 + i]) / P.motor_time_constant;
+    for (std::size_t i = 0; i < 4; ++i)
+      ds[13 + i] =
+          (rotor_command(static_cast<Eigen::Index>(i)) - s[13 + i]) / P.motor_time_constant;
   };
   auto acceleration_of = [&](const State& s) {
     State ds{};
@@ -92,15 +96,18 @@ FlightResult fly_quadrotor(const SampledReference& reference, const QuadrotorCon
   auto control = [&](double t, const State& s) {
     const KinematicState ref = reference.at(t);
     Vec3 p = get3(s, 0), v = get3(s, 3);
-    if (cfg.position_noise_std > 0) p += cfg.position_noise_std * Vec3(normal01(rng), normal01(rng), normal01(rng));
-    if (cfg.velocity_noise_std > 0) v += cfg.velocity_noise_std * Vec3(normal01(rng), normal01(rng), normal01(rng));
+    if (cfg.position_noise_std > 0)
+      p += cfg.position_noise_std * Vec3(normal01(rng), normal01(rng), normal01(rng));
+    if (cfg.velocity_noise_std > 0)
+      v += cfg.velocity_noise_std * Vec3(normal01(rng), normal01(rng), normal01(rng));
     const Eigen::Matrix3d R = get_q(s).normalized().toRotationMatrix();
     const Vec3 w = get3(s, 10);
-    Vec3 F = P.mass * (-cfg.gains.position * (p - ref.position) - cfg.gains.velocity * (v - ref.velocity) +
-                       P.gravity * e3 + ref.acceleration);
+    Vec3 F = P.mass * (-cfg.gains.position * (p - ref.position) -
+                       cfg.gains.velocity * (v - ref.velocity) + P.gravity * e3 + ref.acceleration);
     // Tilt limit: keep the vertical component and shorten the horizontal one.
     if (F.z() < 0.1 * P.mass * P.gravity) F.z() = 0.1 * P.mass * P.gravity;
-    const double horizontal = std::hypot(F.x(), F.y()), horizontal_max = F.z() * std::tan(cfg.gains.max_tilt);
+    const double horizontal = std::hypot(F.x(), F.y()),
+                 horizontal_max = F.z() * std::tan(cfg.gains.max_tilt);
     if (horizontal > horizontal_max) {
       F.x() *= horizontal_max / horizontal;
       F.y() *= horizontal_max / horizontal;
@@ -112,31 +119,37 @@ FlightResult fly_quadrotor(const SampledReference& reference, const QuadrotorCon
     const Vec3 b1 = b2.cross(b3);
     Eigen::Matrix3d Rd;
     Rd.col(0) = b1, Rd.col(1) = b2, Rd.col(2) = b3;
-    const double thrust = std::clamp(F.dot(R * e3), 4.0 * P.rotor_thrust_min, 4.0 * P.rotor_thrust_max);
+    const double thrust =
+        std::clamp(F.dot(R * e3), 4.0 * P.rotor_thrust_min, 4.0 * P.rotor_thrust_max);
     const Vec3 eR = 0.5 * vee(Rd.transpose() * R - R.transpose() * Rd);
     const Vec3 kR(cfg.gains.attitude, cfg.gains.attitude, cfg.gains.attitude_yaw);
     const Vec3 kW(cfg.gains.rate, cfg.gains.rate, cfg.gains.rate_yaw);
     // Jerk feed-forward: the desired body rate from the turning of the desired thrust direction,
     // Ω_d = R_dᵀ(b3 × ḃ3) with Ḟ ≈ m·j_ref (the reference's jerk).
     const double h = 0.01;
-    const Vec3 jerk = (reference.at(t + h).acceleration - reference.at(t - h).acceleration) / (2 * h);
+    const Vec3 jerk =
+        (reference.at(t + h).acceleration - reference.at(t - h).acceleration) / (2 * h);
     const Vec3 F_dot = P.mass * jerk;
     const Vec3 b3_dot = (F_dot - F_dot.dot(b3) * b3) / F.norm();
     Vec3 omega_d = Rd.transpose() * b3.cross(b3_dot);
     // A plan's jerk can spike (the repulsion near an obstacle): feed forward at most this rate.
-    if (omega_d.norm() > cfg.gains.max_feedforward_rate) omega_d *= cfg.gains.max_feedforward_rate / omega_d.norm();
+    if (omega_d.norm() > cfg.gains.max_feedforward_rate)
+      omega_d *= cfg.gains.max_feedforward_rate / omega_d.norm();
     const Vec3 eW = w - R.transpose() * Rd * omega_d;
     const Vec3 moment = -kR.cwiseProduct(J.cwiseProduct(eR)) - kW.cwiseProduct(J.cwiseProduct(eW)) +
                         w.cross(J.cwiseProduct(w));
     // Saturation: keep the thrust, give up yaw first, then scale roll and pitch together.
     const Eigen::Vector4d base = mixer.inverse * Eigen::Vector4d(thrust, 0, 0, 0);
-    const Eigen::Vector4d roll_pitch = mixer.inverse * Eigen::Vector4d(0, moment.x(), moment.y(), 0);
+    const Eigen::Vector4d roll_pitch =
+        mixer.inverse * Eigen::Vector4d(0, moment.x(), moment.y(), 0);
     const Eigen::Vector4d yaw = mixer.inverse * Eigen::Vector4d(0, 0, 0, moment.z());
     auto largest_scale = [&](const Eigen::Vector4d& fixed, const Eigen::Vector4d& part) {
       double scale = 1.0;
       for (int i = 0; i < 4; ++i) {
-        if (part(i) > 1e-12) scale = std::min(scale, std::max(0.0, (P.rotor_thrust_max - fixed(i)) / part(i)));
-        if (part(i) < -1e-12) scale = std::min(scale, std::max(0.0, (P.rotor_thrust_min - fixed(i)) / part(i)));
+        if (part(i) > 1e-12)
+          scale = std::min(scale, std::max(0.0, (P.rotor_thrust_max - fixed(i)) / part(i)));
+        if (part(i) < -1e-12)
+          scale = std::min(scale, std::max(0.0, (P.rotor_thrust_min - fixed(i)) / part(i)));
       }
       return scale;
     };
@@ -189,7 +202,8 @@ FlightResult fly_quadrotor(const SampledReference& reference, const QuadrotorCon
     out.acceleration = acceleration_of(x);
     result.states.push_back(out);
   }
-  result.wall_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
+  result.wall_seconds =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
   return result;
 }
 

@@ -5,7 +5,8 @@
 
 namespace tau4d {
 
-SampledReference::SampledReference(std::vector<KinematicState> samples) : samples_(std::move(samples)) {
+SampledReference::SampledReference(std::vector<KinematicState> samples)
+    : samples_(std::move(samples)) {
   if (samples_.empty()) throw std::invalid_argument("SampledReference: no samples");
 }
 
@@ -22,8 +23,10 @@ KinematicState SampledReference::at(double t) const {
   KinematicState out;
   out.time = t;
   // Hermite basis on [0, 1] and its derivatives.
-  const double h00 = 2 * s3 - 3 * s2 + 1, h10 = s3 - 2 * s2 + s, h01 = -2 * s3 + 3 * s2, h11 = s3 - s2;
-  const double d00 = 6 * s2 - 6 * s, d10 = 3 * s2 - 4 * s + 1, d01 = -6 * s2 + 6 * s, d11 = 3 * s2 - 2 * s;
+  const double h00 = 2 * s3 - 3 * s2 + 1, h10 = s3 - 2 * s2 + s, h01 = -2 * s3 + 3 * s2,
+               h11 = s3 - s2;
+  const double d00 = 6 * s2 - 6 * s, d10 = 3 * s2 - 4 * s + 1, d01 = -6 * s2 + 6 * s,
+               d11 = 3 * s2 - 2 * s;
   out.position = h00 * a.position + h10 * h * a.velocity + h01 * b.position + h11 * h * b.velocity;
   out.velocity = (d00 * a.position + d01 * b.position) / h + d10 * a.velocity + d11 * b.velocity;
   out.acceleration = (1 - s) * a.acceleration + s * b.acceleration;

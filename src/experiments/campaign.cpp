@@ -8,8 +8,8 @@
 #include <array>
 #include <chrono>
 #include <cmath>
-#include <stdexcept>
 #include <memory>
+#include <stdexcept>
 
 #include "tau4d/core/random.hpp"
 #include "tau4d/planners/repair.hpp"
@@ -21,7 +21,8 @@ bool is_campaign_preset(const std::string& p) {
   return p == "paper" || p == "dense" || p == "crossing" || p == "mixed";
 }
 
-std::pair<Scenario, std::string> campaign_case(const std::string& preset, std::uint64_t seed, int index) {
+std::pair<Scenario, std::string> campaign_case(const std::string& preset, std::uint64_t seed,
+                                               int index) {
   Rng rng(mix_seed(mix_seed(seed, 0xca3fa16ULL), static_cast<std::uint64_t>(index)));
   std::string cls = preset;
   if (preset == "mixed") cls = std::array<const char*, 3>{"paper", "dense", "crossing"}[rng() % 3];
@@ -36,13 +37,15 @@ std::pair<Scenario, std::string> campaign_case(const std::string& preset, std::u
     c.central_obstacle = rng() % 2 == 0;
     sc = crossing_case(c, seed, index);
   }
-  if (!sc) throw std::runtime_error(fmt::format("campaign case {}: the generator found no admissible case", index));
+  if (!sc)
+    throw std::runtime_error(
+        fmt::format("campaign case {}: the generator found no admissible case", index));
   sc->name = fmt::format("{}-{:05d}", cls, index);
   return {std::move(*sc), cls};
 }
 
-std::vector<std::pair<int, std::string>> campaign_tasks(const CampaignOptions& o,
-                                                        const std::set<std::pair<int, std::string>>& done) {
+std::vector<std::pair<int, std::string>> campaign_tasks(
+    const CampaignOptions& o, const std::set<std::pair<int, std::string>>& done) {
   std::vector<std::pair<int, std::string>> tasks;
   for (int c = o.shard_index; c < o.count; c += std::max(1, o.shard_count)) {
     for (const std::string& p : o.planners) {
@@ -52,16 +55,17 @@ std::vector<std::pair<int, std::string>> campaign_tasks(const CampaignOptions& o
   return tasks;
 }
 
-CampaignRecord run_campaign_task(const CampaignOptions& o, int case_index, const std::string& planner,
-                                 const IndependentCheck& check) {
+CampaignRecord run_campaign_task(const CampaignOptions& o, int case_index,
+                                 const std::string& planner, const IndependentCheck& check) {
   const auto [sc, cls] = campaign_case(o.preset, o.seed, case_index);
   PlannerChoice choice;
   choice.name = planner;
   choice.model = o.model;
   PreparedPlanner prepared = make_planner(choice, SimulationConfig{});
   const auto start = std::chrono::steady_clock::now();
-  const PlanOutcome outcome = o.repair ? plan_with_repair(sc, *prepared.planner, prepared.simulation)
-                                       : plan_scenario(sc, *prepared.planner, prepared.simulation);
+  const PlanOutcome outcome = o.repair
+                                  ? plan_with_repair(sc, *prepared.planner, prepared.simulation)
+                                  : plan_scenario(sc, *prepared.planner, prepared.simulation);
   CampaignRecord r;
   r.plan_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   r.case_index = case_index;
@@ -78,7 +82,8 @@ CampaignRecord run_campaign_task(const CampaignOptions& o, int case_index, const
 }
 
 void run_campaign(const CampaignOptions& o, const std::vector<std::pair<int, std::string>>& tasks,
-                  const IndependentCheck& check, const std::function<void(const std::vector<CampaignRecord>&)>& deliver) {
+                  const IndependentCheck& check,
+                  const std::function<void(const std::vector<CampaignRecord>&)>& deliver) {
   std::unique_ptr<tbb::global_control> limit;
   if (o.threads > 0) {
     limit = std::make_unique<tbb::global_control>(tbb::global_control::max_allowed_parallelism,
@@ -114,8 +119,9 @@ std::string campaign_table(const std::vector<CampaignRecord>& records) {
     planners.insert(r.planner);
     if (r.planner == "drho") drho[{r.case_index, r.case_class}] = &r;
   }
-  std::string out = fmt::format("{:<10}{:<8}{:>7}{:>9}{:>9}{:>14}{:>13}{:>13}\n", "class", "planner", "cases", "solved",
-                                "unsafe", "cost/drho", "time med", "time p99");
+  std::string out =
+      fmt::format("{:<10}{:<8}{:>7}{:>9}{:>9}{:>14}{:>13}{:>13}\n", "class", "planner", "cases",
+                  "solved", "unsafe", "cost/drho", "time med", "time p99");
   for (const std::string& cls : classes) {
     for (const std::string& p : planners) {
       int cases = 0, solved = 0, unsafe = 0;
@@ -137,8 +143,9 @@ std::string campaign_table(const std::vector<CampaignRecord>& records) {
       }
       if (cases == 0) continue;
       const std::string ratio = paired > 0 && ref > 0 ? fmt::format("{:.3f}", own / ref) : "-";
-      out += fmt::format("{:<10}{:<8}{:>7}{:>8.1f}%{:>9}{:>14}{:>11.4f} s{:>11.4f} s\n", cls, p, cases,
-                         100.0 * solved / cases, unsafe, ratio, quantile(times, 0.5), quantile(times, 0.99));
+      out += fmt::format("{:<10}{:<8}{:>7}{:>8.1f}%{:>9}{:>14}{:>11.4f} s{:>11.4f} s\n", cls, p,
+                         cases, 100.0 * solved / cases, unsafe, ratio, quantile(times, 0.5),
+                         quantile(times, 0.99));
     }
   }
   return out;

@@ -23,7 +23,8 @@ CaseResult run_case(const Scenario& sc, const std::string& planner, const Evalua
                     SimulationResult* keep) {
   // Each case its own planner and model copy: the networks keep scratch state.
   const bool repair = planner.ends_with(kRepairSuffix);
-  const std::string name = repair ? planner.substr(0, planner.size() - kRepairSuffix.size()) : planner;
+  const std::string name =
+      repair ? planner.substr(0, planner.size() - kRepairSuffix.size()) : planner;
   PreparedPlanner prepared = make_planner({name, o.itaug_k, o.model, o.drho}, o.simulation);
   const PlanOutcome outcome = repair ? plan_with_repair(sc, *prepared.planner, prepared.simulation)
                                      : plan_scenario(sc, *prepared.planner, prepared.simulation);
@@ -65,7 +66,8 @@ EvaluationResult evaluate_planners(const std::vector<Scenario>& cases, const Eva
   const int total = static_cast<int>(n * m);
   auto body = [&](std::size_t task) {
     const std::size_t c = task / m, p = task % m;
-    result.per_case[c][p] = run_case(cases[c], rows[p], o, o.keep_plans ? &result.plans[c][p] : nullptr);
+    result.per_case[c][p] =
+        run_case(cases[c], rows[p], o, o.keep_plans ? &result.plans[c][p] : nullptr);
     const int now = ++done;
     if (progress) {
       std::lock_guard<std::mutex> lock(progress_mutex);
@@ -96,8 +98,10 @@ EvaluationResult evaluate_planners(const std::vector<Scenario>& cases, const Eva
       s.cases_conflict_both += u && ob;
       s.cases_speed_limit_exceeded += pm.speed_limit_exceeded;
       s.cases_verified += r.verified;
-      s.arrival_position_error_max = std::max(s.arrival_position_error_max, pm.arrival_position_error_max);
-      s.arrival_velocity_error_max = std::max(s.arrival_velocity_error_max, pm.arrival_velocity_error_max);
+      s.arrival_position_error_max =
+          std::max(s.arrival_position_error_max, pm.arrival_position_error_max);
+      s.arrival_velocity_error_max =
+          std::max(s.arrival_velocity_error_max, pm.arrival_velocity_error_max);
       s.min_separation = std::min(s.min_separation, pm.min_separation);
       s.min_obstacle_clearance = std::min(s.min_obstacle_clearance, pm.min_obstacle_clearance);
       s.decisions += pm.decisions;
@@ -122,7 +126,7 @@ EvaluationResult evaluate_planners(const std::vector<Scenario>& cases, const Eva
     }
     return nullptr;
   };
-  if (const auto *a = find("maql"), *b = find("drho"); a && b && b->cost_mean > 0) {
+  if (const auto* a = find("maql"), *b = find("drho"); a && b && b->cost_mean > 0) {
     result.cost_ratio = a->cost_mean / b->cost_mean;
   }
   result.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();

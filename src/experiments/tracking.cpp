@@ -4,8 +4,8 @@
 #include <tbb/parallel_for.h>
 
 #include <algorithm>
-#include <memory>
 #include <cmath>
+#include <memory>
 
 #include "tau4d/core/random.hpp"
 #include "tau4d/world/conflicts.hpp"
@@ -16,7 +16,8 @@ namespace {
 
 /// Time of closest passage to `target` within [lo, hi], from the flown samples (uniform motion
 /// between samples).
-double closest_passage(const std::vector<KinematicState>& s, const Vec3& target, double lo, double hi) {
+double closest_passage(const std::vector<KinematicState>& s, const Vec3& target, double lo,
+                       double hi) {
   double best_time = s.front().time, best = 1e300;
   for (std::size_t k = 0; k < s.size(); ++k) {
     if (s[k].time < lo || s[k].time > hi) continue;
@@ -44,40 +45,49 @@ TrackResult track_plan(const PlanData& plan, const TrackOptions& o) {
     t.id = u.id;
     const SampledReference reference(u.samples);
     if (o.vehicle == Vehicle::kQuadrotor) {
-      const FlightResult f = fly_quadrotor(reference, o.quadrotor, mix_seed(o.seed, result.uavs.size()));
+      const FlightResult f =
+          fly_quadrotor(reference, o.quadrotor, mix_seed(o.seed, result.uavs.size()));
       t.states = f.states;
       result.wall_seconds += f.wall_seconds;
-      result.quadrotor_max_rotor_thrust = std::max(result.quadrotor_max_rotor_thrust, f.max_rotor_thrust);
+      result.quadrotor_max_rotor_thrust =
+          std::max(result.quadrotor_max_rotor_thrust, f.max_rotor_thrust);
       result.quadrotor_max_tilt = std::max(result.quadrotor_max_tilt, f.max_tilt);
     } else {
       const FixedWingFlight f = fly_fixedwing(reference, o.fixedwing);
       t.states = f.states;
       result.wall_seconds += f.wall_seconds;
-      result.fixedwing_airspeed_min = result.uavs.empty() ? f.airspeed_min : std::min(result.fixedwing_airspeed_min, f.airspeed_min);
+      result.fixedwing_airspeed_min = result.uavs.empty()
+                                          ? f.airspeed_min
+                                          : std::min(result.fixedwing_airspeed_min, f.airspeed_min);
       result.fixedwing_airspeed_max = std::max(result.fixedwing_airspeed_max, f.airspeed_max);
-      result.fixedwing_load_factor_max = std::max(result.fixedwing_load_factor_max, f.load_factor_max);
+      result.fixedwing_load_factor_max =
+          std::max(result.fixedwing_load_factor_max, f.load_factor_max);
       result.fixedwing_bank_max = std::max(result.fixedwing_bank_max, f.bank_max);
     }
     result.flown_seconds += u.samples.back().time - u.samples.front().time;
     TrackMetrics& m = t.metrics;
     for (std::size_t k = 0; k < u.samples.size(); ++k) {
-      m.tracking_error_max = std::max(m.tracking_error_max, (t.states[k].position - u.samples[k].position).norm());
+      m.tracking_error_max =
+          std::max(m.tracking_error_max, (t.states[k].position - u.samples[k].position).norm());
     }
     const SampledReference flown(t.states);
     for (std::size_t w = 0; w < u.waypoints.size(); ++w) {
       const Waypoint& wp = u.waypoints[w];
       const double previous = w == 0 ? u.samples.front().time : u.waypoints[w - 1].time;
       const double next = w + 1 < u.waypoints.size() ? u.waypoints[w + 1].time : wp.time;
-      m.arrival_position_error = std::max(m.arrival_position_error, (flown.at(wp.time).position - wp.position).norm());
+      m.arrival_position_error =
+          std::max(m.arrival_position_error, (flown.at(wp.time).position - wp.position).norm());
       const double lo = 0.5 * (previous + wp.time), hi = 0.5 * (wp.time + next);
       const double passage = closest_passage(t.states, wp.position, lo, std::max(hi, wp.time));
       m.arrival_time_error = std::max(m.arrival_time_error, std::abs(passage - wp.time));
-      t.waypoint_position_error_max =
-          std::max(t.waypoint_position_error_max, (flown.at(passage).position - wp.position).norm());
+      t.waypoint_position_error_max = std::max(t.waypoint_position_error_max,
+                                               (flown.at(passage).position - wp.position).norm());
     }
     for (std::size_t k = 0; k + 1 < t.states.size(); ++k) {
       for (const Sphere& s : plan.obstacles) {
-        m.min_obstacle_clearance = std::min(m.min_obstacle_clearance, min_clearance_segment(t.states[k].position, t.states[k + 1].position, s));
+        m.min_obstacle_clearance =
+            std::min(m.min_obstacle_clearance,
+                     min_clearance_segment(t.states[k].position, t.states[k + 1].position, s));
       }
     }
     result.uavs.push_back(std::move(t));
@@ -87,29 +97,37 @@ TrackResult track_plan(const PlanData& plan, const TrackOptions& o) {
       const double flown = min_separation_of_tracks(result.uavs[i].states, result.uavs[j].states);
       const double planned = min_separation_of_tracks(plan.uavs[i].samples, plan.uavs[j].samples);
       for (const std::size_t a : {i, j}) {
-        result.uavs[a].metrics.min_separation = std::min(result.uavs[a].metrics.min_separation, flown);
-        result.uavs[a].metrics.planned_min_separation = std::min(result.uavs[a].metrics.planned_min_separation, planned);
+        result.uavs[a].metrics.min_separation =
+            std::min(result.uavs[a].metrics.min_separation, flown);
+        result.uavs[a].metrics.planned_min_separation =
+            std::min(result.uavs[a].metrics.planned_min_separation, planned);
       }
     }
   }
   TrackMetrics& all = result.metrics;
   for (const TrackedUav& t : result.uavs) {
     all.tracking_error_max = std::max(all.tracking_error_max, t.metrics.tracking_error_max);
-    all.arrival_position_error = std::max(all.arrival_position_error, t.metrics.arrival_position_error);
+    all.arrival_position_error =
+        std::max(all.arrival_position_error, t.metrics.arrival_position_error);
     all.arrival_time_error = std::max(all.arrival_time_error, t.metrics.arrival_time_error);
     all.min_separation = std::min(all.min_separation, t.metrics.min_separation);
-    all.min_obstacle_clearance = std::min(all.min_obstacle_clearance, t.metrics.min_obstacle_clearance);
-    all.planned_min_separation = std::min(all.planned_min_separation, t.metrics.planned_min_separation);
+    all.min_obstacle_clearance =
+        std::min(all.min_obstacle_clearance, t.metrics.min_obstacle_clearance);
+    all.planned_min_separation =
+        std::min(all.planned_min_separation, t.metrics.planned_min_separation);
   }
-  result.real_time_factor = result.wall_seconds > 0 ? result.flown_seconds / result.wall_seconds : 0.0;
+  result.real_time_factor =
+      result.wall_seconds > 0 ? result.flown_seconds / result.wall_seconds : 0.0;
   return result;
 }
 
-FleetTrackSummary track_many(const std::vector<PlanData>& plans, const TrackOptions& options, int threads) {
+FleetTrackSummary track_many(const std::vector<PlanData>& plans, const TrackOptions& options,
+                             int threads) {
   std::vector<TrackResult> results(plans.size());
   std::unique_ptr<tbb::global_control> limit;
   if (threads > 0) {
-    limit = std::make_unique<tbb::global_control>(tbb::global_control::max_allowed_parallelism, static_cast<std::size_t>(threads));
+    limit = std::make_unique<tbb::global_control>(tbb::global_control::max_allowed_parallelism,
+                                                  static_cast<std::size_t>(threads));
   }
   tbb::parallel_for(std::size_t{0}, plans.size(), [&](std::size_t i) {
     TrackOptions o = options;
@@ -122,14 +140,17 @@ FleetTrackSummary track_many(const std::vector<PlanData>& plans, const TrackOpti
     const TrackResult& r = results[i];
     ++s.plans;
     s.tracking_error_max = std::max(s.tracking_error_max, r.metrics.tracking_error_max);
-    s.arrival_position_error_max = std::max(s.arrival_position_error_max, r.metrics.arrival_position_error);
+    s.arrival_position_error_max =
+        std::max(s.arrival_position_error_max, r.metrics.arrival_position_error);
     s.arrival_time_error_max = std::max(s.arrival_time_error_max, r.metrics.arrival_time_error);
     s.min_separation = std::min(s.min_separation, r.metrics.min_separation);
     for (std::size_t a = 0; a < r.uavs.size(); ++a) {
       for (std::size_t b = a + 1; b < r.uavs.size(); ++b) {
-        const double planned = min_separation_of_tracks(plans[i].uavs[a].samples, plans[i].uavs[b].samples);
+        const double planned =
+            min_separation_of_tracks(plans[i].uavs[a].samples, plans[i].uavs[b].samples);
         const double actual = min_separation_of_tracks(r.uavs[a].states, r.uavs[b].states);
-        if (planned >= plans[i].r_safe() + 0.2 && actual < plans[i].r_safe()) ++s.separation_violations;
+        if (planned >= plans[i].r_safe() + 0.2 && actual < plans[i].r_safe())
+          ++s.separation_violations;
       }
     }
     flown += r.flown_seconds;

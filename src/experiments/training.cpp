@@ -31,7 +31,8 @@ TrainResult train_maql(const std::vector<Scenario>& cases, const TrainOptions& o
     double mean = 0.0;
     for (const double x : last_costs) mean += x / static_cast<double>(last_costs.size());
     double var = 0.0;
-    for (const double x : last_costs) var += (x - mean) * (x - mean) / static_cast<double>(last_costs.size());
+    for (const double x : last_costs)
+      var += (x - mean) * (x - mean) / static_cast<double>(last_costs.size());
     result.last_case_mean = mean;
     result.last_case_std = std::sqrt(var);
     result.converged = mean > 0.0 && result.last_case_std / mean < 0.1;

@@ -25,7 +25,8 @@ AxisLaw classify_axis(double rho, double dv, double T, double k, const Degenerac
   if (!(a >= guard.a_min) || !std::isfinite(a)) return {AxisMode::kHermite, k, 0.0};
   if (a > 0.0) {
     // Opening gap: σ peaks at s = a/(2(1+a)) with σ_max = (2 + a)²/(4(1 + a)).
-    // σ_max = 1 + x with x = a²/(4(1 + a)); since ln(1 + x) ≤ x, the log is needed only near the limit.
+    // σ_max = 1 + x with x = a²/(4(1 + a)); since ln(1 + x) ≤ x, the log is needed only near the
+    // limit.
     const double x = a * a / (4.0 * (1.0 + a));
     const double limit = k * std::log(guard.excursion_max);
     if (x > limit && !(std::log1p(x) <= limit)) return {AxisMode::kHermite, k, 0.0};
@@ -71,8 +72,8 @@ AxisSample ItaugAxis::evaluate(double tau) const {
     case AxisMode::kTrivial:
       return {moving_target, v_goal_, 0.0};
     case AxisMode::kHermite:
-      return {h0_ + tau * (h1_ + tau * (h2_ + tau * h3_)), h1_ + tau * (2.0 * h2_ + 3.0 * tau * h3_),
-              2.0 * h2_ + 6.0 * tau * h3_};
+      return {h0_ + tau * (h1_ + tau * (h2_ + tau * h3_)),
+              h1_ + tau * (2.0 * h2_ + 3.0 * tau * h3_), 2.0 * h2_ + 6.0 * tau * h3_};
     case AxisMode::kItaug:
       break;
   }
@@ -80,7 +81,7 @@ AxisSample ItaugAxis::evaluate(double tau) const {
   const double sigma = std::max(0.0, (1.0 - s) * (1.0 + one_plus_a_ * s));
   const double dsigma = a_ - 2.0 * one_plus_a_ * s;
   const double p = std::pow(sigma, n_minus_2_);  // σ^{n−2}
-  const double p1 = p * sigma;                    // σ^{n−1}
+  const double p1 = p * sigma;                   // σ^{n−1}
   return {moving_target - rho_ * p1 * sigma, v_goal_ - vel_gain_ * p1 * dsigma,
           -acc_gain_ * p * (c_ * dsigma * dsigma - 2.0 * one_plus_a_ * sigma)};
 }

@@ -9,9 +9,9 @@ ItaugTrajectory::ItaugTrajectory(const KinematicState& start, const Waypoint& go
                                  const CouplingCoefficients& k, const DegeneracyGuard& guard)
     : start_time_(start.time), duration_(goal.time - start.time) {
   for (int i = 0; i < 3; ++i) {
-    axes_[static_cast<std::size_t>(i)] = ItaugAxis(start.position[i], start.velocity[i],
-                                                   goal.position[i], goal.velocity[i], duration_,
-                                                   k[i], guard);
+    axes_[static_cast<std::size_t>(i)] =
+        ItaugAxis(start.position[i], start.velocity[i], goal.position[i], goal.velocity[i],
+                  duration_, k[i], guard);
   }
 }
 
@@ -64,7 +64,8 @@ double ItaugTrajectory::norm_max(Norm2 norm2, bool velocity_candidates) const {
     const int n = velocity_candidates ? axis.velocity_candidate_times(vtimes)
                                       : axis.acceleration_candidate_times(times);
     for (int i = 0; i < n; ++i) {
-      const double tau = velocity_candidates ? vtimes[static_cast<std::size_t>(i)] : times[static_cast<std::size_t>(i)];
+      const double tau = velocity_candidates ? vtimes[static_cast<std::size_t>(i)]
+                                             : times[static_cast<std::size_t>(i)];
       if (tau > 0.0 && tau < duration_) samples[count++].first = tau;
     }
   }
@@ -79,7 +80,8 @@ double ItaugTrajectory::norm_max(Norm2 norm2, bool velocity_candidates) const {
   constexpr double kInvPhi = 0.6180339887498949;
   for (std::size_t i = 0; i < count; ++i) {
     const std::size_t prev = i > 0 ? i - 1 : 0, next = i + 1 < count ? i + 1 : i;
-    if (samples[i].second < samples[prev].second || samples[i].second < samples[next].second) continue;
+    if (samples[i].second < samples[prev].second || samples[i].second < samples[next].second)
+      continue;
     double lo = samples[prev].first, hi = samples[next].first;
     double x1 = hi - kInvPhi * (hi - lo), x2 = lo + kInvPhi * (hi - lo);
     double f1 = norm2(x1), f2 = norm2(x2);
@@ -118,7 +120,9 @@ double ItaugTrajectory::acceleration_max() const {
       false);
 }
 
-CouplingCoefficients ItaugTrajectory::k() const { return {axes_[0].k(), axes_[1].k(), axes_[2].k()}; }
+CouplingCoefficients ItaugTrajectory::k() const {
+  return {axes_[0].k(), axes_[1].k(), axes_[2].k()};
+}
 
 int ItaugTrajectory::fallback_axes() const {
   return static_cast<int>(std::count_if(axes_.begin(), axes_.end(), [](const ItaugAxis& a) {

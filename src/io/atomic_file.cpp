@@ -61,11 +61,13 @@ void install_temporary_cleanup() {
 
 std::string read_text_file(const std::string& path, std::size_t max_bytes) {
   std::error_code ec;
-  if (std::filesystem::is_directory(path, ec)) throw InputError(path, "", "is a directory, not a file");
+  if (std::filesystem::is_directory(path, ec))
+    throw InputError(path, "", "is a directory, not a file");
   const int fd = ::open(path.c_str(), O_RDONLY | O_CLOEXEC);
   if (fd < 0) throw InputError(path, "", std::string("cannot open: ") + std::strerror(errno));
   struct stat st {};
-  if (::fstat(fd, &st) == 0 && S_ISREG(st.st_mode) && static_cast<std::size_t>(st.st_size) > max_bytes) {
+  if (::fstat(fd, &st) == 0 && S_ISREG(st.st_mode) &&
+      static_cast<std::size_t>(st.st_size) > max_bytes) {
     ::close(fd);
     throw InputError(path, "", "is larger than " + std::to_string(max_bytes) + " bytes");
   }
@@ -140,8 +142,8 @@ void write_file_atomic(const std::string& path, const std::string& content) {
   out.commit();
 }
 
-void write_pair_atomic(const std::string& path, const std::string& content, const std::string& companion_path,
-                       const std::string& companion_content) {
+void write_pair_atomic(const std::string& path, const std::string& content,
+                       const std::string& companion_path, const std::string& companion_content) {
   AtomicFileWriter main_file(path);
   AtomicFileWriter companion(companion_path);
   main_file.write(content);

@@ -13,7 +13,9 @@ namespace {
 constexpr double kMaxValue = 1e9;
 void in_range(const Node& n, double& out, double lo, double hi, bool open_low) {
   const double v = n.number();
-  if (open_low ? !(v > lo) : !(v >= lo)) n.fail(std::string("must be ") + (open_low ? "greater than " : "at least ") + io::number_text(lo));
+  if (open_low ? !(v > lo) : !(v >= lo))
+    n.fail(std::string("must be ") + (open_low ? "greater than " : "at least ") +
+           io::number_text(lo));
   if (v > hi) n.fail("must be at most " + io::number_text(hi));
   out = v;
 }
@@ -25,13 +27,14 @@ void apply_config_text(std::string_view text, const std::string& file, RunConfig
   SimulationConfig& cfg = run.simulation;
   const io::Json doc = io::parse_json(text, file);
   const Node root(doc, "", file);
-  root.expect_object({"format", "decision_interval", "sample_dt", "integration_substeps", "repulsion",
-                      "hold_time", "hold_fraction", "apf", "cost", "maql"});
+  root.expect_object({"format", "decision_interval", "sample_dt", "integration_substeps",
+                      "repulsion", "hold_time", "hold_fraction", "apf", "cost", "maql"});
   if (root.has("maql")) io::read_maql_config(root.child("maql"), run.maql);
   if (root.has("format") && root.child("format").string() != kConfigFormat) {
     root.child("format").fail("must be \"" + std::string(kConfigFormat) + "\"");
   }
-  if (root.has("decision_interval")) in_range(root.child("decision_interval"), cfg.decision_interval, 1e-3, 1e7, false);
+  if (root.has("decision_interval"))
+    in_range(root.child("decision_interval"), cfg.decision_interval, 1e-3, 1e7, false);
   if (root.has("sample_dt")) in_range(root.child("sample_dt"), cfg.sample_dt, 1e-3, 10.0, false);
   if (root.has("integration_substeps")) {
     const Node n = root.child("integration_substeps");
@@ -42,12 +45,16 @@ void apply_config_text(std::string_view text, const std::string& file, RunConfig
   if (root.has("repulsion")) {
     const Node n = root.child("repulsion");
     const std::string mode = n.string();
-    if (mode == "acceleration") cfg.repulsion = RepulsionMode::kAcceleration;
-    else if (mode == "feature") cfg.repulsion = RepulsionMode::kFeatureOnly;
-    else n.fail("must be \"acceleration\" or \"feature\"");
+    if (mode == "acceleration")
+      cfg.repulsion = RepulsionMode::kAcceleration;
+    else if (mode == "feature")
+      cfg.repulsion = RepulsionMode::kFeatureOnly;
+    else
+      n.fail("must be \"acceleration\" or \"feature\"");
   }
   if (root.has("hold_time")) in_range(root.child("hold_time"), cfg.hold_time, 0.0, 10.0, false);
-  if (root.has("hold_fraction")) in_range(root.child("hold_fraction"), cfg.hold_fraction, 0.0, 0.5, false);
+  if (root.has("hold_fraction"))
+    in_range(root.child("hold_fraction"), cfg.hold_fraction, 0.0, 0.5, false);
   if (root.has("apf")) {
     const Node apf = root.child("apf");
     apf.expect_object({"zeta", "epsilon", "speed_governor"});
@@ -66,9 +73,11 @@ void apply_config_text(std::string_view text, const std::string& file, RunConfig
     if (c.has("w_length")) non_negative(c.child("w_length"), cfg.cost.length);
     if (c.has("w_speed")) non_negative(c.child("w_speed"), cfg.cost.speed);
     if (c.has("w_proximity")) non_negative(c.child("w_proximity"), cfg.cost.proximity);
-    if (c.has("eps_proximity")) in_range(c.child("eps_proximity"), cfg.cost.proximity_eps, 1e-6, kMaxValue, false);
+    if (c.has("eps_proximity"))
+      in_range(c.child("eps_proximity"), cfg.cost.proximity_eps, 1e-6, kMaxValue, false);
     if (c.has("w_uav_conflict")) non_negative(c.child("w_uav_conflict"), cfg.cost.uav_conflict);
-    if (c.has("w_obstacle_conflict")) non_negative(c.child("w_obstacle_conflict"), cfg.cost.obstacle_conflict);
+    if (c.has("w_obstacle_conflict"))
+      non_negative(c.child("w_obstacle_conflict"), cfg.cost.obstacle_conflict);
   }
 }
 

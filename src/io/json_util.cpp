@@ -1,7 +1,7 @@
-#include <cstdio>
 #include "json_util.hpp"
 
 #include <cmath>
+#include <cstdio>
 #include <vector>
 
 namespace tau4d::io {
@@ -43,7 +43,8 @@ class PathTrackingBuilder {
                                 : path_to(key_);
   }
   std::string path_to(const std::string& k) const {
-    if (stack_.back()->is_array()) return paths_.back() + "[" + std::to_string(stack_.back()->size()) + "]";
+    if (stack_.back()->is_array())
+      return paths_.back() + "[" + std::to_string(stack_.back()->size()) + "]";
     return paths_.back().empty() ? k : paths_.back() + "." + k;
   }
   Json* place(Json&& v) {
@@ -92,14 +93,18 @@ Json parse_json(std::string_view text, const std::string& file, int max_depth) {
   bool in_string = false, escaped = false;
   for (const char c : text) {
     if (in_string) {
-      if (escaped) escaped = false;
-      else if (c == '\\') escaped = true;
-      else if (c == '"') in_string = false;
+      if (escaped)
+        escaped = false;
+      else if (c == '\\')
+        escaped = true;
+      else if (c == '"')
+        in_string = false;
     } else if (c == '"') {
       in_string = true;
     } else if (c == '[' || c == '{') {
       if (++depth > max_depth) {
-        throw InputError(file, "", "JSON nested deeper than " + std::to_string(max_depth) + " levels");
+        throw InputError(file, "",
+                         "JSON nested deeper than " + std::to_string(max_depth) + " levels");
       }
     } else if (c == ']' || c == '}') {
       --depth;
@@ -120,7 +125,8 @@ void Node::expect_object(std::initializer_list<std::string_view> allowed) const 
     bool known = false;
     for (const std::string_view k : allowed) known = known || item.key() == k;
     if (!known) {
-      throw InputError(*file_, path_.empty() ? item.key() : path_ + "." + item.key(), "unknown key");
+      throw InputError(*file_, path_.empty() ? item.key() : path_ + "." + item.key(),
+                       "unknown key");
     }
   }
 }

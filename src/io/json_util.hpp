@@ -31,12 +31,12 @@ class Node {
   void expect_array() const;
   [[nodiscard]] bool has(const char* key) const;
   [[nodiscard]] Node child(const char* key) const;  ///< required member
-  [[nodiscard]] Node at(std::size_t i) const;        ///< array element
+  [[nodiscard]] Node at(std::size_t i) const;       ///< array element
   [[nodiscard]] std::size_t size() const;
 
   [[nodiscard]] double number() const;  ///< a finite number
   [[nodiscard]] std::string string() const;
-  [[nodiscard]] Vec3 vec3() const;      ///< an array of 3 finite numbers
+  [[nodiscard]] Vec3 vec3() const;  ///< an array of 3 finite numbers
   [[nodiscard]] std::int64_t integer() const;
 
  private:
@@ -55,6 +55,8 @@ Json to_json(const Vec3& v);
 void require_finite(const Json& j, const char* where);
 
 /// A continuous minimum that had nothing to measure against (+huge) is written as null.
-inline Json distance_or_null(double d) { return d >= 1e299 ? Json(nullptr) : Json(d); }  // also +inf
+inline Json distance_or_null(double d) {
+  return d >= 1e299 ? Json(nullptr) : Json(d);
+}  // also +inf
 
 }  // namespace tau4d::io

@@ -41,12 +41,14 @@ Json maql_config_json(const MaqlConfig& c) {
 }
 
 namespace {
-void number_in(const Node& parent, const char* key, double& out, double lo, double hi, bool open_lo = false) {
+void number_in(const Node& parent, const char* key, double& out, double lo, double hi,
+               bool open_lo = false) {
   if (!parent.has(key)) return;
   const Node n = parent.child(key);
   const double v = n.number();
   if (v < lo || v > hi || (open_lo && v == lo)) {
-    n.fail("must be in " + std::string(open_lo ? "(" : "[") + std::to_string(lo) + ", " + std::to_string(hi) + "]");
+    n.fail("must be in " + std::string(open_lo ? "(" : "[") + std::to_string(lo) + ", " +
+           std::to_string(hi) + "]");
   }
   out = v;
 }
@@ -54,7 +56,8 @@ void integer_in(const Node& parent, const char* key, int& out, int lo, int hi) {
   if (!parent.has(key)) return;
   const Node n = parent.child(key);
   const auto v = n.integer();
-  if (v < lo || v > hi) n.fail("must be an integer in [" + std::to_string(lo) + ", " + std::to_string(hi) + "]");
+  if (v < lo || v > hi)
+    n.fail("must be an integer in [" + std::to_string(lo) + ", " + std::to_string(hi) + "]");
   out = static_cast<int>(v);
 }
 void boolean(const Node& parent, const char* key, bool& out) {
@@ -66,17 +69,46 @@ void boolean(const Node& parent, const char* key, bool& out) {
 }  // namespace
 
 void read_maql_config(const Node& node, MaqlConfig& c) {
-  node.expect_object({"decision_interval", "k_min", "k_max", "shared_network", "networks", "time_to_go_input", "reward_scale",
-                      "explore_start", "explore_end", "noise_start", "noise_end", "position_scale", "distance_shaping", "shield", "shield_margin", "wires",
-                      "hidden", "smoothing", "wire_epsilon", "wire_step", "wire_iterations", "wire_tolerance",
-                      "delta0", "delta_decay", "lose_ratio", "average_cap", "learning_rate", "q_rate",
-                      "discount", "pi_min", "policy_loss_weight", "replay_capacity", "replay_batch",
+  node.expect_object({"decision_interval",
+                      "k_min",
+                      "k_max",
+                      "shared_network",
+                      "networks",
+                      "time_to_go_input",
+                      "reward_scale",
+                      "explore_start",
+                      "explore_end",
+                      "noise_start",
+                      "noise_end",
+                      "position_scale",
+                      "distance_shaping",
+                      "shield",
+                      "shield_margin",
+                      "wires",
+                      "hidden",
+                      "smoothing",
+                      "wire_epsilon",
+                      "wire_step",
+                      "wire_iterations",
+                      "wire_tolerance",
+                      "delta0",
+                      "delta_decay",
+                      "lose_ratio",
+                      "average_cap",
+                      "learning_rate",
+                      "q_rate",
+                      "discount",
+                      "pi_min",
+                      "policy_loss_weight",
+                      "replay_capacity",
+                      "replay_batch",
                       "greedy_by_value"});
   WfnnqConfig& l = c.learner;
   number_in(node, "decision_interval", c.decision_interval, 0.0, 1e12);
   number_in(node, "k_min", c.k_min, 0.0, 0.5, true);
   number_in(node, "k_max", c.k_max, 0.0, 0.5, true);
-  if (c.k_min >= c.k_max) node.child(node.has("k_max") ? "k_max" : "k_min").fail("k_min must be below k_max");
+  if (c.k_min >= c.k_max)
+    node.child(node.has("k_max") ? "k_max" : "k_min").fail("k_min must be below k_max");
   boolean(node, "shared_network", c.shared_network);
   integer_in(node, "networks", c.networks, 1, 1000);
   boolean(node, "time_to_go_input", c.time_to_go_input);

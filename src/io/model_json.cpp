@@ -8,7 +8,8 @@
 namespace tau4d {
 
 namespace {
-constexpr double kMaxModelParameters = 4e6;  ///< weights and biases over all networks of a model file
+constexpr double kMaxModelParameters =
+    4e6;  ///< weights and biases over all networks of a model file
 }
 
 using io::Json;
@@ -58,14 +59,17 @@ MaqlModel parse_model(std::string_view text, const std::string& file) {
   io::read_maql_config(root.child("config"), model.config);
   model.config.learner.state_dim = model.config.time_to_go_input ? 13 : 12;
   if (root.child("state_dim").integer() != model.state_dim()) {
-    root.child("state_dim").fail("does not match config (expected " + std::to_string(model.state_dim()) + ")");
+    root.child("state_dim")
+        .fail("does not match config (expected " + std::to_string(model.state_dim()) + ")");
   }
   if (root.child("action_dim").integer() != 3) root.child("action_dim").fail("must be 3");
   const Node networks = root.child("networks");
   networks.expect_array();
-  const std::size_t expected_networks = model.config.shared_network ? 1 : static_cast<std::size_t>(model.config.networks);
+  const std::size_t expected_networks =
+      model.config.shared_network ? 1 : static_cast<std::size_t>(model.config.networks);
   if (networks.size() != expected_networks) {
-    networks.fail("has " + std::to_string(networks.size()) + " networks, config implies " + std::to_string(expected_networks));
+    networks.fail("has " + std::to_string(networks.size()) + " networks, config implies " +
+                  std::to_string(expected_networks));
   }
   const WfnnqConfig& lc = model.config.learner;
   std::vector<int> sizes{lc.state_dim};
@@ -77,14 +81,16 @@ MaqlModel parse_model(std::string_view text, const std::string& file) {
   if (parameters * static_cast<double>(networks.size()) > kMaxModelParameters) {
     root.child("config").fail("networks of " + std::to_string(static_cast<long long>(parameters)) +
                               " parameters each exceed the limit of " +
-                              std::to_string(static_cast<long long>(kMaxModelParameters)) + " in all");
+                              std::to_string(static_cast<long long>(kMaxModelParameters)) +
+                              " in all");
   }
   for (std::size_t n = 0; n < networks.size(); ++n) {
     const Node net = networks.at(n);
     net.expect_object({"updates", "layers"});
     const Node layers = net.child("layers");
     layers.expect_array();
-    if (layers.size() != sizes.size() - 1) layers.fail("must have " + std::to_string(sizes.size() - 1) + " layers");
+    if (layers.size() != sizes.size() - 1)
+      layers.fail("must have " + std::to_string(sizes.size() - 1) + " layers");
     Rng dummy(0);
     Mlp mlp(MlpShape{lc.state_dim, lc.hidden, lc.wires * 6}, dummy);
     for (std::size_t l = 0; l + 1 < sizes.size(); ++l) {
@@ -92,26 +98,34 @@ MaqlModel parse_model(std::string_view text, const std::string& file) {
       layer.expect_object({"weights", "bias"});
       const Node rows = layer.child("weights");
       rows.expect_array();
-      if (rows.size() != static_cast<std::size_t>(sizes[l + 1])) rows.fail("must have " + std::to_string(sizes[l + 1]) + " rows");
+      if (rows.size() != static_cast<std::size_t>(sizes[l + 1]))
+        rows.fail("must have " + std::to_string(sizes[l + 1]) + " rows");
       for (std::size_t i = 0; i < rows.size(); ++i) {
         const Node row = rows.at(i);
         row.expect_array();
-        if (row.size() != static_cast<std::size_t>(sizes[l])) row.fail("must have " + std::to_string(sizes[l]) + " columns");
+        if (row.size() != static_cast<std::size_t>(sizes[l]))
+          row.fail("must have " + std::to_string(sizes[l]) + " columns");
         for (std::size_t j = 0; j < row.size(); ++j) {
-          mlp.weights()[l](static_cast<Eigen::Index>(i), static_cast<Eigen::Index>(j)) = row.at(j).number();
+          mlp.weights()[l](static_cast<Eigen::Index>(i), static_cast<Eigen::Index>(j)) =
+              row.at(j).number();
         }
       }
       const Node bias = layer.child("bias");
       bias.expect_array();
-      if (bias.size() != static_cast<std::size_t>(sizes[l + 1])) bias.fail("must have " + std::to_string(sizes[l + 1]) + " entries");
-      for (std::size_t i = 0; i < bias.size(); ++i) mlp.biases()[l](static_cast<Eigen::Index>(i)) = bias.at(i).number();
+      if (bias.size() != static_cast<std::size_t>(sizes[l + 1]))
+        bias.fail("must have " + std::to_string(sizes[l + 1]) + " entries");
+      for (std::size_t i = 0; i < bias.size(); ++i)
+        mlp.biases()[l](static_cast<Eigen::Index>(i)) = bias.at(i).number();
     }
-    model.agents.emplace_back(lc, std::move(mlp), static_cast<long>(net.child("updates").integer()));
+    model.agents.emplace_back(lc, std::move(mlp),
+                              static_cast<long>(net.child("updates").integer()));
   }
   return model;
 }
 
-MaqlModel read_model_file(const std::string& path) { return parse_model(read_text_file(path), path); }
+MaqlModel read_model_file(const std::string& path) {
+  return parse_model(read_text_file(path), path);
+}
 
 std::string trainlog_to_json(const TrainResult& result, const TrainOptions& options) {
   Json doc;
@@ -125,7 +139,8 @@ std::string trainlog_to_json(const TrainResult& result, const TrainOptions& opti
   doc["cases"] = cases;
   Json episodes = Json::array();
   for (const auto& e : result.log) {
-    episodes.push_back({{"case", e.case_index}, {"episode", e.episode}, {"cost_mean", e.cost_mean}});
+    episodes.push_back(
+        {{"case", e.case_index}, {"episode", e.episode}, {"cost_mean", e.cost_mean}});
   }
   doc["episodes"] = std::move(episodes);
   doc["last_case_cost_mean"] = result.last_case_mean;

@@ -1,9 +1,9 @@
 #include <fmt/core.h>
 
 #include <algorithm>
-#include <optional>
 #include <cmath>
 #include <iterator>
+#include <optional>
 
 #include "json_util.hpp"
 #include "tau4d/io/files.hpp"
@@ -12,7 +12,6 @@
 namespace tau4d {
 
 using io::Json;
-
 
 namespace {
 
@@ -39,7 +38,8 @@ std::string dump_checked(const Json& j, const char* where) {
   return j.dump();
 }
 
-Json header(const Scenario& sc, std::string_view planner, const SimulationConfig& cfg, const PlanVerdict& verdict) {
+Json header(const Scenario& sc, std::string_view planner, const SimulationConfig& cfg,
+            const PlanVerdict& verdict) {
   Json doc;
   doc["format"] = kPlanFormat;
   doc["scenario"] = sc.name;
@@ -54,7 +54,8 @@ Json header(const Scenario& sc, std::string_view planner, const SimulationConfig
   if (sc.j_max) doc["j_max"] = *sc.j_max;
   doc["space"] = {{"min", io::to_json(sc.space.min)}, {"max", io::to_json(sc.space.max)}};
   Json obstacles = Json::array();
-  for (const Sphere& o : sc.obstacles) obstacles.push_back({{"center", io::to_json(o.center)}, {"radius", o.radius}});
+  for (const Sphere& o : sc.obstacles)
+    obstacles.push_back({{"center", io::to_json(o.center)}, {"radius", o.radius}});
   doc["obstacles"] = std::move(obstacles);
   return doc;
 }
@@ -62,11 +63,15 @@ Json header(const Scenario& sc, std::string_view planner, const SimulationConfig
 Json uav_facts(const UavSpec& spec, const UavResult& u) {
   Json waypoints = Json::array();
   for (const Waypoint& w : spec.waypoints) {
-    waypoints.push_back({{"time", w.time}, {"position", io::to_json(w.position)}, {"velocity", io::to_json(w.velocity)}});
+    waypoints.push_back({{"time", w.time},
+                         {"position", io::to_json(w.position)},
+                         {"velocity", io::to_json(w.velocity)}});
   }
   Json decisions = Json::array();
   for (const DecisionRecord& d : u.decisions) {
-    Json rec = {{"time", d.time}, {"k", io::to_json(d.k)}, {"group_size", d.group_size},
+    Json rec = {{"time", d.time},
+                {"k", io::to_json(d.k)},
+                {"group_size", d.group_size},
                 {"decision_time_s", d.decision_time_s}};
     if (d.evaluations > 0) {
       rec["evaluations"] = d.evaluations;
@@ -85,13 +90,17 @@ Json uav_facts(const UavSpec& spec, const UavResult& u) {
                   {"min_obstacle_clearance", io::distance_or_null(m.min_obstacle_clearance)},
                   {"arrival_position_error", m.arrival_position_error},
                   {"arrival_velocity_error", m.arrival_velocity_error},
-                  {"cost_terms", {{"length", m.terms.length}, {"speed_max", m.terms.speed_max},
-                                  {"proximity", m.terms.proximity},
-                                  {"uav_conflicts", m.terms.uav_conflicts},
-                                  {"obstacle_conflicts", m.terms.obstacle_conflicts}}}};
-  Json start = {{"time", spec.start.time}, {"position", io::to_json(spec.start.position)},
+                  {"cost_terms",
+                   {{"length", m.terms.length},
+                    {"speed_max", m.terms.speed_max},
+                    {"proximity", m.terms.proximity},
+                    {"uav_conflicts", m.terms.uav_conflicts},
+                    {"obstacle_conflicts", m.terms.obstacle_conflicts}}}};
+  Json start = {{"time", spec.start.time},
+                {"position", io::to_json(spec.start.position)},
                 {"velocity", io::to_json(spec.start.velocity)}};
-  return {{"start", start}, {"waypoints", waypoints}, {"decisions", decisions}, {"metrics", metrics}};
+  return {
+      {"start", start}, {"waypoints", waypoints}, {"decisions", decisions}, {"metrics", metrics}};
 }
 
 Json plan_metrics(const PlanMetrics& pm) {
@@ -118,18 +127,24 @@ Json config_json(const SimulationConfig& cfg) {
           {"sample_dt", cfg.sample_dt},
           {"integration_substeps", cfg.integration_substeps},
           {"repulsion", cfg.repulsion == RepulsionMode::kAcceleration ? "acceleration" : "feature"},
-          {"apf", {{"zeta", cfg.apf.zeta}, {"epsilon", cfg.apf.epsilon}, {"speed_governor", cfg.apf.speed_governor}}},
-          {"cost", {{"w_length", cfg.cost.length}, {"w_speed", cfg.cost.speed},
-                    {"w_proximity", cfg.cost.proximity}, {"eps_proximity", cfg.cost.proximity_eps},
-                    {"w_uav_conflict", cfg.cost.uav_conflict},
-                    {"w_obstacle_conflict", cfg.cost.obstacle_conflict}}}};
+          {"apf",
+           {{"zeta", cfg.apf.zeta},
+            {"epsilon", cfg.apf.epsilon},
+            {"speed_governor", cfg.apf.speed_governor}}},
+          {"cost",
+           {{"w_length", cfg.cost.length},
+            {"w_speed", cfg.cost.speed},
+            {"w_proximity", cfg.cost.proximity},
+            {"eps_proximity", cfg.cost.proximity_eps},
+            {"w_uav_conflict", cfg.cost.uav_conflict},
+            {"w_obstacle_conflict", cfg.cost.obstacle_conflict}}}};
 }
 
 Json violations_json(const CheckReport& report) {
   Json list = Json::array();
   for (const Violation& v : report.violations) {
-    Json j = {{"uav", v.uav}, {"time", v.time}, {"kind", to_string(v.kind)}, {"limit", v.limit}, {"value", v.value},
-              {"quantity", v.quantity}};
+    Json j = {{"uav", v.uav},     {"time", v.time},   {"kind", to_string(v.kind)},
+              {"limit", v.limit}, {"value", v.value}, {"quantity", v.quantity}};
     if (!v.other.empty()) j["other"] = v.other;
     list.push_back(std::move(j));
   }
@@ -138,8 +153,9 @@ Json violations_json(const CheckReport& report) {
 
 /// Streams the plan into `sink` in pieces of about a megabyte.
 template <class Sink>
-void emit_plan(Sink&& sink, const Scenario& sc, std::string_view planner, const SimulationConfig& cfg,
-               const SimulationResult& result, const PlanVerdict& verdict) {
+void emit_plan(Sink&& sink, const Scenario& sc, std::string_view planner,
+               const SimulationConfig& cfg, const SimulationResult& result,
+               const PlanVerdict& verdict) {
   std::string out = dump_checked(header(sc, planner, cfg, verdict), "header");
   out.pop_back();  // reopen the object
   out += ",\n\"uavs\":[";
@@ -147,16 +163,21 @@ void emit_plan(Sink&& sink, const Scenario& sc, std::string_view planner, const 
     const UavResult& u = result.uavs[ui];
     out += ui == 0 ? "\n{\"id\":" : ",\n{\"id\":";
     out += Json(u.id).dump();
-    const std::pair<const char*, int> fields[] = {{"t", 0}, {"position", 1}, {"velocity", 2}, {"acceleration", 3}};
+    const std::pair<const char*, int> fields[] = {
+        {"t", 0}, {"position", 1}, {"velocity", 2}, {"acceleration", 3}};
     for (const auto& [name, which] : fields) {
       fmt::format_to(std::back_inserter(out), ",\n \"{}\":[", name);
       for (std::size_t k = 0; k < u.samples.size(); ++k) {
         if (k > 0) out += ',';
         const KinematicState& s = u.samples[k];
-        if (which == 0) put_number(out, s.time, "sample times");
-        else if (which == 1) put_vec3(out, s.position, "positions");
-        else if (which == 2) put_vec3(out, s.velocity, "velocities");
-        else put_vec3(out, s.acceleration, "accelerations");
+        if (which == 0)
+          put_number(out, s.time, "sample times");
+        else if (which == 1)
+          put_vec3(out, s.position, "positions");
+        else if (which == 2)
+          put_vec3(out, s.velocity, "velocities");
+        else
+          put_vec3(out, s.acceleration, "accelerations");
         if (out.size() > (1u << 20)) {
           sink(out);
           out.clear();
@@ -186,13 +207,17 @@ std::string plan_to_json(const Scenario& sc, std::string_view planner, const Sim
 }
 
 void write_plan_json(const std::string& path, const Scenario& sc, std::string_view planner,
-                     const SimulationConfig& cfg, const SimulationResult& result, const PlanVerdict& verdict) {
+                     const SimulationConfig& cfg, const SimulationResult& result,
+                     const PlanVerdict& verdict) {
   AtomicFileWriter file(path);
-  emit_plan([&](const std::string& piece) { file.write(piece); }, sc, planner, cfg, result, verdict);
+  emit_plan([&](const std::string& piece) { file.write(piece); }, sc, planner, cfg, result,
+            verdict);
   file.commit();
 }
 
-std::string violations_to_json(const CheckReport& report) { return dump_checked(violations_json(report), "violations") + "\n"; }
+std::string violations_to_json(const CheckReport& report) {
+  return dump_checked(violations_json(report), "violations") + "\n";
+}
 
 }  // namespace tau4d
 
@@ -260,7 +285,8 @@ PlanData parse_plan(std::string_view text, const std::string& file) {
     const io::Node obs = root.child("obstacles");
     obs.expect_array();
     for (std::size_t i = 0; i < obs.size(); ++i) {
-      plan.obstacles.push_back({obs.at(i).child("center").vec3(), obs.at(i).child("radius").number()});
+      plan.obstacles.push_back(
+          {obs.at(i).child("center").vec3(), obs.at(i).child("radius").number()});
     }
   }
   const io::Node uavs = root.child("uavs");
@@ -291,15 +317,17 @@ std::string plan_to_csv(const SimulationResult& result) {
   };
   std::vector<Row> rows;
   for (std::size_t i = 0; i < result.uavs.size(); ++i) {
-    for (std::size_t k = 0; k < result.uavs[i].samples.size(); ++k) rows.push_back({result.uavs[i].samples[k].time, i, k});
+    for (std::size_t k = 0; k < result.uavs[i].samples.size(); ++k)
+      rows.push_back({result.uavs[i].samples[k].time, i, k});
   }
   std::stable_sort(rows.begin(), rows.end(), [](const Row& a, const Row& b) { return a.t < b.t; });
   std::string out = "t_s,uav,x_m,y_m,z_m,vx_mps,vy_mps,vz_mps,ax_mps2,ay_mps2,az_mps2\n";
   for (const Row& r : rows) {
     const KinematicState& s = result.uavs[r.uav].samples[r.k];
-    out += fmt::format("{},{},{},{},{},{},{},{},{},{},{}\n", s.time, result.uavs[r.uav].id, s.position.x(), s.position.y(),
-                       s.position.z(), s.velocity.x(), s.velocity.y(), s.velocity.z(), s.acceleration.x(),
-                       s.acceleration.y(), s.acceleration.z());
+    out +=
+        fmt::format("{},{},{},{},{},{},{},{},{},{},{}\n", s.time, result.uavs[r.uav].id,
+                    s.position.x(), s.position.y(), s.position.z(), s.velocity.x(), s.velocity.y(),
+                    s.velocity.z(), s.acceleration.x(), s.acceleration.y(), s.acceleration.z());
   }
   return out;
 }

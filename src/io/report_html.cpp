@@ -17,7 +17,8 @@ namespace tau4d {
 using io::Json;
 
 std::string report_bundle_path() {
-  if (const char* env = std::getenv("TAU4D_REPORT_BUNDLE"); env != nullptr && *env != '\0') return env;
+  if (const char* env = std::getenv("TAU4D_REPORT_BUNDLE"); env != nullptr && *env != '\0')
+    return env;
   return TAU4D_REPORT_BUNDLE_PATH;
 }
 
@@ -29,8 +30,10 @@ std::string json_script_safe(const std::string& json) {
   std::string out;
   out.reserve(json.size());
   for (const char c : json) {
-    if (c == '<') out += "\\u003c";
-    else out += c;
+    if (c == '<')
+      out += "\\u003c";
+    else
+      out += c;
   }
   return out;
 }
@@ -54,11 +57,20 @@ std::string html_escape(const std::string& s) {
   std::string out;
   for (const char c : s) {
     switch (c) {
-      case '<': out += "&lt;"; break;
-      case '>': out += "&gt;"; break;
-      case '&': out += "&amp;"; break;
-      case '"': out += "&quot;"; break;
-      default: out += c;
+      case '<':
+        out += "&lt;";
+        break;
+      case '>':
+        out += "&gt;";
+        break;
+      case '&':
+        out += "&amp;";
+        break;
+      case '"':
+        out += "&quot;";
+        break;
+      default:
+        out += c;
     }
   }
   return out;
@@ -76,13 +88,21 @@ std::string report_html(const std::vector<ReportInput>& inputs, const std::strin
     if (!data.is_object()) root.fail("must be a tau4d plan, track, train-log or evaluation file");
     const std::string format = root.child("format").string();
     std::string kind;
-    if (format == "tau4d.plan/1") kind = "plan";
-    else if (format == "tau4d.track/1") kind = "track";
-    else if (format == "tau4d.trainlog/1") kind = "trainlog";
-    else if (format == "tau4d.eval/1") kind = "eval";
-    else root.child("format").fail("\"" + format + "\" is not a plan, track, train-log or evaluation format");
+    if (format == "tau4d.plan/1")
+      kind = "plan";
+    else if (format == "tau4d.track/1")
+      kind = "track";
+    else if (format == "tau4d.trainlog/1")
+      kind = "trainlog";
+    else if (format == "tau4d.eval/1")
+      kind = "eval";
+    else
+      root.child("format").fail("\"" + format +
+                                "\" is not a plan, track, train-log or evaluation format");
     if (data.contains("seed")) seeds.push_back(data["seed"]);
-    list.push_back({{"kind", kind}, {"name", std::filesystem::path(in.path).filename().string()}, {"data", std::move(data)}});
+    list.push_back({{"kind", kind},
+                    {"name", std::filesystem::path(in.path).filename().string()},
+                    {"data", std::move(data)}});
   }
   doc["inputs"] = std::move(list);
   doc["provenance"] = {{"tau4d version", std::string(version())},
@@ -90,9 +110,11 @@ std::string report_html(const std::vector<ReportInput>& inputs, const std::strin
                        {"seeds", seeds.empty() ? Json("—") : Json(seeds.dump())},
                        {"inputs", inputs.size()}};
   std::string title = "tau4d report";
-  if (!inputs.empty()) title += ": " + std::filesystem::path(inputs.front().path).filename().string();
+  if (!inputs.empty())
+    title += ": " + std::filesystem::path(inputs.front().path).filename().string();
   std::string html;
-  html += "<!DOCTYPE html>\n<html lang=\"en\">\n<head>\n<meta charset=\"utf-8\">\n<title>" + html_escape(title) + "</title>\n";
+  html += "<!DOCTYPE html>\n<html lang=\"en\">\n<head>\n<meta charset=\"utf-8\">\n<title>" +
+          html_escape(title) + "</title>\n";
   html += R"(<style>
 body { font-family: system-ui, sans-serif; margin: 0 auto; max-width: 1000px; padding: 1em; color: #222; }
 h1 { font-size: 1.5em; } h2 { font-size: 1.15em; border-bottom: 1px solid #ddd; padding-bottom: .2em; margin-top: 1.6em; }
@@ -104,8 +126,10 @@ dl { display: grid; grid-template-columns: max-content auto; gap: .2em 1em; } dt
 </style>
 </head>
 <body>
-<h1>)" + html_escape(title) + "</h1>\n<main id=\"main\"></main>\n";
-  html += "<script type=\"application/json\" id=\"tau4d-data\">" + json_script_safe(doc.dump()) + "</script>\n";
+<h1>)" + html_escape(title) +
+          "</h1>\n<main id=\"main\"></main>\n";
+  html += "<script type=\"application/json\" id=\"tau4d-data\">" + json_script_safe(doc.dump()) +
+          "</script>\n";
   html += "<script>" + script_safe(bundle_js) + "</script>\n</body>\n</html>\n";
   return html;
 }

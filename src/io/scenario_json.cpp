@@ -30,15 +30,16 @@ Waypoint read_waypoint(const Node& n) {
 Scenario parse_scenario(std::string_view text, const std::string& file) {
   const Json doc = io::parse_json(text, file);
   const Node root(doc, "", file);
-  root.expect_object({"format", "name", "space", "v_max", "r_safe", "r_avoid", "r_comm", "a_max", "v_min", "j_max",
-                      "obstacles", "uavs"});
+  root.expect_object({"format", "name", "space", "v_max", "r_safe", "r_avoid", "r_comm", "a_max",
+                      "v_min", "j_max", "obstacles", "uavs"});
   const Node format = root.child("format");
   if (format.string() != kScenarioFormat) {
-    format.fail("must be \"" + std::string(kScenarioFormat) + "\", not \"" + format.string() + "\"");
+    format.fail("must be \"" + std::string(kScenarioFormat) + "\", not \"" + format.string() +
+                "\"");
   }
   Scenario sc;
-  sc.name = root.has("name") ? root.child("name").string()
-                             : std::filesystem::path(file).stem().string();
+  sc.name =
+      root.has("name") ? root.child("name").string() : std::filesystem::path(file).stem().string();
   const Node space = root.child("space");
   space.expect_object({"min", "max"});
   sc.space.min = space.child("min").vec3();
@@ -77,7 +78,9 @@ Scenario parse_scenario(std::string_view text, const std::string& file) {
   return sc;
 }
 
-Scenario read_scenario_file(const std::string& path) { return parse_scenario(read_text_file(path), path); }
+Scenario read_scenario_file(const std::string& path) {
+  return parse_scenario(read_text_file(path), path);
+}
 
 std::string scenario_to_json(const Scenario& sc) {
   Json doc;
@@ -92,17 +95,22 @@ std::string scenario_to_json(const Scenario& sc) {
   if (sc.v_min) doc["v_min"] = *sc.v_min;
   if (sc.j_max) doc["j_max"] = *sc.j_max;
   Json obstacles = Json::array();
-  for (const Sphere& s : sc.obstacles) obstacles.push_back({{"center", io::to_json(s.center)}, {"radius", s.radius}});
+  for (const Sphere& s : sc.obstacles)
+    obstacles.push_back({{"center", io::to_json(s.center)}, {"radius", s.radius}});
   doc["obstacles"] = obstacles;
   Json uavs = Json::array();
   for (const UavSpec& u : sc.uavs) {
     Json wps = Json::array();
     for (const Waypoint& w : u.waypoints) {
-      wps.push_back({{"time", w.time}, {"position", io::to_json(w.position)}, {"velocity", io::to_json(w.velocity)}});
+      wps.push_back({{"time", w.time},
+                     {"position", io::to_json(w.position)},
+                     {"velocity", io::to_json(w.velocity)}});
     }
     uavs.push_back({{"id", u.id},
-                    {"start", {{"time", u.start.time}, {"position", io::to_json(u.start.position)},
-                               {"velocity", io::to_json(u.start.velocity)}}},
+                    {"start",
+                     {{"time", u.start.time},
+                      {"position", io::to_json(u.start.position)},
+                      {"velocity", io::to_json(u.start.velocity)}}},
                     {"waypoints", wps}});
   }
   doc["uavs"] = uavs;

@@ -35,24 +35,40 @@ std::string track_to_json(const PlanData& plan, const TrackOptions& o, const Tra
     }
     Json m = metrics_json(u.metrics);
     m["waypoint_passage_error_max"] = u.waypoint_position_error_max;
-    uavs.push_back({{"id", u.id}, {"t", t}, {"position", p}, {"velocity", v}, {"planned_position", planned}, {"metrics", m}});
+    uavs.push_back({{"id", u.id},
+                    {"t", t},
+                    {"position", p},
+                    {"velocity", v},
+                    {"planned_position", planned},
+                    {"metrics", m}});
   }
   doc["uavs"] = std::move(uavs);
   doc["metrics"] = metrics_json(r.metrics);
   Json vehicle;
   if (o.vehicle == Vehicle::kQuadrotor) {
     const QuadrotorParams& q = o.quadrotor.params;
-    vehicle = {{"mass", q.mass}, {"inertia", io::to_json(q.inertia)}, {"arm_length", q.arm_length},
-               {"motor_time_constant", q.motor_time_constant}, {"rotor_thrust_max", q.rotor_thrust_max},
-               {"integration_rate", o.quadrotor.integration_rate}, {"control_rate", o.quadrotor.control_rate},
-               {"wind_gust_std", o.quadrotor.wind_gust_std}, {"position_noise_std", o.quadrotor.position_noise_std},
-               {"max_rotor_thrust_used", r.quadrotor_max_rotor_thrust}, {"max_tilt_rad", r.quadrotor_max_tilt}};
+    vehicle = {{"mass", q.mass},
+               {"inertia", io::to_json(q.inertia)},
+               {"arm_length", q.arm_length},
+               {"motor_time_constant", q.motor_time_constant},
+               {"rotor_thrust_max", q.rotor_thrust_max},
+               {"integration_rate", o.quadrotor.integration_rate},
+               {"control_rate", o.quadrotor.control_rate},
+               {"wind_gust_std", o.quadrotor.wind_gust_std},
+               {"position_noise_std", o.quadrotor.position_noise_std},
+               {"max_rotor_thrust_used", r.quadrotor_max_rotor_thrust},
+               {"max_tilt_rad", r.quadrotor_max_tilt}};
   } else {
     const FixedWingParams& f = o.fixedwing.params;
-    vehicle = {{"airspeed_min", f.airspeed_min}, {"airspeed_max", f.airspeed_max}, {"bank_max", f.bank_max},
-               {"load_factor_max", f.load_factor_max}, {"integration_rate", o.fixedwing.integration_rate},
-               {"flown_airspeed_min", r.fixedwing_airspeed_min}, {"flown_airspeed_max", r.fixedwing_airspeed_max},
-               {"flown_load_factor_max", r.fixedwing_load_factor_max}, {"flown_bank_max_rad", r.fixedwing_bank_max}};
+    vehicle = {{"airspeed_min", f.airspeed_min},
+               {"airspeed_max", f.airspeed_max},
+               {"bank_max", f.bank_max},
+               {"load_factor_max", f.load_factor_max},
+               {"integration_rate", o.fixedwing.integration_rate},
+               {"flown_airspeed_min", r.fixedwing_airspeed_min},
+               {"flown_airspeed_max", r.fixedwing_airspeed_max},
+               {"flown_load_factor_max", r.fixedwing_load_factor_max},
+               {"flown_bank_max_rad", r.fixedwing_bank_max}};
   }
   doc["vehicle_model"] = std::move(vehicle);
   doc["seed"] = o.seed;

@@ -69,7 +69,8 @@ void Mlp::backward(const Eigen::VectorXd& d_output, Workspace& ws, Gradient& gra
 
 std::size_t Mlp::parameter_count() const {
   std::size_t n = 0;
-  for (std::size_t l = 0; l < weight_.size(); ++l) n += static_cast<std::size_t>(weight_[l].size() + bias_[l].size());
+  for (std::size_t l = 0; l < weight_.size(); ++l)
+    n += static_cast<std::size_t>(weight_[l].size() + bias_[l].size());
   return n;
 }
 
@@ -85,10 +86,12 @@ void Adam::step(Mlp& model, const Mlp::Gradient& grad) {
   for (std::size_t l = 0; l < grad.weight.size(); ++l) {
     m_.weight[l] = b1 * m_.weight[l] + (1 - b1) * grad.weight[l];
     v_.weight[l] = b2 * v_.weight[l] + (1 - b2) * grad.weight[l].cwiseAbs2();
-    model.weights()[l].array() -= lr * m_.weight[l].array() / (v_.weight[l].array().sqrt() + params_.epsilon);
+    model.weights()[l].array() -=
+        lr * m_.weight[l].array() / (v_.weight[l].array().sqrt() + params_.epsilon);
     m_.bias[l] = b1 * m_.bias[l] + (1 - b1) * grad.bias[l];
     v_.bias[l] = b2 * v_.bias[l] + (1 - b2) * grad.bias[l].cwiseAbs2();
-    model.biases()[l].array() -= lr * m_.bias[l].array() / (v_.bias[l].array().sqrt() + params_.epsilon);
+    model.biases()[l].array() -=
+        lr * m_.bias[l].array() / (v_.bias[l].array().sqrt() + params_.epsilon);
   }
 }
 

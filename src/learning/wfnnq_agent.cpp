@@ -40,7 +40,8 @@ WfnnqAgent::WfnnqAgent(const WfnnqConfig& config, Rng& init_rng) : config_(confi
   // Shuffle the per-axis strata so that wires do not all lie on the diagonal.
   for (int j = 1; j < 3; ++j) {
     for (int m = n - 1; m > 0; --m) {
-      const auto other = static_cast<int>(uniform_index(init_rng, static_cast<std::uint64_t>(m + 1)));
+      const auto other =
+          static_cast<int>(uniform_index(init_rng, static_cast<std::uint64_t>(m + 1)));
       std::swap(b(m * kPerWire + j), b(other * kPerWire + j));
     }
   }
@@ -48,7 +49,9 @@ WfnnqAgent::WfnnqAgent(const WfnnqConfig& config, Rng& init_rng) : config_(confi
 }
 
 WfnnqAgent::WfnnqAgent(const WfnnqConfig& config, Mlp network, long updates)
-    : config_(config), network_(std::move(network)), updates_(updates),
+    : config_(config),
+      network_(std::move(network)),
+      updates_(updates),
       replay_rng_(mix_seed(static_cast<std::uint64_t>(network_.parameter_count()), 99)) {
   optimiser_ = Adam(network_, Adam::Params{config.learning_rate});
   workspace_ = network_.make_workspace();
@@ -73,22 +76,28 @@ void WfnnqAgent::decode(const Eigen::VectorXd& out, WireSet& wires) const {
   to_policy(wires.pi_average, config_.pi_min);
 }
 
-void WfnnqAgent::evaluate(const Eigen::VectorXd& s, WireSet& out) { decode(network_.forward(s, workspace_), out); }
+void WfnnqAgent::evaluate(const Eigen::VectorXd& s, WireSet& out) {
+  decode(network_.forward(s, workspace_), out);
+}
 
 std::size_t WfnnqAgent::greedy_wire(const WireSet& wires) {
   std::size_t best = 0;
   for (std::size_t m = 1; m < wires.pi.size(); ++m) {
-    if (wires.pi[m] > wires.pi[best] || (wires.pi[m] == wires.pi[best] && wires.f[m] > wires.f[best])) best = m;
+    if (wires.pi[m] > wires.pi[best] ||
+        (wires.pi[m] == wires.pi[best] && wires.f[m] > wires.f[best]))
+      best = m;
   }
   return best;
 }
 
 std::size_t WfnnqAgent::test_wire(const WireSet& wires) const {
   if (!config_.greedy_by_value) return greedy_wire(wires);
-  return static_cast<std::size_t>(std::max_element(wires.f.begin(), wires.f.end()) - wires.f.begin());
+  return static_cast<std::size_t>(std::max_element(wires.f.begin(), wires.f.end()) -
+                                  wires.f.begin());
 }
 
-void WfnnqAgent::learn(const Eigen::VectorXd& s, const Vec3& action, double reward, const Eigen::VectorXd* next) {
+void WfnnqAgent::learn(const Eigen::VectorXd& s, const Vec3& action, double reward,
+                       const Eigen::VectorXd* next) {
   learn_one(s, action, reward, next, true);
   if (config_.replay_capacity <= 0) return;
   Transition t{s, next != nullptr ? *next : Eigen::VectorXd(), action, reward, next == nullptr};
@@ -115,10 +124,10 @@ void WfnnqAgent::learn_one(const Eigen::VectorXd& s, const Vec3& action, double 
   decode(out, wires_);
   const double q = wire_q(wires_.u, wires_.f, action, config_.fit);
   const double target = q + config_.q_rate * (reward + config_.discount * bootstrap - q);  // Eq. 10
-  wire_update(wires_.u, wires_.f, action, target, config_.fit, config_.wire_update);        // Eq. 12
+  wire_update(wires_.u, wires_.f, action, target, config_.fit, config_.wire_update);       // Eq. 12
   if (policy_step) {
     ++updates_;
-    wolf_phc_update(wires_.pi, wires_.pi_average, wires_.f, updates_, config_.wolf);        // Eqs. 14–16
+    wolf_phc_update(wires_.pi, wires_.pi_average, wires_.f, updates_, config_.wolf);  // Eqs. 14–16
   }
 
   // Train toward [u', f', π', π̄'] (MSE; u through its tanh).

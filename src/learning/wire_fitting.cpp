@@ -14,7 +14,8 @@ double wire_q(std::span<const Vec3> u, std::span<const double> f, const Vec3& ac
   const double f_max = max_value(f);
   double S = 0.0, N = 0.0;
   for (std::size_t m = 0; m < u.size(); ++m) {
-    const double w = 1.0 / ((action - u[m]).squaredNorm() + params.smoothing * (f_max - f[m]) + params.epsilon);
+    const double w =
+        1.0 / ((action - u[m]).squaredNorm() + params.smoothing * (f_max - f[m]) + params.epsilon);
     S += w;
     N += f[m] * w;
   }

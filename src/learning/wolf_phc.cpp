@@ -18,7 +18,8 @@ bool wolf_phc_update(std::span<double> pi, std::span<double> pi_average, std::sp
   const double delta_win = params.delta0 / (1.0 + static_cast<double>(n) / params.delta_decay);
   const double delta = winning ? delta_win : params.lose_ratio * delta_win;
   if (actions < 2) return winning;
-  const std::size_t greedy = static_cast<std::size_t>(std::max_element(q.begin(), q.end()) - q.begin());
+  const std::size_t greedy =
+      static_cast<std::size_t>(std::max_element(q.begin(), q.end()) - q.begin());
   double moved = 0.0;
   for (std::size_t a = 0; a < actions; ++a) {
     if (a == greedy) continue;

@@ -36,7 +36,8 @@ double objective_thunk(unsigned, const double* x, double*, void* data) {
   const double value = ctx->problem->objective(p);
   ++ctx->evaluations;
   const double violation = violation_of(*ctx->problem, p);
-  if (better(value, violation, ctx->best_value, ctx->best_violation, ctx->problem->constraint_tol)) {
+  if (better(value, violation, ctx->best_value, ctx->best_violation,
+             ctx->problem->constraint_tol)) {
     ctx->best_x = p;
     ctx->best_value = value;
     ctx->best_violation = violation;
@@ -53,13 +54,20 @@ double constraint_thunk(unsigned, const double* x, double*, void* data) {
 
 std::string to_string(nlopt::result r) {
   switch (r) {
-    case nlopt::SUCCESS: return "success";
-    case nlopt::STOPVAL_REACHED: return "stopval reached";
-    case nlopt::FTOL_REACHED: return "ftol reached";
-    case nlopt::XTOL_REACHED: return "xtol reached";
-    case nlopt::MAXEVAL_REACHED: return "maxeval reached";
-    case nlopt::MAXTIME_REACHED: return "maxtime reached";
-    default: return "failure";
+    case nlopt::SUCCESS:
+      return "success";
+    case nlopt::STOPVAL_REACHED:
+      return "stopval reached";
+    case nlopt::FTOL_REACHED:
+      return "ftol reached";
+    case nlopt::XTOL_REACHED:
+      return "xtol reached";
+    case nlopt::MAXEVAL_REACHED:
+      return "maxeval reached";
+    case nlopt::MAXTIME_REACHED:
+      return "maxtime reached";
+    default:
+      return "failure";
   }
 }
 
@@ -102,7 +110,8 @@ BoxSolution minimize_in_box(const BoxProblem& p) {
     opt.set_ftol_rel(p.ftol_rel);
     opt.set_maxeval(p.max_evaluations);
     std::vector<double> step(3);
-    for (std::size_t a = 0; a < 3; ++a) step[a] = std::min(p.initial_step, 0.5 * (p.upper[a] - p.lower[a]));
+    for (std::size_t a = 0; a < 3; ++a)
+      step[a] = std::min(p.initial_step, 0.5 * (p.upper[a] - p.lower[a]));
     opt.set_initial_step(step);
     std::vector<double> x(ctx.best_x.begin(), ctx.best_x.end());
     double f = 0.0;

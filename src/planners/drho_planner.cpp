@@ -25,7 +25,8 @@ struct Prediction {
 
 bool in_comm_range(const SimulationView& view, std::size_t i, std::size_t j) {
   return j != i && view.uavs[j].active &&
-         (view.uavs[j].state.position - view.uavs[i].state.position).norm() <= view.scenario->r_comm;
+         (view.uavs[j].state.position - view.uavs[i].state.position).norm() <=
+             view.scenario->r_comm;
 }
 
 bool sensed(const SimulationView& view, std::size_t i, const Sphere& o) {
@@ -49,7 +50,8 @@ BoxSolution DrhoPlanner::solve(const SimulationView& view, std::size_t i,
   for (std::size_t j = 0; j < view.uavs.size(); ++j) {
     if (!in_comm_range(view, i, j)) continue;
     neighbours.push_back(j);
-    weights.push_back(comm_weight((view.uavs[j].state.position - u.state.position).norm(), sc.r_comm, sc.r_safe));
+    weights.push_back(
+        comm_weight((view.uavs[j].state.position - u.state.position).norm(), sc.r_comm, sc.r_safe));
   }
   std::vector<Vec3> neighbour_positions(neighbours.size() * static_cast<std::size_t>(n + 1));
   for (std::size_t a = 0; a < neighbours.size(); ++a) {
@@ -82,8 +84,9 @@ BoxSolution DrhoPlanner::solve(const SimulationView& view, std::size_t i,
       vmax2 = std::max(vmax2, speed * speed);
       cached.speed_min = std::min(cached.speed_min, speed);
       amax2 = std::max(amax2, s.acceleration.squaredNorm());
-      cached.space_excess = std::max(cached.space_excess, std::max((sc.space.min - s.position).maxCoeff(),
-                                                                   (s.position - sc.space.max).maxCoeff()));
+      cached.space_excess = std::max(
+          cached.space_excess,
+          std::max((sc.space.min - s.position).maxCoeff(), (s.position - sc.space.max).maxCoeff()));
     }
     double proximity = 0.0;
     for (std::size_t a = 0; a < neighbours.size(); ++a) {
@@ -94,7 +97,8 @@ BoxSolution DrhoPlanner::solve(const SimulationView& view, std::size_t i,
         const double value = 1.0 / ((p[G] - q[G]).squaredNorm() + w.proximity_eps);
         if (g > 0) {
           integral += 0.5 * dt * (value + previous);
-          cached.separation = std::min(cached.separation, min_distance_moving_points(p[G - 1], p[G], q[G - 1], q[G]));
+          cached.separation = std::min(cached.separation,
+                                       min_distance_moving_points(p[G - 1], p[G], q[G - 1], q[G]));
         }
         previous = value;
       }
@@ -121,20 +125,26 @@ BoxSolution DrhoPlanner::solve(const SimulationView& view, std::size_t i,
   const double needed = sc.r_safe + config_.margin + extra;
   problem.objective = [&](const Point3& x) { return predict(x).objective; };
   if (config_.constraints) {
-    if (!neighbours.empty()) problem.constraints.push_back([&](const Point3& x) { return needed - predict(x).separation; });
-    if (!obstacles.empty()) problem.constraints.push_back([&](const Point3& x) { return needed - predict(x).clearance; });
+    if (!neighbours.empty())
+      problem.constraints.push_back(
+          [&](const Point3& x) { return needed - predict(x).separation; });
+    if (!obstacles.empty())
+      problem.constraints.push_back([&](const Point3& x) { return needed - predict(x).clearance; });
     problem.constraints.push_back([&](const Point3& x) { return predict(x).speed_max - sc.v_max; });
     if (config_.keep_in_space) {
       const double space_margin = config_.space_margin;
-      problem.constraints.push_back([&, space_margin](const Point3& x) { return predict(x).space_excess + space_margin; });
+      problem.constraints.push_back(
+          [&, space_margin](const Point3& x) { return predict(x).space_excess + space_margin; });
     }
     if (sc.v_min) {
       const double v_min = *sc.v_min;
-      problem.constraints.push_back([&, v_min](const Point3& x) { return v_min - predict(x).speed_min; });
+      problem.constraints.push_back(
+          [&, v_min](const Point3& x) { return v_min - predict(x).speed_min; });
     }
     if (sc.a_max) {
       const double a_max = *sc.a_max;
-      problem.constraints.push_back([&, a_max](const Point3& x) { return predict(x).acceleration_max - a_max; });
+      problem.constraints.push_back(
+          [&, a_max](const Point3& x) { return predict(x).acceleration_max - a_max; });
     }
   }
   // Bounds: the action box, tightened per axis by the feasibility cap (docs/ALGORITHMS.md §6.2).
@@ -148,7 +158,8 @@ BoxSolution DrhoPlanner::solve(const SimulationView& view, std::size_t i,
   }
   if (i < memory_.size() && memory_[i].known) {
     problem.use_warm_start = true;
-    for (std::size_t a = 0; a < 3; ++a) problem.warm_start[a] = memory_[i].k[static_cast<Eigen::Index>(a)];
+    for (std::size_t a = 0; a < 3; ++a)
+      problem.warm_start[a] = memory_[i].k[static_cast<Eigen::Index>(a)];
   } else {
     problem.use_warm_start = true;
     problem.warm_start = {0.3, 0.3, 0.3};
@@ -172,7 +183,8 @@ void DrhoPlanner::set_extra_margin(std::size_t uav, double margin) {
 void DrhoPlanner::remember_ranges(const SimulationView& view, std::size_t i) {
   Memory& m = memory_[i];
   m.neighbours.assign(view.uavs.size(), 0);
-  for (std::size_t j = 0; j < view.uavs.size(); ++j) m.neighbours[j] = in_comm_range(view, i, j) ? 1 : 0;
+  for (std::size_t j = 0; j < view.uavs.size(); ++j)
+    m.neighbours[j] = in_comm_range(view, i, j) ? 1 : 0;
   m.obstacles.assign(view.scenario->obstacles.size(), 0);
   for (std::size_t o = 0; o < view.scenario->obstacles.size(); ++o) {
     m.obstacles[o] = sensed(view, i, view.scenario->obstacles[o]) ? 1 : 0;
@@ -188,8 +200,9 @@ void DrhoPlanner::decide(const SimulationView& view, std::span<const std::size_t
   // previous k (or 0.3) until they solve.
   for (const std::size_t i : deciding) {
     const UavView& u = view.uavs[i];
-    plans[i] = ItaugTrajectory(u.state, u.goal, memory_[i].known ? memory_[i].k : CouplingCoefficients::Constant(0.3),
-                               view.config->guard);
+    plans[i] = ItaugTrajectory(
+        u.state, u.goal, memory_[i].known ? memory_[i].k : CouplingCoefficients::Constant(0.3),
+        view.config->guard);
   }
   for (std::size_t d = 0; d < deciding.size(); ++d) out[d] = Decision{};
   for (int sweep = 0; sweep < std::max(1, config_.max_sweeps); ++sweep) {
@@ -201,9 +214,12 @@ void DrhoPlanner::decide(const SimulationView& view, std::span<const std::size_t
       const CouplingCoefficients k(sol.x[0], sol.x[1], sol.x[2]);
       const UavView& u = view.uavs[i];
       plans[i] = ItaugTrajectory(u.state, u.goal, k, view.config->guard);  // broadcast at once
-      out[d].compute_time_s += std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-      if (memory_[i].known) change = std::max(change, (k - memory_[i].k).cwiseAbs().maxCoeff());
-      else change = 1.0;
+      out[d].compute_time_s +=
+          std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+      if (memory_[i].known)
+        change = std::max(change, (k - memory_[i].k).cwiseAbs().maxCoeff());
+      else
+        change = 1.0;
       memory_[i].known = true;
       memory_[i].k = k;
       out[d].k = k;
@@ -243,7 +259,8 @@ bool DrhoPlanner::wants_replan(const SimulationView& view, std::size_t i) {
     const double t = view.time + t_go * g / n;
     const Vec3 p = u.plan.position(t);
     for (std::size_t j = 0; j < view.uavs.size(); ++j) {
-      if (in_comm_range(view, i, j) && (view.uavs[j].plan.position(t) - p).norm() < needed) return true;
+      if (in_comm_range(view, i, j) && (view.uavs[j].plan.position(t) - p).norm() < needed)
+        return true;
     }
     for (const Sphere& o : view.scenario->obstacles) {
       if (sensed(view, i, o) && clearance(p, o) < needed) return true;

@@ -38,9 +38,9 @@ Eigen::VectorXd maql_state(const SimulationView& view, std::size_t i, const Maql
   for (int a = 0; a < 3; ++a) {
     s(a) = (u.goal.position[a] - u.state.position[a]) / config.position_scale;  // χ
     s(3 + a) = (u.goal.velocity[a] - u.state.velocity[a]) / v_max;              // Δẋ
-    s(6 + a) = u.goal.velocity[a] / v_max;                                       // ẋ_T
+    s(6 + a) = u.goal.velocity[a] / v_max;                                      // ẋ_T
     const double f = u.repulsion[a];
-    s(9 + a) = std::copysign(std::log1p(std::abs(f)), f);                         // F_rep
+    s(9 + a) = std::copysign(std::log1p(std::abs(f)), f);  // F_rep
   }
   if (config.time_to_go_input) s(12) = leg > 0.0 ? t_go / leg : 0.0;
   return s;
@@ -55,7 +55,9 @@ MaqlPlanner::MaqlPlanner(MaqlModel& model, Rng& rng, double progress) : model_(m
   noise_ = c.noise_start * std::pow(c.noise_end / c.noise_start, p);
 }
 
-WfnnqAgent& MaqlPlanner::agent_for(std::size_t uav) { return model_.agents[uav % model_.agents.size()]; }
+WfnnqAgent& MaqlPlanner::agent_for(std::size_t uav) {
+  return model_.agents[uav % model_.agents.size()];
+}
 
 double MaqlPlanner::to_k(double u) const {
   const MaqlConfig& c = model_.config;
@@ -70,38 +72,45 @@ double MaqlPlanner::to_u(double k) const {
 double MaqlPlanner::potential(const SimulationView& view, std::size_t i) const {
   if (!model_.config.distance_shaping) return 0.0;
   const UavView& u = view.uavs[i];
-  return view.config->cost.length * (u.goal.position - u.state.position).norm() / model_.config.reward_scale;
+  return view.config->cost.length * (u.goal.position - u.state.position).norm() /
+         model_.config.reward_scale;
 }
 
 bool MaqlPlanner::plan_is_safe(const SimulationView& view, std::size_t i, const Vec3& u) const {
   const UavView& uav = view.uavs[i];
   const Scenario& sc = *view.scenario;
-  const ItaugTrajectory plan(uav.state, uav.goal, Vec3(to_k(u[0]), to_k(u[1]), to_k(u[2])), view.config->guard);
+  const ItaugTrajectory plan(uav.state, uav.goal, Vec3(to_k(u[0]), to_k(u[1]), to_k(u[2])),
+                             view.config->guard);
   if (!plan.speed_within(sc.v_max)) return false;
   if (sc.a_max && plan.acceleration_max() > *sc.a_max) return false;
   if (sc.v_min) {
     constexpr int kSpeedSamples = 40;
     for (int g = 0; g <= kSpeedSamples; ++g) {
-      if (plan.velocity(plan.start_time() + plan.duration() * g / kSpeedSamples).norm() < *sc.v_min) return false;
+      if (plan.velocity(plan.start_time() + plan.duration() * g / kSpeedSamples).norm() < *sc.v_min)
+        return false;
     }
   }
   constexpr int kSamples = 20;  // segments of the plan, checked in continuous time
   const double needed = sc.r_safe + model_.config.shield_margin;
   bool sensed = false;
-  for (const Sphere& o : sc.obstacles) sensed = sensed || clearance(uav.state.position, o) <= sc.r_avoid;
+  for (const Sphere& o : sc.obstacles)
+    sensed = sensed || clearance(uav.state.position, o) <= sc.r_avoid;
   if (!sensed) return true;
   Vec3 previous = uav.state.position;
   for (int g = 1; g <= kSamples; ++g) {
     const Vec3 p = plan.position(plan.start_time() + plan.duration() * g / kSamples);
     for (const Sphere& o : sc.obstacles) {
-      if (clearance(uav.state.position, o) <= sc.r_avoid && min_clearance_segment(previous, p, o) < needed) return false;
+      if (clearance(uav.state.position, o) <= sc.r_avoid &&
+          min_clearance_segment(previous, p, o) < needed)
+        return false;
     }
     previous = p;
   }
   return true;
 }
 
-std::size_t MaqlPlanner::shielded_wire(const SimulationView& view, std::size_t i, std::size_t first) {
+std::size_t MaqlPlanner::shielded_wire(const SimulationView& view, std::size_t i,
+                                       std::size_t first) {
   if (plan_is_safe(view, i, wires_.u[first])) return first;
   std::vector<std::size_t> order(wires_.pi.size());
   for (std::size_t w = 0; w < order.size(); ++w) order[w] = w;
@@ -142,7 +151,8 @@ void MaqlPlanner::decide(const SimulationView& view, std::span<const std::size_t
     if (rng_ != nullptr && p.open && p.rewarded) {
       const Eigen::VectorXd next = maql_state(view, i, model_.config);
       // r' = r + γΦ(s') − Φ(s) with Φ = −(distance to go): the potentials enter with that sign.
-      const double shaped = p.reward - model_.config.learner.discount * potential(view, i) + p.potential;
+      const double shaped =
+          p.reward - model_.config.learner.discount * potential(view, i) + p.potential;
       agent.learn(p.state, p.action, shaped, &next);
     }
     const auto start = std::chrono::steady_clock::now();
@@ -171,7 +181,8 @@ void MaqlPlanner::decide(const SimulationView& view, std::span<const std::size_t
     }
     Vec3 k(to_k(u[0]), to_k(u[1]), to_k(u[2]));
     out[d].k = k;
-    out[d].compute_time_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    out[d].compute_time_s =
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     if (rng_ != nullptr) {
       // Store the executed action: the per-axis feasibility cap of the current state applies.
       const UavView& uv = view.uavs[i];

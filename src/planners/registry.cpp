@@ -6,7 +6,9 @@
 
 namespace tau4d {
 
-bool is_planner_name(std::string_view name) { return name == "itaug" || name == "maql" || name == "drho"; }
+bool is_planner_name(std::string_view name) {
+  return name == "itaug" || name == "maql" || name == "drho";
+}
 
 PreparedPlanner make_planner(const PlannerChoice& choice, const SimulationConfig& base) {
   PreparedPlanner out;
@@ -16,7 +18,8 @@ PreparedPlanner make_planner(const PlannerChoice& choice, const SimulationConfig
   } else if (choice.name == "drho") {
     out.planner = std::make_unique<DrhoPlanner>(choice.drho);
   } else if (choice.name == "maql") {
-    if (choice.model == nullptr) throw std::invalid_argument("the maql planner needs a trained model");
+    if (choice.model == nullptr)
+      throw std::invalid_argument("the maql planner needs a trained model");
     out.model = std::make_unique<MaqlModel>(*choice.model);
     out.planner = std::make_unique<MaqlPlanner>(*out.model);
     out.simulation = maql_simulation_config(base, out.model->config);

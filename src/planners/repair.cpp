@@ -16,11 +16,16 @@ class RepairPolicy final : public DecisionPolicy {
  public:
   RepairPolicy(Planner& base, const RepairOptions& options, const std::vector<double>& from,
                const std::vector<double>& margins)
-      : base_(base), options_(options), drho_(options.drho), from_(from), last_(from.size(), -kNever) {
+      : base_(base),
+        options_(options),
+        drho_(options.drho),
+        from_(from),
+        last_(from.size(), -kNever) {
     for (std::size_t i = 0; i < margins.size(); ++i) drho_.set_extra_margin(i, margins[i]);
   }
 
-  void decide(const SimulationView& view, std::span<const std::size_t> deciding, std::span<Decision> out) override {
+  void decide(const SimulationView& view, std::span<const std::size_t> deciding,
+              std::span<Decision> out) override {
     base_.decide(view, deciding, out);
     std::vector<std::size_t> repaired;
     std::vector<std::size_t> slots;
@@ -40,7 +45,9 @@ class RepairPolicy final : public DecisionPolicy {
     }
   }
 
-  void observe(std::size_t uav, double step_cost, bool leg_done) override { base_.observe(uav, step_cost, leg_done); }
+  void observe(std::size_t uav, double step_cost, bool leg_done) override {
+    base_.observe(uav, step_cost, leg_done);
+  }
 
   bool wants_replan(const SimulationView& view, std::size_t i) override {
     if (view.time < from_[i] - 1e-9) return base_.wants_replan(view, i);
@@ -68,7 +75,8 @@ double last_decision_before(const UavResult& uav, double t) {
 }  // namespace
 
 PlanOutcome plan_with_repair(const Scenario& sc, Planner& base, const SimulationConfig& config,
-                             const RepairOptions& options, const CheckOptions& check, RepairSummary* summary) {
+                             const RepairOptions& options, const CheckOptions& check,
+                             RepairSummary* summary) {
   PlanOutcome outcome = plan_scenario(sc, base, config, check);
   if (outcome.verdict.status != PlanStatus::kViolations) return outcome;
   std::unordered_map<std::string, std::size_t> index;
@@ -80,7 +88,8 @@ PlanOutcome plan_with_repair(const Scenario& sc, Planner& base, const Simulation
   for (int round = 0; round < options.max_rounds; ++round) {
     // Earliest breach first: each UAV at fault re-decides from its last decision before it.
     std::vector<Violation> found = outcome.verdict.check.violations;
-    std::stable_sort(found.begin(), found.end(), [](const Violation& a, const Violation& b) { return a.time < b.time; });
+    std::stable_sort(found.begin(), found.end(),
+                     [](const Violation& a, const Violation& b) { return a.time < b.time; });
     std::vector<char> touched(sc.uavs.size(), 0);
     for (const Violation& v : found) {
       for (const std::string* id : {&v.uav, &v.other}) {

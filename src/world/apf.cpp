@@ -9,7 +9,8 @@ double repulsion_magnitude(double distance, double r_safe, double r_avoid, const
   if (distance >= r_avoid) return 0.0;
   const double gap = std::max(distance - r_safe, 0.0);
   const double edge = r_avoid - r_safe;
-  return std::max(0.0, apf.zeta / (gap * gap + apf.epsilon) - apf.zeta / (edge * edge + apf.epsilon));
+  return std::max(0.0,
+                  apf.zeta / (gap * gap + apf.epsilon) - apf.zeta / (edge * edge + apf.epsilon));
 }
 
 namespace {
@@ -23,18 +24,22 @@ void add_push(Vec3& force, const Vec3& away, double radius, double r_safe, doubl
   const double gap = std::max(norm - radius - r_safe, 0.0);
   const double magnitude = apf.zeta / (gap * gap + apf.epsilon) - edge_term;
   if (magnitude <= 0.0) return;
-  if (norm > 0.0) force += (magnitude / norm) * away;
-  else force.z() += magnitude;  // coincident: push up, a fixed deterministic direction
+  if (norm > 0.0)
+    force += (magnitude / norm) * away;
+  else
+    force.z() += magnitude;  // coincident: push up, a fixed deterministic direction
 }
 }  // namespace
 
-Vec3 repulsion(const Vec3& position, std::span<const Vec3> others, std::span<const Sphere> obstacles,
-               double r_safe, double r_avoid, const ApfParams& apf) {
+Vec3 repulsion(const Vec3& position, std::span<const Vec3> others,
+               std::span<const Sphere> obstacles, double r_safe, double r_avoid,
+               const ApfParams& apf) {
   const double edge = r_avoid - r_safe;
   const double edge_term = apf.zeta / (edge * edge + apf.epsilon);
   Vec3 force = Vec3::Zero();
   for (const Vec3& q : others) add_push(force, position - q, 0.0, r_safe, r_avoid, edge_term, apf);
-  for (const Sphere& s : obstacles) add_push(force, position - s.center, s.radius, r_safe, r_avoid, edge_term, apf);
+  for (const Sphere& s : obstacles)
+    add_push(force, position - s.center, s.radius, r_safe, r_avoid, edge_term, apf);
   return force;
 }
 
@@ -47,7 +52,8 @@ Vec3 wall_repulsion(const Vec3& p, const Box& space, const ApfParams& apf) {
     const double gap = std::max(d, 0.0);
     return apf.zeta / (gap * gap + apf.epsilon) - edge_term;
   };
-  for (int a = 0; a < 3; ++a) push[a] = magnitude(p[a] - space.min[a]) - magnitude(space.max[a] - p[a]);
+  for (int a = 0; a < 3; ++a)
+    push[a] = magnitude(p[a] - space.min[a]) - magnitude(space.max[a] - p[a]);
   return push;
 }
 

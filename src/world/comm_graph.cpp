@@ -13,11 +13,12 @@ Eigen::MatrixXd comm_laplacian(const std::vector<Vec3>& positions, double r_comm
   for (Eigen::Index i = 0; i < n; ++i) {
     for (Eigen::Index j = 0; j < n; ++j) {
       if (i == j) continue;
-      const double d = (positions[static_cast<std::size_t>(i)] - positions[static_cast<std::size_t>(j)]).norm();
+      const double d =
+          (positions[static_cast<std::size_t>(i)] - positions[static_cast<std::size_t>(j)]).norm();
       if (d > r_comm) continue;
       const double omega = (d - r_comm) / (r_comm - r_safe);  // Eq. 2, literally
-      L(i, j) = -omega;                                         // Eq. 1, j ≠ i
-      L(i, i) += omega;                                         // Eq. 1, corrected diagonal
+      L(i, j) = -omega;                                       // Eq. 1, j ≠ i
+      L(i, i) += omega;                                       // Eq. 1, corrected diagonal
     }
   }
   return L;

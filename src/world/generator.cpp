@@ -34,7 +34,8 @@ std::vector<Vec3> formation_slots(int n, double spacing, bool ring, const Eigen:
       slots.push_back(rot * Vec3(radius * std::cos(phi), radius * std::sin(phi), 0.0));
     }
   } else {
-    for (int i = 0; i < n; ++i) slots.push_back(rot * Vec3((i - 0.5 * (n - 1)) * spacing, 0.0, 0.0));
+    for (int i = 0; i < n; ++i)
+      slots.push_back(rot * Vec3((i - 0.5 * (n - 1)) * spacing, 0.0, 0.0));
   }
   return slots;
 }
@@ -55,8 +56,8 @@ std::vector<Vec3> lattice_slots(int n, double spacing, const Eigen::Matrix3d& ro
 }
 
 /// A scenario named "<stem>-<index>" in the cube [0, size]³ with the given limits and no UAVs yet.
-Scenario empty_case(const char* stem, int index, double size, double v_max, double r_safe, double r_avoid,
-                    double r_comm) {
+Scenario empty_case(const char* stem, int index, double size, double v_max, double r_safe,
+                    double r_avoid, double r_comm) {
   Scenario sc;
   char name[48];
   std::snprintf(name, sizeof name, "%s-%03d", stem, index);
@@ -87,7 +88,8 @@ GeneratorConfig dense_preset(int uavs) {
 
 Scenario crossing_case(const CrossingConfig& cfg, std::uint64_t seed, int index) {
   Rng rng(mix_seed(seed, static_cast<std::uint64_t>(index)));
-  Scenario sc = empty_case("crossing", index, cfg.size, cfg.v_max, cfg.r_safe, cfg.r_avoid, cfg.r_comm);
+  Scenario sc =
+      empty_case("crossing", index, cfg.size, cfg.v_max, cfg.r_safe, cfg.r_avoid, cfg.r_comm);
   const Vec3 centre = Vec3::Constant(0.5 * cfg.size);
   if (cfg.central_obstacle) sc.obstacles.push_back({centre, cfg.obstacle_radius});
   const Eigen::Matrix3d rot = random_rotation(rng);
@@ -161,7 +163,8 @@ std::optional<Scenario> generate_case(const GeneratorConfig& cfg, std::uint64_t 
   const double lo = cfg.wall_margin, hi = cfg.size - cfg.wall_margin;
   const auto n = static_cast<std::size_t>(cfg.uavs);
   for (int attempt = 0; attempt < cfg.max_attempts; ++attempt) {
-    Scenario sc = empty_case("case", index, cfg.size, cfg.v_max, cfg.r_safe, cfg.r_avoid, cfg.r_comm);
+    Scenario sc =
+        empty_case("case", index, cfg.size, cfg.v_max, cfg.r_safe, cfg.r_avoid, cfg.r_comm);
 
     // Starts: hovering, uniform in the cube, pairwise apart.
     std::vector<Vec3> starts;
@@ -201,10 +204,12 @@ std::optional<Scenario> generate_case(const GeneratorConfig& cfg, std::uint64_t 
     for (const Vec3& s : slots) anchors.push_back(centre + s);
     for (int o = 0, tries = 0; o < cfg.obstacles && tries < 1000; ++tries) {
       const double r = uniform(rng, cfg.obstacle_radius_min, cfg.obstacle_radius_max);
-      const Vec3 c(uniform(rng, r, cfg.size - r), uniform(rng, r, cfg.size - r), uniform(rng, r, cfg.size - r));
+      const Vec3 c(uniform(rng, r, cfg.size - r), uniform(rng, r, cfg.size - r),
+                   uniform(rng, r, cfg.size - r));
       const Sphere sphere{c, r};
       bool ok = true;
-      for (const Vec3& p : anchors) ok = ok && clearance(p, sphere) >= cfg.r_safe + cfg.obstacle_margin;
+      for (const Vec3& p : anchors)
+        ok = ok && clearance(p, sphere) >= cfg.r_safe + cfg.obstacle_margin;
       if (!ok) continue;
       sc.obstacles.push_back(sphere);
       ++o;
@@ -218,7 +223,8 @@ std::optional<Scenario> generate_case(const GeneratorConfig& cfg, std::uint64_t 
       u.start.time = 0.0;
       u.start.position = starts[i];
       const Vec3 goal = centre + slots[i];
-      if (cfg.cruise_speed > 0.0) u.start.velocity = cfg.cruise_speed * (goal - starts[i]).normalized();
+      if (cfg.cruise_speed > 0.0)
+        u.start.velocity = cfg.cruise_speed * (goal - starts[i]).normalized();
       const double average = (goal - starts[i]).norm() / cfg.arrival_time;
       flyable = flyable && average >= cfg.average_speed_min && average <= cfg.average_speed_max;
       u.waypoints.push_back({cfg.arrival_time, goal, goal_velocity});

@@ -5,8 +5,8 @@
 
 namespace tau4d {
 
-HermiteSegment HermiteSegment::through(double t0, const Vec3& p0, const Vec3& v0, double h, const Vec3& p1,
-                                       const Vec3& v1) {
+HermiteSegment HermiteSegment::through(double t0, const Vec3& p0, const Vec3& v0, double h,
+                                       const Vec3& p1, const Vec3& v1) {
   HermiteSegment s;
   s.t0 = t0;
   s.h = h;
@@ -141,7 +141,8 @@ NormExtremum max_norm(std::span<const Vec3> ctrl, double tol, double stop_below)
     for (std::size_t i = 0; i < p.count; ++i) upper = std::max(upper, p.c[i].norm());
     return upper > std::max(best + tol, stop_below);
   };
-  return bezier_search(root_piece(ctrl, Vec3::Zero()), can_improve, [](double a, double b) { return a > b; });
+  return bezier_search(root_piece(ctrl, Vec3::Zero()), can_improve,
+                       [](double a, double b) { return a > b; });
 }
 
 }  // namespace tau4d

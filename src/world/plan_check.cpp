@@ -12,27 +12,42 @@ namespace tau4d {
 
 std::string_view to_string(ViolationKind kind) {
   switch (kind) {
-    case ViolationKind::kSeparation: return "separation";
-    case ViolationKind::kClearance: return "clearance";
-    case ViolationKind::kVMax: return "v_max";
-    case ViolationKind::kAMax: return "a_max";
-    case ViolationKind::kVMin: return "v_min";
-    case ViolationKind::kJMax: return "j_max";
-    case ViolationKind::kSpace: return "space";
-    case ViolationKind::kArrival: return "arrival";
-    case ViolationKind::kKinematics: return "kinematics";
-    case ViolationKind::kMissingUav: return "missing_uav";
-    case ViolationKind::kSamples: return "samples";
+    case ViolationKind::kSeparation:
+      return "separation";
+    case ViolationKind::kClearance:
+      return "clearance";
+    case ViolationKind::kVMax:
+      return "v_max";
+    case ViolationKind::kAMax:
+      return "a_max";
+    case ViolationKind::kVMin:
+      return "v_min";
+    case ViolationKind::kJMax:
+      return "j_max";
+    case ViolationKind::kSpace:
+      return "space";
+    case ViolationKind::kArrival:
+      return "arrival";
+    case ViolationKind::kKinematics:
+      return "kinematics";
+    case ViolationKind::kMissingUav:
+      return "missing_uav";
+    case ViolationKind::kSamples:
+      return "samples";
   }
   return "unknown";
 }
 
 std::string_view to_string(PlanStatus status) {
   switch (status) {
-    case PlanStatus::kOk: return "ok";
-    case PlanStatus::kViolations: return "violations";
-    case PlanStatus::kInfeasible: return "infeasible";
-    case PlanStatus::kInvalidInput: return "invalid_input";
+    case PlanStatus::kOk:
+      return "ok";
+    case PlanStatus::kViolations:
+      return "violations";
+    case PlanStatus::kInfeasible:
+      return "infeasible";
+    case PlanStatus::kInvalidInput:
+      return "invalid_input";
   }
   return "unknown";
 }
@@ -74,7 +89,8 @@ class WorstBreaches {
 };
 
 bool finite_state(const KinematicState& s) {
-  return std::isfinite(s.time) && s.position.allFinite() && s.velocity.allFinite() && s.acceleration.allFinite();
+  return std::isfinite(s.time) && s.position.allFinite() && s.velocity.allFinite() &&
+         s.acceleration.allFinite();
 }
 
 /// Samples usable for every other check: at least two, finite, strictly increasing in time.
@@ -86,9 +102,12 @@ bool check_samples(const PlannedUav& u, std::vector<Violation>& out) {
   if (u.samples.size() < 2) return bad("sample count", 0.0, static_cast<double>(u.samples.size()));
   for (std::size_t k = 0; k < u.samples.size(); ++k) {
     const KinematicState& s = u.samples[k];
-    if (!finite_state(s)) return bad("non-finite sample " + std::to_string(k), std::isfinite(s.time) ? s.time : 0.0, 0.0);
+    if (!finite_state(s))
+      return bad("non-finite sample " + std::to_string(k), std::isfinite(s.time) ? s.time : 0.0,
+                 0.0);
     if (k > 0 && !(s.time > u.samples[k - 1].time)) {
-      return bad("sample " + std::to_string(k) + " time not after the previous", s.time, s.time - u.samples[k - 1].time);
+      return bad("sample " + std::to_string(k) + " time not after the previous", s.time,
+                 s.time - u.samples[k - 1].time);
     }
   }
   return true;
@@ -97,7 +116,8 @@ bool check_samples(const PlannedUav& u, std::vector<Violation>& out) {
 HermiteSegment segment(const PlannedUav& u, std::size_t k) {
   const KinematicState& a = u.samples[k];
   const KinematicState& b = u.samples[k + 1];
-  return HermiteSegment::through(a.time, a.position, a.velocity, b.time - a.time, b.position, b.velocity);
+  return HermiteSegment::through(a.time, a.position, a.velocity, b.time - a.time, b.position,
+                                 b.velocity);
 }
 
 /// The Hermite state at time t (t inside the sampled span).
@@ -113,12 +133,13 @@ std::pair<Vec3, Vec3> state_at(const PlannedUav& u, double t) {
 double time_slack(double t) { return 1e-9 * std::max(1.0, std::abs(t)); }
 
 /// The start state and every waypoint, at their times, within the arrival tolerance.
-void check_prescribed(const PlannedUav& u, const UavSpec& spec, const CheckOptions& o, CheckReport& r) {
+void check_prescribed(const PlannedUav& u, const UavSpec& spec, const CheckOptions& o,
+                      CheckReport& r) {
   const double first = u.samples.front().time, last = u.samples.back().time;
   auto covered = [&](double t, const std::string& what) {
     if (t >= first - time_slack(t) && t <= last + time_slack(t)) return true;
-    r.violations.push_back({ViolationKind::kSamples, u.id, "", what + " outside the sampled span", t, 0.0,
-                            t < first ? first - t : t - last});
+    r.violations.push_back({ViolationKind::kSamples, u.id, "", what + " outside the sampled span",
+                            t, 0.0, t < first ? first - t : t - last});
     return false;
   };
   auto compare = [&](const std::string& what, double t, const Vec3& p, const Vec3& v) {
@@ -128,15 +149,17 @@ void check_prescribed(const PlannedUav& u, const UavSpec& spec, const CheckOptio
     r.arrival_position_error_max = std::max(r.arrival_position_error_max, pe);
     r.arrival_velocity_error_max = std::max(r.arrival_velocity_error_max, ve);
     if (!(pe <= o.arrival_tolerance)) {
-      r.violations.push_back({ViolationKind::kArrival, u.id, "", what + ".position", t, o.arrival_tolerance, pe});
+      r.violations.push_back(
+          {ViolationKind::kArrival, u.id, "", what + ".position", t, o.arrival_tolerance, pe});
     }
     if (!(ve <= o.arrival_tolerance)) {
-      r.violations.push_back({ViolationKind::kArrival, u.id, "", what + ".velocity", t, o.arrival_tolerance, ve});
+      r.violations.push_back(
+          {ViolationKind::kArrival, u.id, "", what + ".velocity", t, o.arrival_tolerance, ve});
     }
   };
   if (std::abs(first - spec.start.time) > time_slack(spec.start.time)) {
-    r.violations.push_back({ViolationKind::kSamples, u.id, "", "first sample time against start.time", first,
-                            spec.start.time, first});
+    r.violations.push_back({ViolationKind::kSamples, u.id, "",
+                            "first sample time against start.time", first, spec.start.time, first});
   } else {
     compare("start", spec.start.time, spec.start.position, spec.start.velocity);
   }
@@ -146,13 +169,15 @@ void check_prescribed(const PlannedUav& u, const UavSpec& spec, const CheckOptio
   }
   const double end = spec.waypoints.empty() ? first : spec.waypoints.back().time;
   if (last > end + time_slack(end)) {
-    r.violations.push_back({ViolationKind::kSamples, u.id, "", "samples beyond the last waypoint time", last, end, last});
+    r.violations.push_back({ViolationKind::kSamples, u.id, "",
+                            "samples beyond the last waypoint time", last, end, last});
   }
 }
 
 /// Exact per-axis range of one cubic Bézier coordinate (endpoints and derivative roots).
 std::pair<double, double> axis_range(const HermiteSegment& seg, int axis) {
-  const double p0 = seg.ctrl[0][axis], p1 = seg.ctrl[1][axis], p2 = seg.ctrl[2][axis], p3 = seg.ctrl[3][axis];
+  const double p0 = seg.ctrl[0][axis], p1 = seg.ctrl[1][axis], p2 = seg.ctrl[2][axis],
+               p3 = seg.ctrl[3][axis];
   double lo = std::min(p0, p3), hi = std::max(p0, p3);
   if (std::min({p1, p2}) >= lo && std::max({p1, p2}) <= hi) return {lo, hi};
   // B'(s)/3 = a s² + b s + c with a = p3 − 3p2 + 3p1 − p0, b = 2(p2 − 2p1 + p0), c = p1 − p0.
@@ -186,7 +211,8 @@ void check_motion(const PlannedUav& u, const Scenario& sc, const CheckOptions& o
     const double v = s.velocity.norm();
     r.speed_max = std::max(r.speed_max, v);
     r.speed_min = std::min(r.speed_min, v);
-    if (v > vlim) worst.offer({ViolationKind::kVMax, u.id, "", "speed", s.time, sc.v_max, v}, v - sc.v_max);
+    if (v > vlim)
+      worst.offer({ViolationKind::kVMax, u.id, "", "speed", s.time, sc.v_max, v}, v - sc.v_max);
     if (sc.v_min && v < *sc.v_min * (1 - o.limit_tolerance)) {
       worst.offer({ViolationKind::kVMin, u.id, "", "speed", s.time, *sc.v_min, v}, *sc.v_min - v);
     }
@@ -194,7 +220,8 @@ void check_motion(const PlannedUav& u, const Scenario& sc, const CheckOptions& o
       const double a = s.acceleration.norm();
       r.acceleration_max = std::max(r.acceleration_max, a);
       if (sc.a_max && a > *sc.a_max * (1 + o.limit_tolerance)) {
-        worst.offer({ViolationKind::kAMax, u.id, "", "acceleration", s.time, *sc.a_max, a}, a - *sc.a_max);
+        worst.offer({ViolationKind::kAMax, u.id, "", "acceleration", s.time, *sc.a_max, a},
+                    a - *sc.a_max);
       }
     }
   }
@@ -208,7 +235,8 @@ void check_motion(const PlannedUav& u, const Scenario& sc, const CheckOptions& o
     const NormExtremum vmax = max_norm(vctrl, 1e-9 * sc.v_max, vlim_interp);
     r.speed_max = std::max(r.speed_max, vmax.value);
     if (vmax.value > vlim_interp) {
-      worst.offer({ViolationKind::kVMax, u.id, "", "interpolated speed", s0.time + vmax.s * h, sc.v_max, vmax.value},
+      worst.offer({ViolationKind::kVMax, u.id, "", "interpolated speed", s0.time + vmax.s * h,
+                   sc.v_max, vmax.value},
                   vmax.value - sc.v_max);
     }
     if (sc.v_min) {
@@ -216,7 +244,8 @@ void check_motion(const PlannedUav& u, const Scenario& sc, const CheckOptions& o
       const NormExtremum vmin = min_norm(vctrl, Vec3::Zero(), 1e-9 * *sc.v_min, floor);
       r.speed_min = std::min(r.speed_min, vmin.value);
       if (vmin.value < floor) {
-        worst.offer({ViolationKind::kVMin, u.id, "", "interpolated speed", s0.time + vmin.s * h, *sc.v_min, vmin.value},
+        worst.offer({ViolationKind::kVMin, u.id, "", "interpolated speed", s0.time + vmin.s * h,
+                     *sc.v_min, vmin.value},
                     *sc.v_min - vmin.value);
       }
     }
@@ -224,23 +253,29 @@ void check_motion(const PlannedUav& u, const Scenario& sc, const CheckOptions& o
     const double mean_acc = (s1.velocity - s0.velocity).norm() / h;
     r.acceleration_max = std::max(r.acceleration_max, mean_acc);
     if (sc.a_max && mean_acc > *sc.a_max * (1 + o.limit_tolerance)) {
-      worst.offer({ViolationKind::kAMax, u.id, "", "mean acceleration between samples", s0.time, *sc.a_max, mean_acc},
+      worst.offer({ViolationKind::kAMax, u.id, "", "mean acceleration between samples", s0.time,
+                   *sc.a_max, mean_acc},
                   mean_acc - *sc.a_max);
     }
     if (sc.j_max && u.has_acceleration) {
       const double jerk = (s1.acceleration - s0.acceleration).norm() / h;
       if (jerk > *sc.j_max * (1 + o.limit_tolerance)) {
-        worst.offer({ViolationKind::kJMax, u.id, "", "jerk between samples", s0.time, *sc.j_max, jerk}, jerk - *sc.j_max);
+        worst.offer(
+            {ViolationKind::kJMax, u.id, "", "jerk between samples", s0.time, *sc.j_max, jerk},
+            jerk - *sc.j_max);
       }
     }
     // Kinematic consistency: the position step against the stated velocities.
     const Vec3 step = s1.position - s0.position;
     const double mismatch = (step - 0.5 * h * (s0.velocity + s1.velocity)).norm();
     double a_bound = mean_acc;
-    if (u.has_acceleration) a_bound = std::max({a_bound, s0.acceleration.norm(), s1.acceleration.norm()});
-    const double allowed = o.kinematic_floor + 1e-12 * s0.position.norm() + o.kinematic_factor * a_bound * h * h / 4.0;
+    if (u.has_acceleration)
+      a_bound = std::max({a_bound, s0.acceleration.norm(), s1.acceleration.norm()});
+    const double allowed =
+        o.kinematic_floor + 1e-12 * s0.position.norm() + o.kinematic_factor * a_bound * h * h / 4.0;
     if (mismatch > allowed) {
-      worst.offer({ViolationKind::kKinematics, u.id, "", "position step against velocities", s0.time, allowed, mismatch},
+      worst.offer({ViolationKind::kKinematics, u.id, "", "position step against velocities",
+                   s0.time, allowed, mismatch},
                   mismatch / allowed);
     }
     // The space box, on the interpolant.
@@ -249,11 +284,13 @@ void check_motion(const PlannedUav& u, const Scenario& sc, const CheckOptions& o
       const double slack = 1e-9 * std::max(1.0, sc.space.max[a] - sc.space.min[a]);
       const char* axis = a == 0 ? "x" : a == 1 ? "y" : "z";
       if (lo < sc.space.min[a] - slack) {
-        worst.offer({ViolationKind::kSpace, u.id, "", std::string(axis) + " below space.min", s0.time, sc.space.min[a], lo},
+        worst.offer({ViolationKind::kSpace, u.id, "", std::string(axis) + " below space.min",
+                     s0.time, sc.space.min[a], lo},
                     sc.space.min[a] - lo);
       }
       if (hi > sc.space.max[a] + slack) {
-        worst.offer({ViolationKind::kSpace, u.id, "", std::string(axis) + " above space.max", s0.time, sc.space.max[a], hi},
+        worst.offer({ViolationKind::kSpace, u.id, "", std::string(axis) + " above space.max",
+                     s0.time, sc.space.max[a], hi},
                     hi - sc.space.max[a]);
       }
     }
@@ -267,18 +304,21 @@ struct TrackBounds {
   std::vector<Vec3> lo, hi;  ///< per window; empty windows have lo > hi
   [[nodiscard]] double gap(const TrackBounds& o, std::size_t w) const {
     if (w >= lo.size() || w >= o.lo.size()) return kInf;
-    if ((lo[w].array() > hi[w].array()).any() || (o.lo[w].array() > o.hi[w].array()).any()) return kInf;
+    if ((lo[w].array() > hi[w].array()).any() || (o.lo[w].array() > o.hi[w].array()).any())
+      return kInf;
     const Vec3 d = (lo[w] - o.hi[w]).cwiseMax(o.lo[w] - hi[w]).cwiseMax(0.0);
     return d.norm();
   }
 };
 
 TrackBounds bounds_of(const PlannedUav& u, double t0, double width, std::size_t windows) {
-  TrackBounds b{t0, width, std::vector<Vec3>(windows, Vec3::Constant(kInf)), std::vector<Vec3>(windows, Vec3::Constant(-kInf))};
+  TrackBounds b{t0, width, std::vector<Vec3>(windows, Vec3::Constant(kInf)),
+                std::vector<Vec3>(windows, Vec3::Constant(-kInf))};
   for (std::size_t k = 0; k + 1 < u.samples.size(); ++k) {
     const HermiteSegment seg = segment(u, k);
     const auto w0 = static_cast<std::size_t>(std::max(0.0, std::floor((seg.t0 - t0) / width)));
-    const auto w1 = std::min(windows - 1, static_cast<std::size_t>(std::max(0.0, std::floor((seg.t0 + seg.h - t0) / width))));
+    const auto w1 = std::min(windows - 1, static_cast<std::size_t>(std::max(
+                                              0.0, std::floor((seg.t0 + seg.h - t0) / width))));
     for (std::size_t w = w0; w <= w1 && w < windows; ++w) {
       for (const Vec3& c : seg.ctrl) {
         b.lo[w] = b.lo[w].cwiseMin(c);
@@ -290,8 +330,8 @@ TrackBounds bounds_of(const PlannedUav& u, double t0, double width, std::size_t 
 }
 
 /// The minimum distance of two tracks over their common span, pruned above `threshold`.
-NormExtremum pair_minimum(const PlannedUav& a, const PlannedUav& b, const TrackBounds& ba, const TrackBounds& bb,
-                          double threshold, double tol) {
+NormExtremum pair_minimum(const PlannedUav& a, const PlannedUav& b, const TrackBounds& ba,
+                          const TrackBounds& bb, double threshold, double tol) {
   NormExtremum best{kInf, 0.0};
   const double t_lo = std::max(a.samples.front().time, b.samples.front().time);
   const double t_hi = std::min(a.samples.back().time, b.samples.back().time);
@@ -303,7 +343,8 @@ NormExtremum pair_minimum(const PlannedUav& a, const PlannedUav& b, const TrackB
   while (t < t_hi && i + 1 < a.samples.size() && j + 1 < b.samples.size()) {
     const double t_next = std::min({a.samples[i + 1].time, b.samples[j + 1].time, t_hi});
     const auto w = static_cast<std::size_t>(std::max(0.0, std::floor((t - ba.t0) / ba.width)));
-    const auto w_end = static_cast<std::size_t>(std::max(0.0, std::floor((t_next - ba.t0) / ba.width)));
+    const auto w_end =
+        static_cast<std::size_t>(std::max(0.0, std::floor((t_next - ba.t0) / ba.width)));
     const double limit = std::min(best.value, threshold);
     bool near = false;
     for (std::size_t v = w; v <= w_end && !near; ++v) near = ba.gap(bb, v) < limit;
@@ -322,11 +363,12 @@ NormExtremum pair_minimum(const PlannedUav& a, const PlannedUav& b, const TrackB
   return best;
 }
 
-void check_separation(const std::vector<const PlannedUav*>& uavs, const Scenario& sc, const CheckOptions& o,
-                      CheckReport& r) {
+void check_separation(const std::vector<const PlannedUav*>& uavs, const Scenario& sc,
+                      const CheckOptions& o, CheckReport& r) {
   if (uavs.size() < 2) return;
   double t0 = kInf, t1 = -kInf;
-  for (const PlannedUav* u : uavs) t0 = std::min(t0, u->samples.front().time), t1 = std::max(t1, u->samples.back().time);
+  for (const PlannedUav* u : uavs)
+    t0 = std::min(t0, u->samples.front().time), t1 = std::max(t1, u->samples.back().time);
   const double width = std::max(1e-3, (t1 - t0) / 64.0);
   const auto windows = static_cast<std::size_t>(std::floor((t1 - t0) / width)) + 1;
   std::vector<TrackBounds> bounds;
@@ -335,16 +377,19 @@ void check_separation(const std::vector<const PlannedUav*>& uavs, const Scenario
   for (std::size_t i = 0; i < uavs.size(); ++i) {
     for (std::size_t j = i + 1; j < uavs.size(); ++j) {
       const double threshold = std::max(r.min_separation, sc.r_safe);
-      const NormExtremum m = pair_minimum(*uavs[i], *uavs[j], bounds[i], bounds[j], threshold, o.geometry_tolerance);
+      const NormExtremum m =
+          pair_minimum(*uavs[i], *uavs[j], bounds[i], bounds[j], threshold, o.geometry_tolerance);
       r.min_separation = std::min(r.min_separation, m.value);
       if (m.value < sc.r_safe) {
-        r.violations.push_back({ViolationKind::kSeparation, uavs[i]->id, uavs[j]->id, "distance", m.s, sc.r_safe, m.value});
+        r.violations.push_back({ViolationKind::kSeparation, uavs[i]->id, uavs[j]->id, "distance",
+                                m.s, sc.r_safe, m.value});
       }
     }
   }
 }
 
-void check_clearance(const PlannedUav& u, const Scenario& sc, const CheckOptions& o, CheckReport& r) {
+void check_clearance(const PlannedUav& u, const Scenario& sc, const CheckOptions& o,
+                     CheckReport& r) {
   for (std::size_t ob = 0; ob < sc.obstacles.size(); ++ob) {
     const Sphere& s = sc.obstacles[ob];
     NormExtremum best{kInf, 0.0};
@@ -357,8 +402,9 @@ void check_clearance(const PlannedUav& u, const Scenario& sc, const CheckOptions
     const double c = best.value - s.radius;
     r.min_clearance = std::min(r.min_clearance, c);
     if (c < sc.r_safe) {
-      r.violations.push_back({ViolationKind::kClearance, u.id, "obstacles[" + std::to_string(ob) + "]",
-                              "surface distance", best.s, sc.r_safe, c});
+      r.violations.push_back({ViolationKind::kClearance, u.id,
+                              "obstacles[" + std::to_string(ob) + "]", "surface distance", best.s,
+                              sc.r_safe, c});
     }
   }
 }
@@ -374,11 +420,13 @@ CheckReport check_plan(const PlanData& plan, const Scenario& sc, const CheckOpti
   for (const PlannedUav& u : plan.uavs) {
     const auto it = scenario_index.find(u.id);
     if (it == scenario_index.end()) {
-      r.violations.push_back({ViolationKind::kMissingUav, u.id, "", "in the plan but not in the scenario", 0, 0, 0});
+      r.violations.push_back(
+          {ViolationKind::kMissingUav, u.id, "", "in the plan but not in the scenario", 0, 0, 0});
       continue;
     }
     if (seen[it->second]++) {
-      r.violations.push_back({ViolationKind::kMissingUav, u.id, "", "listed twice in the plan", 0, 0, 0});
+      r.violations.push_back(
+          {ViolationKind::kMissingUav, u.id, "", "listed twice in the plan", 0, 0, 0});
       continue;
     }
     if (!check_samples(u, r.violations)) continue;
@@ -390,7 +438,8 @@ CheckReport check_plan(const PlanData& plan, const Scenario& sc, const CheckOpti
   for (std::size_t i = 0; i < sc.uavs.size(); ++i) {
     if (!seen[i]) {
       const double t = sc.uavs[i].start.time;
-      r.violations.push_back({ViolationKind::kMissingUav, sc.uavs[i].id, "", "in the scenario but not in the plan", t, 0, 0});
+      r.violations.push_back({ViolationKind::kMissingUav, sc.uavs[i].id, "",
+                              "in the scenario but not in the plan", t, 0, 0});
     }
   }
   check_separation(usable, sc, o, r);

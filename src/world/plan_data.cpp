@@ -52,8 +52,10 @@ Scenario embedded_scenario(const PlanData& plan) {
   for (const PlannedUav& u : plan.uavs) {
     UavSpec spec;
     spec.id = u.id;
-    if (u.start) spec.start = *u.start;
-    else if (!u.samples.empty()) spec.start = u.samples.front();
+    if (u.start)
+      spec.start = *u.start;
+    else if (!u.samples.empty())
+      spec.start = u.samples.front();
     spec.waypoints = u.waypoints;
     sc.uavs.push_back(std::move(spec));
   }

@@ -1,8 +1,8 @@
 #include "tau4d/world/scenario.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
-#include <algorithm>
 #include <set>
 #include <string>
 
@@ -33,16 +33,20 @@ void check_simultaneous_points(const Scenario& sc, Bad&& bad) {
     points.push_back({sc.uavs[u].start.time, sc.uavs[u].start.position, u, p + ".start.position"});
     for (std::size_t w = 0; w < sc.uavs[u].waypoints.size(); ++w) {
       const Waypoint& wp = sc.uavs[u].waypoints[w];
-      points.push_back({wp.time, wp.position, u, p + ".waypoints[" + std::to_string(w) + "].position"});
+      points.push_back(
+          {wp.time, wp.position, u, p + ".waypoints[" + std::to_string(w) + "].position"});
     }
   }
   for (const Point& pt : points) {
     if (!std::isfinite(pt.time) || !finite(pt.position)) return;  // reported elsewhere
   }
-  std::stable_sort(points.begin(), points.end(), [](const Point& a, const Point& b) { return a.time < b.time; });
+  std::stable_sort(points.begin(), points.end(),
+                   [](const Point& a, const Point& b) { return a.time < b.time; });
   for (std::size_t a = 0; a < points.size();) {
     std::size_t b = a;
-    while (b < points.size() && points[b].time - points[a].time <= 1e-9 * std::max(1.0, std::abs(points[a].time))) ++b;
+    while (b < points.size() &&
+           points[b].time - points[a].time <= 1e-9 * std::max(1.0, std::abs(points[a].time)))
+      ++b;
     for (std::size_t i = a; i < b; ++i) {
       for (std::size_t j = i + 1; j < b; ++j) {
         if (points[i].uav == points[j].uav) continue;
@@ -50,8 +54,8 @@ void check_simultaneous_points(const Scenario& sc, Bad&& bad) {
         if (d < sc.r_safe) {
           const Point& later = points[i].uav > points[j].uav ? points[i] : points[j];
           const Point& earlier = points[i].uav > points[j].uav ? points[j] : points[i];
-          bad(later.path, "lies " + fmt_num(d) + " m from " + earlier.path + " at the same time, closer than r_safe (" +
-                              fmt_num(sc.r_safe) + ")");
+          bad(later.path, "lies " + fmt_num(d) + " m from " + earlier.path +
+                              " at the same time, closer than r_safe (" + fmt_num(sc.r_safe) + ")");
           return;
         }
       }
@@ -64,23 +68,30 @@ void check_simultaneous_points(const Scenario& sc, Bad&& bad) {
 
 std::vector<ScenarioProblem> validate(const Scenario& sc) {
   std::vector<ScenarioProblem> out;
-  auto bad = [&](std::string path, std::string msg) { out.push_back({std::move(path), std::move(msg)}); };
+  auto bad = [&](std::string path, std::string msg) {
+    out.push_back({std::move(path), std::move(msg)});
+  };
   auto positive = [&](const std::string& path, double v, double max = kMaxLength) {
-    if (!std::isfinite(v)) bad(path, "must be a finite number");
-    else if (v <= 0.0) bad(path, "must be greater than 0");
-    else if (v > max) bad(path, "must be at most " + fmt_num(max));
+    if (!std::isfinite(v))
+      bad(path, "must be a finite number");
+    else if (v <= 0.0)
+      bad(path, "must be greater than 0");
+    else if (v > max)
+      bad(path, "must be at most " + fmt_num(max));
   };
   auto bounded = [&](const std::string& path, const Vec3& v, double max) {
-    if (!finite(v)) bad(path, "must be finite");
-    else if (v.cwiseAbs().maxCoeff() > max) bad(path, "every coordinate must lie within ±" + fmt_num(max));
+    if (!finite(v))
+      bad(path, "must be finite");
+    else if (v.cwiseAbs().maxCoeff() > max)
+      bad(path, "every coordinate must lie within ±" + fmt_num(max));
   };
 
   bounded("space.min", sc.space.min, kMaxLength);
   bounded("space.max", sc.space.max, kMaxLength);
   for (int i = 0; i < 3; ++i) {
     if (!(sc.space.max[i] > sc.space.min[i])) {
-      bad("space.max[" + std::to_string(i) + "]", "must be greater than space.min[" +
-                                                      std::to_string(i) + "]");
+      bad("space.max[" + std::to_string(i) + "]",
+          "must be greater than space.min[" + std::to_string(i) + "]");
     }
   }
   positive("v_max", sc.v_max, kMaxSpeed);
@@ -108,14 +119,17 @@ std::vector<ScenarioProblem> validate(const Scenario& sc) {
   if (sc.uavs.empty()) bad("uavs", "must list at least one UAV");
   std::set<std::string> ids;
   auto check_velocity = [&](const std::string& path, const Vec3& v) {
-    if (!finite(v)) bad(path, "must be finite");
+    if (!finite(v))
+      bad(path, "must be finite");
     else if (std::isfinite(sc.v_max) && v.norm() > sc.v_max * (1 + 1e-9)) {
       bad(path, "speed " + fmt_num(v.norm()) + " exceeds v_max (" + fmt_num(sc.v_max) + ")");
     }
   };
   auto check_time = [&](const std::string& path, double t) {
-    if (!std::isfinite(t)) bad(path, "must be a finite number");
-    else if (std::abs(t) > kMaxTime) bad(path, "must lie within ±" + fmt_num(kMaxTime) + " s");
+    if (!std::isfinite(t))
+      bad(path, "must be a finite number");
+    else if (std::abs(t) > kMaxTime)
+      bad(path, "must lie within ±" + fmt_num(kMaxTime) + " s");
   };
   auto check_point = [&](const std::string& path, const Vec3& pos) {
     if (!finite(pos)) {
@@ -126,15 +140,19 @@ std::vector<ScenarioProblem> validate(const Scenario& sc) {
     for (std::size_t o = 0; o < sc.obstacles.size(); ++o) {
       if (!(sc.obstacles[o].radius > 0.0)) continue;
       const double c = clearance(pos, sc.obstacles[o]);
-      if (c < 0.0) bad(path + ".position", "lies inside obstacles[" + std::to_string(o) + "]");
-      else if (c < sc.r_safe) bad(path + ".position", "lies within r_safe of obstacles[" + std::to_string(o) + "]");
+      if (c < 0.0)
+        bad(path + ".position", "lies inside obstacles[" + std::to_string(o) + "]");
+      else if (c < sc.r_safe)
+        bad(path + ".position", "lies within r_safe of obstacles[" + std::to_string(o) + "]");
     }
   };
   for (std::size_t u = 0; u < sc.uavs.size(); ++u) {
     const UavSpec& uav = sc.uavs[u];
     const std::string p = "uavs[" + std::to_string(u) + "]";
-    if (uav.id.empty()) bad(p + ".id", "must not be empty");
-    else if (!ids.insert(uav.id).second) bad(p + ".id", "duplicate id '" + uav.id + "'");
+    if (uav.id.empty())
+      bad(p + ".id", "must not be empty");
+    else if (!ids.insert(uav.id).second)
+      bad(p + ".id", "duplicate id '" + uav.id + "'");
     check_time(p + ".start.time", uav.start.time);
     check_velocity(p + ".start.velocity", uav.start.velocity);
     check_point(p + ".start", uav.start.position);
@@ -145,9 +163,10 @@ std::vector<ScenarioProblem> validate(const Scenario& sc) {
       const Waypoint& wp = uav.waypoints[w];
       const std::string q = p + ".waypoints[" + std::to_string(w) + "]";
       check_time(q + ".time", wp.time);
-      if (std::isfinite(wp.time) && std::isfinite(previous) && !(wp.time >= previous + kMinLegDuration)) {
-        bad(q + ".time", "must be at least " + fmt_num(kMinLegDuration) + " s after " + previous_name + " (" +
-                             fmt_num(previous) + ")");
+      if (std::isfinite(wp.time) && std::isfinite(previous) &&
+          !(wp.time >= previous + kMinLegDuration)) {
+        bad(q + ".time", "must be at least " + fmt_num(kMinLegDuration) + " s after " +
+                             previous_name + " (" + fmt_num(previous) + ")");
       }
       check_velocity(q + ".velocity", wp.velocity);
       check_point(q, wp.position);

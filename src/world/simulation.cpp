@@ -40,7 +40,8 @@ std::vector<GridPoint> make_grid(const Scenario& sc, const SimulationConfig& cfg
     if (t < t_end - kTimeTol) pts.push_back({t, false, false});
   }
   pts.push_back({t_end, true, false});
-  const auto decisions = static_cast<long>(std::floor((t_end - t_ref) / cfg.decision_interval + 1e-9));
+  const auto decisions =
+      static_cast<long>(std::floor((t_end - t_ref) / cfg.decision_interval + 1e-9));
   for (long j = 0; j <= decisions; ++j) {
     pts.push_back({t_ref + static_cast<double>(j) * cfg.decision_interval, true, true});
   }
@@ -67,9 +68,9 @@ std::vector<GridPoint> make_grid(const Scenario& sc, const SimulationConfig& cfg
 
 struct Runtime {
   bool started = false;
-  bool plan_fresh = false;    // the state lies on `plan` (no repulsion acted since it was made)
+  bool plan_fresh = false;  // the state lies on `plan` (no repulsion acted since it was made)
   bool needs_decision = false;
-  bool has_decided = false;   // a decision is open (observe() pending)
+  bool has_decided = false;  // a decision is open (observe() pending)
   double step_cost = 0.0;
   CouplingCoefficients requested_k = CouplingCoefficients::Constant(-1.0);  // as the planner asked
   std::vector<double> weights;  // comm weights to the other UAVs at the last decision
@@ -138,7 +139,8 @@ SimulationResult simulate(const Scenario& sc, DecisionPolicy& policy, const Simu
     for (std::size_t j = 0; j < n; ++j) {
       if (j != i && views[j].active) others.push_back(positions[j]);
     }
-    return Vec3(repulsion(p, others, sc.obstacles, sc.r_safe, sc.r_avoid, cfg.apf) + wall_repulsion(p, sc.space, cfg.apf));
+    return Vec3(repulsion(p, others, sc.obstacles, sc.r_safe, sc.r_avoid, cfg.apf) +
+                wall_repulsion(p, sc.space, cfg.apf));
   };
   std::vector<Vec3> positions(n, Vec3::Zero());
   auto current_positions = [&]() {
@@ -183,7 +185,8 @@ SimulationResult simulate(const Scenario& sc, DecisionPolicy& policy, const Simu
     deciding.clear();
     for (std::size_t i = 0; i < n; ++i) {
       if (!views[i].active) continue;
-      if (rt[i].needs_decision || grid[m].decision || policy.wants_replan(view, i)) deciding.push_back(i);
+      if (rt[i].needs_decision || grid[m].decision || policy.wants_replan(view, i))
+        deciding.push_back(i);
     }
     if (!deciding.empty()) {
       for (const std::size_t i : deciding) {
@@ -233,7 +236,8 @@ SimulationResult simulate(const Scenario& sc, DecisionPolicy& policy, const Simu
       if (!views[i].active) continue;
       UavView& u = views[i];
       const double leg = u.goal.time - u.leg_start_time;
-      const bool hold = u.goal.time - t <= std::max(cfg.hold_time, cfg.hold_fraction * leg) + kTimeTol;
+      const bool hold =
+          u.goal.time - t <= std::max(cfg.hold_time, cfg.hold_fraction * leg) + kTimeTol;
       bool free = !repulsion_acts || hold;
       if (!free) {
         free = true;  // unless a neighbour or an obstacle may come within R_avoid during the step
@@ -241,13 +245,15 @@ SimulationResult simulate(const Scenario& sc, DecisionPolicy& policy, const Simu
         for (std::size_t j = 0; j < n && free; ++j) {
           if (j == i || !views[j].active) continue;
           const double margin = 1.5 * h * (vi + views[j].state.velocity.norm()) + 0.1;
-          if ((views[j].state.position - u.state.position).norm() < sc.r_avoid + margin) free = false;
+          if ((views[j].state.position - u.state.position).norm() < sc.r_avoid + margin)
+            free = false;
         }
         for (const Sphere& s : sc.obstacles) {
           if (clearance(u.state.position, s) < sc.r_avoid + 1.5 * h * vi + 0.1) free = false;
         }
         if (cfg.apf.wall_range > 0.0) {
-          const Vec3 to_faces = (u.state.position - sc.space.min).cwiseMin(sc.space.max - u.state.position);
+          const Vec3 to_faces =
+              (u.state.position - sc.space.min).cwiseMin(sc.space.max - u.state.position);
           if (to_faces.minCoeff() < cfg.apf.wall_range + 1.5 * h * vi + 0.1) free = false;
         }
       }
@@ -265,7 +271,8 @@ SimulationResult simulate(const Scenario& sc, DecisionPolicy& policy, const Simu
       // The feedback law's gains grow like 1/(k·T_go): keep k·T_go/hs ≥ 4 for RK4's stability.
       double stiffest = 1e300;
       for (std::size_t i = 0; i < n; ++i) {
-        if (integrated[i]) stiffest = std::min(stiffest, views[i].k.minCoeff() * (views[i].goal.time - t));
+        if (integrated[i])
+          stiffest = std::min(stiffest, views[i].k.minCoeff() * (views[i].goal.time - t));
       }
       const int substeps = std::clamp(static_cast<int>(std::ceil(4.0 * h / stiffest)),
                                       std::max(1, cfg.integration_substeps), 256);
@@ -279,8 +286,11 @@ SimulationResult simulate(const Scenario& sc, DecisionPolicy& policy, const Simu
         for (std::size_t i = 0; i < n; ++i) {
           if (!integrated[i]) continue;
           const UavView& u = views[i];
-          const Vec3 push = governed_repulsion(repulsion_on(i, s[i].p, stage_pos), s[i].v, sc.v_max, cfg.apf);
-          const Vec3 acc = feedback_acceleration(s[i].p, s[i].v, u.goal, u.goal.time - ts, u.k, cfg.guard) + push;
+          const Vec3 push =
+              governed_repulsion(repulsion_on(i, s[i].p, stage_pos), s[i].v, sc.v_max, cfg.apf);
+          const Vec3 acc =
+              feedback_acceleration(s[i].p, s[i].v, u.goal, u.goal.time - ts, u.k, cfg.guard) +
+              push;
           out[i] = {s[i].v, acc};
         }
       };
@@ -322,11 +332,12 @@ SimulationResult simulate(const Scenario& sc, DecisionPolicy& policy, const Simu
       if (!integrated[i]) continue;
       UavView& u = views[i];
       const double tgo = u.goal.time - t1;
-      u.state.acceleration = (tgo > kTimeTol ? feedback_acceleration(u.state.position, u.state.velocity,
-                                                                     u.goal, tgo, u.k, cfg.guard)
-                                             : Vec3::Zero().eval()) +
-                             governed_repulsion(repulsion_on(i, u.state.position, positions), u.state.velocity,
-                                                sc.v_max, cfg.apf);
+      u.state.acceleration =
+          (tgo > kTimeTol ? feedback_acceleration(u.state.position, u.state.velocity, u.goal, tgo,
+                                                  u.k, cfg.guard)
+                          : Vec3::Zero().eval()) +
+          governed_repulsion(repulsion_on(i, u.state.position, positions), u.state.velocity,
+                             sc.v_max, cfg.apf);
     }
 
     // 4. Accounting over [t, t1]: samples, Eq. 13 increments, continuous-time separation.
@@ -339,10 +350,12 @@ SimulationResult simulate(const Scenario& sc, DecisionPolicy& policy, const Simu
       const double dl = 0.5 * h * (s0.velocity.norm() + s1.velocity.norm());
       mt.terms.length += dl;
       rt[i].step_cost += w.length * dl;
-      const double vmax_new = std::max({mt.terms.speed_max, s0.velocity.norm(), s1.velocity.norm()});
+      const double vmax_new =
+          std::max({mt.terms.speed_max, s0.velocity.norm(), s1.velocity.norm()});
       rt[i].step_cost += w.speed * (vmax_new * vmax_new - mt.terms.speed_max * mt.terms.speed_max);
       mt.terms.speed_max = vmax_new;
-      mt.acceleration_max = std::max({mt.acceleration_max, s0.acceleration.norm(), s1.acceleration.norm()});
+      mt.acceleration_max =
+          std::max({mt.acceleration_max, s0.acceleration.norm(), s1.acceleration.norm()});
       mt.speed_min = std::min({mt.speed_min, s0.velocity.norm(), s1.velocity.norm()});
       for (std::size_t o = 0; o < sc.obstacles.size(); ++o) {
         const double c = min_clearance_segment(s0.position, s1.position, sc.obstacles[o]);
@@ -358,8 +371,9 @@ SimulationResult simulate(const Scenario& sc, DecisionPolicy& policy, const Simu
       if (!views[i].active) continue;
       for (std::size_t j = i + 1; j < n; ++j) {
         if (!views[j].active) continue;
-        const double dmin = min_distance_moving_points(previous[i].position, views[i].state.position,
-                                                       previous[j].position, views[j].state.position);
+        const double dmin =
+            min_distance_moving_points(previous[i].position, views[i].state.position,
+                                       previous[j].position, views[j].state.position);
         for (const std::size_t a : {i, j}) {
           UavMetrics& mt = result.uavs[a].metrics;
           mt.min_separation = std::min(mt.min_separation, dmin);
@@ -373,7 +387,8 @@ SimulationResult simulate(const Scenario& sc, DecisionPolicy& policy, const Simu
         }
         const double d0 = (previous[i].position - previous[j].position).squaredNorm();
         const double d1 = (views[i].state.position - views[j].state.position).squaredNorm();
-        const double integral = 0.5 * h * (1.0 / (d0 + w.proximity_eps) + 1.0 / (d1 + w.proximity_eps));
+        const double integral =
+            0.5 * h * (1.0 / (d0 + w.proximity_eps) + 1.0 / (d1 + w.proximity_eps));
         for (const auto& [a, b] : {std::pair{i, j}, std::pair{j, i}}) {
           const double weight = rt[a].weights[b];
           if (weight <= 0.0) continue;
@@ -388,8 +403,10 @@ SimulationResult simulate(const Scenario& sc, DecisionPolicy& policy, const Simu
       UavView& u = views[i];
       if (!u.active || std::abs(u.goal.time - t1) > kTimeTol) continue;
       UavMetrics& mt = result.uavs[i].metrics;
-      mt.arrival_position_error = std::max(mt.arrival_position_error, (u.state.position - u.goal.position).norm());
-      mt.arrival_velocity_error = std::max(mt.arrival_velocity_error, (u.state.velocity - u.goal.velocity).norm());
+      mt.arrival_position_error =
+          std::max(mt.arrival_position_error, (u.state.position - u.goal.position).norm());
+      mt.arrival_velocity_error =
+          std::max(mt.arrival_velocity_error, (u.state.velocity - u.goal.velocity).norm());
       policy.observe(i, rt[i].step_cost, true);
       rt[i].step_cost = 0.0;
       rt[i].has_decided = false;
@@ -421,10 +438,14 @@ SimulationResult simulate(const Scenario& sc, DecisionPolicy& policy, const Simu
     pm.speed_limit_exceeded = pm.speed_limit_exceeded || mt.speed_max > sc.v_max * (1.0 + 1e-9);
     pm.acceleration_max = std::max(pm.acceleration_max, mt.acceleration_max);
     pm.speed_min = std::min(pm.speed_min, mt.speed_min);
-    pm.speed_floor_violated = pm.speed_floor_violated || (sc.v_min && mt.speed_min < *sc.v_min * (1.0 - 1e-9));
-    pm.accel_limit_exceeded = pm.accel_limit_exceeded || (sc.a_max && mt.acceleration_max > *sc.a_max * (1.0 + 1e-9));
-    pm.arrival_position_error_max = std::max(pm.arrival_position_error_max, mt.arrival_position_error);
-    pm.arrival_velocity_error_max = std::max(pm.arrival_velocity_error_max, mt.arrival_velocity_error);
+    pm.speed_floor_violated =
+        pm.speed_floor_violated || (sc.v_min && mt.speed_min < *sc.v_min * (1.0 - 1e-9));
+    pm.accel_limit_exceeded =
+        pm.accel_limit_exceeded || (sc.a_max && mt.acceleration_max > *sc.a_max * (1.0 + 1e-9));
+    pm.arrival_position_error_max =
+        std::max(pm.arrival_position_error_max, mt.arrival_position_error);
+    pm.arrival_velocity_error_max =
+        std::max(pm.arrival_velocity_error_max, mt.arrival_velocity_error);
     for (const DecisionRecord& d : result.uavs[i].decisions) {
       decision_time_sum += d.decision_time_s;
       pm.fallbacks += d.fallback_axes;

@@ -1,5 +1,6 @@
 #pragma once
-/// Value types shared by every tau4d module. Units are SI; the frame is ENU (x east, y north, z up).
+/// Value types shared by every tau4d module. Units are SI; the frame is ENU (x east, y north, z
+/// up).
 #include <Eigen/Core>
 #include <cstdint>
 #include <string>
@@ -11,7 +12,7 @@ using Vec3 = Eigen::Vector3d;
 
 /// Position, velocity and acceleration of one UAV at one instant.
 struct KinematicState {
-  double time = 0.0;  ///< s, absolute mission time
+  double time = 0.0;                 ///< s, absolute mission time
   Vec3 position = Vec3::Zero();      ///< m
   Vec3 velocity = Vec3::Zero();      ///< m/s
   Vec3 acceleration = Vec3::Zero();  ///< m/s²
@@ -19,9 +20,9 @@ struct KinematicState {
 
 /// A 4D goal: be at `position` with `velocity` exactly at `time`.
 struct Waypoint {
-  double time = 0.0;              ///< s, absolute mission time
-  Vec3 position = Vec3::Zero();   ///< m
-  Vec3 velocity = Vec3::Zero();   ///< m/s
+  double time = 0.0;             ///< s, absolute mission time
+  Vec3 position = Vec3::Zero();  ///< m
+  Vec3 velocity = Vec3::Zero();  ///< m/s
 };
 
 /// Coupling coefficients (k_x, k_y, k_z) of the I-tau-G law, one per axis, each in (0, 0.5).

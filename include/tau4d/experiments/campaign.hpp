@@ -24,7 +24,8 @@ namespace tau4d {
 [[nodiscard]] bool is_campaign_preset(const std::string& preset);
 
 /// Case `index` of a preset with base seed `seed`, and its class name.
-std::pair<Scenario, std::string> campaign_case(const std::string& preset, std::uint64_t seed, int index);
+std::pair<Scenario, std::string> campaign_case(const std::string& preset, std::uint64_t seed,
+                                               int index);
 
 struct CampaignRecord {
   int case_index = 0;
@@ -49,24 +50,26 @@ struct CampaignOptions {
   std::vector<std::string> planners = {"itaug"};
   const MaqlModel* model = nullptr;
   bool repair = false;
-  int threads = 0;       ///< 0: all cores
-  int shard_index = 0;   ///< this process runs the cases with index % shard_count == shard_index
+  int threads = 0;      ///< 0: all cores
+  int shard_index = 0;  ///< this process runs the cases with index % shard_count == shard_index
   int shard_count = 1;
-  int chunk = 32;        ///< tasks per parallel chunk (records are handed out per chunk)
+  int chunk = 32;  ///< tasks per parallel chunk (records are handed out per chunk)
 };
 
 /// The (case, planner) tasks of this shard, in order, leaving out those in `done`.
-std::vector<std::pair<int, std::string>> campaign_tasks(const CampaignOptions& options,
-                                                        const std::set<std::pair<int, std::string>>& done);
+std::vector<std::pair<int, std::string>> campaign_tasks(
+    const CampaignOptions& options, const std::set<std::pair<int, std::string>>& done);
 
 /// Runs one task.
-CampaignRecord run_campaign_task(const CampaignOptions& options, int case_index, const std::string& planner,
-                                 const IndependentCheck& check);
+CampaignRecord run_campaign_task(const CampaignOptions& options, int case_index,
+                                 const std::string& planner, const IndependentCheck& check);
 
 /// Runs `tasks` in parallel chunks; `deliver` gets each chunk's records in task order (called on
 /// the calling thread) so they can be written before the next chunk starts.
-void run_campaign(const CampaignOptions& options, const std::vector<std::pair<int, std::string>>& tasks,
-                  const IndependentCheck& check, const std::function<void(const std::vector<CampaignRecord>&)>& deliver);
+void run_campaign(const CampaignOptions& options,
+                  const std::vector<std::pair<int, std::string>>& tasks,
+                  const IndependentCheck& check,
+                  const std::function<void(const std::vector<CampaignRecord>&)>& deliver);
 
 /// The summary table per class and planner: solved %, unsafe returned (exit 0 but the check
 /// fails), mean cost against drho on the cases both solved, plan time median and p99.

@@ -17,11 +17,11 @@ namespace tau4d {
 
 struct EvaluationOptions {
   std::vector<std::string> planners = {"maql", "drho"};  ///< any of maql, drho, itaug
-  const MaqlModel* model = nullptr;                       ///< needed for maql
+  const MaqlModel* model = nullptr;                      ///< needed for maql
   CouplingCoefficients itaug_k = CouplingCoefficients::Constant(0.3);
   DrhoConfig drho;
   SimulationConfig simulation;
-  int threads = 0;  ///< 0: all cores
+  int threads = 0;          ///< 0: all cores
   bool keep_plans = false;  ///< keep every simulated plan in EvaluationResult::plans
   /// Adds, beside each planner P, a row "P+repair": the same planner with the repair layer.
   bool repair = false;
@@ -50,15 +50,16 @@ struct PlannerSummary {
 
 struct EvaluationResult {
   std::vector<std::string> case_names;
-  std::vector<PlannerSummary> planners;  ///< the raw planners, then the "+repair" rows
-  std::vector<std::vector<CaseResult>> per_case;  ///< [case][planner]
+  std::vector<PlannerSummary> planners;              ///< the raw planners, then the "+repair" rows
+  std::vector<std::vector<CaseResult>> per_case;     ///< [case][planner]
   std::vector<std::vector<SimulationResult>> plans;  ///< [case][planner], when keep_plans
-  double cost_ratio = 0.0;                        ///< maql/drho when both ran, else 0
+  double cost_ratio = 0.0;                           ///< maql/drho when both ran, else 0
   double seconds = 0.0;
 };
 
 /// Evaluates `cases`; `progress(done, total)` may be called from worker threads (serialised).
-EvaluationResult evaluate_planners(const std::vector<Scenario>& cases, const EvaluationOptions& options,
+EvaluationResult evaluate_planners(const std::vector<Scenario>& cases,
+                                   const EvaluationOptions& options,
                                    const std::function<void(int, int)>& progress = {});
 
 }  // namespace tau4d

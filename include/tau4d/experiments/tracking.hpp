@@ -23,12 +23,12 @@ struct TrackOptions {
 };
 
 struct TrackMetrics {
-  double tracking_error_max = 0.0;       ///< m, flown vs planned at the samples
-  double arrival_position_error = 0.0;   ///< m, max over waypoints, at the waypoint time
-  double arrival_time_error = 0.0;       ///< s, max |closest passage time − waypoint time|
-  double min_separation = 1e300;         ///< m, flown, continuous between samples
-  double min_obstacle_clearance = 1e300; ///< m, flown
-  double planned_min_separation = 1e300; ///< m, the plan's own, for comparison
+  double tracking_error_max = 0.0;        ///< m, flown vs planned at the samples
+  double arrival_position_error = 0.0;    ///< m, max over waypoints, at the waypoint time
+  double arrival_time_error = 0.0;        ///< s, max |closest passage time − waypoint time|
+  double min_separation = 1e300;          ///< m, flown, continuous between samples
+  double min_obstacle_clearance = 1e300;  ///< m, flown
+  double planned_min_separation = 1e300;  ///< m, the plan's own, for comparison
 };
 
 struct TrackedUav {
@@ -45,12 +45,11 @@ struct TrackResult {
   double wall_seconds = 0.0;
   double real_time_factor = 0.0;  ///< flown_seconds / wall_seconds
   double quadrotor_max_rotor_thrust = 0.0, quadrotor_max_tilt = 0.0;
-  double fixedwing_airspeed_min = 0.0, fixedwing_airspeed_max = 0.0, fixedwing_load_factor_max = 0.0,
-         fixedwing_bank_max = 0.0;
+  double fixedwing_airspeed_min = 0.0, fixedwing_airspeed_max = 0.0,
+         fixedwing_load_factor_max = 0.0, fixedwing_bank_max = 0.0;
 };
 
 TrackResult track_plan(const PlanData& plan, const TrackOptions& options);
-
 
 /// The quadrotor check of paper §4.3 over many plans (run in parallel).
 struct FleetTrackSummary {
@@ -61,6 +60,7 @@ struct FleetTrackSummary {
   int separation_violations = 0;
   double real_time_factor = 0.0;  ///< simulated flight time / wall time, summed over all flights
 };
-FleetTrackSummary track_many(const std::vector<PlanData>& plans, const TrackOptions& options, int threads = 0);
+FleetTrackSummary track_many(const std::vector<PlanData>& plans, const TrackOptions& options,
+                             int threads = 0);
 
 }  // namespace tau4d

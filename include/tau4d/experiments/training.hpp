@@ -1,7 +1,8 @@
 #pragma once
-/// The paper's training protocol (§4.1, docs/ALGORITHMS.md §5.8): the training cases one after another,
-/// `episodes` episodes each, continuing the same networks; every episode's mean Eq. 13 cost per UAV
-/// is logged, and the convergence test std/mean < 0.1 is applied to the last case's episodes.
+/// The paper's training protocol (§4.1, docs/ALGORITHMS.md §5.8): the training cases one after
+/// another, `episodes` episodes each, continuing the same networks; every episode's mean Eq. 13
+/// cost per UAV is logged, and the convergence test std/mean < 0.1 is applied to the last case's
+/// episodes.
 #include <functional>
 #include <string>
 #include <vector>
@@ -13,8 +14,8 @@
 namespace tau4d {
 
 struct TrainOptions {
-  int episodes = 200;         ///< per case
-  std::uint64_t seed = 1;     ///< initialises the networks and the exploration
+  int episodes = 200;      ///< per case
+  std::uint64_t seed = 1;  ///< initialises the networks and the exploration
   MaqlConfig maql;
   SimulationConfig simulation;
 };

@@ -1,6 +1,6 @@
 #pragma once
-/// I-tau-G as a feedback law (docs/ALGORITHMS.md §1.5): the acceleration of the trajectory replanned
-/// from the current state, evaluated at its own start,
+/// I-tau-G as a feedback law (docs/ALGORITHMS.md §1.5): the acceleration of the trajectory
+/// replanned from the current state, evaluated at its own start,
 ///
 ///   ẍ_cmd = −(1 − k)·ė²/e + 2ė/T_go + 2e/(k·T_go²),   e = x_T − ẋ_T·T_go − x,   ė = ẋ_T − ẋ.
 ///

@@ -13,7 +13,7 @@ namespace tau4d {
 
 /// How an axis is flown.
 enum class AxisMode : std::uint8_t {
-  kItaug,    ///< the I-tau-G closed form
+  kItaug,  ///< the I-tau-G closed form
   kTrivial,  ///< ρ = 0 and Δẋ0 = 0: the moving target is already matched, x = x_T + ẋ_T(τ − T)
   kHermite,  ///< degenerate axis (ρ ≈ 0 with a velocity gap, §1.3 item 6): cubic Hermite fallback
 };
@@ -28,10 +28,11 @@ struct AxisSample {
 /// Guards that decide when an axis is degenerate (docs/ALGORITHMS.md §1.3 item 6). An axis is
 /// degenerate when the requested k would make the gap |e| grow by more than `excursion_max`
 /// (an opening gap that is tiny against its rate: huge excursions), or close so fast that the
-/// feasibility-capped plan would brake violently (a < a_min). Degenerate axes fly the Hermite cubic.
+/// feasibility-capped plan would brake violently (a < a_min). Degenerate axes fly the Hermite
+/// cubic.
 struct DegeneracyGuard {
   double excursion_max = 3.0;  ///< largest growth factor max|e|/|e(0)| = σ_max^{1/k}, ≥ 1
-  double a_min = -4.0;         ///< a = k·Δẋ0·T/ρ below this is degenerate; in [a_min, −2) k is capped
+  double a_min = -4.0;  ///< a = k·Δẋ0·T/ρ below this is degenerate; in [a_min, −2) k is capped
   double trivial_tol = 1e-12;  ///< |ρ| and |Δẋ0|·T below this (m) make the axis trivial
 };
 
@@ -77,9 +78,9 @@ class ItaugAxis {
   [[nodiscard]] double max_abs_acceleration() const;
 
   [[nodiscard]] AxisMode mode() const { return mode_; }
-  [[nodiscard]] double k() const { return k_; }              ///< executed coefficient
-  [[nodiscard]] double a() const { return a_; }              ///< k·Δẋ0·T/ρ
-  [[nodiscard]] double rho() const { return rho_; }          ///< m
+  [[nodiscard]] double k() const { return k_; }      ///< executed coefficient
+  [[nodiscard]] double a() const { return a_; }      ///< k·Δẋ0·T/ρ
+  [[nodiscard]] double rho() const { return rho_; }  ///< m
   [[nodiscard]] double duration() const { return duration_; }
   [[nodiscard]] double goal_position() const { return x_goal_; }
   [[nodiscard]] double goal_velocity() const { return v_goal_; }

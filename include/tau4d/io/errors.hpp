@@ -10,7 +10,8 @@ class InputError : public std::runtime_error {
  public:
   InputError(const std::string& file, const std::string& path, const std::string& what)
       : std::runtime_error(file + ": " + (path.empty() ? std::string() : path + ": ") + what),
-        file_(file), path_(path) {}
+        file_(file),
+        path_(path) {}
   [[nodiscard]] const std::string& file() const { return file_; }
   [[nodiscard]] const std::string& path() const { return path_; }
 

@@ -37,8 +37,8 @@ void write_file_atomic(const std::string& path, const std::string& content);
 /// together: both are written to temporaries, then the old companion is removed, the main file
 /// renamed into place, then the companion. A kill at any point leaves the old pair, the new
 /// main file alone, or the new pair, never a new file beside an old companion.
-void write_pair_atomic(const std::string& path, const std::string& content, const std::string& companion_path,
-                       const std::string& companion_content);
+void write_pair_atomic(const std::string& path, const std::string& content,
+                       const std::string& companion_path, const std::string& companion_content);
 
 /// Appends `text` to `path` (created when missing) and syncs it: a results file grows by whole
 /// blocks. Throws OutputError.

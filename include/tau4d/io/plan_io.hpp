@@ -15,12 +15,14 @@ inline constexpr std::string_view kPlanFormat = "tau4d.plan/1";
 /// JSON text of a plan: the scenario's facts (limits, space, obstacles, starts, waypoints),
 /// samples, decisions, every metric, and the verdict ("status", "violations", "warnings").
 /// Throws NonFiniteError (naming the field) instead of writing a non-finite number.
-std::string plan_to_json(const Scenario& scenario, std::string_view planner, const SimulationConfig& config,
-                         const SimulationResult& result, const PlanVerdict& verdict);
+std::string plan_to_json(const Scenario& scenario, std::string_view planner,
+                         const SimulationConfig& config, const SimulationResult& result,
+                         const PlanVerdict& verdict);
 
 /// The same, streamed into `path` atomically (memory stays that of the samples).
 void write_plan_json(const std::string& path, const Scenario& scenario, std::string_view planner,
-                     const SimulationConfig& config, const SimulationResult& result, const PlanVerdict& verdict);
+                     const SimulationConfig& config, const SimulationResult& result,
+                     const PlanVerdict& verdict);
 
 /// CSV of a plan: one header row with units, one row per (time, UAV) in time order, round-trip
 /// doubles: t_s, uav, x_m, y_m, z_m, vx_mps, vy_mps, vz_mps, ax_mps2, ay_mps2, az_mps2.

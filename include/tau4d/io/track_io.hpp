@@ -9,6 +9,7 @@ namespace tau4d {
 
 inline constexpr std::string_view kTrackFormat = "tau4d.track/1";
 
-std::string track_to_json(const PlanData& plan, const TrackOptions& options, const TrackResult& result);
+std::string track_to_json(const PlanData& plan, const TrackOptions& options,
+                          const TrackResult& result);
 
 }  // namespace tau4d

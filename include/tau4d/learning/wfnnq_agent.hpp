@@ -16,20 +16,20 @@
 namespace tau4d {
 
 struct WfnnqConfig {
-  int state_dim = 13;                 ///< network inputs
-  int wires = 9;                      ///< n, 2..64
-  std::vector<int> hidden = {64, 64}; ///< tanh hidden layers
-  WireFitParams fit;                  ///< c, ε of Eq. 9
-  WireUpdateParams wire_update;       ///< Eq. 12 iteration
-  WolfPhcParams wolf;                 ///< Eqs. 14–16
-  double learning_rate = 1e-3;        ///< Adam step
-  double q_rate = 0.5;                ///< α of Eq. 10, (0, 1]
-  double discount = 0.95;             ///< γ of Eq. 10, [0, 1]
-  double pi_min = 1e-3;               ///< policy heads are clipped to [π_min, 1], then normalised
-  double policy_loss_weight = 1.0;    ///< weight of the π, π̄ targets in the network loss
-  int replay_capacity = 0;            ///< transitions kept for replay (0: no replay buffer)
-  int replay_batch = 0;               ///< replayed transitions per new one (targets recomputed)
-  bool greedy_by_value = false;       ///< test-time wire: highest f instead of highest π
+  int state_dim = 13;                  ///< network inputs
+  int wires = 9;                       ///< n, 2..64
+  std::vector<int> hidden = {64, 64};  ///< tanh hidden layers
+  WireFitParams fit;                   ///< c, ε of Eq. 9
+  WireUpdateParams wire_update;        ///< Eq. 12 iteration
+  WolfPhcParams wolf;                  ///< Eqs. 14–16
+  double learning_rate = 1e-3;         ///< Adam step
+  double q_rate = 0.5;                 ///< α of Eq. 10, (0, 1]
+  double discount = 0.95;              ///< γ of Eq. 10, [0, 1]
+  double pi_min = 1e-3;                ///< policy heads are clipped to [π_min, 1], then normalised
+  double policy_loss_weight = 1.0;     ///< weight of the π, π̄ targets in the network loss
+  int replay_capacity = 0;             ///< transitions kept for replay (0: no replay buffer)
+  int replay_batch = 0;                ///< replayed transitions per new one (targets recomputed)
+  bool greedy_by_value = false;        ///< test-time wire: highest f instead of highest π
 };
 
 /// The wires of one state, decoded from the network output.
@@ -51,7 +51,8 @@ class WfnnqAgent {
   /// Test-time choice: the wire with the highest π, ties broken by f.
   [[nodiscard]] static std::size_t greedy_wire(const WireSet& wires);
   /// One learning step on (s, u, r, s'); `next` is null at the terminal step (no bootstrap).
-  void learn(const Eigen::VectorXd& s, const Vec3& action, double reward, const Eigen::VectorXd* next);
+  void learn(const Eigen::VectorXd& s, const Vec3& action, double reward,
+             const Eigen::VectorXd* next);
   /// The test-time wire of `wires` under this agent's configuration.
   [[nodiscard]] std::size_t test_wire(const WireSet& wires) const;
 
@@ -61,8 +62,8 @@ class WfnnqAgent {
 
  private:
   void decode(const Eigen::VectorXd& out, WireSet& wires) const;
-  void learn_one(const Eigen::VectorXd& s, const Vec3& action, double reward, const Eigen::VectorXd* next,
-                 bool policy_step);
+  void learn_one(const Eigen::VectorXd& s, const Vec3& action, double reward,
+                 const Eigen::VectorXd* next, bool policy_step);
 
   struct Transition {
     Eigen::VectorXd state, next;

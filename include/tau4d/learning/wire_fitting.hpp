@@ -22,14 +22,15 @@ double wire_q(std::span<const Vec3> u, std::span<const double> f, const Vec3& ac
               const WireFitParams& params);
 
 /// Q(u) and its partial derivatives with respect to every f_m and u_m (Eq. 11, corrected form,
-/// f_max held fixed): ∂Q/∂f_m = [(d_m + c·f_m)S − c·N]/(d_m S)², ∂Q/∂u_m = 2(u − u_m)(f_m S − N)/(d_m S)².
+/// f_max held fixed): ∂Q/∂f_m = [(d_m + c·f_m)S − c·N]/(d_m S)², ∂Q/∂u_m = 2(u − u_m)(f_m S −
+/// N)/(d_m S)².
 double wire_q_gradient(std::span<const Vec3> u, std::span<const double> f, const Vec3& action,
                        const WireFitParams& params, std::span<double> d_f, std::span<Vec3> d_u);
 
 struct WireUpdateParams {
-  double step = 1.0;       ///< η_w ∈ (0, 1]: fraction of the minimum-norm correction per iteration
-  int iterations = 10;     ///< at most this many corrections
-  double tolerance = 1e-4; ///< stop when |Q(u) − target| is below this
+  double step = 1.0;    ///< η_w ∈ (0, 1]: fraction of the minimum-norm correction per iteration
+  int iterations = 10;  ///< at most this many corrections
+  double tolerance = 1e-4;  ///< stop when |Q(u) − target| is below this
 };
 
 /// Eq. 12 with the minimum-norm share a(z_k) = g_k²/‖g‖²: moves the wires so that Q(action) reaches

@@ -1,8 +1,8 @@
 #pragma once
 /// Derivative-free minimisation over a box with inequality constraints, as DRHO needs it
-/// (docs/ALGORITHMS.md §6.3): a deterministic grid seed (the best feasible point, or the least violating
-/// one), then NLopt's COBYLA from the better of the grid point and a warm start. NLopt stays inside
-/// the implementation.
+/// (docs/ALGORITHMS.md §6.3): a deterministic grid seed (the best feasible point, or the least
+/// violating one), then NLopt's COBYLA from the better of the grid point and a warm start. NLopt
+/// stays inside the implementation.
 #include <array>
 #include <functional>
 #include <string>
@@ -19,12 +19,12 @@ struct BoxProblem {
   Point3 lower{0, 0, 0}, upper{1, 1, 1};
   Point3 warm_start{0.5, 0.5, 0.5};  ///< tried alongside the grid's best point
   bool use_warm_start = false;
-  int grid_points = 5;               ///< per axis (5 → 125 evaluations), ≥ 1
-  int max_evaluations = 300;         ///< of the local stage
+  int grid_points = 5;        ///< per axis (5 → 125 evaluations), ≥ 1
+  int max_evaluations = 300;  ///< of the local stage
   double xtol_rel = 1e-4;
   double ftol_rel = 1e-6;
   double constraint_tol = 1e-3;
-  double initial_step = 0.05;        ///< COBYLA's first step, in the variables' units
+  double initial_step = 0.05;  ///< COBYLA's first step, in the variables' units
 };
 
 struct BoxSolution {

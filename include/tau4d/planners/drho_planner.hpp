@@ -1,6 +1,6 @@
 #pragma once
-/// I-tau-GDRHO, the paper's baseline (Yang et al. 2016), reconstructed as docs/ALGORITHMS.md §6.2: at
-/// every replanning instant each UAV optimises its coupling coefficients over the remaining
+/// I-tau-GDRHO, the paper's baseline (Yang et al. 2016), reconstructed as docs/ALGORITHMS.md §6.2:
+/// at every replanning instant each UAV optimises its coupling coefficients over the remaining
 /// horizon against its neighbours' latest broadcast plans (within R_c) and the obstacles it senses
 /// (within R_avoid); the UAVs solve one after another (Gauss–Seidel sweeps), each broadcasting at
 /// once. Replanning is driven by the sampling time (every decision interval) and by events (a
@@ -13,20 +13,20 @@
 namespace tau4d {
 
 struct DrhoConfig {
-  double k_min = 0.05;          ///< bounds of every axis's k (tightened by the feasibility cap)
+  double k_min = 0.05;  ///< bounds of every axis's k (tightened by the feasibility cap)
   double k_max = 0.45;
-  int horizon_samples = 30;     ///< samples of the predicted trajectory per evaluation
-  double margin = 0.3;          ///< m, constraints ask for R_safe + margin
-  bool keep_in_space = true;    ///< the predicted trajectory stays inside the space box
-  double space_margin = 0.3;    ///< m, kept from the box's faces
-  bool constraints = true;      ///< variant (ii); false: penalty-only variant (i) with ω_u, ω_o
-  int grid_points = 5;          ///< grid seed per axis on the first sweep
-  int max_evaluations = 150;    ///< COBYLA evaluations per solve
-  int max_sweeps = 2;           ///< Gauss–Seidel sweeps per replanning instant
+  int horizon_samples = 30;       ///< samples of the predicted trajectory per evaluation
+  double margin = 0.3;            ///< m, constraints ask for R_safe + margin
+  bool keep_in_space = true;      ///< the predicted trajectory stays inside the space box
+  double space_margin = 0.3;      ///< m, kept from the box's faces
+  bool constraints = true;        ///< variant (ii); false: penalty-only variant (i) with ω_u, ω_o
+  int grid_points = 5;            ///< grid seed per axis on the first sweep
+  int max_evaluations = 150;      ///< COBYLA evaluations per solve
+  int max_sweeps = 2;             ///< Gauss–Seidel sweeps per replanning instant
   double sweep_tolerance = 1e-3;  ///< stop sweeping when max ‖Δk‖∞ is below this
-  bool event_trigger = true;    ///< replan on predicted conflicts and new neighbours/obstacles
+  bool event_trigger = true;      ///< replan on predicted conflicts and new neighbours/obstacles
   double event_check_interval = 0.25;  ///< s between event checks of one UAV
-  int event_samples = 20;       ///< samples of the conflict check
+  int event_samples = 20;              ///< samples of the conflict check
 };
 
 class DrhoPlanner final : public Planner {
@@ -50,8 +50,8 @@ class DrhoPlanner final : public Planner {
     double extra_margin = 0.0;
   };
   /// One UAV's optimisation against `plans` (the latest broadcast plan of every UAV).
-  BoxSolution solve(const SimulationView& view, std::size_t uav, const std::vector<ItaugTrajectory>& plans,
-                    bool grid_seed) const;
+  BoxSolution solve(const SimulationView& view, std::size_t uav,
+                    const std::vector<ItaugTrajectory>& plans, bool grid_seed) const;
   void remember_ranges(const SimulationView& view, std::size_t uav);
 
   DrhoConfig config_;

@@ -7,7 +7,8 @@ namespace tau4d {
 
 class ItaugPlanner final : public Planner {
  public:
-  explicit ItaugPlanner(const CouplingCoefficients& k = CouplingCoefficients::Constant(0.3)) : k_(k) {}
+  explicit ItaugPlanner(const CouplingCoefficients& k = CouplingCoefficients::Constant(0.3))
+      : k_(k) {}
   [[nodiscard]] std::string_view name() const override { return "itaug"; }
   void decide(const SimulationView& view, std::span<const std::size_t> deciding,
               std::span<Decision> out) override;

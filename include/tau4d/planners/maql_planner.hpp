@@ -1,8 +1,8 @@
 #pragma once
 /// The tau-MAQL planner (paper §3): every UAV chooses its coupling coefficients with its own
-/// WFNNQ learner (or one shared network) from the 13-input state of docs/ALGORITHMS.md §5.4. In training
-/// mode it explores and learns from the per-step reward −(Eq. 13 increment)/κ; in greedy mode it
-/// only decides (and times each decision alone).
+/// WFNNQ learner (or one shared network) from the 13-input state of docs/ALGORITHMS.md §5.4. In
+/// training mode it explores and learns from the per-step reward −(Eq. 13 increment)/κ; in greedy
+/// mode it only decides (and times each decision alone).
 #include <memory>
 #include <vector>
 
@@ -18,30 +18,30 @@ struct MaqlConfig {
     learner.replay_capacity = 5000;
     learner.replay_batch = 4;
   }
-  WfnnqConfig learner;           ///< defaults here: 16×16 hidden, replay 5000 × 4 (see DESIGN.md)
+  WfnnqConfig learner;  ///< defaults here: 16×16 hidden, replay 5000 × 4 (see DESIGN.md)
   /// s between decisions; 0 (default) decides once per leg, so that each episode is a contextual
   /// bandit (docs/ALGORITHMS.md §5.2's one-shot reading). The simulation's own decision_interval is
   /// replaced by this one whenever the maql planner runs.
   double decision_interval = 0.0;
-  double k_min = 0.05;          ///< action box [k_min, k_max]³ (ũ = −1 … 1)
+  double k_min = 0.05;  ///< action box [k_min, k_max]³ (ũ = −1 … 1)
   double k_max = 0.45;
-  bool shared_network = false;  ///< one network for all UAVs instead of one per UAV
-  int networks = 5;             ///< networks when not shared (UAV i uses network i mod networks)
-  bool time_to_go_input = true; ///< the 13th input T_go/T_leg (false: the paper's 12 inputs)
-  double reward_scale = 1.0;    ///< κ: reward = −(step cost)/κ
-  double explore_start = 0.2;   ///< ε-uniform over wires, decays geometrically to explore_end
+  bool shared_network = false;   ///< one network for all UAVs instead of one per UAV
+  int networks = 5;              ///< networks when not shared (UAV i uses network i mod networks)
+  bool time_to_go_input = true;  ///< the 13th input T_go/T_leg (false: the paper's 12 inputs)
+  double reward_scale = 1.0;     ///< κ: reward = −(step cost)/κ
+  double explore_start = 0.2;    ///< ε-uniform over wires, decays geometrically to explore_end
   double explore_end = 0.02;
-  double noise_start = 0.1;     ///< Gaussian noise on ũ, decays geometrically to noise_end
+  double noise_start = 0.1;  ///< Gaussian noise on ũ, decays geometrically to noise_end
   double noise_end = 0.02;
-  double position_scale = 25.0; ///< m, χ is divided by this
+  double position_scale = 25.0;  ///< m, χ is divided by this
   /// Potential-based reward shaping (Ng, Harada & Russell 1999) with Φ(s) = ω_l·‖χ‖/κ, the
   /// straight-line length still to fly: r' = r + γΦ(s') − Φ(s) (Φ = 0 at the leg's end). It leaves
   /// the optimal policy unchanged and removes the large state-dependent part of Q, so the network
   /// learns the effect of the action rather than how far the UAV still has to go.
   bool distance_shaping = true;
-  /// Test-time safety shield: when the chosen wire's open-loop plan breaks v_max (or a_max, v_min) or comes within
-  /// R_safe + shield_margin of a sensed obstacle (within R_avoid), the next wire by π is tried,
-  /// then a 3×3×3 grid of the action box, nearest first.
+  /// Test-time safety shield: when the chosen wire's open-loop plan breaks v_max (or a_max, v_min)
+  /// or comes within R_safe + shield_margin of a sensed obstacle (within R_avoid), the next wire by
+  /// π is tried, then a 3×3×3 grid of the action box, nearest first.
   bool shield = true;
   double shield_margin = 0.5;  ///< m
 };
@@ -59,7 +59,8 @@ struct MaqlModel {
 /// The simulation configuration the maql planner runs with: `base` with its decision interval.
 SimulationConfig maql_simulation_config(const SimulationConfig& base, const MaqlConfig& config);
 
-/// The state of docs/ALGORITHMS.md §5.4 for UAV i: χ/L, Δv/v_max, v_T/v_max, sign·log1p|F_rep|, T_go/T.
+/// The state of docs/ALGORITHMS.md §5.4 for UAV i: χ/L, Δv/v_max, v_T/v_max, sign·log1p|F_rep|,
+/// T_go/T.
 Eigen::VectorXd maql_state(const SimulationView& view, std::size_t uav, const MaqlConfig& config);
 
 class MaqlPlanner final : public Planner {
@@ -81,14 +82,15 @@ class MaqlPlanner final : public Planner {
     Eigen::VectorXd state;
     Vec3 action = Vec3::Zero();  // executed, normalised
     double reward = 0.0;
-    double potential = 0.0;      // Φ(s) of the shaping
+    double potential = 0.0;  // Φ(s) of the shaping
   };
   WfnnqAgent& agent_for(std::size_t uav);
   [[nodiscard]] double to_k(double u) const;
   [[nodiscard]] double to_u(double k) const;
   [[nodiscard]] double potential(const SimulationView& view, std::size_t uav) const;
   [[nodiscard]] bool plan_is_safe(const SimulationView& view, std::size_t uav, const Vec3& u) const;
-  [[nodiscard]] std::size_t shielded_wire(const SimulationView& view, std::size_t uav, std::size_t first);
+  [[nodiscard]] std::size_t shielded_wire(const SimulationView& view, std::size_t uav,
+                                          std::size_t first);
 
   MaqlModel& model_;
   Rng* rng_ = nullptr;

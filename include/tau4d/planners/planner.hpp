@@ -22,11 +22,12 @@ struct PlanOutcome {
 
 /// Validates the scenario, simulates it with `planner` deciding, and checks the plan it made
 /// with check_plan(): a plan is never called ok unless it passes every check.
-PlanOutcome plan_scenario(const Scenario& scenario, Planner& planner, const SimulationConfig& config = {},
-                          const CheckOptions& check = {});
+PlanOutcome plan_scenario(const Scenario& scenario, Planner& planner,
+                          const SimulationConfig& config = {}, const CheckOptions& check = {});
 
 /// The verdict of check_plan() on a simulation's plan, with its warnings (accelerations above 2 g
 /// where the scenario sets no a_max).
-PlanVerdict judge_plan(const Scenario& scenario, const SimulationResult& result, const CheckOptions& check = {});
+PlanVerdict judge_plan(const Scenario& scenario, const SimulationResult& result,
+                       const CheckOptions& check = {});
 
 }  // namespace tau4d

@@ -10,10 +10,10 @@
 namespace tau4d {
 
 struct PlannerChoice {
-  std::string name = "itaug";                                         ///< itaug, maql or drho
-  CouplingCoefficients k = CouplingCoefficients::Constant(0.3);       ///< itaug's fixed coefficients
-  const MaqlModel* model = nullptr;                                   ///< maql's trained model
-  DrhoConfig drho;                                                    ///< drho's optimiser
+  std::string name = "itaug";                                    ///< itaug, maql or drho
+  CouplingCoefficients k = CouplingCoefficients::Constant(0.3);  ///< itaug's fixed coefficients
+  const MaqlModel* model = nullptr;                              ///< maql's trained model
+  DrhoConfig drho;                                               ///< drho's optimiser
 };
 
 /// A planner ready to run, with the simulation settings it runs under (maql decides once per leg

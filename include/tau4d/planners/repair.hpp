@@ -1,6 +1,6 @@
 #pragma once
-/// The repair layer (docs/DESIGN.md, "Repair"): a plan that breaks a limit is planned again with the
-/// UAVs at fault re-deciding by the I-tau-GDRHO optimiser from their last decision before the
+/// The repair layer (docs/DESIGN.md, "Repair"): a plan that breaks a limit is planned again with
+/// the UAVs at fault re-deciding by the I-tau-GDRHO optimiser from their last decision before the
 /// breach, warm-started at the k their own planner chose, against the neighbours' broadcast plans,
 /// every `decision_interval` seconds. The earliest breach is handled first; a UAV that breaks a
 /// limit again re-decides from its leg start with wider margins. The loop ends when the whole plan
@@ -14,11 +14,11 @@
 namespace tau4d {
 
 struct RepairOptions {
-  int max_rounds = 4;             ///< re-plans after the first plan, ≥ 0 (the budget)
-  double decision_interval = 1.0; ///< s, how often a repaired UAV re-decides
-  double margin_step = 0.5;       ///< m of extra margin for each further round a UAV is at fault
-  double wall_range = 2.0;        ///< m, the geofence the re-plans fly with (ApfParams::wall_range)
-  DrhoConfig drho;                ///< the optimiser of the repaired UAVs
+  int max_rounds = 4;              ///< re-plans after the first plan, ≥ 0 (the budget)
+  double decision_interval = 1.0;  ///< s, how often a repaired UAV re-decides
+  double margin_step = 0.5;        ///< m of extra margin for each further round a UAV is at fault
+  double wall_range = 2.0;  ///< m, the geofence the re-plans fly with (ApfParams::wall_range)
+  DrhoConfig drho;          ///< the optimiser of the repaired UAVs
 };
 
 struct RepairSummary {
@@ -28,8 +28,8 @@ struct RepairSummary {
 
 /// Plans `scenario` with `base`, then repairs as above. `base` must be fresh (no episode run yet)
 /// and is reused for every round. The verdict's status is kOk, or kInfeasible with what is left.
-PlanOutcome plan_with_repair(const Scenario& scenario, Planner& base, const SimulationConfig& config = {},
-                             const RepairOptions& options = {}, const CheckOptions& check = {},
-                             RepairSummary* summary = nullptr);
+PlanOutcome plan_with_repair(const Scenario& scenario, Planner& base,
+                             const SimulationConfig& config = {}, const RepairOptions& options = {},
+                             const CheckOptions& check = {}, RepairSummary* summary = nullptr);
 
 }  // namespace tau4d

@@ -37,7 +37,8 @@ double repulsion_magnitude(double distance, double r_safe, double r_avoid, const
 
 /// Total repulsion on a UAV at `position` from the other UAVs' positions and the obstacles.
 /// `others` must not contain the UAV itself.
-Vec3 repulsion(const Vec3& position, std::span<const Vec3> others, std::span<const Sphere> obstacles,
-               double r_safe, double r_avoid, const ApfParams& apf);
+Vec3 repulsion(const Vec3& position, std::span<const Vec3> others,
+               std::span<const Sphere> obstacles, double r_safe, double r_avoid,
+               const ApfParams& apf);
 
 }  // namespace tau4d

@@ -1,5 +1,6 @@
 #pragma once
-/// The communication graph of paper §2.1 (Eqs. 1–2), with the sign reading of docs/ALGORITHMS.md §5.6.
+/// The communication graph of paper §2.1 (Eqs. 1–2), with the sign reading of docs/ALGORITHMS.md
+/// §5.6.
 #include <Eigen/Core>
 #include <vector>
 

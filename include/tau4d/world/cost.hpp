@@ -8,21 +8,21 @@
 namespace tau4d {
 
 struct CostWeights {
-  double length = 1.0;           ///< ω_l, 1/m
-  double speed = 1.0;            ///< ω_v, 1/(m/s)²
-  double proximity = 1.0;        ///< ω_d, m²/s·(1/s) (the integrand ω_d/(d²+ε_d) is per second)
-  double proximity_eps = 0.1;    ///< ε_d, m²
-  double uav_conflict = 100.0;   ///< ω_u, per UAV pair that ever comes closer than R_safe
+  double length = 1.0;         ///< ω_l, 1/m
+  double speed = 1.0;          ///< ω_v, 1/(m/s)²
+  double proximity = 1.0;      ///< ω_d, m²/s·(1/s) (the integrand ω_d/(d²+ε_d) is per second)
+  double proximity_eps = 0.1;  ///< ε_d, m²
+  double uav_conflict = 100.0;       ///< ω_u, per UAV pair that ever comes closer than R_safe
   double obstacle_conflict = 100.0;  ///< ω_o, per obstacle whose clearance ever falls below R_safe
 };
 
 /// The raw terms of Eq. 13 for one UAV, as accumulated so far.
 struct CostTerms {
-  double length = 0.0;           ///< m, L_i
-  double speed_max = 0.0;        ///< m/s, running max of ‖v‖
-  double proximity = 0.0;        ///< Σ_j l_ij ∫ 1/(d² + ε_d) dt (without ω_d)
-  int uav_conflicts = 0;         ///< Σ_j C_u,ij
-  int obstacle_conflicts = 0;    ///< Σ_o C_o,io
+  double length = 0.0;         ///< m, L_i
+  double speed_max = 0.0;      ///< m/s, running max of ‖v‖
+  double proximity = 0.0;      ///< Σ_j l_ij ∫ 1/(d² + ε_d) dt (without ω_d)
+  int uav_conflicts = 0;       ///< Σ_j C_u,ij
+  int obstacle_conflicts = 0;  ///< Σ_o C_o,io
 
   /// R_i of Eq. 13 for these terms.
   [[nodiscard]] double total(const CostWeights& w) const {

@@ -1,8 +1,9 @@
 #pragma once
-/// Random cases of the paper's §4 kind (docs/ALGORITHMS.md §5.1): N hovering UAVs at random starts in a
-/// cube, formation-aggregation goals with one common goal velocity, spherical obstacles kept clear
-/// of every start and goal. A case is kept only if no axis is degenerate and every coefficient
-/// vector in the action box flies within v_max, so the generator never emits an infeasible case.
+/// Random cases of the paper's §4 kind (docs/ALGORITHMS.md §5.1): N hovering UAVs at random starts
+/// in a cube, formation-aggregation goals with one common goal velocity, spherical obstacles kept
+/// clear of every start and goal. A case is kept only if no axis is degenerate and every
+/// coefficient vector in the action box flies within v_max, so the generator never emits an
+/// infeasible case.
 #include <cstdint>
 #include <optional>
 #include <string>
@@ -12,34 +13,35 @@
 namespace tau4d {
 
 struct GeneratorConfig {
-  int uavs = 5;                    ///< N ≥ 1
-  int obstacles = 3;               ///< ≥ 0
-  double size = 25.0;              ///< m, edge of the cube [0, size]³
-  double arrival_time = 20.0;      ///< s, T
-  double v_max = 6.0;              ///< m/s
-  double r_safe = 1.0;             ///< m
-  double r_avoid = 15.0;           ///< m
-  double r_comm = 20.0;            ///< m
-  double wall_margin = 1.0;        ///< m, starts and goals keep this far from the walls
-  double start_spacing = 3.0;      ///< m, minimum pairwise distance of the starts
-  double formation_spacing_min = 3.0;  ///< m, slot spacing of the goal formation, drawn in [min, max]
+  int uavs = 5;                ///< N ≥ 1
+  int obstacles = 3;           ///< ≥ 0
+  double size = 25.0;          ///< m, edge of the cube [0, size]³
+  double arrival_time = 20.0;  ///< s, T
+  double v_max = 6.0;          ///< m/s
+  double r_safe = 1.0;         ///< m
+  double r_avoid = 15.0;       ///< m
+  double r_comm = 20.0;        ///< m
+  double wall_margin = 1.0;    ///< m, starts and goals keep this far from the walls
+  double start_spacing = 3.0;  ///< m, minimum pairwise distance of the starts
+  double formation_spacing_min =
+      3.0;  ///< m, slot spacing of the goal formation, drawn in [min, max]
   double formation_spacing_max = 5.0;
-  double goal_speed_max = 1.0;     ///< m/s, ‖v_T‖ drawn in [0, max] with a random direction
+  double goal_speed_max = 1.0;       ///< m/s, ‖v_T‖ drawn in [0, max] with a random direction
   double obstacle_radius_min = 1.5;  ///< m
   double obstacle_radius_max = 3.0;  ///< m
-  double obstacle_margin = 1.0;    ///< m, extra clearance beyond r_safe from starts and goals
-  double cruise_speed = 0.0;       ///< m/s; 0: hovering starts (the paper). > 0: fixed-wing-like cases,
-                                   ///< each UAV starts at this speed toward its goal
-  double goal_speed_min = 0.0;     ///< m/s, ‖v_T‖ drawn in [min, max]; for cruise cases v_T points
-                                   ///< horizontally from the starts' centroid to the aggregation point
-  double average_speed_min = 0.0;  ///< m/s, a case is kept only if every UAV's ‖Δp‖/T is in
-  double average_speed_max = 1e300;///< [min, max] (keeps fixed-wing cases flyable above stall)
-  std::optional<double> a_max;     ///< m/s², written into the scenario when set
-  std::optional<double> v_min;     ///< m/s, written into the scenario when set
-  double k_min = 0.05;             ///< action box checked for speed feasibility
+  double obstacle_margin = 1.0;      ///< m, extra clearance beyond r_safe from starts and goals
+  double cruise_speed = 0.0;  ///< m/s; 0: hovering starts (the paper). > 0: fixed-wing-like cases,
+                              ///< each UAV starts at this speed toward its goal
+  double goal_speed_min = 0.0;  ///< m/s, ‖v_T‖ drawn in [min, max]; for cruise cases v_T points
+                                ///< horizontally from the starts' centroid to the aggregation point
+  double average_speed_min = 0.0;    ///< m/s, a case is kept only if every UAV's ‖Δp‖/T is in
+  double average_speed_max = 1e300;  ///< [min, max] (keeps fixed-wing cases flyable above stall)
+  std::optional<double> a_max;       ///< m/s², written into the scenario when set
+  std::optional<double> v_min;       ///< m/s, written into the scenario when set
+  double k_min = 0.05;               ///< action box checked for speed feasibility
   double k_max = 0.45;
-  bool lattice_fallback = false;   ///< goals on a cubic lattice when a ring or line does not fit
-                                   ///< (dense cases of 10–40 UAVs)
+  bool lattice_fallback = false;  ///< goals on a cubic lattice when a ring or line does not fit
+                                  ///< (dense cases of 10–40 UAVs)
   int max_attempts = 100000;
 };
 
@@ -52,8 +54,8 @@ GeneratorConfig dense_preset(int uavs);
 /// point in T, all arriving at once; optionally a sphere obstacle of `obstacle_radius` at the
 /// centre that every straight path would cross. The paper's limits otherwise.
 struct CrossingConfig {
-  int uavs = 8;                  ///< N ≥ 2
-  double radius = 10.0;          ///< m
+  int uavs = 8;          ///< N ≥ 2
+  double radius = 10.0;  ///< m
   bool central_obstacle = false;
   double obstacle_radius = 2.5;  ///< m
   double size = 25.0;            ///< m, cube edge

@@ -1,10 +1,10 @@
 #pragma once
-/// The interpolation model of the plan checker (docs/DESIGN.md, "Plan checking"): between two samples a
-/// track is the cubic Hermite curve through both samples' positions and velocities. Written in
-/// Bézier form, P0 = p0, P1 = p0 + h·v0/3, P2 = p1 − h·v1/3, P3 = p1, the curve lies in the convex
-/// hull of its control points, and subdividing it (de Casteljau) shrinks that hull, so the extrema
-/// of ‖curve‖ and ‖velocity‖ are found by branch and bound to a stated accuracy, never missed
-/// between grid points.
+/// The interpolation model of the plan checker (docs/DESIGN.md, "Plan checking"): between two
+/// samples a track is the cubic Hermite curve through both samples' positions and velocities.
+/// Written in Bézier form, P0 = p0, P1 = p0 + h·v0/3, P2 = p1 − h·v1/3, P3 = p1, the curve lies in
+/// the convex hull of its control points, and subdividing it (de Casteljau) shrinks that hull, so
+/// the extrema of ‖curve‖ and ‖velocity‖ are found by branch and bound to a stated accuracy, never
+/// missed between grid points.
 #include <array>
 #include <span>
 
@@ -13,7 +13,7 @@
 namespace tau4d {
 
 struct HermiteSegment {
-  double t0 = 0.0, h = 0.0;  ///< s, start and length of the segment
+  double t0 = 0.0, h = 0.0;    ///< s, start and length of the segment
   std::array<Vec3, 4> ctrl{};  ///< Bézier control points of the position
 
   /// The Hermite curve through (p0, v0) at t0 and (p1, v1) at t0 + h.

@@ -1,6 +1,6 @@
 #pragma once
-/// The plan checker (docs/DESIGN.md, "Plan checking"): an oracle that trusts nothing a plan says about
-/// itself. Every check is re-derived from the samples and the scenario: which UAVs fly, their
+/// The plan checker (docs/DESIGN.md, "Plan checking"): an oracle that trusts nothing a plan says
+/// about itself. Every check is re-derived from the samples and the scenario: which UAVs fly, their
 /// start states and waypoints, the limits, and continuous-time separation and clearance on the
 /// stated interpolation model (cubic Hermite from the sampled positions and velocities,
 /// world/hermite_segment.hpp). `tau4d verify` and `tau4d plan` both call it.
@@ -50,9 +50,10 @@ struct Violation {
 };
 
 struct CheckOptions {
-  double arrival_tolerance = 1e-3;   ///< m and m/s allowed at starts and waypoints; finite, ≥ 0
-  double limit_tolerance = 1e-9;     ///< relative slack on v_max, a_max, v_min, j_max
-  double interpolant_tolerance = 1e-6;  ///< relative slack on the interpolant's speed between samples
+  double arrival_tolerance = 1e-3;  ///< m and m/s allowed at starts and waypoints; finite, ≥ 0
+  double limit_tolerance = 1e-9;    ///< relative slack on v_max, a_max, v_min, j_max
+  double interpolant_tolerance =
+      1e-6;  ///< relative slack on the interpolant's speed between samples
   /// A segment of length h is consistent when ‖Δp − h(v0 + v1)/2‖ ≤ floor + factor·A·h²/4, where
   /// A = max(‖Δv‖/h, ‖a0‖, ‖a1‖): A·h²/4 bounds the trapezoid error of any motion whose
   /// acceleration stays within A.
@@ -62,7 +63,7 @@ struct CheckOptions {
 };
 
 struct CheckReport {
-  std::vector<Violation> violations;  ///< empty when the plan holds
+  std::vector<Violation> violations;                                ///< empty when the plan holds
   double min_separation = std::numeric_limits<double>::infinity();  ///< m, continuous
   double min_clearance = std::numeric_limits<double>::infinity();   ///< m, to obstacle surfaces
   double speed_max = 0.0, acceleration_max = 0.0;
@@ -90,7 +91,8 @@ struct PlanVerdict {
 };
 
 /// Checks `plan` against `scenario` (which must be valid). Never throws on plan content.
-CheckReport check_plan(const PlanData& plan, const Scenario& scenario, const CheckOptions& options = {});
+CheckReport check_plan(const PlanData& plan, const Scenario& scenario,
+                       const CheckOptions& options = {});
 
 /// "v_max 2, separation 1": the kinds present, in kViolationKinds order, with their counts.
 std::string violation_summary(const CheckReport& report);

@@ -36,7 +36,8 @@ struct PlanData {
 };
 
 /// The plan of a simulation with its scenario's facts (limits, space, starts, waypoints).
-PlanData plan_data(const Scenario& scenario, const SimulationResult& result, const std::string& planner);
+PlanData plan_data(const Scenario& scenario, const SimulationResult& result,
+                   const std::string& planner);
 
 /// The scenario a plan states about itself, for checking a plan without its scenario file: the
 /// embedded limits, space, obstacles, starts and waypoints. Missing facts take the values that

@@ -24,19 +24,20 @@ struct Box {
 
 struct UavSpec {
   std::string id;
-  KinematicState start;             ///< time, position and velocity at take-off (acceleration unused)
+  KinematicState start;  ///< time, position and velocity at take-off (acceleration unused)
   std::vector<Waypoint> waypoints;  ///< in increasing time; the last one ends the mission
 };
 
 struct Scenario {
   std::string name;
   Box space;
-  double v_max = 6.0;      ///< m/s, speed limit
-  double r_safe = 1.0;     ///< m, minimum separation to UAVs and obstacle surfaces
-  double r_avoid = 15.0;   ///< m, sensing range of the repulsion (Eq. 8)
-  double r_comm = 20.0;    ///< m, communication range R_c (Eq. 2)
+  double v_max = 6.0;           ///< m/s, speed limit
+  double r_safe = 1.0;          ///< m, minimum separation to UAVs and obstacle surfaces
+  double r_avoid = 15.0;        ///< m, sensing range of the repulsion (Eq. 8)
+  double r_comm = 20.0;         ///< m, communication range R_c (Eq. 2)
   std::optional<double> a_max;  ///< m/s², acceleration limit; none when absent
-  std::optional<double> v_min;  ///< m/s, speed floor (a fixed-wing's stall margin); none when absent
+  std::optional<double>
+      v_min;  ///< m/s, speed floor (a fixed-wing's stall margin); none when absent
   std::optional<double> j_max;  ///< m/s³, jerk limit; none when absent
   std::vector<Sphere> obstacles;
   std::vector<UavSpec> uavs;
@@ -49,7 +50,8 @@ inline constexpr double kMaxTime = 1e7;          ///< s: |start and waypoint tim
 inline constexpr double kMaxSpeed = 1e4;         ///< m/s: v_max
 inline constexpr double kMaxAcceleration = 1e5;  ///< m/s²: a_max
 inline constexpr double kMaxJerk = 1e7;          ///< m/s³: j_max
-inline constexpr double kMinLegDuration = 0.1;   ///< s: a waypoint at least this long after the one before
+inline constexpr double kMinLegDuration =
+    0.1;  ///< s: a waypoint at least this long after the one before
 
 /// One thing wrong with a scenario: a JSON-style path ("uavs[2].waypoints[0].time") and a message.
 struct ScenarioProblem {

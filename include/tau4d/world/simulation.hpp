@@ -1,9 +1,9 @@
 #pragma once
-/// The multi-UAV simulation of docs/ALGORITHMS.md §5.2: every UAV decides its coupling coefficients at
-/// every decision instant from its own state, replans I-tau-G from its actual state and flies the
-/// plan; the APF repulsion (Eq. 8) acts as an added acceleration (option B) integrated with RK4,
-/// and where no repulsion acts the exact closed form is flown. Eq. 13 is accumulated per step and
-/// the separation is checked in continuous time.
+/// The multi-UAV simulation of docs/ALGORITHMS.md §5.2: every UAV decides its coupling coefficients
+/// at every decision instant from its own state, replans I-tau-G from its actual state and flies
+/// the plan; the APF repulsion (Eq. 8) acts as an added acceleration (option B) integrated with
+/// RK4, and where no repulsion acts the exact closed form is flown. Eq. 13 is accumulated per step
+/// and the separation is checked in continuous time.
 #include <cstdint>
 #include <span>
 #include <string>
@@ -24,28 +24,29 @@ enum class RepulsionMode : std::uint8_t {
 };
 
 struct SimulationConfig {
-  double decision_interval = 1.0;  ///< s, Δt_d; a value ≥ the leg duration gives one decision per leg
-  double sample_dt = 0.05;         ///< s, simulation and output sample step
-  int integration_substeps = 1;    ///< RK4 steps per sample step where repulsion acts, ≥ 1 (more
-                                   ///< are added near the waypoint, where the law stiffens)
+  double decision_interval =
+      1.0;                  ///< s, Δt_d; a value ≥ the leg duration gives one decision per leg
+  double sample_dt = 0.05;  ///< s, simulation and output sample step
+  int integration_substeps = 1;  ///< RK4 steps per sample step where repulsion acts, ≥ 1 (more
+                                 ///< are added near the waypoint, where the law stiffens)
   RepulsionMode repulsion = RepulsionMode::kAcceleration;
   ApfParams apf;
   CostWeights cost;
   DegeneracyGuard guard;
-  double hold_time = 0.05;         ///< s, below max(hold_time, hold_fraction·leg) to go the plan is
-  double hold_fraction = 0.01;     ///< flown open-loop to the waypoint (§1.3 item 7)
+  double hold_time = 0.05;      ///< s, below max(hold_time, hold_fraction·leg) to go the plan is
+  double hold_fraction = 0.01;  ///< flown open-loop to the waypoint (§1.3 item 7)
 };
 
 /// What the simulation exposes to deciding planners: every UAV's current state and plan.
 struct UavView {
-  bool active = false;            ///< flying at the current time (between start and last waypoint)
-  KinematicState state;           ///< current state (acceleration: last commanded)
-  Waypoint goal;                  ///< the waypoint of the current leg
-  std::size_t leg = 0;            ///< index of the current waypoint
-  ItaugTrajectory plan;           ///< the current (latest broadcast) plan
+  bool active = false;   ///< flying at the current time (between start and last waypoint)
+  KinematicState state;  ///< current state (acceleration: last commanded)
+  Waypoint goal;         ///< the waypoint of the current leg
+  std::size_t leg = 0;   ///< index of the current waypoint
+  ItaugTrajectory plan;  ///< the current (latest broadcast) plan
   CouplingCoefficients k = CouplingCoefficients::Constant(0.3);  ///< executed coefficients
-  Vec3 repulsion = Vec3::Zero();  ///< F_rep at the current state
-  double leg_start_time = 0.0;    ///< s
+  Vec3 repulsion = Vec3::Zero();                                 ///< F_rep at the current state
+  double leg_start_time = 0.0;                                   ///< s
 };
 
 struct SimulationView {
@@ -98,7 +99,7 @@ struct UavMetrics {
   CostTerms terms;
   double length = 0.0;
   double speed_max = 0.0;
-  double speed_min = 1e300;               ///< m/s, lowest sampled speed
+  double speed_min = 1e300;  ///< m/s, lowest sampled speed
   double acceleration_max = 0.0;
   double min_separation = 1e300;          ///< continuous-time minimum to any other UAV
   double min_obstacle_clearance = 1e300;  ///< continuous-time minimum surface distance
@@ -128,7 +129,7 @@ struct PlanMetrics {
   double arrival_velocity_error_max = 0.0;
   double decision_time_mean_s = 0.0;
   int decisions = 0;
-  int fallbacks = 0;  ///< axes flown by the Hermite fallback, summed over decisions
+  int fallbacks = 0;             ///< axes flown by the Hermite fallback, summed over decisions
   int infeasible_decisions = 0;  ///< optimiser decisions that ended without a feasible point
 };
 
