@@ -76,7 +76,7 @@ TEST(Drho, ResolvesACrossingThatFixedKCollidesIn) {
   for (const auto& u : r.uavs) {
     for (const auto& d : u.decisions) {
       EXPECT_GT(d.evaluations, 0);
-      EXPECT_FALSE(d.stop_reason.empty());
+      EXPECT_NE(d.stop, OptimizerStop::kNone);
     }
   }
 }

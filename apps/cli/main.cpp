@@ -508,7 +508,7 @@ int cmd_track(const std::string& plan_path, const std::string& vehicle, const st
                "wrote %s: tracking error max %.3f m, arrival %.3f m / %.3f s, min separation %.3f "
                "m, %.0fx real time\n",
                out.c_str(), m.tracking_error_max, m.arrival_position_error, m.arrival_time_error,
-               m.min_separation >= 1e299 ? 0.0 : m.min_separation, result.real_time_factor);
+               std::isfinite(m.min_separation) ? m.min_separation : 0.0, result.real_time_factor);
   return 0;
 }
 

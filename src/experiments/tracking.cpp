@@ -8,6 +8,7 @@
 #include <memory>
 
 #include "tau4d/core/random.hpp"
+#include "tau4d/core/status.hpp"
 #include "tau4d/world/conflicts.hpp"
 
 namespace tau4d {
@@ -18,7 +19,7 @@ namespace {
 /// between samples).
 double closest_passage(const std::vector<KinematicState>& s, const Vec3& target, double lo,
                        double hi) {
-  double best_time = s.front().time, best = 1e300;
+  double best_time = s.front().time, best = kInfinity;
   for (std::size_t k = 0; k < s.size(); ++k) {
     if (s[k].time < lo || s[k].time > hi) continue;
     const double d = (s[k].position - target).norm();

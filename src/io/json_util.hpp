@@ -56,7 +56,7 @@ void require_finite(const Json& j, const char* where);
 
 /// A continuous minimum that had nothing to measure against (+huge) is written as null.
 inline Json distance_or_null(double d) {
-  return d >= 1e299 ? Json(nullptr) : Json(d);
+  return std::isfinite(d) ? Json(d) : Json(nullptr);
 }  // also +inf
 
 }  // namespace tau4d::io

@@ -77,7 +77,7 @@ Json uav_facts(const UavSpec& spec, const UavResult& u) {
       rec["evaluations"] = d.evaluations;
       rec["constraint_violation"] = d.constraint_violation;
       rec["feasible"] = d.feasible;
-      rec["stop_reason"] = d.stop_reason;
+      rec["stop_reason"] = to_string(d.stop);
     }
     decisions.push_back(std::move(rec));
   }

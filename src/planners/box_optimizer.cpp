@@ -4,6 +4,8 @@
 #include <cmath>
 #include <nlopt.hpp>
 
+#include "tau4d/core/status.hpp"
+
 namespace tau4d {
 
 namespace {
@@ -13,7 +15,7 @@ struct Context {
   int evaluations = 0;
   // The best point seen by the local stage (NLopt may stop on a round-off error).
   Point3 best_x{};
-  double best_value = 0.0, best_violation = 1e300;
+  double best_value = 0.0, best_violation = kInfinity;
 };
 
 double violation_of(const BoxProblem& p, const Point3& x) {
@@ -52,22 +54,22 @@ double constraint_thunk(unsigned, const double* x, double*, void* data) {
   return (*static_cast<ConstraintData*>(data)->f)(Point3{x[0], x[1], x[2]});
 }
 
-std::string to_string(nlopt::result r) {
+OptimizerStop stop_of(nlopt::result r) {
   switch (r) {
     case nlopt::SUCCESS:
-      return "success";
+      return OptimizerStop::kSuccess;
     case nlopt::STOPVAL_REACHED:
-      return "stopval reached";
+      return OptimizerStop::kStopValue;
     case nlopt::FTOL_REACHED:
-      return "ftol reached";
+      return OptimizerStop::kFtol;
     case nlopt::XTOL_REACHED:
-      return "xtol reached";
+      return OptimizerStop::kXtol;
     case nlopt::MAXEVAL_REACHED:
-      return "maxeval reached";
+      return OptimizerStop::kMaxEvaluations;
     case nlopt::MAXTIME_REACHED:
-      return "maxtime reached";
+      return OptimizerStop::kMaxTime;
     default:
-      return "failure";
+      return OptimizerStop::kFailure;
   }
 }
 
@@ -96,7 +98,7 @@ BoxSolution minimize_in_box(const BoxProblem& p) {
     objective_thunk(3, w.data(), nullptr, &ctx);
   }
   BoxSolution sol;
-  sol.stop_reason = "grid only";
+  sol.stop = OptimizerStop::kGridOnly;
   if (p.max_evaluations > 0) {
     nlopt::opt opt(nlopt::LN_COBYLA, 3);
     opt.set_lower_bounds(std::vector<double>(p.lower.begin(), p.lower.end()));
@@ -116,13 +118,13 @@ BoxSolution minimize_in_box(const BoxProblem& p) {
     std::vector<double> x(ctx.best_x.begin(), ctx.best_x.end());
     double f = 0.0;
     try {
-      sol.stop_reason = to_string(opt.optimize(x, f));
+      sol.stop = stop_of(opt.optimize(x, f));
     } catch (const nlopt::roundoff_limited&) {
-      sol.stop_reason = "roundoff limited";
+      sol.stop = OptimizerStop::kRoundoff;
     } catch (const nlopt::forced_stop&) {
-      sol.stop_reason = "forced stop";
+      sol.stop = OptimizerStop::kForcedStop;
     } catch (const std::exception&) {
-      sol.stop_reason = "failure";
+      sol.stop = OptimizerStop::kFailure;
     }
   }
   sol.x = ctx.best_x;

@@ -4,6 +4,7 @@
 #include <chrono>
 #include <cmath>
 
+#include "tau4d/core/status.hpp"
 #include "tau4d/guidance/itaug_axis.hpp"
 #include "tau4d/world/comm_graph.hpp"
 #include "tau4d/world/conflicts.hpp"
@@ -15,12 +16,12 @@ namespace {
 /// The predicted trajectory of one candidate k and what the objective and constraints need.
 struct Prediction {
   double objective = 0.0;
-  double separation = 1e300;  // min distance to the neighbours' broadcast plans
-  double clearance = 1e300;   // min surface distance to the sensed obstacles
+  double separation = kInfinity;  // min distance to the neighbours' broadcast plans
+  double clearance = kInfinity;   // min surface distance to the sensed obstacles
   double speed_max = 0.0;
-  double speed_min = 1e300;
+  double speed_min = kInfinity;
   double acceleration_max = 0.0;
-  double space_excess = -1e300;  // max over samples of how far a coordinate lies beyond the box
+  double space_excess = -kInfinity;  // max over samples of how far a coordinate lies beyond the box
 };
 
 bool in_comm_range(const SimulationView& view, std::size_t i, std::size_t j) {
@@ -226,7 +227,7 @@ void DrhoPlanner::decide(const SimulationView& view, std::span<const std::size_t
       out[d].evaluations += sol.evaluations;
       out[d].constraint_violation = sol.violation;
       out[d].feasible = sol.feasible;
-      out[d].stop_reason = sol.stop_reason;
+      out[d].stop = sol.stop;
     }
     if (change < config_.sweep_tolerance) break;
   }

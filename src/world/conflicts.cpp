@@ -3,11 +3,13 @@
 #include <algorithm>
 #include <cmath>
 
+#include "tau4d/core/status.hpp"
+
 namespace tau4d {
 
 double min_separation_of_tracks(const std::vector<KinematicState>& a,
                                 const std::vector<KinematicState>& b, double* when) {
-  double best = 1e300;
+  double best = kInfinity;
   std::size_t j = 0;
   for (std::size_t i = 0; i + 1 < a.size(); ++i) {
     while (j < b.size() && b[j].time < a[i].time - 1e-9) ++j;

@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <cmath>
 
+#include "tau4d/core/status.hpp"
+
 namespace tau4d {
 
 HermiteSegment HermiteSegment::through(double t0, const Vec3& p0, const Vec3& v0, double h,
@@ -125,7 +127,7 @@ NormExtremum min_norm(std::span<const Vec3> ctrl, const Vec3& q, double tol, dou
     const double mn = m.norm();
     double lower = 0.0;
     if (mn > 0.0) {
-      lower = 1e308;
+      lower = kInfinity;
       for (std::size_t i = 0; i < p.count; ++i) lower = std::min(lower, p.c[i].dot(m) / mn);
       lower = std::max(lower, 0.0);
     }

@@ -4,6 +4,7 @@
 #include <cmath>
 #include <limits>
 
+#include "tau4d/core/status.hpp"
 #include "tau4d/guidance/feedback_law.hpp"
 #include "tau4d/world/comm_graph.hpp"
 #include "tau4d/world/conflicts.hpp"
@@ -217,7 +218,7 @@ SimulationResult simulate(const Scenario& sc, DecisionPolicy& policy, const Simu
         rec.evaluations = decisions[d].evaluations;
         rec.constraint_violation = decisions[d].constraint_violation;
         rec.feasible = decisions[d].feasible;
-        rec.stop_reason = decisions[d].stop_reason;
+        rec.stop = decisions[d].stop;
         result.uavs[i].decisions.push_back(rec);
         for (std::size_t j = 0; j < n; ++j) {
           rt[i].weights[j] = (j != i && views[j].active)
@@ -269,7 +270,7 @@ SimulationResult simulate(const Scenario& sc, DecisionPolicy& policy, const Simu
     }
     if (any_integrated) {
       // The feedback law's gains grow like 1/(k·T_go): keep k·T_go/hs ≥ 4 for RK4's stability.
-      double stiffest = 1e300;
+      double stiffest = kInfinity;
       for (std::size_t i = 0; i < n; ++i) {
         if (integrated[i])
           stiffest = std::min(stiffest, views[i].k.minCoeff() * (views[i].goal.time - t));

@@ -12,6 +12,7 @@
 /// control, which keeps the timing) and its normal part (load factor and bank).
 #include <vector>
 
+#include "tau4d/core/status.hpp"
 #include "tau4d/core/types.hpp"
 #include "tau4d/dynamics/reference.hpp"
 
@@ -40,11 +41,11 @@ struct FixedWingConfig {
 };
 
 struct FixedWingFlight {
-  std::vector<KinematicState> states;               ///< at the reference sample times
-  double airspeed_min = 1e300, airspeed_max = 0.0;  ///< m/s, flown
-  double load_factor_max = 0.0;                     ///< g, commanded after limits
-  double bank_max = 0.0;                            ///< rad
-  int limited_steps = 0;                            ///< steps where a command hit a limit
+  std::vector<KinematicState> states;                   ///< at the reference sample times
+  double airspeed_min = kInfinity, airspeed_max = 0.0;  ///< m/s, flown
+  double load_factor_max = 0.0;                         ///< g, commanded after limits
+  double bank_max = 0.0;                                ///< rad
+  int limited_steps = 0;                                ///< steps where a command hit a limit
   double wall_seconds = 0.0;
 };
 

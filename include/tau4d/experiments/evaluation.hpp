@@ -8,6 +8,7 @@
 #include <string>
 #include <vector>
 
+#include "tau4d/core/status.hpp"
 #include "tau4d/planners/drho_planner.hpp"
 #include "tau4d/planners/maql_planner.hpp"
 #include "tau4d/world/scenario.hpp"
@@ -44,7 +45,7 @@ struct PlannerSummary {
   int cases_speed_limit_exceeded = 0;
   int cases_verified = 0;  ///< plans that pass every check of `verify` (status ok)
   double arrival_position_error_max = 0.0, arrival_velocity_error_max = 0.0;
-  double min_separation = 1e300, min_obstacle_clearance = 1e300;
+  double min_separation = kInfinity, min_obstacle_clearance = kInfinity;
   int decisions = 0, fallbacks = 0, infeasible_decisions = 0;
 };
 

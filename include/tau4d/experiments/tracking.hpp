@@ -5,6 +5,7 @@
 #include <string>
 #include <vector>
 
+#include "tau4d/core/status.hpp"
 #include "tau4d/dynamics/fixedwing.hpp"
 #include "tau4d/dynamics/quadrotor.hpp"
 #include "tau4d/world/plan_data.hpp"
@@ -23,12 +24,12 @@ struct TrackOptions {
 };
 
 struct TrackMetrics {
-  double tracking_error_max = 0.0;        ///< m, flown vs planned at the samples
-  double arrival_position_error = 0.0;    ///< m, max over waypoints, at the waypoint time
-  double arrival_time_error = 0.0;        ///< s, max |closest passage time − waypoint time|
-  double min_separation = 1e300;          ///< m, flown, continuous between samples
-  double min_obstacle_clearance = 1e300;  ///< m, flown
-  double planned_min_separation = 1e300;  ///< m, the plan's own, for comparison
+  double tracking_error_max = 0.0;            ///< m, flown vs planned at the samples
+  double arrival_position_error = 0.0;        ///< m, max over waypoints, at the waypoint time
+  double arrival_time_error = 0.0;            ///< s, max |closest passage time − waypoint time|
+  double min_separation = kInfinity;          ///< m, flown, continuous between samples
+  double min_obstacle_clearance = kInfinity;  ///< m, flown
+  double planned_min_separation = kInfinity;  ///< m, the plan's own, for comparison
 };
 
 struct TrackedUav {
@@ -55,7 +56,7 @@ TrackResult track_plan(const PlanData& plan, const TrackOptions& options);
 struct FleetTrackSummary {
   int plans = 0;
   double tracking_error_max = 0.0, arrival_position_error_max = 0.0, arrival_time_error_max = 0.0;
-  double min_separation = 1e300;
+  double min_separation = kInfinity;
   /// Pairs of UAVs flown closer than R_safe although the plan kept them above R_safe + 0.2 m.
   int separation_violations = 0;
   double real_time_factor = 0.0;  ///< simulated flight time / wall time, summed over all flights

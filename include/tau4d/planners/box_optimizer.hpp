@@ -8,6 +8,8 @@
 #include <string>
 #include <vector>
 
+#include "tau4d/core/status.hpp"
+
 namespace tau4d {
 
 using Point3 = std::array<double, 3>;
@@ -30,10 +32,10 @@ struct BoxProblem {
 struct BoxSolution {
   Point3 x{0, 0, 0};
   double value = 0.0;
-  double violation = 0.0;   ///< max(0, max_c constraint(x))
-  bool feasible = false;    ///< violation ≤ constraint_tol
-  int evaluations = 0;      ///< objective evaluations, grid included
-  std::string stop_reason;  ///< NLopt's result, or "grid only"
+  double violation = 0.0;                     ///< max(0, max_c constraint(x))
+  bool feasible = false;                      ///< violation ≤ constraint_tol
+  int evaluations = 0;                        ///< objective evaluations, grid included
+  OptimizerStop stop = OptimizerStop::kNone;  ///< NLopt's result, or kGridOnly
 };
 
 BoxSolution minimize_in_box(const BoxProblem& problem);

@@ -7,6 +7,7 @@
 /// predicted conflict, a new neighbour or obstacle). Separation and speed are constraints.
 #include <vector>
 
+#include "tau4d/core/status.hpp"
 #include "tau4d/planners/box_optimizer.hpp"
 #include "tau4d/planners/planner.hpp"
 
@@ -45,7 +46,7 @@ class DrhoPlanner final : public Planner {
   struct Memory {
     bool known = false;
     CouplingCoefficients k = CouplingCoefficients::Constant(0.3);
-    double last_decision = -1e300, last_check = -1e300;
+    double last_decision = -kInfinity, last_check = -kInfinity;
     std::vector<char> neighbours, obstacles;  // what was in range at the last decision
     double extra_margin = 0.0;
   };

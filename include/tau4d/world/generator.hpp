@@ -8,6 +8,7 @@
 #include <optional>
 #include <string>
 
+#include "tau4d/core/status.hpp"
 #include "tau4d/world/scenario.hpp"
 
 namespace tau4d {
@@ -34,11 +35,12 @@ struct GeneratorConfig {
                               ///< each UAV starts at this speed toward its goal
   double goal_speed_min = 0.0;  ///< m/s, ‖v_T‖ drawn in [min, max]; for cruise cases v_T points
                                 ///< horizontally from the starts' centroid to the aggregation point
-  double average_speed_min = 0.0;    ///< m/s, a case is kept only if every UAV's ‖Δp‖/T is in
-  double average_speed_max = 1e300;  ///< [min, max] (keeps fixed-wing cases flyable above stall)
-  std::optional<double> a_max;       ///< m/s², written into the scenario when set
-  std::optional<double> v_min;       ///< m/s, written into the scenario when set
-  double k_min = 0.05;               ///< action box checked for speed feasibility
+  double average_speed_min = 0.0;  ///< m/s, a case is kept only if every UAV's ‖Δp‖/T is in
+  double average_speed_max =
+      kInfinity;                ///< [min, max] (keeps fixed-wing cases flyable above stall)
+  std::optional<double> a_max;  ///< m/s², written into the scenario when set
+  std::optional<double> v_min;  ///< m/s, written into the scenario when set
+  double k_min = 0.05;          ///< action box checked for speed feasibility
   double k_max = 0.45;
   bool lattice_fallback = false;  ///< goals on a cubic lattice when a ring or line does not fit
                                   ///< (dense cases of 10–40 UAVs)

@@ -8,6 +8,7 @@
 #include <array>
 #include <span>
 
+#include "tau4d/core/status.hpp"
 #include "tau4d/core/types.hpp"
 
 namespace tau4d {
@@ -39,7 +40,7 @@ struct NormExtremum {
 /// (the true minimum lies in [value − tol, value]). Branches whose lower bound already exceeds
 /// `stop_above` are pruned, so a far curve costs one bound.
 NormExtremum min_norm(std::span<const Vec3> ctrl, const Vec3& q, double tol,
-                      double stop_above = 1e308);
+                      double stop_above = kInfinity);
 
 /// max over s of ‖B(s)‖, to within `tol` (the true maximum lies in [value, value + tol]);
 /// branches whose upper bound lies below `stop_below` are pruned.

@@ -9,6 +9,7 @@
 #include <string>
 #include <vector>
 
+#include "tau4d/core/status.hpp"
 #include "tau4d/core/types.hpp"
 #include "tau4d/guidance/itaug_trajectory.hpp"
 #include "tau4d/world/apf.hpp"
@@ -63,10 +64,10 @@ struct Decision {
   CouplingCoefficients k = CouplingCoefficients::Constant(0.3);
   double compute_time_s = 0.0;  ///< wall time of this decision alone, s
   // Optimiser diagnostics (DRHO); zero for planners that do not optimise.
-  int evaluations = 0;              ///< objective evaluations
-  double constraint_violation = 0;  ///< of the returned point (0 when feasible)
-  bool feasible = true;             ///< every constraint met within its tolerance
-  std::string stop_reason;          ///< the optimiser's stop reason
+  int evaluations = 0;                        ///< objective evaluations
+  double constraint_violation = 0;            ///< of the returned point (0 when feasible)
+  bool feasible = true;                       ///< every constraint met within its tolerance
+  OptimizerStop stop = OptimizerStop::kNone;  ///< why the optimiser stopped
 };
 
 /// The planner side of the simulation: a planner implements this to choose k.
@@ -91,7 +92,7 @@ struct DecisionRecord {
   int evaluations = 0;
   double constraint_violation = 0.0;
   bool feasible = true;
-  std::string stop_reason;
+  OptimizerStop stop = OptimizerStop::kNone;
 };
 
 struct UavMetrics {
@@ -99,12 +100,12 @@ struct UavMetrics {
   CostTerms terms;
   double length = 0.0;
   double speed_max = 0.0;
-  double speed_min = 1e300;  ///< m/s, lowest sampled speed
+  double speed_min = kInfinity;  ///< m/s, lowest sampled speed
   double acceleration_max = 0.0;
-  double min_separation = 1e300;          ///< continuous-time minimum to any other UAV
-  double min_obstacle_clearance = 1e300;  ///< continuous-time minimum surface distance
-  double arrival_position_error = 0.0;    ///< max over waypoints, m
-  double arrival_velocity_error = 0.0;    ///< max over waypoints, m/s
+  double min_separation = kInfinity;          ///< continuous-time minimum to any other UAV
+  double min_obstacle_clearance = kInfinity;  ///< continuous-time minimum surface distance
+  double arrival_position_error = 0.0;        ///< max over waypoints, m
+  double arrival_velocity_error = 0.0;        ///< max over waypoints, m/s
 };
 
 struct UavResult {
@@ -116,14 +117,14 @@ struct UavResult {
 
 struct PlanMetrics {
   double cost_mean = 0.0;
-  double min_separation = 1e300;
-  double min_obstacle_clearance = 1e300;
+  double min_separation = kInfinity;
+  double min_obstacle_clearance = kInfinity;
   int uav_conflicts = 0;       ///< UAV pairs that ever came closer than R_safe
   int obstacle_conflicts = 0;  ///< (UAV, obstacle) pairs whose clearance fell below R_safe
   bool speed_limit_exceeded = false;
   double acceleration_max = 0.0;      ///< m/s², over every UAV's samples
   bool accel_limit_exceeded = false;  ///< acceleration_max > the scenario's a_max (if any)
-  double speed_min = 1e300;           ///< m/s, lowest sampled speed of any UAV
+  double speed_min = kInfinity;       ///< m/s, lowest sampled speed of any UAV
   bool speed_floor_violated = false;  ///< speed_min < the scenario's v_min (if any)
   double arrival_position_error_max = 0.0;
   double arrival_velocity_error_max = 0.0;
