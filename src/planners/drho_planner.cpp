@@ -36,6 +36,24 @@ bool sensed(const SimulationView& view, std::size_t i, const Sphere& o) {
 
 }  // namespace
 
+std::vector<std::size_t> DrhoPlanner::nearest_neighbours(const SimulationView& view,
+                                                         std::size_t i) const {
+  std::vector<std::pair<double, std::size_t>> in_range;
+  for (std::size_t j = 0; j < view.uavs.size(); ++j) {
+    if (in_comm_range(view, i, j)) {
+      in_range.emplace_back((view.uavs[j].state.position - view.uavs[i].state.position).norm(), j);
+    }
+  }
+  const auto m =
+      std::min(in_range.size(), static_cast<std::size_t>(std::max(1, config_.max_neighbours)));
+  std::partial_sort(in_range.begin(), in_range.begin() + static_cast<std::ptrdiff_t>(m),
+                    in_range.end());
+  std::vector<std::size_t> out;
+  for (std::size_t a = 0; a < m; ++a) out.push_back(in_range[a].second);
+  std::sort(out.begin(), out.end());  // index order, as before the bound
+  return out;
+}
+
 BoxSolution DrhoPlanner::solve(const SimulationView& view, std::size_t i,
                                const std::vector<ItaugTrajectory>& plans, bool grid_seed) const {
   const Scenario& sc = *view.scenario;
@@ -46,11 +64,9 @@ BoxSolution DrhoPlanner::solve(const SimulationView& view, std::size_t i,
   const int n = std::max(2, config_.horizon_samples);
 
   // Neighbours' predicted positions at the sample times (independent of this UAV's k).
-  std::vector<std::size_t> neighbours;
+  const std::vector<std::size_t> neighbours = nearest_neighbours(view, i);
   std::vector<double> weights;
-  for (std::size_t j = 0; j < view.uavs.size(); ++j) {
-    if (!in_comm_range(view, i, j)) continue;
-    neighbours.push_back(j);
+  for (const std::size_t j : neighbours) {
     weights.push_back(
         comm_weight((view.uavs[j].state.position - u.state.position).norm(), sc.r_comm, sc.r_safe));
   }

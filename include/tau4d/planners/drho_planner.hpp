@@ -28,6 +28,9 @@ struct DrhoConfig {
   bool event_trigger = true;      ///< replan on predicted conflicts and new neighbours/obstacles
   double event_check_interval = 0.25;  ///< s between event checks of one UAV
   int event_samples = 20;              ///< samples of the conflict check
+  /// At most this many neighbours (the nearest within R_c, ties by index) enter one UAV's
+  /// solve, so a decision costs the same in a fleet of 1,000 as in the paper's five.
+  int max_neighbours = 8;
 };
 
 class DrhoPlanner final : public Planner {
@@ -54,6 +57,9 @@ class DrhoPlanner final : public Planner {
   BoxSolution solve(const SimulationView& view, std::size_t uav,
                     const std::vector<ItaugTrajectory>& plans, bool grid_seed) const;
   void remember_ranges(const SimulationView& view, std::size_t uav);
+  /// The neighbours of one solve: the max_neighbours nearest within R_c, in index order.
+  [[nodiscard]] std::vector<std::size_t> nearest_neighbours(const SimulationView& view,
+                                                            std::size_t uav) const;
 
   DrhoConfig config_;
   std::vector<Memory> memory_;
