@@ -520,7 +520,7 @@ Scenario scenario_for_check(const PlanData& plan, const std::string& plan_path,
   if (!plan.limits.r_safe || !plan.limits.v_max) {
     throw UsageError(plan_path + ": the plan does not carry r_safe and v_max; pass --scenario");
   }
-  const Scenario sc = embedded_scenario(plan);
+  Scenario sc = embedded_scenario(plan);
   const auto problems = validate(sc);
   if (!problems.empty())
     throw InputError(plan_path, problems.front().path, problems.front().message);
