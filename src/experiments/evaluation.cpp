@@ -21,7 +21,7 @@ constexpr std::string_view kRepairSuffix = "+repair";
 
 CaseResult run_case(const Scenario& sc, const std::string& planner, const EvaluationOptions& o,
                     SimulationResult* keep) {
-  // Each case its own planner and model copy: the networks keep scratch state.
+  // Each case its own planner; the model is shared read-only.
   const bool repair = planner.ends_with(kRepairSuffix);
   const std::string name =
       repair ? planner.substr(0, planner.size() - kRepairSuffix.size()) : planner;

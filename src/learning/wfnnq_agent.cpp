@@ -76,8 +76,10 @@ void WfnnqAgent::decode(const Eigen::VectorXd& out, WireSet& wires) const {
   to_policy(wires.pi_average, config_.pi_min);
 }
 
-void WfnnqAgent::evaluate(const Eigen::VectorXd& s, WireSet& out) {
-  decode(network_.forward(s, workspace_), out);
+void WfnnqAgent::evaluate(const Eigen::VectorXd& s, WireSet& out) { evaluate(s, workspace_, out); }
+
+void WfnnqAgent::evaluate(const Eigen::VectorXd& s, Mlp::Workspace& workspace, WireSet& out) const {
+  decode(network_.forward(s, workspace), out);
 }
 
 std::size_t WfnnqAgent::greedy_wire(const WireSet& wires) {

@@ -46,17 +46,20 @@ Eigen::VectorXd maql_state(const SimulationView& view, std::size_t i, const Maql
   return s;
 }
 
-MaqlPlanner::MaqlPlanner(MaqlModel& model) : model_(model) {}
+MaqlPlanner::MaqlPlanner(const MaqlModel& model) : model_(model) {}
 
-MaqlPlanner::MaqlPlanner(MaqlModel& model, Rng& rng, double progress) : model_(model), rng_(&rng) {
+MaqlPlanner::MaqlPlanner(MaqlModel& model, Rng& rng, double progress)
+    : model_(model), learner_(&model), rng_(&rng) {
   const MaqlConfig& c = model.config;
   const double p = std::clamp(progress, 0.0, 1.0);
   explore_ = c.explore_start * std::pow(c.explore_end / c.explore_start, p);
   noise_ = c.noise_start * std::pow(c.noise_end / c.noise_start, p);
 }
 
-WfnnqAgent& MaqlPlanner::agent_for(std::size_t uav) {
-  return model_.agents[uav % model_.agents.size()];
+std::size_t MaqlPlanner::network_of(std::size_t uav) const { return uav % model_.agents.size(); }
+
+const WfnnqAgent& MaqlPlanner::agent_for(std::size_t uav) const {
+  return model_.agents[network_of(uav)];
 }
 
 double MaqlPlanner::to_k(double u) const {
@@ -146,18 +149,21 @@ void MaqlPlanner::decide(const SimulationView& view, std::span<const std::size_t
   if (pending_.size() < view.uavs.size()) pending_.resize(view.uavs.size());
   for (std::size_t d = 0; d < deciding.size(); ++d) {
     const std::size_t i = deciding[d];
-    WfnnqAgent& agent = agent_for(i);
+    const WfnnqAgent& agent = agent_for(i);
     Pending& p = pending_[i];
     if (rng_ != nullptr && p.open && p.rewarded) {
       const Eigen::VectorXd next = maql_state(view, i, model_.config);
       // r' = r + γΦ(s') − Φ(s) with Φ = −(distance to go): the potentials enter with that sign.
       const double shaped =
           p.reward - model_.config.learner.discount * potential(view, i) + p.potential;
-      agent.learn(p.state, p.action, shaped, &next);
+      learner_->agents[network_of(i)].learn(p.state, p.action, shaped, &next);
     }
     const auto start = std::chrono::steady_clock::now();
     Eigen::VectorXd s = maql_state(view, i, model_.config);
-    agent.evaluate(s, wires_);
+    if (workspaces_.size() < model_.agents.size()) {
+      for (const WfnnqAgent& a : model_.agents) workspaces_.push_back(a.network().make_workspace());
+    }
+    agent.evaluate(s, workspaces_[network_of(i)], wires_);
     std::size_t m = 0;
     Vec3 u;
     if (rng_ == nullptr) {
@@ -210,7 +216,8 @@ void MaqlPlanner::observe(std::size_t uav, double step_cost, bool leg_done) {
   p.reward = -step_cost / model_.config.reward_scale;
   p.rewarded = true;
   if (leg_done) {
-    agent_for(uav).learn(p.state, p.action, p.reward + p.potential, nullptr);  // Φ(end) = 0
+    learner_->agents[network_of(uav)].learn(p.state, p.action, p.reward + p.potential,
+                                            nullptr);  // Φ(end) = 0
     p.open = false;
   }
 }

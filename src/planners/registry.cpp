@@ -20,9 +20,8 @@ PreparedPlanner make_planner(const PlannerChoice& choice, const SimulationConfig
   } else if (choice.name == "maql") {
     if (choice.model == nullptr)
       throw std::invalid_argument("the maql planner needs a trained model");
-    out.model = std::make_unique<MaqlModel>(*choice.model);
-    out.planner = std::make_unique<MaqlPlanner>(*out.model);
-    out.simulation = maql_simulation_config(base, out.model->config);
+    out.planner = std::make_unique<MaqlPlanner>(*choice.model);
+    out.simulation = maql_simulation_config(base, choice.model->config);
   } else {
     throw std::invalid_argument("unknown planner '" + choice.name + "' (itaug, maql, drho)");
   }

@@ -46,8 +46,11 @@ class WfnnqAgent {
   /// Rebuilds an agent around trained parameters (model loading).
   WfnnqAgent(const WfnnqConfig& config, Mlp network, long updates);
 
-  /// Decodes the wires of state s.
+  /// Decodes the wires of state s (the learner's own workspace).
   void evaluate(const Eigen::VectorXd& s, WireSet& out);
+  /// The same as a const policy: the activations go to the caller's workspace
+  /// (network().make_workspace()), so one trained agent serves many planners and threads.
+  void evaluate(const Eigen::VectorXd& s, Mlp::Workspace& workspace, WireSet& out) const;
   /// Test-time choice: the wire with the highest π, ties broken by f.
   [[nodiscard]] static std::size_t greedy_wire(const WireSet& wires);
   /// One learning step on (s, u, r, s'); `next` is null at the terminal step (no bootstrap).

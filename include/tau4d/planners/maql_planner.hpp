@@ -65,9 +65,11 @@ Eigen::VectorXd maql_state(const SimulationView& view, std::size_t uav, const Ma
 
 class MaqlPlanner final : public Planner {
  public:
-  /// Greedy (test-time) planner on a trained model.
-  explicit MaqlPlanner(MaqlModel& model);
-  /// Training planner: explores with `rng`; `progress` ∈ [0, 1] sets the exploration decay.
+  /// Greedy (test-time) planner on a trained model, which it only reads: planners on many
+  /// threads may share one model (each keeps its own network workspaces).
+  explicit MaqlPlanner(const MaqlModel& model);
+  /// Training planner: explores with `rng` and trains `model`; `progress` ∈ [0, 1] sets the
+  /// exploration decay.
   MaqlPlanner(MaqlModel& model, Rng& rng, double progress);
 
   [[nodiscard]] std::string_view name() const override { return "maql"; }
@@ -84,7 +86,8 @@ class MaqlPlanner final : public Planner {
     double reward = 0.0;
     double potential = 0.0;  // Φ(s) of the shaping
   };
-  WfnnqAgent& agent_for(std::size_t uav);
+  [[nodiscard]] const WfnnqAgent& agent_for(std::size_t uav) const;
+  [[nodiscard]] std::size_t network_of(std::size_t uav) const;
   [[nodiscard]] double to_k(double u) const;
   [[nodiscard]] double to_u(double k) const;
   [[nodiscard]] double potential(const SimulationView& view, std::size_t uav) const;
@@ -92,8 +95,10 @@ class MaqlPlanner final : public Planner {
   [[nodiscard]] std::size_t shielded_wire(const SimulationView& view, std::size_t uav,
                                           std::size_t first);
 
-  MaqlModel& model_;
+  const MaqlModel& model_;
+  MaqlModel* learner_ = nullptr;  ///< the model being trained (training planner only)
   Rng* rng_ = nullptr;
+  std::vector<Mlp::Workspace> workspaces_;  ///< one per network, made on first use
   double explore_ = 0.0, noise_ = 0.0;
   std::vector<Pending> pending_;
   WireSet wires_;

@@ -17,9 +17,8 @@ struct PlannerChoice {
 };
 
 /// A planner ready to run, with the simulation settings it runs under (maql decides once per leg
-/// by default) and its own copy of the model (the networks keep scratch state).
+/// by default). A maql planner only reads the model: many may share it.
 struct PreparedPlanner {
-  std::unique_ptr<MaqlModel> model;
   std::unique_ptr<Planner> planner;
   SimulationConfig simulation;
 };
