@@ -123,7 +123,7 @@ TEST_P(EveryPlanner, PaperCasesGiveFiniteExactPlansAndAnHonestVerdict) {
 }
 
 INSTANTIATE_TEST_SUITE_P(Planners, EveryPlanner, ::testing::Values("itaug", "maql", "drho"),
-                         [](const auto& info) { return info.param; });
+                         [](const auto& param_info) { return param_info.param; });
 
 }  // namespace
 }  // namespace tau4d

@@ -19,7 +19,6 @@ void in_range(const Node& n, double& out, double lo, double hi, bool open_low) {
   if (v > hi) n.fail("must be at most " + io::number_text(hi));
   out = v;
 }
-void positive(const Node& n, double& out) { in_range(n, out, 0.0, kMaxValue, true); }
 void non_negative(const Node& n, double& out) { in_range(n, out, 0.0, kMaxValue, false); }
 }  // namespace
 

@@ -67,7 +67,7 @@ OptimizerStop stop_of(nlopt::result r) {
     case nlopt::MAXEVAL_REACHED:
       return OptimizerStop::kMaxEvaluations;
     case nlopt::MAXTIME_REACHED:
-      return OptimizerStop::kMaxTime;
+      return OptimizerStop::kTimeLimit;
     default:
       return OptimizerStop::kFailure;
   }

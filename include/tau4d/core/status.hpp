@@ -18,7 +18,7 @@ enum class OptimizerStop : std::uint8_t {
   kFtol,            ///< NLopt: ftol reached
   kXtol,            ///< NLopt: xtol reached
   kMaxEvaluations,  ///< NLopt: maxeval reached
-  kMaxTime,         ///< NLopt: maxtime reached
+  kTimeLimit,       ///< NLopt: maxtime reached
   kRoundoff,        ///< NLopt: roundoff limited (the best point so far is kept)
   kForcedStop,      ///< NLopt: forced stop
   kFailure,         ///< NLopt: any failure (the best point so far is kept)
@@ -43,7 +43,7 @@ constexpr std::string_view to_string(OptimizerStop stop) {
       return "xtol reached";
     case OptimizerStop::kMaxEvaluations:
       return "maxeval reached";
-    case OptimizerStop::kMaxTime:
+    case OptimizerStop::kTimeLimit:
       return "maxtime reached";
     case OptimizerStop::kRoundoff:
       return "roundoff limited";
