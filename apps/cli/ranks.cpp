@@ -8,12 +8,14 @@
 
 namespace tau4d::cli {
 
+#ifdef TAU4D_WITH_MPI
 namespace {
 bool started_by_mpirun() {
   return std::getenv("OMPI_COMM_WORLD_SIZE") != nullptr || std::getenv("PMI_SIZE") != nullptr ||
          std::getenv("PMIX_RANK") != nullptr;
 }
 }  // namespace
+#endif
 
 Ranks::Ranks() {
 #ifdef TAU4D_WITH_MPI
