@@ -48,8 +48,9 @@ function(tau4d_module name)
 endfunction()
 
 tau4d_module(core
-  SOURCES src/core/random.cpp src/core/version.cpp
-  PUBLIC_DEPS Eigen3::Eigen)
+  SOURCES src/core/random.cpp src/core/version.cpp src/core/parallel.cpp
+  PUBLIC_DEPS Eigen3::Eigen
+  PRIVATE_DEPS TBB::tbb)
 target_compile_definitions(tau4d_core PRIVATE TAU4D_VERSION="${PROJECT_VERSION}")
 
 tau4d_module(guidance
@@ -60,6 +61,8 @@ tau4d_module(world
   SOURCES src/world/scenario.cpp src/world/comm_graph.cpp src/world/apf.cpp
           src/world/conflicts.cpp src/world/simulation.cpp src/world/generator.cpp
           src/world/plan_data.cpp src/world/hermite_segment.cpp src/world/plan_check.cpp
+          src/world/spatial_grid.cpp src/world/simulation_stages.cpp src/world/simulation_advance.cpp
+          src/world/simulation_account.cpp
   PUBLIC_DEPS tau4d::core tau4d::guidance)
 
 tau4d_module(learning

@@ -50,11 +50,17 @@ struct UavView {
   double leg_start_time = 0.0;                                   ///< s
 };
 
+class SpatialGrid;
+
 struct SimulationView {
   const Scenario* scenario = nullptr;
   const SimulationConfig* config = nullptr;
   double time = 0.0;
   std::span<const UavView> uavs;
+  const SpatialGrid* index = nullptr;  ///< the active UAVs at their current positions (optional)
+  /// Appends the other active UAVs within `radius` of UAV i, ascending (from the index when
+  /// there is one, else by a scan of every UAV).
+  void neighbours(std::size_t i, double radius, std::vector<std::size_t>& out) const;
   /// 1 + the number of other active UAVs within R_c of UAV i.
   [[nodiscard]] int group_size(std::size_t i) const;
 };
@@ -102,10 +108,13 @@ struct UavMetrics {
   double speed_max = 0.0;
   double speed_min = kInfinity;  ///< m/s, lowest sampled speed
   double acceleration_max = 0.0;
-  double min_separation = kInfinity;          ///< continuous-time minimum to any other UAV
-  double min_obstacle_clearance = kInfinity;  ///< continuous-time minimum surface distance
-  double arrival_position_error = 0.0;        ///< max over waypoints, m
-  double arrival_velocity_error = 0.0;        ///< max over waypoints, m/s
+  /// Continuous-time minimum distance to the other UAVs that came within max(R_avoid, R_c) at some
+  /// step (a UAV farther from all is not measured here; `verify` measures every pair).
+  double min_separation = kInfinity;
+  /// Continuous-time minimum surface distance to the obstacles within R_avoid at some step.
+  double min_obstacle_clearance = kInfinity;
+  double arrival_position_error = 0.0;  ///< max over waypoints, m
+  double arrival_velocity_error = 0.0;  ///< max over waypoints, m/s
 };
 
 struct UavResult {

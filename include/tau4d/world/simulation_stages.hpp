@@ -1,0 +1,87 @@
+#pragma once
+/// The stages of one simulation step (docs/ALGORITHMS.md §5.2), each a function of one state so
+/// that it can be read and tested alone. `simulate` runs them in this order at every point of the
+/// global time grid: take-offs, indexing the fleet, decisions, the advance by the RK4 rule, the
+/// Eq. 13 accounting and the leg ends; `finish` adds the totals. Every per-UAV part writes only to
+/// that UAV's slots and sums over neighbours in ascending index order, so the result is the same
+/// for any thread count.
+#include <cstdint>
+#include <utility>
+#include <vector>
+
+#include "tau4d/world/cost.hpp"
+#include "tau4d/world/simulation.hpp"
+#include "tau4d/world/spatial_grid.hpp"
+
+namespace tau4d {
+
+/// Instants closer than this (s) are the same instant: take-offs, waypoints and decisions.
+inline constexpr double kInstantTolerance = 1e-9;
+
+/// What the simulation keeps per UAV besides its view.
+struct UavRuntime {
+  bool started = false;
+  bool plan_fresh = false;  ///< the state lies on the plan (no repulsion acted since it was made)
+  bool needs_decision = false;
+  bool has_decided = false;  ///< a decision is open (observe() pending)
+  bool integrated = false;   ///< this step is integrated with RK4 (repulsion may act)
+  CouplingCoefficients requested_k = CouplingCoefficients::Constant(-1.0);  ///< as asked for
+  CostAccumulator cost;
+  /// l_ij of Eq. 2 to the neighbours within R_c at the last decision (ascending j), held until
+  /// the next decision.
+  std::vector<std::pair<std::uint32_t, double>> weights;
+  std::vector<std::uint32_t> conflict_partners;  ///< UAVs already counted in C_u (ascending)
+  std::vector<char> obstacle_conflict;           ///< per obstacle, already counted in C_o
+  std::vector<std::size_t> nearby;               ///< this step's UAVs that may come within R_avoid
+  std::vector<std::size_t> nearby_obstacles;     ///< this step's obstacles within R_avoid reach
+  KinematicState previous;                       ///< the state at the step's start
+};
+
+struct SimulationState {
+  SimulationState(const Scenario& scenario, const SimulationConfig& config);
+  const Scenario& scenario;
+  const SimulationConfig& config;
+  std::vector<UavView> views;
+  std::vector<UavRuntime> runtime;
+  SimulationResult result;
+  SimulationView view;          ///< what the planners see (points into `views` and `fleet_index`)
+  std::vector<Vec3> positions;  ///< the UAVs' positions at the step's start
+  std::vector<char> active;     ///< views[i].active, as the index holds it
+  SpatialGrid fleet_index;      ///< the active UAVs at `positions`
+  std::vector<Vec3> obstacle_centres;
+  SpatialGrid obstacle_index;
+  double obstacle_radius_max = 0.0;
+  double speed_max = 0.0;  ///< the fastest active UAV at the step's start, m/s
+};
+
+/// Stage 1: the UAVs whose start time is t take off (state, first goal, a decision pending).
+void take_off(SimulationState& state, double t);
+
+/// Stage 2: the fleet index at the current positions, each active UAV's repulsion F_rep (Eq. 8)
+/// and, for a step of h s, its `nearby` UAVs and obstacles.
+void index_fleet(SimulationState& state, double h);
+
+/// Stage 3: every UAV with a pending decision, at a decision instant or asking for one decides
+/// (all together); the plans are remade and the communication weights frozen.
+void decide(SimulationState& state, DecisionPolicy& policy, bool decision_instant);
+
+/// Stage 4: every active UAV advances from t to t1: by its closed-form plan where no repulsion can
+/// act, otherwise by RK4 on the feedback law plus the governed repulsion.
+void advance(SimulationState& state, double t, double t1);
+
+/// Stage 5: samples, the Eq. 13 increments and the continuous-time checks over [t, t1].
+void account(SimulationState& state, double h);
+
+/// Stage 6: the UAVs that reach a waypoint at t1 are scored and switch to the next leg or land.
+void end_legs(SimulationState& state, DecisionPolicy& policy, double t1);
+
+/// The totals of the plan metrics.
+void finish(SimulationState& state);
+
+/// F_rep (Eq. 8 plus the geofence walls) on UAV i at p, from the UAVs in `candidates` at
+/// `positions` and the obstacles in `obstacles`.
+Vec3 repulsion_on(const SimulationState& state, std::size_t i, const Vec3& p,
+                  const std::vector<Vec3>& positions, const std::vector<std::size_t>& candidates,
+                  const std::vector<std::size_t>& obstacles);
+
+}  // namespace tau4d

@@ -1,0 +1,229 @@
+#include "tau4d/world/simulation_stages.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+#include "tau4d/core/parallel.hpp"
+#include "tau4d/world/comm_graph.hpp"
+
+namespace tau4d {
+
+namespace {
+constexpr std::size_t kGrain = 64;  // UAVs per parallel chunk
+}
+
+void take_off(SimulationState& st, double t) {
+  const Scenario& sc = st.scenario;
+  for (std::size_t i = 0; i < sc.uavs.size(); ++i) {
+    UavRuntime& rt = st.runtime[i];
+    if (rt.started || std::abs(sc.uavs[i].start.time - t) > kInstantTolerance) continue;
+    rt.started = true;
+    UavView& u = st.views[i];
+    u.active = true;
+    u.state = sc.uavs[i].start;
+    u.state.time = t;
+    u.state.acceleration.setZero();
+    u.leg = 0;
+    u.goal = sc.uavs[i].waypoints[0];
+    u.leg_start_time = t;
+    rt.needs_decision = true;
+    st.result.uavs[i].samples.push_back(u.state);
+  }
+}
+
+Vec3 repulsion_on(const SimulationState& st, std::size_t i, const Vec3& p,
+                  const std::vector<Vec3>& positions, const std::vector<std::size_t>& candidates,
+                  const std::vector<std::size_t>& obstacles) {
+  thread_local std::vector<Vec3> others;
+  thread_local std::vector<Sphere> spheres;
+  others.clear();
+  spheres.clear();
+  for (const std::size_t j : candidates) {
+    if (j != i && st.views[j].active) others.push_back(positions[j]);
+  }
+  for (const std::size_t o : obstacles) spheres.push_back(st.scenario.obstacles[o]);
+  const Scenario& sc = st.scenario;
+  return repulsion(p, others, spheres, sc.r_safe, sc.r_avoid, st.config.apf) +
+         wall_repulsion(p, sc.space, st.config.apf);
+}
+
+namespace {
+
+/// The step's candidates of UAV i: the UAVs and obstacles that may come within R_avoid (or R_safe)
+/// during a step of h s, by the same motion bound as the advance's test for free flight.
+void find_nearby(SimulationState& st, std::size_t i, double h) {
+  const Scenario& sc = st.scenario;
+  UavRuntime& rt = st.runtime[i];
+  const Vec3& p = st.positions[i];
+  const double vi = st.views[i].state.velocity.norm();
+  const double reach = std::max(sc.r_avoid, sc.r_safe);
+  rt.nearby.clear();
+  st.fleet_index.query(p, reach + 1.5 * h * (vi + st.speed_max) + 0.2, rt.nearby);
+  std::size_t kept = 0;
+  for (const std::size_t j : rt.nearby) {
+    const double margin = 1.5 * h * (vi + st.views[j].state.velocity.norm()) + 0.1;
+    if (j != i && (st.positions[j] - p).norm() < reach + margin) rt.nearby[kept++] = j;
+  }
+  rt.nearby.resize(kept);
+  rt.nearby_obstacles.clear();
+  if (sc.obstacles.empty()) return;
+  const double obstacle_reach = reach + 1.5 * h * vi + 0.1;
+  st.obstacle_index.query(p, obstacle_reach + st.obstacle_radius_max + 0.1, rt.nearby_obstacles);
+  kept = 0;
+  for (const std::size_t o : rt.nearby_obstacles) {
+    if (clearance(p, sc.obstacles[o]) < obstacle_reach) rt.nearby_obstacles[kept++] = o;
+  }
+  rt.nearby_obstacles.resize(kept);
+}
+
+}  // namespace
+
+void index_fleet(SimulationState& st, double h) {
+  const std::size_t n = st.views.size();
+  st.speed_max = 0.0;
+  for (std::size_t i = 0; i < n; ++i) {
+    st.positions[i] = st.views[i].state.position;
+    st.active[i] = st.views[i].active ? 1 : 0;
+    if (st.active[i]) st.speed_max = std::max(st.speed_max, st.views[i].state.velocity.norm());
+  }
+  const Scenario& sc = st.scenario;
+  st.fleet_index.build(st.positions, st.active,
+                       std::max(0.5 * std::max(sc.r_avoid, sc.r_comm), 1.0));
+  parallel_for(n, kGrain, [&](std::size_t begin, std::size_t end) {
+    for (std::size_t i = begin; i < end; ++i) {
+      if (!st.views[i].active) continue;
+      find_nearby(st, i, h);
+      const UavRuntime& rt = st.runtime[i];
+      st.views[i].repulsion =
+          repulsion_on(st, i, st.positions[i], st.positions, rt.nearby, rt.nearby_obstacles);
+    }
+  });
+}
+
+namespace {
+
+/// Remakes UAV i's plan for decision d and records it; freezes its communication weights.
+void apply_decision(SimulationState& st, std::size_t i, const Decision& decision) {
+  const Scenario& sc = st.scenario;
+  UavView& u = st.views[i];
+  UavRuntime& rt = st.runtime[i];
+  // Repeating the same k on an undisturbed plan keeps the plan itself: by time consistency the
+  // replan would be the same trajectory, and keeping it makes that exact.
+  if (!(rt.plan_fresh && decision.k == rt.requested_k)) {
+    u.plan = ItaugTrajectory(u.state, u.goal, decision.k, st.config.guard);
+    u.k = u.plan.k();
+    rt.requested_k = decision.k;
+  }
+  rt.plan_fresh = true;
+  rt.needs_decision = false;
+  rt.has_decided = true;
+  thread_local std::vector<std::size_t> in_range;
+  in_range.clear();
+  st.view.neighbours(i, sc.r_comm, in_range);
+  rt.weights.clear();
+  for (const std::size_t j : in_range) {
+    const double w =
+        comm_weight((st.views[j].state.position - u.state.position).norm(), sc.r_comm, sc.r_safe);
+    if (w > 0.0) rt.weights.emplace_back(static_cast<std::uint32_t>(j), w);
+  }
+  DecisionRecord rec;
+  rec.time = st.view.time;
+  rec.k = u.k;
+  rec.group_size = 1 + static_cast<int>(in_range.size());
+  rec.decision_time_s = decision.compute_time_s;
+  rec.fallback_axes = u.plan.fallback_axes();
+  rec.evaluations = decision.evaluations;
+  rec.constraint_violation = decision.constraint_violation;
+  rec.feasible = decision.feasible;
+  rec.stop = decision.stop;
+  st.result.uavs[i].decisions.push_back(rec);
+}
+
+}  // namespace
+
+void decide(SimulationState& st, DecisionPolicy& policy, bool decision_instant) {
+  thread_local std::vector<std::size_t> deciding;
+  thread_local std::vector<Decision> decisions;
+  deciding.clear();
+  for (std::size_t i = 0; i < st.views.size(); ++i) {
+    if (!st.views[i].active) continue;
+    if (st.runtime[i].needs_decision || decision_instant || policy.wants_replan(st.view, i))
+      deciding.push_back(i);
+  }
+  if (deciding.empty()) return;
+  for (const std::size_t i : deciding) {
+    UavRuntime& rt = st.runtime[i];
+    const double cost = rt.cost.take_increment();
+    if (rt.has_decided) policy.observe(i, cost, false);
+  }
+  decisions.assign(deciding.size(), Decision{});
+  policy.decide(st.view, deciding, decisions);
+  parallel_for(deciding.size(), kGrain, [&](std::size_t begin, std::size_t end) {
+    for (std::size_t d = begin; d < end; ++d) apply_decision(st, deciding[d], decisions[d]);
+  });
+}
+
+void end_legs(SimulationState& st, DecisionPolicy& policy, double t1) {
+  const Scenario& sc = st.scenario;
+  for (std::size_t i = 0; i < st.views.size(); ++i) {
+    UavView& u = st.views[i];
+    if (!u.active || std::abs(u.goal.time - t1) > kInstantTolerance) continue;
+    UavRuntime& rt = st.runtime[i];
+    UavMetrics& mt = st.result.uavs[i].metrics;
+    mt.arrival_position_error =
+        std::max(mt.arrival_position_error, (u.state.position - u.goal.position).norm());
+    mt.arrival_velocity_error =
+        std::max(mt.arrival_velocity_error, (u.state.velocity - u.goal.velocity).norm());
+    policy.observe(i, rt.cost.take_increment(), true);
+    rt.has_decided = false;
+    if (++u.leg >= sc.uavs[i].waypoints.size()) {
+      u.active = false;
+    } else {
+      u.goal = sc.uavs[i].waypoints[u.leg];
+      u.leg_start_time = t1;
+      rt.needs_decision = true;
+      rt.plan_fresh = false;
+    }
+  }
+}
+
+void finish(SimulationState& st) {
+  const Scenario& sc = st.scenario;
+  const std::size_t n = st.views.size();
+  PlanMetrics& pm = st.result.metrics;
+  double decision_time_sum = 0.0;
+  int conflict_pair_sum = 0;
+  for (std::size_t i = 0; i < n; ++i) {
+    UavMetrics& mt = st.result.uavs[i].metrics;
+    mt.terms = st.runtime[i].cost.terms();
+    mt.length = mt.terms.length;
+    mt.speed_max = mt.terms.speed_max;
+    mt.cost = mt.terms.total(st.config.cost);
+    pm.cost_mean += mt.cost / static_cast<double>(n);
+    pm.min_separation = std::min(pm.min_separation, mt.min_separation);
+    pm.min_obstacle_clearance = std::min(pm.min_obstacle_clearance, mt.min_obstacle_clearance);
+    conflict_pair_sum += mt.terms.uav_conflicts;
+    pm.obstacle_conflicts += mt.terms.obstacle_conflicts;
+    pm.speed_limit_exceeded = pm.speed_limit_exceeded || mt.speed_max > sc.v_max * (1.0 + 1e-9);
+    pm.acceleration_max = std::max(pm.acceleration_max, mt.acceleration_max);
+    pm.speed_min = std::min(pm.speed_min, mt.speed_min);
+    pm.speed_floor_violated =
+        pm.speed_floor_violated || (sc.v_min && mt.speed_min < *sc.v_min * (1.0 - 1e-9));
+    pm.accel_limit_exceeded =
+        pm.accel_limit_exceeded || (sc.a_max && mt.acceleration_max > *sc.a_max * (1.0 + 1e-9));
+    pm.arrival_position_error_max =
+        std::max(pm.arrival_position_error_max, mt.arrival_position_error);
+    pm.arrival_velocity_error_max =
+        std::max(pm.arrival_velocity_error_max, mt.arrival_velocity_error);
+    for (const DecisionRecord& d : st.result.uavs[i].decisions) {
+      decision_time_sum += d.decision_time_s;
+      pm.fallbacks += d.fallback_axes;
+      pm.infeasible_decisions += d.feasible ? 0 : 1;
+      ++pm.decisions;
+    }
+  }
+  pm.uav_conflicts = conflict_pair_sum / 2;
+  pm.decision_time_mean_s = pm.decisions > 0 ? decision_time_sum / pm.decisions : 0.0;
+}
+
+}  // namespace tau4d
