@@ -19,6 +19,7 @@
 
 #include "progress.hpp"
 #include "ranks.hpp"
+#include "tau4d/core/parallel.hpp"
 #include "tau4d/core/version.hpp"
 #include "tau4d/experiments/campaign.hpp"
 #include "tau4d/experiments/evaluation.hpp"
@@ -38,9 +39,11 @@
 #include "tau4d/planners/maql_planner.hpp"
 #include "tau4d/planners/registry.hpp"
 #include "tau4d/planners/repair.hpp"
+#include "tau4d/world/assignment.hpp"
 #include "tau4d/world/generator.hpp"
 #include "tau4d/world/plan_check.hpp"
 #include "tau4d/world/plan_data.hpp"
+#include "tau4d/world/swarm.hpp"
 
 namespace {
 
@@ -90,13 +93,22 @@ int cmd_generate(int count, std::uint64_t seed, const std::string& out_dir, int 
     cfg = preset == "dense" ? dense_preset(uavs) : GeneratorConfig{};
     cfg.uavs = uavs;
     cfg.obstacles = obstacles;
-  } else if (preset != "crossing") {
-    throw UsageError("--preset: must be paper, dense, crossing or fixedwing, not '" + preset + "'");
+  } else if (preset != "crossing" && preset != "swarm" && preset != "tiled") {
+    throw UsageError(
+        "--preset: must be paper, dense, crossing, swarm, tiled or fixedwing, not '" + preset +
+        "'");
   }
   if (uavs > 10000) throw UsageError("--uavs: at most 10000");
   for (int c = 0; c < count; ++c) {
     std::optional<Scenario> sc;
-    if (preset == "crossing") {
+    if (preset == "swarm") {
+      SwarmConfig swarm;
+      swarm.uavs = uavs;
+      swarm.obstacles = obstacles;
+      sc = swarm_case(swarm, seed, c);
+    } else if (preset == "tiled") {
+      sc = tiled_case(uavs, seed, c);
+    } else if (preset == "crossing") {
       CrossingConfig crossing;
       crossing.uavs = std::max(2, uavs);
       crossing.central_obstacle = obstacles > 0;
@@ -154,14 +166,49 @@ void print_violations(const CheckReport& report, std::size_t max_lines = 20) {
   }
 }
 
+struct PlanOptions {
+  bool assign = false;
+  double sample_dt = 0.0;  // 0: the configuration's
+  int threads = 0;
+};
+
+/// The scenario with goals assigned (or as read), and the assignment for the plan file.
+Scenario assigned_scenario(const Scenario& read, bool assign, const std::string& path,
+                           std::vector<std::pair<std::string, std::string>>& assignment) {
+  if (!assign) return read;
+  std::vector<std::size_t> goals_of;
+  try {
+    goals_of = assign_goals(read);
+  } catch (const std::length_error& e) {
+    throw UsageError(path + ": " + e.what());
+  }
+  std::size_t swapped = 0;
+  for (std::size_t i = 0; i < goals_of.size(); ++i) {
+    assignment.emplace_back(read.uavs[i].id, read.uavs[goals_of[i]].id);
+    swapped += goals_of[i] != i ? 1 : 0;
+  }
+  std::fprintf(stderr, "assign: %zu of %zu UAV(s) fly another UAV's goals\n", swapped,
+               goals_of.size());
+  return with_assignment(read, goals_of);
+}
+
 int cmd_plan(const std::string& scenario_path, const std::string& planner_name,
              const std::string& out, const std::string& k_text, const std::string& config_path,
-             const std::string& model_path, const std::string& format, bool repair) {
+             const std::string& model_path, const std::string& format, bool repair,
+             const PlanOptions& options) {
   if (format != "json" && format != "csv")
     throw UsageError("--format: must be json or csv, not '" + format + "'");
-  const Scenario sc = read_scenario_file(scenario_path);
+  if (options.threads < 0) throw UsageError("--threads: must be at least 0");
+  if (options.sample_dt != 0.0 && !(options.sample_dt >= 0.005 && options.sample_dt <= 1.0))
+    throw UsageError("--sample-dt: must be in [0.005, 1] s");
+  std::optional<ThreadLimit> limit;
+  if (options.threads > 0) limit.emplace(options.threads);
+  std::vector<std::pair<std::string, std::string>> assignment;
+  const Scenario sc =
+      assigned_scenario(read_scenario_file(scenario_path), options.assign, scenario_path, assignment);
   RunConfig cfg;
   if (!config_path.empty()) apply_config_file(config_path, cfg);
+  if (options.sample_dt > 0.0) cfg.simulation.sample_dt = options.sample_dt;
   if (!is_planner_name(planner_name)) {
     throw UsageError("--planner: unknown planner '" + planner_name + "' (itaug, maql, drho)");
   }
@@ -192,7 +239,8 @@ int cmd_plan(const std::string& scenario_path, const std::string& planner_name,
   if (format == "csv")
     write_file_atomic(out, plan_to_csv(outcome.result));
   else
-    write_plan_json(out, sc, planner.name(), simulation, outcome.result, outcome.verdict);
+    write_plan_json(out, sc, planner.name(), simulation, outcome.result, outcome.verdict,
+                    assignment);
   const PlanMetrics& m = outcome.result.metrics;
   const CheckReport& check = outcome.verdict.check;
   std::fprintf(stderr,
@@ -715,12 +763,16 @@ int run(int argc, char** argv) {
   gen->add_option("--seed", seed, "base seed (same seed, same files)")->required();
   gen->add_option("--out", out_dir, "output folder")->required();
   gen->add_option("--uavs", uavs, "UAVs per case")->capture_default_str();
-  gen->add_option("--obstacles", obstacles, "obstacles per case")->capture_default_str();
+  auto* obstacles_option =
+      gen->add_option("--obstacles", obstacles, "obstacles per case (swarm: 0 unless given)")
+          ->capture_default_str();
   std::string preset = "paper";
   gen->add_option("--preset", preset,
                   "paper (§4 cases), dense (paper cube, lattice formations for many UAVs), "
                   "crossing (antipodal swaps on a 10 m sphere; --obstacles > 0 puts a sphere at "
-                  "the centre) or fixedwing (§5-scale cases: 3 UAVs at 150 m/s, km scale)")
+                  "the centre), swarm (drone-show formation changes of N UAVs: grid, sphere, "
+                  "ring, line, random), tiled (paper cases side by side: the paper's density at "
+                  "any N) or fixedwing (§5-scale cases: 3 UAVs at 150 m/s, km scale)")
       ->capture_default_str();
   gen->footer("Example: tau4d generate --count 100 --seed 1 --out cases");
 
@@ -744,6 +796,16 @@ int run(int argc, char** argv) {
   bool plan_repair = false;
   plan->add_flag("--repair", plan_repair,
                  "re-plan the UAVs that break a limit with the optimiser until the plan verifies");
+  PlanOptions plan_options;
+  plan->add_flag("--assign", plan_options.assign,
+                 "interchangeable UAVs (same start and waypoint times) swap goals to minimise the "
+                 "total squared distance; the plan file records the assignment");
+  plan->add_option("--sample-dt", plan_options.sample_dt,
+                   "simulation and output sample step in s, [0.005, 1] (default: the "
+                   "configuration's, 0.05)");
+  plan->add_option("--threads", plan_options.threads,
+                   "worker threads (0: all cores); the plan does not depend on it")
+      ->capture_default_str();
   plan->footer(
       "Example: tau4d plan --scenario cases/case-005.json --planner itaug --k 0.3,0.3,0.3 --out "
       "plan.json");
@@ -882,10 +944,14 @@ int run(int argc, char** argv) {
     const int code = app.exit(e);
     return code == 0 ? 0 : 2;
   }
-  if (gen->parsed()) return cmd_generate(count, seed, out_dir, uavs, obstacles, false, preset);
+  if (gen->parsed()) {
+    if (preset == "swarm" && obstacles_option->count() == 0) obstacles = 0;
+    return cmd_generate(count, seed, out_dir, uavs, obstacles, false, preset);
+  }
   if (val->parsed()) return cmd_validate(files);
   if (plan->parsed())
-    return cmd_plan(scenario, planner, out, k_text, config, model, plan_format, plan_repair);
+    return cmd_plan(scenario, planner, out, k_text, config, model, plan_format, plan_repair,
+                    plan_options);
   if (train->parsed())
     return cmd_train(cases_dir, train_out, first, episodes, train_seed, train_config, quiet);
   if (evaluate->parsed()) {

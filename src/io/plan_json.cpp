@@ -155,8 +155,15 @@ Json violations_json(const CheckReport& report) {
 template <class Sink>
 void emit_plan(Sink&& sink, const Scenario& sc, std::string_view planner,
                const SimulationConfig& cfg, const SimulationResult& result,
-               const PlanVerdict& verdict) {
-  std::string out = dump_checked(header(sc, planner, cfg, verdict), "header");
+               const PlanVerdict& verdict, const GoalAssignment& assignment) {
+  Json head = header(sc, planner, cfg, verdict);
+  if (!assignment.empty()) {
+    Json list = Json::array();
+    for (const auto& [uav, goals_of] : assignment)
+      list.push_back({{"uav", uav}, {"goals_of", goals_of}});
+    head["assignment"] = std::move(list);
+  }
+  std::string out = dump_checked(head, "header");
   out.pop_back();  // reopen the object
   out += ",\n\"uavs\":[";
   for (std::size_t ui = 0; ui < result.uavs.size(); ++ui) {
@@ -200,18 +207,20 @@ void emit_plan(Sink&& sink, const Scenario& sc, std::string_view planner,
 }  // namespace
 
 std::string plan_to_json(const Scenario& sc, std::string_view planner, const SimulationConfig& cfg,
-                         const SimulationResult& result, const PlanVerdict& verdict) {
+                         const SimulationResult& result, const PlanVerdict& verdict,
+                         const GoalAssignment& assignment) {
   std::string text;
-  emit_plan([&](const std::string& piece) { text += piece; }, sc, planner, cfg, result, verdict);
+  emit_plan([&](const std::string& piece) { text += piece; }, sc, planner, cfg, result, verdict,
+            assignment);
   return text;
 }
 
 void write_plan_json(const std::string& path, const Scenario& sc, std::string_view planner,
                      const SimulationConfig& cfg, const SimulationResult& result,
-                     const PlanVerdict& verdict) {
+                     const PlanVerdict& verdict, const GoalAssignment& assignment) {
   AtomicFileWriter file(path);
   emit_plan([&](const std::string& piece) { file.write(piece); }, sc, planner, cfg, result,
-            verdict);
+            verdict, assignment);
   file.commit();
 }
 
@@ -272,6 +281,14 @@ PlanData parse_plan(std::string_view text, const std::string& file) {
   if (root.has("scenario")) plan.scenario = root.child("scenario").string();
   if (root.has("planner")) plan.planner = root.child("planner").string();
   if (root.has("sample_dt")) plan.sample_dt = root.child("sample_dt").number();
+  if (root.has("assignment")) {
+    const io::Node list = root.child("assignment");
+    list.expect_array();
+    for (std::size_t i = 0; i < list.size(); ++i) {
+      plan.assignment.emplace_back(list.at(i).child("uav").string(),
+                                   list.at(i).child("goals_of").string());
+    }
+  }
   plan.limits.r_safe = optional_number(root, "r_safe");
   plan.limits.v_max = optional_number(root, "v_max");
   plan.limits.a_max = optional_number(root, "a_max");

@@ -6,7 +6,10 @@
 #include <optional>
 #include <unordered_map>
 
+#include "tau4d/core/parallel.hpp"
+#include "tau4d/world/assignment.hpp"
 #include "tau4d/world/hermite_segment.hpp"
+#include "tau4d/world/spatial_grid.hpp"
 
 namespace tau4d {
 
@@ -34,6 +37,8 @@ std::string_view to_string(ViolationKind kind) {
       return "missing_uav";
     case ViolationKind::kSamples:
       return "samples";
+    case ViolationKind::kAssignment:
+      return "assignment";
   }
   return "unknown";
 }
@@ -363,34 +368,102 @@ NormExtremum pair_minimum(const PlannedUav& a, const PlannedUav& b, const TrackB
   return best;
 }
 
-void check_separation(const std::vector<const PlannedUav*>& uavs, const Scenario& sc,
-                      const CheckOptions& o, CheckReport& r) {
-  if (uavs.size() < 2) return;
-  double t0 = kInf, t1 = -kInf;
-  for (const PlannedUav* u : uavs)
-    t0 = std::min(t0, u->samples.front().time), t1 = std::max(t1, u->samples.back().time);
-  const double width = std::max(1e-3, (t1 - t0) / 64.0);
-  const auto windows = static_cast<std::size_t>(std::floor((t1 - t0) / width)) + 1;
-  std::vector<TrackBounds> bounds;
-  bounds.reserve(uavs.size());
-  for (const PlannedUav* u : uavs) bounds.push_back(bounds_of(*u, t0, width, windows));
-  for (std::size_t i = 0; i < uavs.size(); ++i) {
-    for (std::size_t j = i + 1; j < uavs.size(); ++j) {
-      const double threshold = std::max(r.min_separation, sc.r_safe);
-      const NormExtremum m =
-          pair_minimum(*uavs[i], *uavs[j], bounds[i], bounds[j], threshold, o.geometry_tolerance);
-      r.min_separation = std::min(r.min_separation, m.value);
-      if (m.value < sc.r_safe) {
-        r.violations.push_back({ViolationKind::kSeparation, uavs[i]->id, uavs[j]->id, "distance",
-                                m.s, sc.r_safe, m.value});
+/// Below this distance (m) minima are measured exactly among nearby pairs only; when nothing
+/// comes that close, every pair is measured.
+double near_cutoff(const Scenario& sc) { return std::max(3.0 * sc.r_safe, 10.0); }
+
+/// Pairs (i < j, ascending) whose tracks' boxes come within `cutoff` in some time window: a
+/// sweep along x per window.
+std::vector<std::pair<std::size_t, std::size_t>> near_pairs(const std::vector<TrackBounds>& bounds,
+                                                            std::size_t windows, double cutoff) {
+  std::vector<std::pair<std::size_t, std::size_t>> pairs;
+  std::vector<std::size_t> order;
+  for (std::size_t w = 0; w < windows; ++w) {
+    order.clear();
+    for (std::size_t i = 0; i < bounds.size(); ++i) {
+      if ((bounds[i].lo[w].array() <= bounds[i].hi[w].array()).all()) order.push_back(i);
+    }
+    std::sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) {
+      return bounds[a].lo[w].x() < bounds[b].lo[w].x() ||
+             (bounds[a].lo[w].x() == bounds[b].lo[w].x() && a < b);
+    });
+    for (std::size_t a = 0; a < order.size(); ++a) {
+      const TrackBounds& ba = bounds[order[a]];
+      for (std::size_t b = a + 1; b < order.size(); ++b) {
+        const TrackBounds& bb = bounds[order[b]];
+        if (bb.lo[w].x() - ba.hi[w].x() >= cutoff) break;
+        if (ba.gap(bb, w) < cutoff)
+          pairs.emplace_back(std::min(order[a], order[b]), std::max(order[a], order[b]));
       }
+    }
+  }
+  std::sort(pairs.begin(), pairs.end());
+  pairs.erase(std::unique(pairs.begin(), pairs.end()), pairs.end());
+  return pairs;
+}
+
+void check_separation(const std::vector<const PlannedUav*>& uavs,
+                      const std::vector<TrackBounds>& bounds, std::size_t windows,
+                      const Scenario& sc, const CheckOptions& o, CheckReport& r) {
+  if (uavs.size() < 2) return;
+  const double cutoff = std::max(near_cutoff(sc), sc.r_safe);
+  const auto pairs = near_pairs(bounds, windows, cutoff);
+  std::vector<NormExtremum> minima(pairs.size());
+  parallel_for(pairs.size(), 16, [&](std::size_t begin, std::size_t end) {
+    for (std::size_t p = begin; p < end; ++p) {
+      const auto [i, j] = pairs[p];
+      minima[p] =
+          pair_minimum(*uavs[i], *uavs[j], bounds[i], bounds[j], cutoff, o.geometry_tolerance);
+    }
+  });
+  double nearest = kInf;
+  for (const NormExtremum& m : minima) nearest = std::min(nearest, m.value);
+  if (!(nearest < cutoff)) {  // nothing near: the exact minimum over every pair
+    for (std::size_t i = 0; i < uavs.size(); ++i) {
+      for (std::size_t j = i + 1; j < uavs.size(); ++j) {
+        const NormExtremum m = pair_minimum(*uavs[i], *uavs[j], bounds[i], bounds[j],
+                                            std::max(nearest, cutoff), o.geometry_tolerance);
+        nearest = std::min(nearest, m.value);
+      }
+    }
+  }
+  r.min_separation = std::min(r.min_separation, nearest);
+  for (std::size_t p = 0; p < pairs.size(); ++p) {
+    if (minima[p].value < sc.r_safe) {
+      const auto [i, j] = pairs[p];
+      r.violations.push_back({ViolationKind::kSeparation, uavs[i]->id, uavs[j]->id, "distance",
+                              minima[p].s, sc.r_safe, minima[p].value});
     }
   }
 }
 
-void check_clearance(const PlannedUav& u, const Scenario& sc, const CheckOptions& o,
-                     CheckReport& r) {
-  for (std::size_t ob = 0; ob < sc.obstacles.size(); ++ob) {
+/// The obstacles whose surface the track's window boxes come within `cutoff` of (ascending).
+std::vector<std::size_t> near_obstacles(const TrackBounds& b, const Scenario& sc,
+                                        const SpatialGrid& index, double radius_max,
+                                        double cutoff) {
+  std::vector<std::size_t> out;
+  for (std::size_t w = 0; w < b.lo.size(); ++w) {
+    if ((b.lo[w].array() > b.hi[w].array()).any()) continue;
+    const Vec3 centre = 0.5 * (b.lo[w] + b.hi[w]);
+    const double half = 0.5 * (b.hi[w] - b.lo[w]).norm();
+    const std::size_t first = out.size();
+    index.query(centre, half + radius_max + cutoff, out);
+    std::size_t kept = first;
+    for (std::size_t k = first; k < out.size(); ++k) {
+      const Sphere& s = sc.obstacles[out[k]];
+      const Vec3 gap = (b.lo[w] - s.center).cwiseMax(s.center - b.hi[w]).cwiseMax(0.0);
+      if (gap.norm() - s.radius < cutoff) out[kept++] = out[k];
+    }
+    out.resize(kept);
+  }
+  std::sort(out.begin(), out.end());
+  out.erase(std::unique(out.begin(), out.end()), out.end());
+  return out;
+}
+
+void check_clearance(const PlannedUav& u, const Scenario& sc, const std::vector<std::size_t>& near,
+                     const CheckOptions& o, CheckReport& r) {
+  for (const std::size_t ob : near) {
     const Sphere& s = sc.obstacles[ob];
     NormExtremum best{kInf, 0.0};
     for (std::size_t k = 0; k + 1 < u.samples.size(); ++k) {
@@ -409,31 +482,140 @@ void check_clearance(const PlannedUav& u, const Scenario& sc, const CheckOptions
   }
 }
 
+/// The scenario with the plan's stated goal assignment applied, where it is a permutation of
+/// interchangeable UAVs (same start and waypoint times); otherwise the scenario as it is, and the
+/// reasons in `r` (every UAV is then checked against its own goals).
+Scenario assigned(const PlanData& plan, const Scenario& sc, CheckReport& r) {
+  if (plan.assignment.empty()) return sc;
+  std::unordered_map<std::string, std::size_t> index;
+  for (std::size_t i = 0; i < sc.uavs.size(); ++i) index.emplace(sc.uavs[i].id, i);
+  std::vector<std::size_t> goals_of(sc.uavs.size());
+  for (std::size_t i = 0; i < goals_of.size(); ++i) goals_of[i] = i;
+  std::vector<char> stated(sc.uavs.size(), 0), taken(sc.uavs.size(), 0);
+  const std::size_t before = r.violations.size();
+  auto reject = [&](const std::string& uav, const std::string& other, std::string why) {
+    r.violations.push_back({ViolationKind::kAssignment, uav, other, std::move(why), 0, 0, 0});
+  };
+  for (const auto& [uav, goals] : plan.assignment) {
+    const auto a = index.find(uav), b = index.find(goals);
+    if (a == index.end() || b == index.end()) {
+      reject(uav, goals, "names a UAV the scenario lacks");
+    } else if (stated[a->second]++ || taken[b->second]++) {
+      reject(uav, goals, "not a permutation (a UAV or a goal listed twice)");
+    } else if (!interchangeable(sc.uavs[a->second], sc.uavs[b->second])) {
+      reject(uav, goals, "exchanges goals with different start or waypoint times");
+    } else {
+      goals_of[a->second] = b->second;
+    }
+  }
+  for (std::size_t i = 0; i < goals_of.size() && r.violations.size() == before; ++i) {
+    if (!stated[i] && taken[i]) reject(sc.uavs[i].id, "", "its goals are taken but it has none");
+  }
+  if (r.violations.size() != before) return sc;
+  return with_assignment(sc, goals_of);
+}
+
 }  // namespace
 
-CheckReport check_plan(const PlanData& plan, const Scenario& sc, const CheckOptions& o) {
-  CheckReport r;
+namespace {
+
+/// Folds one UAV's partial report into the whole.
+void merge_into(CheckReport& r, CheckReport&& part) {
+  for (Violation& v : part.violations) r.violations.push_back(std::move(v));
+  r.min_separation = std::min(r.min_separation, part.min_separation);
+  r.min_clearance = std::min(r.min_clearance, part.min_clearance);
+  r.speed_max = std::max(r.speed_max, part.speed_max);
+  r.acceleration_max = std::max(r.acceleration_max, part.acceleration_max);
+  r.speed_min = std::min(r.speed_min, part.speed_min);
+  r.arrival_position_error_max =
+      std::max(r.arrival_position_error_max, part.arrival_position_error_max);
+  r.arrival_velocity_error_max =
+      std::max(r.arrival_velocity_error_max, part.arrival_velocity_error_max);
+}
+
+/// One UAV of the plan: its scenario UAV, whether its samples can be checked, and what was found
+/// before that.
+struct PlanEntry {
+  const PlannedUav* uav = nullptr;
+  std::size_t spec = 0;
+  bool usable = false;
+  CheckReport part;
+};
+
+std::vector<PlanEntry> entries_of(const PlanData& plan, const Scenario& sc,
+                                  std::vector<char>& seen) {
   std::unordered_map<std::string, std::size_t> scenario_index;
   for (std::size_t i = 0; i < sc.uavs.size(); ++i) scenario_index.emplace(sc.uavs[i].id, i);
-  std::vector<char> seen(sc.uavs.size(), 0);
-  std::vector<const PlannedUav*> usable;
+  std::vector<PlanEntry> entries;
   for (const PlannedUav& u : plan.uavs) {
+    PlanEntry e;
+    e.uav = &u;
     const auto it = scenario_index.find(u.id);
     if (it == scenario_index.end()) {
-      r.violations.push_back(
+      e.part.violations.push_back(
           {ViolationKind::kMissingUav, u.id, "", "in the plan but not in the scenario", 0, 0, 0});
-      continue;
-    }
-    if (seen[it->second]++) {
-      r.violations.push_back(
+    } else if (seen[it->second]++) {
+      e.part.violations.push_back(
           {ViolationKind::kMissingUav, u.id, "", "listed twice in the plan", 0, 0, 0});
-      continue;
+    } else {
+      e.spec = it->second;
+      e.usable = check_samples(u, e.part.violations);
     }
-    if (!check_samples(u, r.violations)) continue;
-    check_prescribed(u, sc.uavs[it->second], o, r);
-    check_motion(u, sc, o, r);
-    check_clearance(u, sc, o, r);
-    usable.push_back(&u);
+    entries.push_back(std::move(e));
+  }
+  return entries;
+}
+
+}  // namespace
+
+CheckReport check_plan(const PlanData& plan, const Scenario& scenario, const CheckOptions& o) {
+  CheckReport r;
+  const Scenario sc = assigned(plan, scenario, r);
+  std::vector<char> seen(sc.uavs.size(), 0);
+  std::vector<PlanEntry> entries = entries_of(plan, sc, seen);
+  double t0 = kInf, t1 = -kInf;
+  for (const PlanEntry& e : entries) {
+    if (!e.usable) continue;
+    t0 = std::min(t0, e.uav->samples.front().time);
+    t1 = std::max(t1, e.uav->samples.back().time);
+  }
+  const double width = t1 > t0 ? std::max(1e-3, (t1 - t0) / 64.0) : 1.0;
+  const std::size_t windows =
+      t1 > t0 ? static_cast<std::size_t>(std::floor((t1 - t0) / width)) + 1 : 1;
+  std::vector<Vec3> centres;
+  double radius_max = 0.0;
+  for (const Sphere& s : sc.obstacles) {
+    centres.push_back(s.center);
+    radius_max = std::max(radius_max, s.radius);
+  }
+  SpatialGrid obstacle_index;
+  obstacle_index.build(centres, {}, std::max(1.0, 2.0 * radius_max + near_cutoff(sc)));
+  const double cutoff = std::max(near_cutoff(sc), sc.r_safe);
+  std::vector<TrackBounds> bounds(entries.size());
+  parallel_for(entries.size(), 16, [&](std::size_t begin, std::size_t end) {
+    for (std::size_t k = begin; k < end; ++k) {
+      PlanEntry& e = entries[k];
+      if (!e.usable) continue;
+      bounds[k] = bounds_of(*e.uav, t0, width, windows);
+      check_prescribed(*e.uav, sc.uavs[e.spec], o, e.part);
+      check_motion(*e.uav, sc, o, e.part);
+      const auto near = near_obstacles(bounds[k], sc, obstacle_index, radius_max, cutoff);
+      check_clearance(*e.uav, sc, near, o, e.part);
+    }
+  });
+  std::vector<const PlannedUav*> usable;
+  std::vector<TrackBounds> usable_bounds;
+  for (std::size_t k = 0; k < entries.size(); ++k) {
+    if (entries[k].usable) {
+      usable.push_back(entries[k].uav);
+      usable_bounds.push_back(std::move(bounds[k]));
+    }
+    merge_into(r, std::move(entries[k].part));
+  }
+  if (!sc.obstacles.empty() && !(r.min_clearance < cutoff)) {  // nothing near: measure them all
+    std::vector<std::size_t> all(sc.obstacles.size());
+    for (std::size_t ob = 0; ob < all.size(); ++ob) all[ob] = ob;
+    for (const PlannedUav* u : usable) check_clearance(*u, sc, all, o, r);
   }
   for (std::size_t i = 0; i < sc.uavs.size(); ++i) {
     if (!seen[i]) {
@@ -442,7 +624,7 @@ CheckReport check_plan(const PlanData& plan, const Scenario& sc, const CheckOpti
                               "in the scenario but not in the plan", t, 0, 0});
     }
   }
-  check_separation(usable, sc, o, r);
+  check_separation(usable, usable_bounds, windows, sc, o, r);
   return r;
 }
 

@@ -142,9 +142,8 @@ void apply_decision(SimulationState& st, std::size_t i, const Decision& decision
 }  // namespace
 
 void decide(SimulationState& st, DecisionPolicy& policy, bool decision_instant) {
-  thread_local std::vector<std::size_t> deciding;
-  thread_local std::vector<Decision> decisions;
-  deciding.clear();
+  std::vector<std::size_t> deciding;
+  std::vector<Decision> decisions;
   for (std::size_t i = 0; i < st.views.size(); ++i) {
     if (!st.views[i].active) continue;
     if (st.runtime[i].needs_decision || decision_instant || policy.wants_replan(st.view, i))

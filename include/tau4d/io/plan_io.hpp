@@ -15,14 +15,15 @@ inline constexpr std::string_view kPlanFormat = "tau4d.plan/1";
 /// JSON text of a plan: the scenario's facts (limits, space, obstacles, starts, waypoints),
 /// samples, decisions, every metric, and the verdict ("status", "violations", "warnings").
 /// Throws NonFiniteError (naming the field) instead of writing a non-finite number.
+/// `assignment` (from `plan --assign`) lists (UAV, UAV whose goals it flies) for every UAV.
 std::string plan_to_json(const Scenario& scenario, std::string_view planner,
                          const SimulationConfig& config, const SimulationResult& result,
-                         const PlanVerdict& verdict);
+                         const PlanVerdict& verdict, const GoalAssignment& assignment = {});
 
 /// The same, streamed into `path` atomically (memory stays that of the samples).
 void write_plan_json(const std::string& path, const Scenario& scenario, std::string_view planner,
                      const SimulationConfig& config, const SimulationResult& result,
-                     const PlanVerdict& verdict);
+                     const PlanVerdict& verdict, const GoalAssignment& assignment = {});
 
 /// CSV of a plan: one header row with units, one row per (time, UAV) in time order, round-trip
 /// doubles: t_s, uav, x_m, y_m, z_m, vx_mps, vy_mps, vz_mps, ax_mps2, ay_mps2, az_mps2.

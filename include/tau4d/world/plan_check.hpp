@@ -28,14 +28,15 @@ enum class ViolationKind : std::uint8_t {
   kKinematics,  ///< positions that the stated velocities cannot explain (a jump)
   kMissingUav,  ///< a scenario UAV absent from the plan, or a plan UAV the scenario lacks
   kSamples,     ///< too few, non-finite, unordered samples, or a span that misses the mission
+  kAssignment,  ///< a stated goal assignment that is not a permutation of interchangeable UAVs
 };
 inline constexpr std::array kViolationKinds = {
     ViolationKind::kSeparation, ViolationKind::kClearance, ViolationKind::kVMax,
     ViolationKind::kAMax,       ViolationKind::kVMin,      ViolationKind::kJMax,
     ViolationKind::kSpace,      ViolationKind::kArrival,   ViolationKind::kKinematics,
-    ViolationKind::kMissingUav, ViolationKind::kSamples};
+    ViolationKind::kMissingUav, ViolationKind::kSamples,    ViolationKind::kAssignment};
 /// The name used in files: "separation", "clearance", "v_max", "a_max", "v_min", "j_max",
-/// "space", "arrival", "kinematics", "missing_uav", "samples".
+/// "space", "arrival", "kinematics", "missing_uav", "samples", "assignment".
 std::string_view to_string(ViolationKind kind);
 
 /// One broken limit: the worst instance of its kind for that UAV (and partner).

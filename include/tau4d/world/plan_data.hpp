@@ -2,6 +2,7 @@
 /// A plan as data: every UAV's sampled states, and the scenario facts a plan file carries so that
 /// a checker or a vehicle can work from the plan alone (`tau4d.plan/1`, docs/INTERFACES.md).
 #include <optional>
+#include <utility>
 #include <string>
 #include <vector>
 
@@ -25,8 +26,12 @@ struct EmbeddedLimits {
   std::optional<Box> space;
 };
 
+/// (UAV, the UAV whose waypoints it flies) per UAV, from `plan --assign`; empty: its own.
+using GoalAssignment = std::vector<std::pair<std::string, std::string>>;
+
 struct PlanData {
   std::string scenario, planner;
+  GoalAssignment assignment;  ///< as the plan states it; check_plan() judges it
   double sample_dt = 0.05;
   std::vector<Sphere> obstacles;
   std::vector<PlannedUav> uavs;

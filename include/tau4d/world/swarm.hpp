@@ -1,0 +1,48 @@
+#pragma once
+/// Fleet-scale scenarios (docs/DESIGN.md "Scale"):
+/// - `tiled_case`: the paper's density at any N. Paper cases of five UAVs and three obstacles are
+///   laid side by side in 25 m tiles (a near-cubic block of ⌈N/5⌉ tiles), so the airspace grows
+///   like 25 m·(N/5)^(1/3), every mission lasts the paper's 20 s, and UAVs of neighbouring tiles
+///   sense and avoid each other across the tile borders.
+/// - `swarm_case` (`generate --preset swarm`): drone-show transitions between two shapes (grid,
+///   sphere, ring, line, random blob) with one common arrival time, hovering at both ends.
+#include <cstdint>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "tau4d/world/scenario.hpp"
+
+namespace tau4d {
+
+/// Case `index` of the tiled family for `uavs` UAVs (≥ 1), seeded from `seed` and `index`.
+std::optional<Scenario> tiled_case(int uavs, std::uint64_t seed, int index);
+
+enum class SwarmShape : std::uint8_t { kGrid, kSphere, kRing, kLine, kRandom };
+std::string_view to_string(SwarmShape shape);
+
+struct SwarmConfig {
+  int uavs = 100;         ///< N ≥ 1
+  int obstacles = 0;      ///< spheres kept clear of every start and goal
+  double spacing = 4.0;   ///< m, neighbour distance inside a shape
+  double v_max = 6.0;     ///< m/s
+  double r_safe = 1.0;    ///< m
+  double r_avoid = 3.0;   ///< m, below the spacing: a shape at rest feels no repulsion
+  double r_comm = 10.0;   ///< m
+  double arrival_time_min = 20.0;  ///< s; longer where the farthest start–goal pair needs it
+  double k_min = 0.05, k_max = 0.45;  ///< every pairing flies within v_max for k in this box
+};
+
+/// A formation change: N hovering UAVs in one shape fly to the slots of another, all arriving
+/// at once. The airspace is a cube of side max(25 m·(N/5)^(1/3), what the shapes need), the
+/// paper's density or sparser. Starts and slots are paired at random (UAVs are interchangeable:
+/// `plan --assign` pairs them optimally); the arrival time is long enough for any pairing.
+Scenario swarm_case(const SwarmConfig& config, std::uint64_t seed, int index);
+
+/// The shapes of case `index` (what `swarm_case` flies from and to).
+std::pair<SwarmShape, SwarmShape> swarm_shapes(std::uint64_t seed, int index);
+
+/// The N slots of a shape, spaced `spacing` apart, centred on the origin.
+std::vector<Vec3> shape_slots(SwarmShape shape, int uavs, double spacing, std::uint64_t seed);
+
+}  // namespace tau4d
