@@ -94,9 +94,8 @@ int cmd_generate(int count, std::uint64_t seed, const std::string& out_dir, int 
     cfg.uavs = uavs;
     cfg.obstacles = obstacles;
   } else if (preset != "crossing" && preset != "swarm" && preset != "tiled") {
-    throw UsageError(
-        "--preset: must be paper, dense, crossing, swarm, tiled or fixedwing, not '" + preset +
-        "'");
+    throw UsageError("--preset: must be paper, dense, crossing, swarm, tiled or fixedwing, not '" +
+                     preset + "'");
   }
   if (uavs > 10000) throw UsageError("--uavs: at most 10000");
   for (int c = 0; c < count; ++c) {
@@ -204,8 +203,8 @@ int cmd_plan(const std::string& scenario_path, const std::string& planner_name,
   std::optional<ThreadLimit> limit;
   if (options.threads > 0) limit.emplace(options.threads);
   std::vector<std::pair<std::string, std::string>> assignment;
-  const Scenario sc =
-      assigned_scenario(read_scenario_file(scenario_path), options.assign, scenario_path, assignment);
+  const Scenario sc = assigned_scenario(read_scenario_file(scenario_path), options.assign,
+                                        scenario_path, assignment);
   RunConfig cfg;
   if (!config_path.empty()) apply_config_file(config_path, cfg);
   if (options.sample_dt > 0.0) cfg.simulation.sample_dt = options.sample_dt;

@@ -4,6 +4,7 @@
 #include <chrono>
 #include <cmath>
 
+#include "tau4d/core/parallel.hpp"
 #include "tau4d/core/status.hpp"
 #include "tau4d/guidance/itaug_axis.hpp"
 #include "tau4d/world/comm_graph.hpp"
@@ -24,38 +25,41 @@ struct Prediction {
   double space_excess = -kInfinity;  // max over samples of how far a coordinate lies beyond the box
 };
 
-bool in_comm_range(const SimulationView& view, std::size_t i, std::size_t j) {
-  return j != i && view.uavs[j].active &&
-         (view.uavs[j].state.position - view.uavs[i].state.position).norm() <=
-             view.scenario->r_comm;
-}
-
 bool sensed(const SimulationView& view, std::size_t i, const Sphere& o) {
   return clearance(view.uavs[i].state.position, o) <= view.scenario->r_avoid;
+}
+
+std::vector<std::size_t> sensed_obstacles(const SimulationView& view, std::size_t i) {
+  std::vector<std::size_t> out;
+  for (std::size_t o = 0; o < view.scenario->obstacles.size(); ++o) {
+    if (sensed(view, i, view.scenario->obstacles[o])) out.push_back(o);
+  }
+  return out;
 }
 
 }  // namespace
 
 std::vector<std::size_t> DrhoPlanner::nearest_neighbours(const SimulationView& view,
                                                          std::size_t i) const {
-  std::vector<std::pair<double, std::size_t>> in_range;
-  for (std::size_t j = 0; j < view.uavs.size(); ++j) {
-    if (in_comm_range(view, i, j)) {
-      in_range.emplace_back((view.uavs[j].state.position - view.uavs[i].state.position).norm(), j);
-    }
+  std::vector<std::size_t> in_range;
+  view.neighbours(i, view.scenario->r_comm, in_range);
+  std::vector<std::pair<double, std::size_t>> by_distance;
+  for (const std::size_t j : in_range) {
+    by_distance.emplace_back((view.uavs[j].state.position - view.uavs[i].state.position).norm(), j);
   }
   const auto m =
-      std::min(in_range.size(), static_cast<std::size_t>(std::max(1, config_.max_neighbours)));
-  std::partial_sort(in_range.begin(), in_range.begin() + static_cast<std::ptrdiff_t>(m),
-                    in_range.end());
+      std::min(by_distance.size(), static_cast<std::size_t>(std::max(1, config_.max_neighbours)));
+  std::partial_sort(by_distance.begin(), by_distance.begin() + static_cast<std::ptrdiff_t>(m),
+                    by_distance.end());
   std::vector<std::size_t> out;
-  for (std::size_t a = 0; a < m; ++a) out.push_back(in_range[a].second);
+  for (std::size_t a = 0; a < m; ++a) out.push_back(by_distance[a].second);
   std::sort(out.begin(), out.end());  // index order, as before the bound
   return out;
 }
 
 BoxSolution DrhoPlanner::solve(const SimulationView& view, std::size_t i,
-                               const std::vector<ItaugTrajectory>& plans, bool grid_seed) const {
+                               const std::vector<std::size_t>& neighbours, const PlanBoard& board,
+                               bool grid_seed) const {
   const Scenario& sc = *view.scenario;
   const SimulationConfig& sim = *view.config;
   const CostWeights& w = sim.cost;
@@ -64,7 +68,6 @@ BoxSolution DrhoPlanner::solve(const SimulationView& view, std::size_t i,
   const int n = std::max(2, config_.horizon_samples);
 
   // Neighbours' predicted positions at the sample times (independent of this UAV's k).
-  const std::vector<std::size_t> neighbours = nearest_neighbours(view, i);
   std::vector<double> weights;
   for (const std::size_t j : neighbours) {
     weights.push_back(
@@ -74,7 +77,7 @@ BoxSolution DrhoPlanner::solve(const SimulationView& view, std::size_t i,
   for (std::size_t a = 0; a < neighbours.size(); ++a) {
     for (int g = 0; g <= n; ++g) {
       neighbour_positions[a * static_cast<std::size_t>(n + 1) + static_cast<std::size_t>(g)] =
-          plans[neighbours[a]].position(t0 + t_go * g / n);
+          board.plan(neighbours[a]).position(t0 + t_go * g / n);
     }
   }
   std::vector<const Sphere*> obstacles;
@@ -199,59 +202,98 @@ void DrhoPlanner::set_extra_margin(std::size_t uav, double margin) {
 
 void DrhoPlanner::remember_ranges(const SimulationView& view, std::size_t i) {
   Memory& m = memory_[i];
-  m.neighbours.assign(view.uavs.size(), 0);
-  for (std::size_t j = 0; j < view.uavs.size(); ++j)
-    m.neighbours[j] = in_comm_range(view, i, j) ? 1 : 0;
-  m.obstacles.assign(view.scenario->obstacles.size(), 0);
-  for (std::size_t o = 0; o < view.scenario->obstacles.size(); ++o) {
-    m.obstacles[o] = sensed(view, i, view.scenario->obstacles[o]) ? 1 : 0;
+  m.neighbours.clear();
+  view.neighbours(i, view.scenario->r_comm, m.neighbours);
+  m.obstacles = sensed_obstacles(view, i);
+}
+
+std::vector<std::vector<std::size_t>> DrhoPlanner::waves(
+    std::span<const std::size_t> deciding, const std::vector<std::vector<std::size_t>>& links,
+    std::size_t fleet) {
+  std::vector<int> wave_of(fleet, -1);  // of the deciding UAVs placed so far
+  std::vector<std::vector<std::size_t>> out;
+  for (std::size_t d = 0; d < deciding.size(); ++d) {
+    int wave = 0;
+    for (const std::size_t j : links[d]) {
+      if (wave_of[j] >= 0) wave = std::max(wave, wave_of[j] + 1);
+    }
+    wave_of[deciding[d]] = wave;
+    if (static_cast<std::size_t>(wave) >= out.size())
+      out.resize(static_cast<std::size_t>(wave) + 1);
+    out[static_cast<std::size_t>(wave)].push_back(d);
   }
+  return out;
 }
 
 void DrhoPlanner::decide(const SimulationView& view, std::span<const std::size_t> deciding,
                          std::span<Decision> out) {
-  if (memory_.size() < view.uavs.size()) memory_.resize(view.uavs.size());
-  std::vector<ItaugTrajectory> plans(view.uavs.size());
-  for (std::size_t j = 0; j < view.uavs.size(); ++j) plans[j] = view.uavs[j].plan;
+  const std::size_t fleet = view.uavs.size();
+  if (memory_.size() < fleet) memory_.resize(fleet);
   // UAVs deciding now have no valid broadcast plan yet at a leg start: predict them with their
   // previous k (or 0.3) until they solve.
-  for (const std::size_t i : deciding) {
+  PlanBoard board;
+  board.view = &view;
+  board.slot.assign(fleet, -1);
+  std::vector<std::vector<std::size_t>> neighbours(deciding.size());
+  for (std::size_t d = 0; d < deciding.size(); ++d) {
+    const std::size_t i = deciding[d];
     const UavView& u = view.uavs[i];
-    plans[i] = ItaugTrajectory(
-        u.state, u.goal, memory_[i].known ? memory_[i].k : CouplingCoefficients::Constant(0.3),
-        view.config->guard);
+    board.slot[i] = static_cast<int>(d);
+    board.fresh.emplace_back(u.state, u.goal,
+                             memory_[i].known ? memory_[i].k : CouplingCoefficients::Constant(0.3),
+                             view.config->guard);
+    neighbours[d] = nearest_neighbours(view, i);
   }
-  for (std::size_t d = 0; d < deciding.size(); ++d) out[d] = Decision{};
-  for (int sweep = 0; sweep < std::max(1, config_.max_sweeps); ++sweep) {
-    double change = 0.0;
-    for (std::size_t d = 0; d < deciding.size(); ++d) {
-      const std::size_t i = deciding[d];
-      const auto start = std::chrono::steady_clock::now();
-      const BoxSolution sol = solve(view, i, plans, sweep == 0);
-      const CouplingCoefficients k(sol.x[0], sol.x[1], sol.x[2]);
-      const UavView& u = view.uavs[i];
-      plans[i] = ItaugTrajectory(u.state, u.goal, k, view.config->guard);  // broadcast at once
-      out[d].compute_time_s +=
-          std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-      if (memory_[i].known)
-        change = std::max(change, (k - memory_[i].k).cwiseAbs().maxCoeff());
-      else
-        change = 1.0;
-      memory_[i].known = true;
-      memory_[i].k = k;
-      out[d].k = k;
-      out[d].evaluations += sol.evaluations;
-      out[d].constraint_violation = sol.violation;
-      out[d].feasible = sol.feasible;
-      out[d].stop = sol.stop;
+  // A link joins two deciding UAVs when either reads the other's plan.
+  std::vector<std::vector<std::size_t>> links(deciding.size());
+  for (std::size_t d = 0; d < deciding.size(); ++d) {
+    for (const std::size_t j : neighbours[d]) {
+      if (board.slot[j] < 0) continue;
+      links[d].push_back(j);
+      links[static_cast<std::size_t>(board.slot[j])].push_back(deciding[d]);
     }
-    if (change < config_.sweep_tolerance) break;
+  }
+  const auto order = waves(deciding, links, fleet);
+  for (std::size_t d = 0; d < deciding.size(); ++d) out[d] = Decision{};
+  std::vector<double> change(deciding.size(), 0.0);
+  for (int sweep = 0; sweep < std::max(1, config_.max_sweeps); ++sweep) {
+    for (const std::vector<std::size_t>& wave : order) {
+      parallel_for(wave.size(), 1, [&](std::size_t begin, std::size_t end) {
+        for (std::size_t w = begin; w < end; ++w) {
+          const std::size_t d = wave[w];
+          change[d] = solve_one(view, deciding[d], neighbours[d], sweep == 0, board, out[d]);
+        }
+      });
+    }
+    if (*std::max_element(change.begin(), change.end()) < config_.sweep_tolerance) break;
   }
   for (const std::size_t i : deciding) {
     memory_[i].last_decision = view.time;
     memory_[i].last_check = view.time;
     remember_ranges(view, i);
   }
+}
+
+double DrhoPlanner::solve_one(const SimulationView& view, std::size_t i,
+                              const std::vector<std::size_t>& neighbours, bool first_sweep,
+                              PlanBoard& board, Decision& out) {
+  const auto start = std::chrono::steady_clock::now();
+  const BoxSolution sol = solve(view, i, neighbours, board, first_sweep);
+  const CouplingCoefficients k(sol.x[0], sol.x[1], sol.x[2]);
+  const UavView& u = view.uavs[i];
+  board.fresh[static_cast<std::size_t>(board.slot[i])] =
+      ItaugTrajectory(u.state, u.goal, k, view.config->guard);  // broadcast at once
+  out.compute_time_s +=
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  const double change = memory_[i].known ? (k - memory_[i].k).cwiseAbs().maxCoeff() : 1.0;
+  memory_[i].known = true;
+  memory_[i].k = k;
+  out.k = k;
+  out.evaluations += sol.evaluations;
+  out.constraint_violation = sol.violation;
+  out.feasible = sol.feasible;
+  out.stop = sol.stop;
+  return change;
 }
 
 bool DrhoPlanner::wants_replan(const SimulationView& view, std::size_t i) {
@@ -261,12 +303,13 @@ bool DrhoPlanner::wants_replan(const SimulationView& view, std::size_t i) {
   m.last_check = view.time;
   const UavView& u = view.uavs[i];
   // A new neighbour or a newly sensed obstacle.
-  for (std::size_t j = 0; j < view.uavs.size() && j < m.neighbours.size(); ++j) {
-    if (in_comm_range(view, i, j) && !m.neighbours[j]) return true;
-  }
-  for (std::size_t o = 0; o < view.scenario->obstacles.size() && o < m.obstacles.size(); ++o) {
-    if (sensed(view, i, view.scenario->obstacles[o]) && !m.obstacles[o]) return true;
-  }
+  std::vector<std::size_t> in_range;
+  view.neighbours(i, view.scenario->r_comm, in_range);
+  if (!std::includes(m.neighbours.begin(), m.neighbours.end(), in_range.begin(), in_range.end()))
+    return true;
+  const std::vector<std::size_t> obstacles = sensed_obstacles(view, i);
+  if (!std::includes(m.obstacles.begin(), m.obstacles.end(), obstacles.begin(), obstacles.end()))
+    return true;
   // A predicted conflict of the current plans over the remaining horizon.
   const double t_go = u.goal.time - view.time;
   if (t_go <= 0.0) return false;
@@ -275,12 +318,11 @@ bool DrhoPlanner::wants_replan(const SimulationView& view, std::size_t i) {
   for (int g = 0; g <= n; ++g) {
     const double t = view.time + t_go * g / n;
     const Vec3 p = u.plan.position(t);
-    for (std::size_t j = 0; j < view.uavs.size(); ++j) {
-      if (in_comm_range(view, i, j) && (view.uavs[j].plan.position(t) - p).norm() < needed)
-        return true;
+    for (const std::size_t j : in_range) {
+      if ((view.uavs[j].plan.position(t) - p).norm() < needed) return true;
     }
-    for (const Sphere& o : view.scenario->obstacles) {
-      if (sensed(view, i, o) && clearance(p, o) < needed) return true;
+    for (const std::size_t o : obstacles) {
+      if (clearance(p, view.scenario->obstacles[o]) < needed) return true;
     }
   }
   return false;

@@ -76,8 +76,7 @@ std::vector<std::size_t> assign_goals(const Scenario& sc) {
     const std::size_t m = members.size();
     if (m < 2) continue;
     if (m > kMaxAssignedGroup)
-      throw std::length_error("--assign: " + std::to_string(m) +
-                              " interchangeable UAVs, at most " +
+      throw std::length_error("--assign: " + std::to_string(m) + " interchangeable UAVs, at most " +
                               std::to_string(kMaxAssignedGroup) + " in one group");
     std::vector<double> cost(m * m);
     for (std::size_t a = 0; a < m; ++a) {

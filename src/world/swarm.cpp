@@ -91,11 +91,16 @@ std::optional<Scenario> tiled_case(int uavs, std::uint64_t seed, int index) {
 
 std::string_view to_string(SwarmShape shape) {
   switch (shape) {
-    case SwarmShape::kGrid: return "grid";
-    case SwarmShape::kSphere: return "sphere";
-    case SwarmShape::kRing: return "ring";
-    case SwarmShape::kLine: return "line";
-    case SwarmShape::kRandom: return "random";
+    case SwarmShape::kGrid:
+      return "grid";
+    case SwarmShape::kSphere:
+      return "sphere";
+    case SwarmShape::kRing:
+      return "ring";
+    case SwarmShape::kLine:
+      return "line";
+    case SwarmShape::kRandom:
+      return "random";
   }
   return "?";
 }
@@ -145,7 +150,8 @@ std::vector<Vec3> ring_slots(int n, double s) {
     const int layer = k / per;
     const int in_layer = std::min(per, n - layer * per);
     const double phi = 2.0 * std::numbers::pi * (k % per) / in_layer;
-    out.emplace_back(radius * std::cos(phi), radius * std::sin(phi), (layer - 0.5 * (layers - 1)) * s);
+    out.emplace_back(radius * std::cos(phi), radius * std::sin(phi),
+                     (layer - 0.5 * (layers - 1)) * s);
   }
   return out;
 }
@@ -177,12 +183,16 @@ std::vector<Vec3> random_slots(int n, double s, std::uint64_t seed) {
 std::vector<Vec3> shape_slots(SwarmShape shape, int n, double s, std::uint64_t seed) {
   if (n < 1 || !(s > 0.0)) throw std::invalid_argument("shape_slots: N ≥ 1 and spacing > 0");
   switch (shape) {
-    case SwarmShape::kGrid: return grid_slots(n, s);
-    case SwarmShape::kSphere: return sphere_slots(n, s);
-    case SwarmShape::kRing: return ring_slots(n, s);
+    case SwarmShape::kGrid:
+      return grid_slots(n, s);
+    case SwarmShape::kSphere:
+      return sphere_slots(n, s);
+    case SwarmShape::kRing:
+      return ring_slots(n, s);
     case SwarmShape::kLine:
       return wall_slots(n, static_cast<int>(std::ceil(std::sqrt(n / 4.0) - 1e-9)), s);
-    case SwarmShape::kRandom: return random_slots(n, s, seed);
+    case SwarmShape::kRandom:
+      return random_slots(n, s, seed);
   }
   return {};
 }
@@ -204,7 +214,8 @@ double arrival_time_for(double distance, const SwarmConfig& cfg) {
   one.v_max = cfg.v_max;
   UavSpec u;
   u.id = "probe";
-  u.waypoints.push_back({cfg.arrival_time_min, Vec3(std::max(distance, 1e-3), 0.0, 0.0), Vec3::Zero()});
+  u.waypoints.push_back(
+      {cfg.arrival_time_min, Vec3(std::max(distance, 1e-3), 0.0, 0.0), Vec3::Zero()});
   one.uavs.push_back(u);
   double t = cfg.arrival_time_min;
   for (int step = 0; step < 400; ++step, t *= 1.02) {
@@ -222,7 +233,8 @@ Scenario swarm_case(const SwarmConfig& cfg, std::uint64_t seed, int index) {
   Rng rng(case_seed);
   const auto [from, to] = swarm_shapes(seed, index);
   auto place = [&](SwarmShape shape, std::uint64_t stream) {
-    std::vector<Vec3> slots = shape_slots(shape, cfg.uavs, cfg.spacing, mix_seed(case_seed, stream));
+    std::vector<Vec3> slots =
+        shape_slots(shape, cfg.uavs, cfg.spacing, mix_seed(case_seed, stream));
     const double yaw = uniform(rng, 0.0, 2.0 * std::numbers::pi);
     const Eigen::Matrix3d rot = Eigen::AngleAxisd(yaw, Vec3::UnitZ()).toRotationMatrix();
     for (Vec3& p : slots) p = rot * p;
@@ -233,8 +245,8 @@ Scenario swarm_case(const SwarmConfig& cfg, std::uint64_t seed, int index) {
   for (const auto* set : {&starts, &goals})
     for (const Vec3& p : *set) extent = std::max(extent, p.cwiseAbs().maxCoeff());
   const double margin = cfg.r_avoid + 2.0;
-  const double side =
-      std::max(kTile * std::cbrt(cfg.uavs / static_cast<double>(kPerTile)), 2.0 * (extent + margin));
+  const double side = std::max(kTile * std::cbrt(cfg.uavs / static_cast<double>(kPerTile)),
+                               2.0 * (extent + margin));
   const Vec3 centre = Vec3::Constant(0.5 * side);
   for (auto* set : {&starts, &goals})
     for (Vec3& p : *set) p += centre;
@@ -262,12 +274,15 @@ Scenario swarm_case(const SwarmConfig& cfg, std::uint64_t seed, int index) {
     u.waypoints.push_back({arrival, goals[i], Vec3::Zero()});
     sc.uavs.push_back(std::move(u));
   }
-  for (int tries = 0; static_cast<int>(sc.obstacles.size()) < cfg.obstacles && tries < 100000; ++tries) {
+  for (int tries = 0; static_cast<int>(sc.obstacles.size()) < cfg.obstacles && tries < 100000;
+       ++tries) {
     const double r = uniform(rng, 1.5, 3.0);
-    const Sphere s{Vec3(uniform(rng, r, side - r), uniform(rng, r, side - r), uniform(rng, r, side - r)), r};
+    const Sphere s{
+        Vec3(uniform(rng, r, side - r), uniform(rng, r, side - r), uniform(rng, r, side - r)), r};
     bool clear = true;
     for (std::size_t i = 0; i < starts.size() && clear; ++i)
-      clear = clearance(starts[i], s) >= cfg.r_safe + 1.0 && clearance(goals[i], s) >= cfg.r_safe + 1.0;
+      clear =
+          clearance(starts[i], s) >= cfg.r_safe + 1.0 && clearance(goals[i], s) >= cfg.r_safe + 1.0;
     if (clear) sc.obstacles.push_back(s);
   }
   return sc;

@@ -5,6 +5,7 @@
 /// (within R_avoid); the UAVs solve one after another (Gauss–Seidel sweeps), each broadcasting at
 /// once. Replanning is driven by the sampling time (every decision interval) and by events (a
 /// predicted conflict, a new neighbour or obstacle). Separation and speed are constraints.
+#include <span>
 #include <vector>
 
 #include "tau4d/core/status.hpp"
@@ -50,16 +51,37 @@ class DrhoPlanner final : public Planner {
     bool known = false;
     CouplingCoefficients k = CouplingCoefficients::Constant(0.3);
     double last_decision = -kInfinity, last_check = -kInfinity;
-    std::vector<char> neighbours, obstacles;  // what was in range at the last decision
+    std::vector<std::size_t> neighbours, obstacles;  // in range at the last decision, ascending
     double extra_margin = 0.0;
   };
-  /// One UAV's optimisation against `plans` (the latest broadcast plan of every UAV).
+  /// The latest broadcast plan of every UAV during one decide(): the deciding UAVs' new plans,
+  /// the others' as the view holds them.
+  struct PlanBoard {
+    const SimulationView* view = nullptr;
+    std::vector<ItaugTrajectory> fresh;  // per deciding UAV
+    std::vector<int> slot;               // per UAV: its index in `fresh`, or -1
+    [[nodiscard]] const ItaugTrajectory& plan(std::size_t j) const {
+      return slot[j] >= 0 ? fresh[static_cast<std::size_t>(slot[j])] : view->uavs[j].plan;
+    }
+  };
+  /// One UAV's optimisation against its neighbours' plans on the board.
   BoxSolution solve(const SimulationView& view, std::size_t uav,
-                    const std::vector<ItaugTrajectory>& plans, bool grid_seed) const;
+                    const std::vector<std::size_t>& neighbours, const PlanBoard& board,
+                    bool grid_seed) const;
+  /// Solves UAV `uav` and broadcasts its plan on the board; returns max |Δk| (1 when first).
+  double solve_one(const SimulationView& view, std::size_t uav,
+                   const std::vector<std::size_t>& neighbours, bool first_sweep, PlanBoard& board,
+                   Decision& out);
   void remember_ranges(const SimulationView& view, std::size_t uav);
   /// The neighbours of one solve: the max_neighbours nearest within R_c, in index order.
   [[nodiscard]] std::vector<std::size_t> nearest_neighbours(const SimulationView& view,
                                                             std::size_t uav) const;
+  /// The order of one sweep as waves: a UAV's wave follows every earlier deciding UAV it shares
+  /// a neighbour link with, so the UAVs of one wave solve in parallel and the sweep gives what
+  /// solving one after another in index order gives.
+  static std::vector<std::vector<std::size_t>> waves(
+      std::span<const std::size_t> deciding, const std::vector<std::vector<std::size_t>>& links,
+      std::size_t fleet);
 
   DrhoConfig config_;
   std::vector<Memory> memory_;

@@ -34,7 +34,7 @@ inline constexpr std::array kViolationKinds = {
     ViolationKind::kSeparation, ViolationKind::kClearance, ViolationKind::kVMax,
     ViolationKind::kAMax,       ViolationKind::kVMin,      ViolationKind::kJMax,
     ViolationKind::kSpace,      ViolationKind::kArrival,   ViolationKind::kKinematics,
-    ViolationKind::kMissingUav, ViolationKind::kSamples,    ViolationKind::kAssignment};
+    ViolationKind::kMissingUav, ViolationKind::kSamples,   ViolationKind::kAssignment};
 /// The name used in files: "separation", "clearance", "v_max", "a_max", "v_min", "j_max",
 /// "space", "arrival", "kinematics", "missing_uav", "samples", "assignment".
 std::string_view to_string(ViolationKind kind);

@@ -2,8 +2,8 @@
 /// A plan as data: every UAV's sampled states, and the scenario facts a plan file carries so that
 /// a checker or a vehicle can work from the plan alone (`tau4d.plan/1`, docs/INTERFACES.md).
 #include <optional>
-#include <utility>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "tau4d/core/types.hpp"

@@ -22,14 +22,14 @@ enum class SwarmShape : std::uint8_t { kGrid, kSphere, kRing, kLine, kRandom };
 std::string_view to_string(SwarmShape shape);
 
 struct SwarmConfig {
-  int uavs = 100;         ///< N ≥ 1
-  int obstacles = 0;      ///< spheres kept clear of every start and goal
-  double spacing = 4.0;   ///< m, neighbour distance inside a shape
-  double v_max = 6.0;     ///< m/s
-  double r_safe = 1.0;    ///< m
-  double r_avoid = 3.0;   ///< m, below the spacing: a shape at rest feels no repulsion
-  double r_comm = 10.0;   ///< m
-  double arrival_time_min = 20.0;  ///< s; longer where the farthest start–goal pair needs it
+  int uavs = 100;                     ///< N ≥ 1
+  int obstacles = 0;                  ///< spheres kept clear of every start and goal
+  double spacing = 4.0;               ///< m, neighbour distance inside a shape
+  double v_max = 6.0;                 ///< m/s
+  double r_safe = 1.0;                ///< m
+  double r_avoid = 3.0;               ///< m, below the spacing: a shape at rest feels no repulsion
+  double r_comm = 10.0;               ///< m
+  double arrival_time_min = 20.0;     ///< s; longer where the farthest start–goal pair needs it
   double k_min = 0.05, k_max = 0.45;  ///< every pairing flies within v_max for k in this box
 };
 
