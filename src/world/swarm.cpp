@@ -8,6 +8,7 @@
 #include <stdexcept>
 
 #include "tau4d/core/random.hpp"
+#include "tau4d/world/assignment.hpp"
 #include "tau4d/world/generator.hpp"
 
 namespace tau4d {
@@ -140,9 +141,10 @@ std::vector<Vec3> sphere_slots(int n, double s) {
   return out;
 }
 
-/// Horizontal rings stacked s apart (one ring for small N).
-std::vector<Vec3> ring_slots(int n, double s) {
-  const int layers = static_cast<int>(std::ceil(std::sqrt(static_cast<double>(n)) / 3.0 - 1e-9));
+/// Horizontal rings stacked s apart, each at most `width` across (one ring for small N).
+std::vector<Vec3> ring_slots(int n, double s, double width) {
+  const int fit = std::max(3, static_cast<int>(std::floor(std::numbers::pi * width / s)));
+  const int layers = (n + fit - 1) / fit;
   const int per = (n + layers - 1) / layers;
   const double radius = std::max(0.6 * s, per * s / (2.0 * std::numbers::pi));
   std::vector<Vec3> out;
@@ -180,17 +182,24 @@ std::vector<Vec3> random_slots(int n, double s, std::uint64_t seed) {
 
 }  // namespace
 
+double swarm_width(int uavs) {
+  return 1.2 * kTile * std::cbrt(uavs / static_cast<double>(kPerTile));
+}
+
 std::vector<Vec3> shape_slots(SwarmShape shape, int n, double s, std::uint64_t seed) {
   if (n < 1 || !(s > 0.0)) throw std::invalid_argument("shape_slots: N ≥ 1 and spacing > 0");
+  const double width = swarm_width(n);
   switch (shape) {
     case SwarmShape::kGrid:
       return grid_slots(n, s);
     case SwarmShape::kSphere:
       return sphere_slots(n, s);
     case SwarmShape::kRing:
-      return ring_slots(n, s);
-    case SwarmShape::kLine:
-      return wall_slots(n, static_cast<int>(std::ceil(std::sqrt(n / 4.0) - 1e-9)), s);
+      return ring_slots(n, s, width);
+    case SwarmShape::kLine: {
+      const int cols = std::min(n, static_cast<int>(std::floor(width / s)) + 1);
+      return wall_slots(n, (n + cols - 1) / cols, s);
+    }
     case SwarmShape::kRandom:
       return random_slots(n, s, seed);
   }
@@ -225,6 +234,18 @@ double arrival_time_for(double distance, const SwarmConfig& cfg) {
   return std::ceil(t * 10.0) / 10.0;
 }
 
+/// The longest start-to-goal distance squared of the optimal pairing (what `plan --assign` flies).
+double farthest_assigned(const std::vector<Vec3>& starts, const std::vector<Vec3>& goals) {
+  const std::size_t n = starts.size();
+  std::vector<double> cost(n * n);
+  for (std::size_t a = 0; a < n; ++a)
+    for (std::size_t b = 0; b < n; ++b) cost[a * n + b] = (goals[b] - starts[a]).squaredNorm();
+  const std::vector<std::size_t> pick = optimal_assignment(cost, n);
+  double farthest = 0.0;
+  for (std::size_t a = 0; a < n; ++a) farthest = std::max(farthest, cost[a * n + pick[a]]);
+  return farthest;
+}
+
 }  // namespace
 
 Scenario swarm_case(const SwarmConfig& cfg, std::uint64_t seed, int index) {
@@ -252,10 +273,7 @@ Scenario swarm_case(const SwarmConfig& cfg, std::uint64_t seed, int index) {
     for (Vec3& p : *set) p += centre;
   for (std::size_t a = goals.size(); a > 1; --a)  // interchangeable UAVs, paired at random
     std::swap(goals[a - 1], goals[uniform_index(rng, a)]);
-  double farthest = 0.0;
-  for (const Vec3& p : starts)
-    for (const Vec3& q : goals) farthest = std::max(farthest, (p - q).squaredNorm());
-  const double arrival = arrival_time_for(std::sqrt(farthest), cfg);
+  const double arrival = arrival_time_for(std::sqrt(farthest_assigned(starts, goals)), cfg);
 
   Scenario sc;
   char name[64];

@@ -35,8 +35,10 @@ struct SwarmConfig {
 
 /// A formation change: N hovering UAVs in one shape fly to the slots of another, all arriving
 /// at once. The airspace is a cube of side max(25 m·(N/5)^(1/3), what the shapes need), the
-/// paper's density or sparser. Starts and slots are paired at random (UAVs are interchangeable:
-/// `plan --assign` pairs them optimally); the arrival time is long enough for any pairing.
+/// paper's density or sparser. Starts and slots are paired at random: the UAVs are
+/// interchangeable and `plan --assign` pairs them optimally. The arrival time is the shortest
+/// (≥ arrival_time_min) at which the optimal pairing flies within v_max for every k of the action
+/// box; planned without --assign, the random pairing may well break v_max (and the plan says so).
 Scenario swarm_case(const SwarmConfig& config, std::uint64_t seed, int index);
 
 /// The shapes of case `index` (what `swarm_case` flies from and to).
