@@ -167,7 +167,7 @@ void print_violations(const CheckReport& report, std::size_t max_lines = 20) {
 
 struct PlanOptions {
   bool assign = false;
-  double sample_dt = 0.0;  // 0: the configuration's
+  std::optional<double> sample_dt;  // unset: the configuration's
   int threads = 0;
 };
 
@@ -198,7 +198,7 @@ int cmd_plan(const std::string& scenario_path, const std::string& planner_name,
   if (format != "json" && format != "csv")
     throw UsageError("--format: must be json or csv, not '" + format + "'");
   if (options.threads < 0) throw UsageError("--threads: must be at least 0");
-  if (options.sample_dt != 0.0 && !(options.sample_dt >= 0.005 && options.sample_dt <= 1.0))
+  if (options.sample_dt && !(*options.sample_dt >= 0.005 && *options.sample_dt <= 1.0))
     throw UsageError("--sample-dt: must be in [0.005, 1] s");
   std::optional<ThreadLimit> limit;
   if (options.threads > 0) limit.emplace(options.threads);
@@ -207,7 +207,7 @@ int cmd_plan(const std::string& scenario_path, const std::string& planner_name,
                                         scenario_path, assignment);
   RunConfig cfg;
   if (!config_path.empty()) apply_config_file(config_path, cfg);
-  if (options.sample_dt > 0.0) cfg.simulation.sample_dt = options.sample_dt;
+  if (options.sample_dt) cfg.simulation.sample_dt = *options.sample_dt;
   if (!is_planner_name(planner_name)) {
     throw UsageError("--planner: unknown planner '" + planner_name + "' (itaug, maql, drho)");
   }

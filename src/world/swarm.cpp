@@ -2,6 +2,7 @@
 
 #include <Eigen/Geometry>
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <cstdio>
 #include <numbers>
@@ -46,14 +47,27 @@ bool fits_beside(const Scenario& placed, const Scenario& next, double spacing, d
   return true;
 }
 
+/// The block of tiles (nx ≥ ny ≥ nz) that holds `tiles` with the fewest empty tiles, then the
+/// most compact.
+std::array<int, 3> tile_block(int tiles) {
+  std::array<int, 3> best{tiles, 1, 1};
+  auto score = [](const std::array<int, 3>& b) { return std::pair{b[0] * b[1] * b[2], b[0]}; };
+  for (int nz = 1; nz * nz * nz <= tiles; ++nz) {
+    for (int ny = nz; ny * ny * nz <= tiles + ny * nz; ++ny) {
+      const int nx = (tiles + ny * nz - 1) / (ny * nz);
+      if (nx < ny) continue;
+      if (score({nx, ny, nz}) < score(best)) best = {nx, ny, nz};
+    }
+  }
+  return best;
+}
+
 }  // namespace
 
 std::optional<Scenario> tiled_case(int uavs, std::uint64_t seed, int index) {
   if (uavs < 1) return std::nullopt;
   const int tiles = (uavs + kPerTile - 1) / kPerTile;
-  const int nx = static_cast<int>(std::ceil(std::cbrt(static_cast<double>(tiles)) - 1e-9));
-  const int ny = static_cast<int>(std::ceil(std::sqrt(static_cast<double>(tiles) / nx) - 1e-9));
-  const int nz = (tiles + nx * ny - 1) / (nx * ny);
+  const auto [nx, ny, nz] = tile_block(tiles);
   const GeneratorConfig paper;
   Scenario sc;
   char name[48];
