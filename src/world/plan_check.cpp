@@ -402,18 +402,43 @@ std::vector<std::pair<std::size_t, std::size_t>> near_pairs(const std::vector<Tr
   return pairs;
 }
 
+/// The smallest distance of the pairs at eight instants of each pair's common span: an upper
+/// bound on their continuous minimum.
+double sampled_upper_bound(const std::vector<const PlannedUav*>& uavs,
+                           const std::vector<std::pair<std::size_t, std::size_t>>& pairs) {
+  std::vector<double> closest(pairs.size(), kInf);
+  parallel_for(pairs.size(), 64, [&](std::size_t begin, std::size_t end) {
+    for (std::size_t p = begin; p < end; ++p) {
+      const PlannedUav& a = *uavs[pairs[p].first];
+      const PlannedUav& b = *uavs[pairs[p].second];
+      const double t_lo = std::max(a.samples.front().time, b.samples.front().time);
+      const double t_hi = std::min(a.samples.back().time, b.samples.back().time);
+      if (!(t_hi >= t_lo)) continue;
+      for (int k = 0; k <= 7; ++k) {
+        const double t = t_lo + (t_hi - t_lo) * k / 7.0;
+        closest[p] = std::min(closest[p], (state_at(a, t).first - state_at(b, t).first).norm());
+      }
+    }
+  });
+  return closest.empty() ? kInf : *std::min_element(closest.begin(), closest.end());
+}
+
 void check_separation(const std::vector<const PlannedUav*>& uavs,
                       const std::vector<TrackBounds>& bounds, std::size_t windows,
                       const Scenario& sc, const CheckOptions& o, CheckReport& r) {
   if (uavs.size() < 2) return;
   const double cutoff = std::max(near_cutoff(sc), sc.r_safe);
   const auto pairs = near_pairs(bounds, windows, cutoff);
+  // Every pair is resolved exactly below `threshold`: R_safe, or the closest distance seen at a
+  // few instants if that is larger (the true minimum lies at or below it, so it stays exact).
+  const double seen = sampled_upper_bound(uavs, pairs);
+  const double threshold = std::min(cutoff, std::max(sc.r_safe, seen * (1.0 + 1e-9) + 1e-9));
   std::vector<NormExtremum> minima(pairs.size());
   parallel_for(pairs.size(), 16, [&](std::size_t begin, std::size_t end) {
     for (std::size_t p = begin; p < end; ++p) {
       const auto [i, j] = pairs[p];
       minima[p] =
-          pair_minimum(*uavs[i], *uavs[j], bounds[i], bounds[j], cutoff, o.geometry_tolerance);
+          pair_minimum(*uavs[i], *uavs[j], bounds[i], bounds[j], threshold, o.geometry_tolerance);
     }
   });
   double nearest = kInf;

@@ -48,10 +48,12 @@ bool fits_beside(const Scenario& placed, const Scenario& next, double spacing, d
 }
 
 /// The block of tiles (nx ≥ ny ≥ nz) that holds `tiles` with the fewest empty tiles, then the
-/// most compact.
+/// smallest surface (the most cube-like).
 std::array<int, 3> tile_block(int tiles) {
   std::array<int, 3> best{tiles, 1, 1};
-  auto score = [](const std::array<int, 3>& b) { return std::pair{b[0] * b[1] * b[2], b[0]}; };
+  auto score = [](const std::array<int, 3>& b) {
+    return std::pair{b[0] * b[1] * b[2], b[0] * b[1] + b[1] * b[2] + b[0] * b[2]};
+  };
   for (int nz = 1; nz * nz * nz <= tiles; ++nz) {
     for (int ny = nz; ny * ny * nz <= tiles + ny * nz; ++ny) {
       const int nx = (tiles + ny * nz - 1) / (ny * nz);

@@ -1,0 +1,158 @@
+// Fleet scale: one full plan (simulation and the independent check of the plan) on tiled paper
+// cases (the paper's density, 20 s missions) at N = 10, 100 and 1,000 for itaug and maql, at 10
+// and 100 for drho; and one drho decision at N = 10 … 1,000. `tau4d_scale_sweep` runs them and
+// ends with the growth exponents fitted to the medians (log–log slope from N = 100 to 1,000).
+#include <benchmark/benchmark.h>
+#include <sys/resource.h>
+
+#include <cmath>
+#include <cstdio>
+#include <map>
+#include <optional>
+#include <string>
+
+#include "tau4d/experiments/training.hpp"
+#include "tau4d/planners/registry.hpp"
+#include "tau4d/world/simulation_stages.hpp"
+#include "tau4d/world/swarm.hpp"
+
+namespace {
+
+using namespace tau4d;
+
+const Scenario& tiled(int n) {
+  static std::map<int, Scenario> cache;
+  auto it = cache.find(n);
+  if (it == cache.end()) it = cache.emplace(n, *tiled_case(n, 1, 0)).first;
+  return it->second;
+}
+
+/// A policy trained on paper cases (five of them, 50 episodes each), run unchanged at any N.
+const MaqlModel& paper_model() {
+  static const MaqlModel model = [] {
+    std::vector<Scenario> cases;
+    for (int c = 0; c < 5; ++c) cases.push_back(*tiled_case(5, 1, c));
+    TrainOptions options;
+    options.episodes = 50;
+    return train_maql(cases, options).model;
+  }();
+  return model;
+}
+
+double peak_rss_mb() {
+  rusage usage{};
+  getrusage(RUSAGE_SELF, &usage);
+  return static_cast<double>(usage.ru_maxrss) / 1024.0;
+}
+
+void BM_ScaleFullPlan(benchmark::State& state, const char* name) {
+  const Scenario& sc = tiled(static_cast<int>(state.range(0)));
+  PlannerChoice choice;
+  choice.name = name;
+  choice.model = &paper_model();
+  int conflicts = 0;
+  std::size_t violations = 0;
+  for (auto _ : state) {
+    PreparedPlanner p = make_planner(choice, SimulationConfig{});
+    const PlanOutcome outcome = plan_scenario(sc, *p.planner, p.simulation);
+    conflicts = outcome.result.metrics.uav_conflicts;
+    violations = outcome.verdict.check.violations.size();
+    benchmark::DoNotOptimize(outcome.result.metrics.cost_mean);
+  }
+  state.counters["uavs"] = static_cast<double>(sc.uavs.size());
+  state.counters["conflicts"] = conflicts;
+  state.counters["violations"] = static_cast<double>(violations);
+  state.counters["peak_rss_MB"] = peak_rss_mb();
+}
+BENCHMARK_CAPTURE(BM_ScaleFullPlan, itaug, "itaug")
+    ->Arg(10)
+    ->Arg(100)
+    ->Arg(1000)
+    ->Unit(benchmark::kMillisecond)
+    ->UseRealTime()
+    ->MeasureProcessCPUTime();
+BENCHMARK_CAPTURE(BM_ScaleFullPlan, maql, "maql")
+    ->Arg(10)
+    ->Arg(100)
+    ->Arg(1000)
+    ->Unit(benchmark::kMillisecond)
+    ->UseRealTime()
+    ->MeasureProcessCPUTime();
+BENCHMARK_CAPTURE(BM_ScaleFullPlan, drho, "drho")
+    ->Arg(10)
+    ->Arg(100)
+    ->Unit(benchmark::kMillisecond)
+    ->UseRealTime()
+    ->MeasureProcessCPUTime();
+
+/// One drho decision of the UAV nearest the centre at the first decision instant of a tiled case.
+void BM_ScaleDrhoDecision(benchmark::State& state) {
+  const Scenario& sc = tiled(static_cast<int>(state.range(0)));
+  const SimulationConfig cfg;
+  SimulationState st(sc, cfg);
+  take_off(st, 0.0);
+  index_fleet(st, cfg.sample_dt);
+  for (UavView& u : st.views)
+    u.plan = ItaugTrajectory(u.state, u.goal, CouplingCoefficients::Constant(0.3), cfg.guard);
+  const Vec3 centre = 0.5 * (sc.space.min + sc.space.max);
+  std::size_t middle = 0;
+  for (std::size_t i = 0; i < st.views.size(); ++i) {
+    if ((st.views[i].state.position - centre).norm() <
+        (st.views[middle].state.position - centre).norm())
+      middle = i;
+  }
+  DrhoConfig one_sweep;
+  one_sweep.max_sweeps = 1;
+  const std::size_t deciding[1] = {middle};
+  Decision out[1];
+  for (auto _ : state) {
+    DrhoPlanner planner(one_sweep);
+    planner.decide(st.view, deciding, out);
+    benchmark::DoNotOptimize(out[0].k);
+  }
+  state.counters["group"] = st.view.group_size(middle);
+}
+BENCHMARK(BM_ScaleDrhoDecision)->Arg(10)->Arg(100)->Arg(1000)->Unit(benchmark::kMicrosecond);
+
+}  // namespace
+
+/// Collects the median real time of every run while the console reporter prints it.
+class SweepReporter : public benchmark::ConsoleReporter {
+ public:
+  void ReportRuns(const std::vector<Run>& runs) override {
+    ConsoleReporter::ReportRuns(runs);
+    for (const Run& run : runs) {
+      // With repetitions only the median counts; a single run stands for itself.
+      if (run.run_type == Run::RT_Aggregate && run.aggregate_name != "median") continue;
+      const double n = std::atof(run.run_name.args.c_str());
+      if (n <= 0) continue;
+      auto& slot = seconds_[run.run_name.function_name][n];
+      if (run.run_type == Run::RT_Aggregate || slot == 0.0) slot = run.GetAdjustedRealTime();
+    }
+  }
+  void Finalize() override {
+    ConsoleReporter::Finalize();
+    std::printf("\nGrowth of the median time, t ~ N^e:\n");
+    for (const auto& [family, by_n] : seconds_) {
+      const auto small = by_n.find(100.0), large = by_n.find(1000.0), tiny = by_n.find(10.0);
+      if (small != by_n.end() && large != by_n.end())
+        std::printf("  %-32s e(100 -> 1000) = %.3f\n", family.c_str(),
+                    std::log(large->second / small->second) / std::log(10.0));
+      if (tiny != by_n.end() && small != by_n.end())
+        std::printf("  %-32s e(10 -> 100)   = %.3f\n", family.c_str(),
+                    std::log(small->second / tiny->second) / std::log(10.0));
+    }
+  }
+
+ private:
+  std::map<std::string, std::map<double, double>> seconds_;
+};
+
+int main(int argc, char** argv) {
+  benchmark::Initialize(&argc, argv);
+  if (benchmark::ReportUnrecognizedArguments(argc, argv)) return 1;
+  SweepReporter reporter;
+  benchmark::RunSpecifiedBenchmarks(&reporter);
+  benchmark::Shutdown();
+  return 0;
+}
