@@ -575,9 +575,12 @@ Scenario scenario_for_check(const PlanData& plan, const std::string& plan_path,
 }
 
 int cmd_verify(const std::string& plan_path, const std::string& scenario_path, double tolerance,
-               const std::string& format) {
+               const std::string& format, int threads) {
   if (!std::isfinite(tolerance) || tolerance < 0.0)
     throw UsageError("--tolerance: must be a finite number of at least 0");
+  if (threads < 0) throw UsageError("--threads: must be at least 0");
+  std::optional<ThreadLimit> limit;
+  if (threads > 0) limit.emplace(threads);
   if (format != "text" && format != "json")
     throw UsageError("--format: must be text or json, not '" + format + "'");
   const PlanData plan = read_plan_file(plan_path);
@@ -900,6 +903,9 @@ int run(int argc, char** argv) {
   std::string verify_format = "text";
   verify->add_option("--format", verify_format, "text, or json: the violation list on stdout")
       ->capture_default_str();
+  int verify_threads = 0;
+  verify->add_option("--threads", verify_threads, "worker threads (0: all cores)")
+      ->capture_default_str();
   verify->footer("Example: tau4d verify --plan plan.json --scenario cases/case-005.json");
 
   CampaignArgs camp;
@@ -960,7 +966,8 @@ int run(int argc, char** argv) {
   if (report->parsed()) return cmd_report(report_out, report_inputs);
   if (campaign->parsed()) return cmd_campaign(camp);
   if (verify->parsed())
-    return cmd_verify(verify_plan_path, verify_scenario, verify_tolerance, verify_format);
+    return cmd_verify(verify_plan_path, verify_scenario, verify_tolerance, verify_format,
+                      verify_threads);
   if (track->parsed())
     return cmd_track(track_plan_path, vehicle, track_out, track_seed, wind, noise);
   if (paper->parsed()) {
