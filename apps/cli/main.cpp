@@ -236,7 +236,7 @@ int cmd_plan(const std::string& scenario_path, const std::string& planner_name,
   if (outcome.verdict.status == PlanStatus::kInvalidInput)
     throw UsageError(scenario_path + ": invalid scenario");
   if (format == "csv")
-    write_file_atomic(out, plan_to_csv(outcome.result));
+    write_plan_csv(out, outcome.result);
   else
     write_plan_json(out, sc, planner.name(), simulation, outcome.result, outcome.verdict,
                     assignment);

@@ -2,8 +2,10 @@
 
 #include <algorithm>
 #include <cmath>
+#include <functional>
 #include <iterator>
 #include <optional>
+#include <queue>
 
 #include "json_util.hpp"
 #include "tau4d/io/files.hpp"
@@ -219,8 +221,8 @@ void write_plan_json(const std::string& path, const Scenario& sc, std::string_vi
                      const SimulationConfig& cfg, const SimulationResult& result,
                      const PlanVerdict& verdict, const GoalAssignment& assignment) {
   AtomicFileWriter file(path);
-  emit_plan([&](const std::string& piece) { file.write(piece); }, sc, planner, cfg, result,
-            verdict, assignment);
+  emit_plan([&](const std::string& piece) { file.write(piece); }, sc, planner, cfg, result, verdict,
+            assignment);
   file.commit();
 }
 
@@ -327,26 +329,56 @@ PlanData parse_plan(std::string_view text, const std::string& file) {
   return plan;
 }
 
-std::string plan_to_csv(const SimulationResult& result) {
-  struct Row {
-    double t;
-    std::size_t uav, k;
-  };
-  std::vector<Row> rows;
-  for (std::size_t i = 0; i < result.uavs.size(); ++i) {
-    for (std::size_t k = 0; k < result.uavs[i].samples.size(); ++k)
-      rows.push_back({result.uavs[i].samples[k].time, i, k});
-  }
-  std::stable_sort(rows.begin(), rows.end(), [](const Row& a, const Row& b) { return a.t < b.t; });
+namespace {
+
+/// Streams the CSV rows into `sink` in pieces of about a megabyte, merging the UAVs' samples in
+/// time order (a UAV's samples are already sorted; ties keep the UAV order).
+template <class Sink>
+void emit_csv(Sink&& sink, const SimulationResult& result) {
   std::string out = "t_s,uav,x_m,y_m,z_m,vx_mps,vy_mps,vz_mps,ax_mps2,ay_mps2,az_mps2\n";
-  for (const Row& r : rows) {
-    const KinematicState& s = result.uavs[r.uav].samples[r.k];
-    out +=
-        fmt::format("{},{},{},{},{},{},{},{},{},{},{}\n", s.time, result.uavs[r.uav].id,
-                    s.position.x(), s.position.y(), s.position.z(), s.velocity.x(), s.velocity.y(),
-                    s.velocity.z(), s.acceleration.x(), s.acceleration.y(), s.acceleration.z());
+  using Head = std::pair<double, std::size_t>;  // (time of the next sample, UAV)
+  std::priority_queue<Head, std::vector<Head>, std::greater<>> heads;
+  std::vector<std::size_t> next(result.uavs.size(), 0);
+  for (std::size_t i = 0; i < result.uavs.size(); ++i) {
+    if (!result.uavs[i].samples.empty()) heads.emplace(result.uavs[i].samples[0].time, i);
   }
-  return out;
+  while (!heads.empty()) {
+    const std::size_t i = heads.top().second;
+    heads.pop();
+    const KinematicState& s = result.uavs[i].samples[next[i]];
+    fmt::format_to(std::back_inserter(out), "{},{},{},{},{},{},{},{},{},{},{}\n", s.time,
+                   result.uavs[i].id, s.position.x(), s.position.y(), s.position.z(),
+                   s.velocity.x(), s.velocity.y(), s.velocity.z(), s.acceleration.x(),
+                   s.acceleration.y(), s.acceleration.z());
+    if (++next[i] < result.uavs[i].samples.size())
+      heads.emplace(result.uavs[i].samples[next[i]].time, i);
+    if (out.size() > (1u << 20)) {
+      sink(out);
+      out.clear();
+    }
+  }
+  sink(out);
+}
+
+}  // namespace
+
+std::string plan_to_csv(const SimulationResult& result) {
+  std::string text;
+  emit_csv([&](const std::string& piece) { text += piece; }, result);
+  return text;
+}
+
+void write_plan_csv(const std::string& path, const SimulationResult& result) {
+  for (const UavResult& u : result.uavs) {
+    for (const KinematicState& s : u.samples) {
+      if (!std::isfinite(s.time) || !s.position.allFinite() || !s.velocity.allFinite() ||
+          !s.acceleration.allFinite())
+        throw NonFiniteError("the plan's samples of " + u.id);
+    }
+  }
+  AtomicFileWriter file(path);
+  emit_csv([&](const std::string& piece) { file.write(piece); }, result);
+  file.commit();
 }
 
 PlanData read_plan_file(const std::string& path) { return parse_plan(read_text_file(path), path); }

@@ -28,6 +28,9 @@ void write_plan_json(const std::string& path, const Scenario& scenario, std::str
 /// CSV of a plan: one header row with units, one row per (time, UAV) in time order, round-trip
 /// doubles: t_s, uav, x_m, y_m, z_m, vx_mps, vy_mps, vz_mps, ax_mps2, ay_mps2, az_mps2.
 std::string plan_to_csv(const SimulationResult& result);
+/// The same, streamed into `path` atomically. Throws NonFiniteError before writing anything
+/// non-finite.
+void write_plan_csv(const std::string& path, const SimulationResult& result);
 
 /// The violation list as JSON text (an array of {"uav", "time", "kind", "limit", "value", ...}).
 std::string violations_to_json(const CheckReport& report);
