@@ -304,6 +304,7 @@ TEST_F(Cli, SwarmPlannedWithAssignmentVerifiesAndATamperedAssignmentDoesNot) {
   ASSERT_NE(plan.find("\"assignment\""), std::string::npos);
   EXPECT_EQ(
       run("verify --plan " + path("p.json").string() + " --scenario " + scenario.string()).code, 0);
+  EXPECT_EQ(run("verify --plan " + path("p.json").string()).code, 0);  // its own facts
   // Two UAVs claiming the same goals: not a permutation.
   std::string tampered = plan;
   const auto first = tampered.find("\"goals_of\":\"");

@@ -101,6 +101,11 @@ int cmd_generate(int count, std::uint64_t seed, const std::string& out_dir, int 
   for (int c = 0; c < count; ++c) {
     std::optional<Scenario> sc;
     if (preset == "swarm") {
+      if (static_cast<std::size_t>(uavs) > kMaxAssignedGroup)
+        throw UsageError(
+            fmt::format("--uavs: at most {} for the swarm preset (its arrival time "
+                        "comes from an optimal assignment)",
+                        kMaxAssignedGroup));
       SwarmConfig swarm;
       swarm.uavs = uavs;
       swarm.obstacles = obstacles;

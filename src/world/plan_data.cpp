@@ -1,6 +1,7 @@
 #include "tau4d/world/plan_data.hpp"
 
 #include <limits>
+#include <unordered_map>
 
 namespace tau4d {
 
@@ -21,6 +22,29 @@ PlanData plan_data(const Scenario& sc, const SimulationResult& r, const std::str
   }
   return plan;
 }
+
+namespace {
+
+/// The plan carries the waypoints it flew; with a stated goal assignment the scenario it came
+/// from had them on the other UAV of each pair. Undone only where the assignment is a
+/// permutation of the plan's UAVs; otherwise left as it is, for check_plan() to reject.
+void unassign(const PlanData& plan, Scenario& sc) {
+  if (plan.assignment.empty()) return;
+  std::unordered_map<std::string, std::size_t> index;
+  for (std::size_t i = 0; i < sc.uavs.size(); ++i) index.emplace(sc.uavs[i].id, i);
+  std::vector<std::pair<std::size_t, std::size_t>> moves;
+  std::vector<char> from(sc.uavs.size(), 0), to(sc.uavs.size(), 0);
+  for (const auto& [uav, goals_of] : plan.assignment) {
+    const auto a = index.find(uav), b = index.find(goals_of);
+    if (a == index.end() || b == index.end() || from[a->second]++ || to[b->second]++) return;
+    moves.emplace_back(a->second, b->second);
+  }
+  std::vector<std::vector<Waypoint>> flown(sc.uavs.size());
+  for (std::size_t i = 0; i < sc.uavs.size(); ++i) flown[i] = sc.uavs[i].waypoints;
+  for (const auto& [a, b] : moves) sc.uavs[b].waypoints = flown[a];
+}
+
+}  // namespace
 
 Scenario embedded_scenario(const PlanData& plan) {
   constexpr double kHuge = std::numeric_limits<double>::max();
@@ -59,6 +83,7 @@ Scenario embedded_scenario(const PlanData& plan) {
     spec.waypoints = u.waypoints;
     sc.uavs.push_back(std::move(spec));
   }
+  unassign(plan, sc);
   return sc;
 }
 
