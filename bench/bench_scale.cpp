@@ -39,7 +39,25 @@ const MaqlModel& paper_model() {
   return model;
 }
 
-double peak_rss_mb() {
+/// Resets the kernel's record of the process's peak resident memory (Linux: clear_refs 5).
+void reset_peak_memory() {
+  if (std::FILE* f = std::fopen("/proc/self/clear_refs", "w")) {
+    std::fputs("5", f);
+    std::fclose(f);
+  }
+}
+
+/// The peak resident memory since the last reset, MB (VmHWM; ru_maxrss where it is missing).
+double peak_memory_mb() {
+  if (std::FILE* f = std::fopen("/proc/self/status", "r")) {
+    char line[256];
+    double kb = -1.0;
+    while (std::fgets(line, sizeof line, f)) {
+      if (std::sscanf(line, "VmHWM: %lf kB", &kb) == 1) break;
+    }
+    std::fclose(f);
+    if (kb >= 0.0) return kb / 1024.0;
+  }
   rusage usage{};
   getrusage(RUSAGE_SELF, &usage);
   return static_cast<double>(usage.ru_maxrss) / 1024.0;
@@ -52,6 +70,7 @@ void BM_ScaleFullPlan(benchmark::State& state, const char* name) {
   choice.model = &paper_model();
   int conflicts = 0;
   std::size_t violations = 0;
+  reset_peak_memory();
   for (auto _ : state) {
     PreparedPlanner p = make_planner(choice, SimulationConfig{});
     const PlanOutcome outcome = plan_scenario(sc, *p.planner, p.simulation);
@@ -62,7 +81,7 @@ void BM_ScaleFullPlan(benchmark::State& state, const char* name) {
   state.counters["uavs"] = static_cast<double>(sc.uavs.size());
   state.counters["conflicts"] = conflicts;
   state.counters["violations"] = static_cast<double>(violations);
-  state.counters["peak_rss_MB"] = peak_rss_mb();
+  state.counters["peak_rss_MB"] = peak_memory_mb();
 }
 BENCHMARK_CAPTURE(BM_ScaleFullPlan, itaug, "itaug")
     ->Arg(10)
@@ -116,7 +135,8 @@ BENCHMARK(BM_ScaleDrhoDecision)->Arg(10)->Arg(100)->Arg(1000)->Unit(benchmark::k
 
 }  // namespace
 
-/// Collects the median real time of every run while the console reporter prints it.
+/// Collects the median of every run while the console reporter prints it, and ends with a
+/// Markdown summary (the README's scale table) and the growth exponents.
 class SweepReporter : public benchmark::ConsoleReporter {
  public:
   void ReportRuns(const std::vector<Run>& runs) override {
@@ -126,26 +146,65 @@ class SweepReporter : public benchmark::ConsoleReporter {
       if (run.run_type == Run::RT_Aggregate && run.aggregate_name != "median") continue;
       const double n = std::atof(run.run_name.args.c_str());
       if (n <= 0) continue;
-      auto& slot = seconds_[run.run_name.function_name][n];
-      if (run.run_type == Run::RT_Aggregate || slot == 0.0) slot = run.GetAdjustedRealTime();
+      Figure& f = figures_[run.run_name.function_name][n];
+      if (run.run_type != Run::RT_Aggregate && f.real > 0.0) continue;
+      f.real = run.GetAdjustedRealTime();
+      f.cpu = run.GetAdjustedCPUTime();
+      f.unit = benchmark::GetTimeUnitString(run.time_unit);
+      for (const auto& [name, counter] : run.counters) f.counters[name] = counter.value;
     }
   }
+
   void Finalize() override {
     ConsoleReporter::Finalize();
-    std::printf("\nGrowth of the median time, t ~ N^e:\n");
-    for (const auto& [family, by_n] : seconds_) {
-      const auto small = by_n.find(100.0), large = by_n.find(1000.0), tiny = by_n.find(10.0);
-      if (small != by_n.end() && large != by_n.end())
-        std::printf("  %-32s e(100 -> 1000) = %.3f\n", family.c_str(),
-                    std::log(large->second / small->second) / std::log(10.0));
-      if (tiny != by_n.end() && small != by_n.end())
-        std::printf("  %-32s e(10 -> 100)   = %.3f\n", family.c_str(),
-                    std::log(small->second / tiny->second) / std::log(10.0));
+    std::printf("\n<!-- scale sweep summary -->\n");
+    std::printf(
+        "| case | N | wall time (median) | CPU time | peak memory | conflicts | violations |\n");
+    std::printf("|---|---:|---:|---:|---:|---:|---:|\n");
+    for (const auto& [family, by_n] : figures_) {
+      for (const auto& [n, f] : by_n) {
+        auto counter = [&](const char* name) {
+          const auto it = f.counters.find(name);
+          return it == f.counters.end() ? std::string("") : fmt(it->second, name);
+        };
+        std::printf("| %s | %.0f | %.3g %s | %.3g %s | %s | %s | %s |\n", label(family).c_str(), n,
+                    f.real, f.unit.c_str(), f.cpu, f.unit.c_str(), counter("peak_rss_MB").c_str(),
+                    counter("conflicts").c_str(), counter("violations").c_str());
+      }
+    }
+    std::printf("\nGrowth of the median wall time, t ~ N^e:\n\n");
+    for (const auto& [family, by_n] : figures_) {
+      for (const auto& [from, to] : {std::pair{10.0, 100.0}, std::pair{100.0, 1000.0}}) {
+        const auto a = by_n.find(from), b = by_n.find(to);
+        if (a == by_n.end() || b == by_n.end()) continue;
+        std::printf("- %s: e(%.0f → %.0f) = %.2f\n", label(family).c_str(), from, to,
+                    std::log(b->second.real / a->second.real) / std::log(to / from));
+      }
     }
   }
 
  private:
-  std::map<std::string, std::map<double, double>> seconds_;
+  struct Figure {
+    double real = 0.0, cpu = 0.0;
+    std::string unit;
+    std::map<std::string, double> counters;
+  };
+  static std::string label(const std::string& family) {
+    if (family == "BM_ScaleDrhoDecision") return "one drho decision (one UAV, one sweep)";
+    const auto slash = family.find('/');
+    if (slash != std::string::npos)
+      return "one full plan and its check, " + family.substr(slash + 1);
+    return family;
+  }
+  static std::string fmt(double value, const std::string& name) {
+    char text[32];
+    if (name == "peak_rss_MB")
+      std::snprintf(text, sizeof text, "%.0f MB", value);
+    else
+      std::snprintf(text, sizeof text, "%.0f", value);
+    return text;
+  }
+  std::map<std::string, std::map<double, Figure>> figures_;
 };
 
 int main(int argc, char** argv) {

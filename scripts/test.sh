@@ -18,6 +18,7 @@ cmake -S . -B build -DCMAKE_BUILD_TYPE=Release -DTAU4D_BUILD_TESTS=ON -DTAU4D_BU
 cmake --build build -j"$jobs"
 ctest --test-dir build --output-on-failure --no-tests=error -j"$jobs"
 build/tau4d_bench --benchmark_min_time=0.01 >/dev/null
+build/tau4d_scale_sweep --benchmark_min_time=0.01 --benchmark_filter='/(10|100)(/|$)' >/dev/null
 bash scripts/readme-figures.sh --check  # the README's figures are those of the current code
 
 # A project of a user's builds against the installed library (find_package(tau4d)) and runs.

@@ -208,7 +208,7 @@ void expect_same_plan(const SimulationResult& a, const SimulationResult& b, cons
 }
 
 TEST(Determinism, PlansAreTheSameForOneTwoAndEightThreads) {
-  const std::optional<Scenario> sc = tiled_case(150, 7, 0);
+  const std::optional<Scenario> sc = tiled_case(100, 7, 0);  // more UAVs than one parallel chunk
   ASSERT_TRUE(sc.has_value());
   std::vector<Scenario> train_cases{*tiled_case(5, 11, 0), *tiled_case(5, 11, 1)};
   TrainOptions options;
