@@ -9,6 +9,7 @@
 #include "tau4d/guidance/itaug_axis.hpp"
 #include "tau4d/world/comm_graph.hpp"
 #include "tau4d/world/conflicts.hpp"
+#include "tau4d/world/cost.hpp"
 
 namespace tau4d {
 
@@ -93,25 +94,24 @@ BoxSolution DrhoPlanner::solve(const SimulationView& view, std::size_t i,
     cached_x = x;
     cached = Prediction{};
     const ItaugTrajectory traj(u.state, u.goal, Vec3(x[0], x[1], x[2]), sim.guard);
-    double length = 0.0, previous_speed = 0.0, vmax2 = 0.0, amax2 = 0.0;
+    CostAccumulator cost(w);  // Eq. 13 of the prediction, by the simulation's own rules
+    double previous_speed = 0.0, amax2 = 0.0;
     const double dt = t_go / n;
     for (int g = 0; g <= n; ++g) {
       const KinematicState s = traj.evaluate(t0 + dt * g);
       p[static_cast<std::size_t>(g)] = s.position;
       const double speed = s.velocity.norm();
-      if (g > 0) length += 0.5 * dt * (speed + previous_speed);
+      if (g > 0) cost.add_motion(dt, previous_speed, speed);
       previous_speed = speed;
-      vmax2 = std::max(vmax2, speed * speed);
       cached.speed_min = std::min(cached.speed_min, speed);
       amax2 = std::max(amax2, s.acceleration.squaredNorm());
       cached.space_excess = std::max(
           cached.space_excess,
           std::max((sc.space.min - s.position).maxCoeff(), (s.position - sc.space.max).maxCoeff()));
     }
-    double proximity = 0.0;
     for (std::size_t a = 0; a < neighbours.size(); ++a) {
       const Vec3* q = &neighbour_positions[a * static_cast<std::size_t>(n + 1)];
-      double integral = 0.0, previous = 0.0;
+      double integral = 0.0, previous = 0.0;  // the trapezoid of proximity_step, sample by sample
       for (int g = 0; g <= n; ++g) {
         const auto G = static_cast<std::size_t>(g);
         const double value = 1.0 / ((p[G] - q[G]).squaredNorm() + w.proximity_eps);
@@ -122,7 +122,7 @@ BoxSolution DrhoPlanner::solve(const SimulationView& view, std::size_t i,
         }
         previous = value;
       }
-      proximity += weights[a] * integral;
+      cost.add_proximity(weights[a], integral);
     }
     for (const Sphere* o : obstacles) {
       for (int g = 1; g <= n; ++g) {
@@ -130,13 +130,13 @@ BoxSolution DrhoPlanner::solve(const SimulationView& view, std::size_t i,
         cached.clearance = std::min(cached.clearance, min_clearance_segment(p[G - 1], p[G], *o));
       }
     }
-    cached.speed_max = std::sqrt(vmax2);
-    cached.acceleration_max = std::sqrt(amax2);
-    cached.objective = w.length * length + w.speed * vmax2 + w.proximity * proximity;
     if (!config_.constraints) {
-      if (cached.separation < sc.r_safe) cached.objective += w.uav_conflict;
-      if (cached.clearance < sc.r_safe) cached.objective += w.obstacle_conflict;
+      if (cached.separation < sc.r_safe) cost.add_uav_conflict();
+      if (cached.clearance < sc.r_safe) cost.add_obstacle_conflict();
     }
+    cached.speed_max = cost.terms().speed_max;
+    cached.acceleration_max = std::sqrt(amax2);
+    cached.objective = cost.total();
     return cached;
   };
 
