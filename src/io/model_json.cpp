@@ -15,6 +15,31 @@ constexpr double kMaxModelParameters =
 using io::Json;
 using io::Node;
 
+namespace {
+
+/// The optional "input_range": {"min": [...], "max": [...]} with state_dim finite entries, min ≤
+/// max.
+InputRange read_input_range(const Node& root, int state_dim) {
+  const Node range = root.child("input_range");
+  range.expect_object({"min", "max"});
+  InputRange r;
+  r.lo.resize(state_dim);
+  r.hi.resize(state_dim);
+  for (const auto& [key, out] : {std::pair{"min", &r.lo}, std::pair{"max", &r.hi}}) {
+    const Node list = range.child(key);
+    list.expect_array();
+    if (list.size() != static_cast<std::size_t>(state_dim))
+      list.fail("must have " + std::to_string(state_dim) + " entries (one per state input)");
+    for (int a = 0; a < state_dim; ++a) (*out)[a] = list.at(static_cast<std::size_t>(a)).number();
+  }
+  for (int a = 0; a < state_dim; ++a) {
+    if (r.lo[a] > r.hi[a]) range.child("min").at(static_cast<std::size_t>(a)).fail("exceeds max");
+  }
+  return r;
+}
+
+}  // namespace
+
 std::string model_to_json(const MaqlModel& model) {
   Json doc;
   doc["format"] = kModelFormat;
@@ -42,13 +67,22 @@ std::string model_to_json(const MaqlModel& model) {
     networks.push_back({{"updates", agent.updates()}, {"layers", std::move(layers)}});
   }
   doc["networks"] = std::move(networks);
+  if (!model.trained_inputs.empty()) {
+    Json lo = Json::array(), hi = Json::array();
+    for (Eigen::Index a = 0; a < model.trained_inputs.lo.size(); ++a) {
+      lo.push_back(model.trained_inputs.lo[a]);
+      hi.push_back(model.trained_inputs.hi[a]);
+    }
+    doc["input_range"] = {{"min", std::move(lo)}, {"max", std::move(hi)}};
+  }
   return doc.dump() + "\n";
 }
 
 MaqlModel parse_model(std::string_view text, const std::string& file) {
   const Json doc = io::parse_json(text, file);
   const Node root(doc, "", file);
-  root.expect_object({"format", "seed", "state_dim", "action_dim", "config", "networks"});
+  root.expect_object(
+      {"format", "seed", "state_dim", "action_dim", "config", "networks", "input_range"});
   if (root.child("format").string() != kModelFormat) {
     root.child("format").fail("must be \"" + std::string(kModelFormat) + "\" (not a tau4d model?)");
   }
@@ -120,6 +154,7 @@ MaqlModel parse_model(std::string_view text, const std::string& file) {
     model.agents.emplace_back(lc, std::move(mlp),
                               static_cast<long>(net.child("updates").integer()));
   }
+  if (root.has("input_range")) model.trained_inputs = read_input_range(root, model.state_dim());
   return model;
 }
 

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <cstdio>
 
 #include "tau4d/guidance/itaug_axis.hpp"
 #include "tau4d/guidance/itaug_trajectory.hpp"
@@ -46,7 +47,68 @@ Eigen::VectorXd maql_state(const SimulationView& view, std::size_t i, const Maql
   return s;
 }
 
+void InputRange::widen(const Eigen::VectorXd& state) {
+  if (empty()) {
+    lo = hi = state;
+    return;
+  }
+  lo = lo.cwiseMin(state);
+  hi = hi.cwiseMax(state);
+}
+
+std::string_view maql_input_name(int input) {
+  static constexpr std::string_view kNames[] = {"chi_x",  "chi_y",  "chi_z", "dv_x", "dv_y",
+                                                "dv_z",   "vT_x",   "vT_y",  "vT_z", "frep_x",
+                                                "frep_y", "frep_z", "tgo"};
+  return input >= 0 && input < 13 ? kNames[input] : "?";
+}
+
 MaqlPlanner::MaqlPlanner(const MaqlModel& model) : model_(model) {}
+
+namespace {
+/// An input counts as outside its trained range beyond this many widths of it on either side:
+/// five training cases span a narrow box, and a test case a little beyond it is no news.
+constexpr double kRangeSlack = 0.5;
+}  // namespace
+
+void MaqlPlanner::note_range(const Eigen::VectorXd& s) {
+  if (learner_ != nullptr) {
+    learner_->trained_inputs.widen(s);
+    return;
+  }
+  const InputRange& range = model_.trained_inputs;
+  if (range.empty() || range.lo.size() != s.size()) return;
+  ++decisions_;
+  if (outside_by_.size() != s.size()) outside_by_ = Eigen::VectorXd::Zero(s.size());
+  bool outside = false;
+  for (Eigen::Index a = 0; a < s.size(); ++a) {
+    const double width = std::max(range.hi[a] - range.lo[a], 1e-6);
+    const double excess = std::max(range.lo[a] - s[a], s[a] - range.hi[a]) / width;
+    if (excess > kRangeSlack) {
+      outside = true;
+      outside_by_[a] = std::max(outside_by_[a], excess);
+    }
+  }
+  decisions_outside_ += outside ? 1 : 0;
+}
+
+std::vector<std::string> MaqlPlanner::warnings() const {
+  if (decisions_outside_ == 0) return {};
+  std::string text = "maql: " + std::to_string(decisions_outside_) + " of " +
+                     std::to_string(decisions_) +
+                     " decisions saw states outside the model's training range widened by half "
+                     "its width (";
+  bool first = true;
+  for (Eigen::Index a = 0; a < outside_by_.size(); ++a) {
+    if (outside_by_[a] <= 0.0) continue;
+    char part[64];
+    std::snprintf(part, sizeof part, "%s%s up to %.2g range widths beyond", first ? "" : ", ",
+                  std::string(maql_input_name(static_cast<int>(a))).c_str(), outside_by_[a]);
+    text += part;
+    first = false;
+  }
+  return {text + "); its decisions there are extrapolations"};
+}
 
 MaqlPlanner::MaqlPlanner(MaqlModel& model, Rng& rng, double progress)
     : model_(model), learner_(&model), rng_(&rng) {
@@ -160,6 +222,7 @@ void MaqlPlanner::decide(const SimulationView& view, std::span<const std::size_t
     }
     const auto start = std::chrono::steady_clock::now();
     Eigen::VectorXd s = maql_state(view, i, model_.config);
+    note_range(s);
     if (workspaces_.size() < model_.agents.size()) {
       for (const WfnnqAgent& a : model_.agents) workspaces_.push_back(a.network().make_workspace());
     }

@@ -36,6 +36,7 @@ PlanOutcome plan_scenario(const Scenario& scenario, Planner& planner,
   }
   out.result = simulate(scenario, planner, config);
   out.verdict = judge_plan(scenario, out.result, check);
+  for (std::string& w : planner.warnings()) out.verdict.warnings.push_back(std::move(w));
   return out;
 }
 

@@ -108,6 +108,7 @@ PlanOutcome plan_with_repair(const Scenario& sc, Planner& base, const Simulation
     RepairPolicy policy(base, options, from, margins);
     outcome.result = simulate(sc, policy, fenced);
     outcome.verdict = judge_plan(sc, outcome.result, check);
+    for (std::string& w : base.warnings()) outcome.verdict.warnings.push_back(std::move(w));
     local.rounds = round + 1;
     if (outcome.verdict.status == PlanStatus::kOk) break;
   }

@@ -4,6 +4,7 @@
 /// training mode it explores and learns from the per-step reward −(Eq. 13 increment)/κ; in greedy
 /// mode it only decides (and times each decision alone).
 #include <memory>
+#include <string>
 #include <vector>
 
 #include "tau4d/core/random.hpp"
@@ -46,11 +47,22 @@ struct MaqlConfig {
   double shield_margin = 0.5;  ///< m
 };
 
-/// The trained (or training) policy: configuration, seed and networks.
+/// The box of state vectors a policy met in training, per input (empty for models that predate it).
+struct InputRange {
+  Eigen::VectorXd lo, hi;
+  [[nodiscard]] bool empty() const { return lo.size() == 0; }
+  void widen(const Eigen::VectorXd& state);
+};
+
+/// The names of the state inputs (docs/ALGORITHMS.md §5.4), in order: chi_x … tgo.
+std::string_view maql_input_name(int input);
+
+/// The trained (or training) policy: configuration, seed, networks and the inputs it met.
 struct MaqlModel {
   MaqlConfig config;
   std::uint64_t seed = 1;
   std::vector<WfnnqAgent> agents;
+  InputRange trained_inputs;  ///< widened by every state a training planner decides on
   /// Fresh networks for `config`, initialised from `seed`.
   static MaqlModel create(const MaqlConfig& config, std::uint64_t seed);
   [[nodiscard]] int state_dim() const { return config.time_to_go_input ? 13 : 12; }
@@ -76,6 +88,9 @@ class MaqlPlanner final : public Planner {
   void decide(const SimulationView& view, std::span<const std::size_t> deciding,
               std::span<Decision> out) override;
   void observe(std::size_t uav, double step_cost, bool leg_done) override;
+  /// When states fell outside the model's trained input range (widened by half its width on each
+  /// side): how many decisions, and which inputs by how much (in widths of their trained range).
+  [[nodiscard]] std::vector<std::string> warnings() const override;
 
  private:
   struct Pending {
@@ -102,6 +117,9 @@ class MaqlPlanner final : public Planner {
   double explore_ = 0.0, noise_ = 0.0;
   std::vector<Pending> pending_;
   WireSet wires_;
+  void note_range(const Eigen::VectorXd& state);
+  int decisions_ = 0, decisions_outside_ = 0;
+  Eigen::VectorXd outside_by_;  ///< per input, the largest excess in range widths
 };
 
 }  // namespace tau4d

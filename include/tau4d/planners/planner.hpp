@@ -2,7 +2,9 @@
 /// The planner interface: a planner is a decision policy for the multi-UAV simulation (it chooses
 /// every UAV's coupling coefficients at every decision) with a name. `itaug`, `maql` and `drho`
 /// plug in here; the simulation does not know which one is deciding.
+#include <string>
 #include <string_view>
+#include <vector>
 
 #include "tau4d/world/plan_check.hpp"
 #include "tau4d/world/scenario.hpp"
@@ -13,6 +15,9 @@ namespace tau4d {
 class Planner : public DecisionPolicy {
  public:
   [[nodiscard]] virtual std::string_view name() const = 0;
+  /// What the planner noticed about its own run (e.g. a learned policy outside its training
+  /// range); plan_scenario() adds it to the verdict's warnings.
+  [[nodiscard]] virtual std::vector<std::string> warnings() const { return {}; }
 };
 
 struct PlanOutcome {
