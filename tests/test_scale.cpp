@@ -305,14 +305,15 @@ TEST_F(Cli, SwarmPlannedWithAssignmentVerifiesAndATamperedAssignmentDoesNot) {
   EXPECT_EQ(
       run("verify --plan " + path("p.json").string() + " --scenario " + scenario.string()).code, 0);
   EXPECT_EQ(run("verify --plan " + path("p.json").string()).code, 0);  // its own facts
-  // Two UAVs claiming the same goals: not a permutation.
+  // Two UAVs claiming the same waypoint set: not a permutation.
   std::string tampered = plan;
-  const auto first = tampered.find("\"goals_of\":\"");
-  const auto second = tampered.find("\"goals_of\":\"", first + 1);
-  ASSERT_NE(second, std::string::npos);
-  const auto value = first + 12, value_end = tampered.find('"', value);
-  const auto value2 = second + 12, value2_end = tampered.find('"', value2);
-  tampered.replace(value2, value2_end - value2, tampered.substr(value, value_end - value));
+  const auto map = tampered.find("\"assignment\":{");
+  ASSERT_NE(map, std::string::npos);
+  const auto first = tampered.find(':', tampered.find('"', map + 14) + 1) + 1;
+  const auto first_end = tampered.find_first_of(",}", first);
+  const auto second = tampered.find(':', first_end) + 1;
+  const auto second_end = tampered.find_first_of(",}", second);
+  tampered.replace(second, second_end - second, tampered.substr(first, first_end - first));
   write("t.json", tampered);
   const RunResult verified =
       run("verify --plan " + path("t.json").string() + " --scenario " + scenario.string());

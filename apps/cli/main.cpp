@@ -178,7 +178,7 @@ struct PlanOptions {
 
 /// The scenario with goals assigned (or as read), and the assignment for the plan file.
 Scenario assigned_scenario(const Scenario& read, bool assign, const std::string& path,
-                           std::vector<std::pair<std::string, std::string>>& assignment) {
+                           GoalAssignment& assignment) {
   if (!assign) return read;
   std::vector<std::size_t> goals_of;
   try {
@@ -188,7 +188,7 @@ Scenario assigned_scenario(const Scenario& read, bool assign, const std::string&
   }
   std::size_t swapped = 0;
   for (std::size_t i = 0; i < goals_of.size(); ++i) {
-    assignment.emplace_back(read.uavs[i].id, read.uavs[goals_of[i]].id);
+    assignment.emplace_back(read.uavs[i].id, static_cast<std::int64_t>(goals_of[i]));
     swapped += goals_of[i] != i ? 1 : 0;
   }
   std::fprintf(stderr, "assign: %zu of %zu UAV(s) fly another UAV's goals\n", swapped,
@@ -207,7 +207,7 @@ int cmd_plan(const std::string& scenario_path, const std::string& planner_name,
     throw UsageError("--sample-dt: must be in [0.005, 1] s");
   std::optional<ThreadLimit> limit;
   if (options.threads > 0) limit.emplace(options.threads);
-  std::vector<std::pair<std::string, std::string>> assignment;
+  GoalAssignment assignment;
   const Scenario sc = assigned_scenario(read_scenario_file(scenario_path), options.assign,
                                         scenario_path, assignment);
   RunConfig cfg;

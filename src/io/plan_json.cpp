@@ -160,10 +160,9 @@ void emit_plan(Sink&& sink, const Scenario& sc, std::string_view planner,
                const PlanVerdict& verdict, const GoalAssignment& assignment) {
   Json head = header(sc, planner, cfg, verdict);
   if (!assignment.empty()) {
-    Json list = Json::array();
-    for (const auto& [uav, goals_of] : assignment)
-      list.push_back({{"uav", uav}, {"goals_of", goals_of}});
-    head["assignment"] = std::move(list);
+    Json map = Json::object();
+    for (const auto& [uav, waypoint_set] : assignment) map[uav] = waypoint_set;
+    head["assignment"] = std::move(map);
   }
   std::string out = dump_checked(head, "header");
   out.pop_back();  // reopen the object
@@ -284,12 +283,11 @@ PlanData parse_plan(std::string_view text, const std::string& file) {
   if (root.has("planner")) plan.planner = root.child("planner").string();
   if (root.has("sample_dt")) plan.sample_dt = root.child("sample_dt").number();
   if (root.has("assignment")) {
-    const io::Node list = root.child("assignment");
-    list.expect_array();
-    for (std::size_t i = 0; i < list.size(); ++i) {
-      plan.assignment.emplace_back(list.at(i).child("uav").string(),
-                                   list.at(i).child("goals_of").string());
-    }
+    const io::Node map = root.child("assignment");
+    if (!map.value().is_object())
+      map.fail("must be an object: UAV id -> index of its waypoint set");
+    for (const auto& [uav, value] : map.value().items())
+      plan.assignment.emplace_back(uav, io::Node(value, map.path() + "." + uav, file).integer());
   }
   plan.limits.r_safe = optional_number(root, "r_safe");
   plan.limits.v_max = optional_number(root, "v_max");

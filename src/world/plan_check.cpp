@@ -521,16 +521,20 @@ Scenario assigned(const PlanData& plan, const Scenario& sc, CheckReport& r) {
   auto reject = [&](const std::string& uav, const std::string& other, std::string why) {
     r.violations.push_back({ViolationKind::kAssignment, uav, other, std::move(why), 0, 0, 0});
   };
-  for (const auto& [uav, goals] : plan.assignment) {
-    const auto a = index.find(uav), b = index.find(goals);
-    if (a == index.end() || b == index.end()) {
-      reject(uav, goals, "names a UAV the scenario lacks");
-    } else if (stated[a->second]++ || taken[b->second]++) {
-      reject(uav, goals, "not a permutation (a UAV or a goal listed twice)");
-    } else if (!interchangeable(sc.uavs[a->second], sc.uavs[b->second])) {
+  for (const auto& [uav, waypoint_set] : plan.assignment) {
+    const auto a = index.find(uav);
+    const bool in_range =
+        waypoint_set >= 0 && static_cast<std::size_t>(waypoint_set) < sc.uavs.size();
+    const auto b = static_cast<std::size_t>(in_range ? waypoint_set : 0);
+    const std::string goals = in_range ? sc.uavs[b].id : std::to_string(waypoint_set);
+    if (a == index.end() || !in_range) {
+      reject(uav, goals, "names a UAV or a waypoint set the scenario lacks");
+    } else if (stated[a->second]++ || taken[b]++) {
+      reject(uav, goals, "not a permutation (a UAV or a waypoint set listed twice)");
+    } else if (!interchangeable(sc.uavs[a->second], sc.uavs[b])) {
       reject(uav, goals, "exchanges goals with different start or waypoint times");
     } else {
-      goals_of[a->second] = b->second;
+      goals_of[a->second] = b;
     }
   }
   for (std::size_t i = 0; i < goals_of.size() && r.violations.size() == before; ++i) {

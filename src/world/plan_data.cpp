@@ -34,10 +34,14 @@ void unassign(const PlanData& plan, Scenario& sc) {
   for (std::size_t i = 0; i < sc.uavs.size(); ++i) index.emplace(sc.uavs[i].id, i);
   std::vector<std::pair<std::size_t, std::size_t>> moves;
   std::vector<char> from(sc.uavs.size(), 0), to(sc.uavs.size(), 0);
-  for (const auto& [uav, goals_of] : plan.assignment) {
-    const auto a = index.find(uav), b = index.find(goals_of);
-    if (a == index.end() || b == index.end() || from[a->second]++ || to[b->second]++) return;
-    moves.emplace_back(a->second, b->second);
+  for (const auto& [uav, waypoint_set] : plan.assignment) {
+    const auto a = index.find(uav);
+    if (a == index.end() || waypoint_set < 0 ||
+        static_cast<std::size_t>(waypoint_set) >= sc.uavs.size())
+      return;
+    const auto b = static_cast<std::size_t>(waypoint_set);
+    if (from[a->second]++ || to[b]++) return;
+    moves.emplace_back(a->second, b);
   }
   std::vector<std::vector<Waypoint>> flown(sc.uavs.size());
   for (std::size_t i = 0; i < sc.uavs.size(); ++i) flown[i] = sc.uavs[i].waypoints;

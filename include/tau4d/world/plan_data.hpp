@@ -1,6 +1,7 @@
 #pragma once
 /// A plan as data: every UAV's sampled states, and the scenario facts a plan file carries so that
 /// a checker or a vehicle can work from the plan alone (`tau4d.plan/1`, docs/INTERFACES.md).
+#include <cstdint>
 #include <optional>
 #include <string>
 #include <utility>
@@ -26,8 +27,9 @@ struct EmbeddedLimits {
   std::optional<Box> space;
 };
 
-/// (UAV, the UAV whose waypoints it flies) per UAV, from `plan --assign`; empty: its own.
-using GoalAssignment = std::vector<std::pair<std::string, std::string>>;
+/// (UAV id, index in the scenario of the UAV whose waypoint set it was given) per UAV, from
+/// `plan --assign`; empty: every UAV flies its own.
+using GoalAssignment = std::vector<std::pair<std::string, std::int64_t>>;
 
 struct PlanData {
   std::string scenario, planner;
