@@ -62,7 +62,7 @@ tau4d_module(world
           src/world/conflicts.cpp src/world/simulation.cpp src/world/generator.cpp
           src/world/plan_data.cpp src/world/hermite_segment.cpp src/world/plan_check.cpp
           src/world/spatial_grid.cpp src/world/simulation_stages.cpp src/world/simulation_advance.cpp
-          src/world/simulation_account.cpp src/world/swarm.cpp src/world/assignment.cpp
+          src/world/simulation_account.cpp src/world/swarm.cpp src/world/assignment.cpp src/world/polynomial_pieces.cpp
   PUBLIC_DEPS tau4d::core tau4d::guidance)
 
 tau4d_module(learning
@@ -89,7 +89,7 @@ tau4d_module(experiments
 tau4d_module(io
   SOURCES src/io/json_util.cpp src/io/scenario_json.cpp src/io/config_json.cpp src/io/plan_json.cpp
           src/io/atomic_file.cpp src/io/maql_json.cpp src/io/model_json.cpp src/io/eval_json.cpp src/io/track_json.cpp src/io/report_html.cpp
-          src/io/campaign_json.cpp
+          src/io/campaign_json.cpp src/io/export_io.cpp src/io/mcap_writer.cpp
   PUBLIC_DEPS tau4d::core tau4d::world tau4d::planners tau4d::experiments
   PRIVATE_DEPS nlohmann_json::nlohmann_json fmt::fmt)
 

@@ -28,6 +28,7 @@
 #include "tau4d/io/config_io.hpp"
 #include "tau4d/io/errors.hpp"
 #include "tau4d/io/eval_io.hpp"
+#include "tau4d/io/export_io.hpp"
 #include "tau4d/io/files.hpp"
 #include "tau4d/io/model_io.hpp"
 #include "tau4d/io/plan_io.hpp"
@@ -611,6 +612,46 @@ int cmd_verify(const std::string& plan_path, const std::string& scenario_path, d
   return 3;
 }
 
+int cmd_export(const std::string& plan_path, const std::string& format, const std::string& out,
+               double tolerance, std::optional<double> rate) {
+  if (format != "crazyswarm" && format != "px4" && format != "mcap")
+    throw UsageError("--format: must be crazyswarm, px4 or mcap, not '" + format + "'");
+  if (!(tolerance >= 1e-6 && tolerance <= 1.0))
+    throw UsageError("--tolerance: must be in [1e-6, 1] m");
+  if (rate && !(*rate >= 1.0 && *rate <= 1000.0))
+    throw UsageError("--rate: must be in [1, 1000] Hz");
+  const PlanData plan = read_plan_file(plan_path);
+  // Only a plan that holds goes to a vehicle: it is judged on its own facts first.
+  const CheckReport check = check_plan(plan, scenario_for_check(plan, plan_path, ""));
+  if (!check.ok()) {
+    std::fprintf(stderr, "%s fails %zu check(s): %s; nothing exported\n", plan_path.c_str(),
+                 check.violations.size(), violation_summary(check).c_str());
+    print_violations(check);
+    return 3;
+  }
+  if (format == "crazyswarm") {
+    const ExportSummary s = export_crazyswarm(plan, out, tolerance);
+    std::fprintf(stderr, "wrote %zu file(s) to %s: %zu polynomial pieces, max deviation %.3g m\n",
+                 s.files, out.c_str(), s.pieces, s.max_deviation);
+    if (s.max_deviation > tolerance) {
+      std::fprintf(stderr,
+                   "the deviation exceeds --tolerance %.3g m where one sample interval "
+                   "cannot do better\n",
+                   tolerance);
+      return 3;
+    }
+  } else if (format == "px4") {
+    const ExportSummary s = export_px4(plan, out, rate.value_or(50.0));
+    std::fprintf(stderr, "wrote %zu file(s) to %s: %zu setpoints at %g Hz (NED)\n", s.files,
+                 out.c_str(), s.setpoints, rate.value_or(50.0));
+  } else {
+    const ExportSummary s = export_mcap(plan, out, rate.value_or(10.0));
+    std::fprintf(stderr, "wrote %s: %zu messages at %g Hz (foxglove.SceneUpdate)\n", out.c_str(),
+                 s.setpoints, rate.value_or(10.0));
+  }
+  return 0;
+}
+
 /// "I/N" of --shard.
 std::pair<int, int> parse_shard(const std::string& text) {
   const auto slash = text.find('/');
@@ -913,6 +954,23 @@ int run(int argc, char** argv) {
       ->capture_default_str();
   verify->footer("Example: tau4d verify --plan plan.json --scenario cases/case-005.json");
 
+  std::string export_plan, export_format, export_out;
+  double export_tolerance = 0.01;
+  std::optional<double> export_rate;
+  auto* exporter = app.add_subcommand(
+      "export", "write a checked plan for a flight stack: Crazyswarm, PX4 offboard or MCAP");
+  exporter->add_option("--plan", export_plan, "plan file (tau4d.plan/1)")->required();
+  exporter->add_option("--format", export_format, "crazyswarm, px4 or mcap")->required();
+  exporter->add_option("--out", export_out, "folder (crazyswarm, px4) or file (mcap)")->required();
+  exporter
+      ->add_option("--tolerance", export_tolerance,
+                   "crazyswarm: largest position deviation of the polynomials from the plan, m")
+      ->capture_default_str();
+  exporter->add_option("--rate", export_rate,
+                       "px4 setpoints (default 50) or mcap frames "
+                       "(default 10) per second");
+  exporter->footer("Example: tau4d export --plan plan.json --format px4 --out px4/");
+
   CampaignArgs camp;
   auto* campaign = app.add_subcommand(
       "campaign", "plan many generated cases with each planner, verify every plan, tabulate");
@@ -954,6 +1012,8 @@ int run(int argc, char** argv) {
     const int code = app.exit(e);
     return code == 0 ? 0 : 2;
   }
+  if (exporter->parsed())
+    return cmd_export(export_plan, export_format, export_out, export_tolerance, export_rate);
   if (gen->parsed()) {
     if (preset == "swarm" && obstacles_option->count() == 0) obstacles = 0;
     return cmd_generate(count, seed, out_dir, uavs, obstacles, false, preset);

@@ -1,0 +1,31 @@
+#pragma once
+/// `tau4d export`: a checked plan into the files flight stacks load (docs/INTERFACES.md).
+/// - Crazyswarm: PATH/<uav>.csv, one row per 7th-degree polynomial piece ("Duration, x^0..x^7,
+///   y^0..y^7, z^0..z^7, yaw^0..yaw^7", ENU, z up), pieces joined with continuous acceleration.
+/// - PX4: PATH/<uav>.csv, the offboard TrajectorySetpoint stream at a fixed rate in NED:
+///   (x, y, z)_NED = (y, x, −z)_ENU, yaw_NED = π/2 − yaw_ENU (tau4d plans no yaw: yaw_ENU = 0).
+/// - MCAP: one file for Foxglove, JSON messages with the foxglove.SceneUpdate schema: the UAVs as
+///   spheres of diameter R_safe on /tau4d/uavs at a fixed rate, the obstacles on /tau4d/obstacles.
+#include <string>
+
+#include "tau4d/core/types.hpp"
+#include "tau4d/world/plan_data.hpp"
+
+namespace tau4d {
+
+struct ExportSummary {
+  std::size_t files = 0;
+  std::size_t pieces = 0;      ///< crazyswarm: polynomial pieces over all UAVs
+  std::size_t setpoints = 0;   ///< px4: rows; mcap: messages
+  double max_deviation = 0.0;  ///< crazyswarm: m, largest distance of a piece from the plan
+};
+
+/// (x, y, z)_NED = (y, x, −z)_ENU (adding 0 turns a −0 into 0).
+inline Vec3 enu_to_ned(const Vec3& v) { return {v.y() + 0.0, v.x() + 0.0, -v.z() + 0.0}; }
+
+/// Throws InputError (naming the UAV) when an id cannot be a file name.
+ExportSummary export_crazyswarm(const PlanData& plan, const std::string& folder, double tolerance);
+ExportSummary export_px4(const PlanData& plan, const std::string& folder, double rate_hz);
+ExportSummary export_mcap(const PlanData& plan, const std::string& path, double rate_hz);
+
+}  // namespace tau4d

@@ -1,0 +1,202 @@
+#include "tau4d/io/export_io.hpp"
+
+#include <fmt/core.h>
+
+#include <algorithm>
+#include <cmath>
+#include <filesystem>
+#include <numbers>
+
+#include "json_util.hpp"
+#include "mcap_writer.hpp"
+#include "tau4d/core/version.hpp"
+#include "tau4d/io/errors.hpp"
+#include "tau4d/io/files.hpp"
+#include "tau4d/world/hermite_segment.hpp"
+#include "tau4d/world/polynomial_pieces.hpp"
+
+namespace tau4d {
+
+namespace {
+
+/// A UAV id as a file name: letters, digits, '_', '-', '.', not starting with '.'.
+std::string file_name(const PlannedUav& u, const std::string& source) {
+  const bool ok =
+      !u.id.empty() && u.id.front() != '.' && std::all_of(u.id.begin(), u.id.end(), [](char c) {
+        return std::isalnum(static_cast<unsigned char>(c)) || c == '_' || c == '-' || c == '.';
+      });
+  if (!ok)
+    throw InputError(source, "uavs[id=" + u.id + "]",
+                     "cannot be a file name (letters, digits, '_', '-', '.')");
+  return u.id + ".csv";
+}
+
+/// The samples with accelerations (central differences of velocity where the plan has none).
+std::vector<KinematicState> with_accelerations(const PlannedUav& u) {
+  std::vector<KinematicState> s = u.samples;
+  if (u.has_acceleration || s.size() < 2) return s;
+  for (std::size_t k = 0; k < s.size(); ++k) {
+    const std::size_t a = k == 0 ? 0 : k - 1, b = std::min(k + 1, s.size() - 1);
+    s[k].acceleration =
+        (u.samples[b].velocity - u.samples[a].velocity) / (u.samples[b].time - u.samples[a].time);
+  }
+  return s;
+}
+
+/// The plan's state at t: cubic Hermite position and velocity, linear acceleration.
+KinematicState state_at(const std::vector<KinematicState>& s, double t) {
+  auto it = std::upper_bound(s.begin(), s.end(), t,
+                             [](double x, const KinematicState& k) { return x < k.time; });
+  std::size_t k = static_cast<std::size_t>(std::max<std::ptrdiff_t>(it - s.begin(), 1)) - 1;
+  k = std::min(k, s.size() - 2);
+  const KinematicState &a = s[k], &b = s[k + 1];
+  if (t == a.time) return a;
+  if (t == b.time) return b;
+  const double h = b.time - a.time;
+  const HermiteSegment seg =
+      HermiteSegment::through(a.time, a.position, a.velocity, h, b.position, b.velocity);
+  const double w = (t - a.time) / h;
+  return {t, seg.position(t), seg.velocity(t), (1.0 - w) * a.acceleration + w * b.acceleration};
+}
+
+/// Times from the first to the last sample every 1/rate s, the last sample's time included.
+std::vector<double> stream_times(const std::vector<KinematicState>& s, double rate) {
+  std::vector<double> times;
+  const double t0 = s.front().time, t1 = s.back().time;
+  const auto steps = static_cast<long>(std::floor((t1 - t0) * rate + 1e-9));
+  for (long m = 0; m <= steps; ++m) times.push_back(t0 + static_cast<double>(m) / rate);
+  if (t1 - times.back() > 1e-9) times.push_back(t1);
+  return times;
+}
+
+std::string folder_file(const std::string& folder, const std::string& name) {
+  return (std::filesystem::path(folder) / name).string();
+}
+
+}  // namespace
+
+ExportSummary export_crazyswarm(const PlanData& plan, const std::string& folder, double tolerance) {
+  ExportSummary summary;
+  std::string header = "Duration";
+  for (const char* axis : {"x", "y", "z", "yaw"})
+    for (int n = 0; n < 8; ++n) header += fmt::format(",{}^{}", axis, n);
+  for (const PlannedUav& u : plan.uavs) {
+    const std::string name = file_name(u, plan.scenario);
+    const PieceFit fit = fit_pieces(with_accelerations(u), tolerance);
+    std::string out = header + "\n";
+    for (const PolynomialPiece& piece : fit.pieces) {
+      out += fmt::format("{}", piece.duration);
+      for (const auto& axis : piece.coefficients)
+        for (const double c : axis) out += fmt::format(",{}", c);
+      out += ",0,0,0,0,0,0,0,0\n";  // yaw
+    }
+    write_file_atomic(folder_file(folder, name), out);
+    summary.pieces += fit.pieces.size();
+    summary.max_deviation = std::max(summary.max_deviation, fit.max_deviation);
+    ++summary.files;
+  }
+  return summary;
+}
+
+ExportSummary export_px4(const PlanData& plan, const std::string& folder, double rate_hz) {
+  ExportSummary summary;
+  const double yaw_ned = std::numbers::pi / 2.0;  // nose east: yaw_ENU = 0
+  for (const PlannedUav& u : plan.uavs) {
+    const std::string name = file_name(u, plan.scenario);
+    const std::vector<KinematicState> s = with_accelerations(u);
+    std::string out = "timestamp_us,x,y,z,vx,vy,vz,ax,ay,az,yaw\n";
+    for (const double t : stream_times(s, rate_hz)) {
+      const KinematicState k = state_at(s, t);
+      const Vec3 p = enu_to_ned(k.position), v = enu_to_ned(k.velocity),
+                 a = enu_to_ned(k.acceleration);
+      out += fmt::format("{},{},{},{},{},{},{},{},{},{},{}\n", std::llround(t * 1e6), p.x(), p.y(),
+                         p.z(), v.x(), v.y(), v.z(), a.x(), a.y(), a.z(), yaw_ned);
+      ++summary.setpoints;
+    }
+    write_file_atomic(folder_file(folder, name), out);
+    ++summary.files;
+  }
+  return summary;
+}
+
+namespace {
+
+using io::Json;
+
+Json time_json(std::uint64_t ns) { return {{"sec", ns / 1000000000u}, {"nsec", ns % 1000000000u}}; }
+
+/// One entity with one sphere; a lifetime of 0 keeps it until an entity with its id replaces it.
+Json sphere_entity(const std::string& id, std::uint64_t ns, const Vec3& centre, double diameter,
+                   const Json& colour) {
+  Json pose = {{"position", {{"x", centre.x()}, {"y", centre.y()}, {"z", centre.z()}}},
+               {"orientation", {{"x", 0}, {"y", 0}, {"z", 0}, {"w", 1}}}};
+  Json sphere = {{"pose", pose},
+                 {"size", {{"x", diameter}, {"y", diameter}, {"z", diameter}}},
+                 {"color", colour}};
+  return {
+      {"timestamp", time_json(ns)}, {"frame_id", "world"},    {"id", id},
+      {"lifetime", time_json(0)},   {"frame_locked", false},  {"metadata", Json::array()},
+      {"arrows", Json::array()},    {"cubes", Json::array()}, {"spheres", Json::array({sphere})},
+      {"cylinders", Json::array()}, {"lines", Json::array()}, {"triangles", Json::array()},
+      {"texts", Json::array()},     {"models", Json::array()}};
+}
+
+/// A JSON Schema for foxglove.SceneUpdate as these messages use it (Foxglove keys on the name).
+const char* kSceneUpdateSchema = R"({"title":"foxglove.SceneUpdate","type":"object","properties":{)"
+                                 R"("deletions":{"type":"array"},"entities":{"type":"array"}}})";
+
+}  // namespace
+
+ExportSummary export_mcap(const PlanData& plan, const std::string& path, double rate_hz) {
+  double t_first = kInfinity;
+  for (const PlannedUav& u : plan.uavs) t_first = std::min(t_first, u.samples.front().time);
+  const double offset = t_first < 0.0 ? -t_first : 0.0;  // log times are unsigned
+  auto ns_of = [&](double t) {
+    return static_cast<std::uint64_t>(std::llround((t + offset) * 1e9));
+  };
+  AtomicFileWriter file(path);
+  io::McapWriter mcap([&](std::string_view bytes) { file.write(bytes); },
+                      "tau4d " + std::string(version()));
+  const std::uint16_t schema =
+      mcap.add_schema("foxglove.SceneUpdate", "jsonschema", kSceneUpdateSchema);
+  const std::uint16_t uavs = mcap.add_channel(schema, "/tau4d/uavs", "json");
+  const std::uint16_t obstacles = mcap.add_channel(schema, "/tau4d/obstacles", "json");
+  ExportSummary summary;
+  const std::uint64_t start = ns_of(t_first);
+  Json scene = {{"deletions", Json::array()}, {"entities", Json::array()}};
+  for (std::size_t o = 0; o < plan.obstacles.size(); ++o) {
+    scene["entities"].push_back(sphere_entity(
+        "obstacle" + std::to_string(o), start, plan.obstacles[o].center,
+        2.0 * plan.obstacles[o].radius, {{"r", 0.6}, {"g", 0.6}, {"b", 0.6}, {"a", 0.8}}));
+  }
+  mcap.add_message(obstacles, start, scene.dump());
+  ++summary.setpoints;
+  // One scene per instant of the common stream, with every UAV flying then.
+  std::vector<std::vector<KinematicState>> tracks;
+  double t_last = -kInfinity;
+  for (const PlannedUav& u : plan.uavs) {
+    tracks.push_back(with_accelerations(u));
+    t_last = std::max(t_last, u.samples.back().time);
+  }
+  const Json colour = {{"r", 0.1}, {"g", 0.5}, {"b", 0.9}, {"a", 1.0}};
+  const std::vector<KinematicState> span = {KinematicState{t_first}, KinematicState{t_last}};
+  for (const double t : stream_times(span, rate_hz)) {
+    Json frame = {{"deletions", Json::array()}, {"entities", Json::array()}};
+    for (std::size_t i = 0; i < tracks.size(); ++i) {
+      const auto& s = tracks[i];
+      if (t < s.front().time - 1e-9 || t > s.back().time + 1e-9) continue;
+      frame["entities"].push_back(
+          sphere_entity(plan.uavs[i].id, ns_of(t),
+                        state_at(s, std::clamp(t, s.front().time, s.back().time)).position,
+                        plan.r_safe(), colour));
+    }
+    mcap.add_message(uavs, ns_of(t), frame.dump());
+    ++summary.setpoints;
+  }
+  mcap.finish();
+  file.commit();
+  summary.files = 1;
+  return summary;
+}
+
+}  // namespace tau4d
