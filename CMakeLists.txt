@@ -82,7 +82,7 @@ tau4d_module(dynamics
 
 tau4d_module(experiments
   SOURCES src/experiments/training.cpp src/experiments/evaluation.cpp src/experiments/tracking.cpp
-          src/experiments/campaign.cpp
+          src/experiments/campaign.cpp src/experiments/paper.cpp
   PUBLIC_DEPS tau4d::planners tau4d::dynamics
   PRIVATE_DEPS TBB::tbb fmt::fmt)
 

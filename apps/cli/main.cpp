@@ -23,6 +23,7 @@
 #include "tau4d/core/version.hpp"
 #include "tau4d/experiments/campaign.hpp"
 #include "tau4d/experiments/evaluation.hpp"
+#include "tau4d/experiments/paper.hpp"
 #include "tau4d/experiments/training.hpp"
 #include "tau4d/io/campaign_io.hpp"
 #include "tau4d/io/config_io.hpp"
@@ -394,6 +395,100 @@ int cmd_evaluate(const std::string& cases_dir, const std::string& out,
   return 0;
 }
 
+/// Paper §4.3: every test plan of tau-MAQL and of DRHO flown with the quadrotor, as a table.
+std::string quadrotor_table(const std::vector<Scenario>& cases, const EvaluationResult& result,
+                            const EvaluationOptions& options, int threads) {
+  std::string tables;
+  tables +=
+      "\nQuadrotor check (paper §4.3): every test plan flown by the 6-DOF quadrotor with its SE(3) "
+      "controller\n";
+  tables +=
+      fmt::format("{:<22}{:>8}{:>16}{:>15}{:>15}{:>15}{:>14}{:>12}\n", "", "plans", "track err max",
+                  "arrival err", "arrival time", "min sep", "sep < R_safe", "real time");
+  for (const std::size_t p : {std::size_t{0}, std::size_t{1}}) {
+    const FleetTrackSummary q = quadrotor_check(cases, result, options, p, threads);
+    tables +=
+        fmt::format("{:<22}{:>8}{:>14.3f} m{:>13.3f} m{:>13.3f} s{:>13.3f} m{:>14}{:>11.0f}x\n",
+                    p == 0 ? "tau-MAQL plans" : "I-tau-GDRHO plans", q.plans, q.tracking_error_max,
+                    q.arrival_position_error_max, q.arrival_time_error_max, q.min_separation,
+                    q.separation_violations, q.real_time_factor);
+  }
+  tables += fmt::format("{:<22}{:>8}{:>16}{:>15}{:>15}\n", "target", "", "<= 0.2 m", "<= 0.1 m",
+                        "<= 0.05 s");
+
+  return tables;
+}
+
+/// Paper §5: the fixed-wing formation mission planned, flown and written into out_dir, as a table.
+std::string mission_table(const std::string& mission_path, const std::string& out_dir,
+                          std::uint64_t seed, int episodes) {
+  namespace fs = std::filesystem;
+  std::string tables;
+  if (!mission_path.empty() && fs::exists(mission_path)) {
+    const Scenario mission = read_scenario_file(mission_path);
+    tables +=
+        "\nFixed-wing formation mission (paper §5): 3 UAVs, take-offs 30 s apart, rally side by "
+        "side 500 m apart\n";
+    tables +=
+        "at 170 m/s, Δ then ∇ formation, lateral separation, return; flown by the 3-DOF aircraft "
+        "model\n";
+    tables += fmt::format("{:<22}{:>16}{:>18}{:>16}{:>15}{:>14}\n", "", "waypoint time",
+                          "waypoint passage", "track err max", "min sep", "airspeed");
+    const MissionCheck check = fixedwing_mission(mission, seed, episodes);
+    write_file_atomic((fs::path(out_dir) / "fixedwing-model.json").string(),
+                      model_to_json(check.model));
+    for (const MissionFlight& f : check.flights) {
+      const std::string stem = (fs::path(out_dir) / ("fixedwing-" + f.planner)).string();
+      write_file_atomic(stem + ".plan.json",
+                        plan_to_json(mission, f.planner, f.simulation, f.plan, f.verdict));
+      write_file_atomic(stem + ".track.json", track_to_json(f.data, f.track, f.flown));
+      tables +=
+          fmt::format("{:<22}{:>14.3f} s{:>16.2f} m{:>14.2f} m{:>13.1f} m{:>7.0f}-{:.0f} m/s\n",
+                      f.planner == "itaug"  ? "itaug k = 0.3"
+                      : f.planner == "drho" ? "I-tau-GDRHO"
+                                            : "tau-MAQL (fw model)",
+                      f.flown.metrics.arrival_time_error, f.waypoint_passage_max,
+                      f.flown.metrics.tracking_error_max, f.flown.metrics.min_separation,
+                      f.flown.fixedwing_airspeed_min, f.flown.fixedwing_airspeed_max);
+    }
+    tables += fmt::format("{:<22}{:>16}{:>18}{:>16}{:>15}\n", "target (paper: 3.2 s)", "<= 0.5 s",
+                          "<= 20 m", "", ">= 100 m");
+  } else {
+    tables += "\n(fixed-wing mission skipped: " + mission_path + " not found)\n";
+  }
+  return tables;
+}
+
+/// The report of a paper run: the first test case's tau-MAQL plan and its quadrotor flight, the
+/// training log, the evaluation and the fixed-wing mission flown. Returns the page's path, or ""
+/// when the web bundle is not built.
+std::string paper_report(const std::string& out_dir, const std::vector<Scenario>& cases,
+                         const EvaluationResult& result, const MaqlModel& model,
+                         const std::string& model_path, const std::string& eval_path, bool quiet) {
+  namespace fs = std::filesystem;
+  const std::string plan_path =
+      (fs::path(out_dir) / (cases.front().name + ".maql.plan.json")).string();
+  const SimulationConfig maql_sim = maql_simulation_config(SimulationConfig{}, model.config);
+  write_file_atomic(plan_path,
+                    plan_to_json(cases.front(), "maql", maql_sim, result.plans.front()[0],
+                                 judge_plan(cases.front(), result.plans.front()[0])));
+  const PlanData first_plan = plan_data(cases.front(), result.plans.front()[0], "maql");
+  const TrackResult first_flight = track_plan(first_plan, TrackOptions{});
+  const std::string track_path =
+      (fs::path(out_dir) / (cases.front().name + ".maql.track.json")).string();
+  write_file_atomic(track_path, track_to_json(first_plan, TrackOptions{}, first_flight));
+  std::vector<std::string> report_inputs = {plan_path, track_path, model_path + ".log.json",
+                                            eval_path};
+  const std::string mission_track = (fs::path(out_dir) / "fixedwing-drho.track.json").string();
+  if (fs::exists(mission_track)) report_inputs.push_back(mission_track);
+  const std::string report_path = (fs::path(out_dir) / "report.html").string();
+  std::error_code bundle_ec;
+  const bool have_bundle = fs::exists(report_bundle_path(), bundle_ec);
+  if (!have_bundle) return "";
+  cmd_report(report_path, report_inputs, quiet);
+  return report_path;
+}
+
 int cmd_paper(const std::string& out_dir, std::uint64_t seed, int count, int first, int episodes,
               int threads, bool quiet, const std::string& mission_path) {
   namespace fs = std::filesystem;
@@ -424,112 +519,20 @@ int cmd_paper(const std::string& out_dir, std::uint64_t seed, int count, int fir
   write_file_atomic(eval_path, evaluation_to_json(result, options));
   std::string tables = paper_tables(result);
 
-  // Paper §4.3: fly every test plan of tau-MAQL and of DRHO with the quadrotor model.
-  tables +=
-      "\nQuadrotor check (paper §4.3): every test plan flown by the 6-DOF quadrotor with its SE(3) "
-      "controller\n";
-  tables +=
-      fmt::format("{:<22}{:>8}{:>16}{:>15}{:>15}{:>15}{:>14}{:>12}\n", "", "plans", "track err max",
-                  "arrival err", "arrival time", "min sep", "sep < R_safe", "real time");
-  for (const std::size_t p : {std::size_t{0}, std::size_t{1}}) {
-    std::vector<PlanData> flights;
-    for (std::size_t c = 0; c < cases.size(); ++c)
-      flights.push_back(plan_data(cases[c], result.plans[c][p], options.planners[p]));
-    const FleetTrackSummary q = track_many(flights, TrackOptions{}, threads);
-    tables +=
-        fmt::format("{:<22}{:>8}{:>14.3f} m{:>13.3f} m{:>13.3f} s{:>13.3f} m{:>14}{:>11.0f}x\n",
-                    p == 0 ? "tau-MAQL plans" : "I-tau-GDRHO plans", q.plans, q.tracking_error_max,
-                    q.arrival_position_error_max, q.arrival_time_error_max, q.min_separation,
-                    q.separation_violations, q.real_time_factor);
-  }
-  tables += fmt::format("{:<22}{:>8}{:>16}{:>15}{:>15}\n", "target", "", "<= 0.2 m", "<= 0.1 m",
-                        "<= 0.05 s");
-
-  // Paper §5: the fixed-wing formation mission, planned and flown by the point-mass aircraft.
-  if (!mission_path.empty() && fs::exists(mission_path)) {
-    const Scenario mission = read_scenario_file(mission_path);
-    tables +=
-        "\nFixed-wing formation mission (paper §5): 3 UAVs, take-offs 30 s apart, rally side by "
-        "side 500 m apart\n";
-    tables +=
-        "at 170 m/s, Δ then ∇ formation, lateral separation, return; flown by the 3-DOF aircraft "
-        "model\n";
-    tables += fmt::format("{:<22}{:>16}{:>18}{:>16}{:>15}{:>14}\n", "", "waypoint time",
-                          "waypoint passage", "track err max", "min sep", "airspeed");
-    // tau-MAQL at the mission's scale: a model trained on fixed-wing preset cases.
-    std::vector<Scenario> fw_cases;
-    for (int c = 0; c < 5; ++c) fw_cases.push_back(*generate_case(fixedwing_preset(), seed, c));
-    TrainOptions fw_train;
-    fw_train.seed = seed;
-    fw_train.episodes = episodes;
-    fw_train.maql.position_scale = fixedwing_preset().size;
-    MaqlModel fw_model = train_maql(fw_cases, fw_train).model;
-    write_file_atomic((fs::path(out_dir) / "fixedwing-model.json").string(),
-                      model_to_json(fw_model));
-    for (const char* name : {"itaug", "drho", "maql"}) {
-      PlannerChoice choice;
-      choice.name = name;
-      choice.model = &fw_model;
-      const PreparedPlanner prepared = make_planner(choice, SimulationConfig{});
-      const SimulationConfig& sim = prepared.simulation;
-      const SimulationResult planned = simulate(mission, *prepared.planner, sim);
-      const PlanData pd = plan_data(mission, planned, name);
-      write_file_atomic(
-          (fs::path(out_dir) / (std::string("fixedwing-") + name + ".plan.json")).string(),
-          plan_to_json(mission, name, sim, planned, judge_plan(mission, planned)));
-      TrackOptions to;
-      to.vehicle = Vehicle::kFixedWing;
-      const TrackResult flown = track_plan(pd, to);
-      write_file_atomic(
-          (fs::path(out_dir) / (std::string("fixedwing-") + name + ".track.json")).string(),
-          track_to_json(pd, to, flown));
-      double passage = 0.0;
-      for (const TrackedUav& u : flown.uavs)
-        passage = std::max(passage, u.waypoint_position_error_max);
-      tables += fmt::format(
-          "{:<22}{:>14.3f} s{:>16.2f} m{:>14.2f} m{:>13.1f} m{:>7.0f}-{:.0f} m/s\n",
-          std::string(name) == "itaug"  ? "itaug k = 0.3"
-          : std::string(name) == "drho" ? "I-tau-GDRHO"
-                                        : "tau-MAQL (fw model)",
-          flown.metrics.arrival_time_error, passage, flown.metrics.tracking_error_max,
-          flown.metrics.min_separation, flown.fixedwing_airspeed_min, flown.fixedwing_airspeed_max);
-    }
-    tables += fmt::format("{:<22}{:>16}{:>18}{:>16}{:>15}\n", "target (paper: 3.2 s)", "<= 0.5 s",
-                          "<= 20 m", "", ">= 100 m");
-  } else {
-    tables += "\n(fixed-wing mission skipped: " + mission_path + " not found)\n";
-  }
+  tables += quadrotor_table(cases, result, options, threads);
+  tables += mission_table(mission_path, out_dir, seed, episodes);
   write_file_atomic((fs::path(out_dir) / "tables.txt").string(), tables);
   std::printf("%s", tables.c_str());
 
-  // The report: the first test case's tau-MAQL plan and its quadrotor flight, the training log,
-  // the evaluation, and the fixed-wing mission flown.
-  const std::string plan_path =
-      (fs::path(out_dir) / (cases.front().name + ".maql.plan.json")).string();
-  const SimulationConfig maql_sim = maql_simulation_config(SimulationConfig{}, model.config);
-  write_file_atomic(plan_path,
-                    plan_to_json(cases.front(), "maql", maql_sim, result.plans.front()[0],
-                                 judge_plan(cases.front(), result.plans.front()[0])));
-  const PlanData first_plan = plan_data(cases.front(), result.plans.front()[0], "maql");
-  const TrackResult first_flight = track_plan(first_plan, TrackOptions{});
-  const std::string track_path =
-      (fs::path(out_dir) / (cases.front().name + ".maql.track.json")).string();
-  write_file_atomic(track_path, track_to_json(first_plan, TrackOptions{}, first_flight));
-  std::vector<std::string> report_inputs = {plan_path, track_path, model_path + ".log.json",
-                                            eval_path};
-  const std::string mission_track = (fs::path(out_dir) / "fixedwing-drho.track.json").string();
-  if (fs::exists(mission_track)) report_inputs.push_back(mission_track);
-  const std::string report_path = (fs::path(out_dir) / "report.html").string();
-  std::error_code bundle_ec;
-  const bool have_bundle = fs::exists(report_bundle_path(), bundle_ec);
-  if (have_bundle) cmd_report(report_path, report_inputs, quiet);
+  const std::string report_path =
+      paper_report(out_dir, cases, result, model, model_path, eval_path, quiet);
   const double seconds =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   std::printf(
       "\nAll results in %s (cases/, model.json, model.json.log.json, eval.json, tables.txt, "
       "fixedwing-*.json); %.1f s.\n",
       out_dir.c_str(), seconds);
-  if (have_bundle)
+  if (!report_path.empty())
     std::printf("Report: %s\n", report_path.c_str());
   else
     std::printf(
