@@ -481,7 +481,7 @@ std::string paper_report(const std::string& out_dir, const std::vector<Scenario>
                                             eval_path};
   const std::string mission_track = (fs::path(out_dir) / "fixedwing-drho.track.json").string();
   if (fs::exists(mission_track)) report_inputs.push_back(mission_track);
-  const std::string report_path = (fs::path(out_dir) / "report.html").string();
+  std::string report_path = (fs::path(out_dir) / "report.html").string();
   std::error_code bundle_ec;
   const bool have_bundle = fs::exists(report_bundle_path(), bundle_ec);
   if (!have_bundle) return "";

@@ -84,7 +84,8 @@ std::optional<Scenario> tiled_case(int uavs, std::uint64_t seed, int index) {
   for (int t = 0; t < tiles; ++t) {
     GeneratorConfig cfg = paper;
     cfg.uavs = std::min(kPerTile, uavs - t * kPerTile);
-    const Vec3 offset = kTile * Vec3(t % nx, (t / nx) % ny, t / (nx * ny));
+    const int ix = t % nx, iy = (t / nx) % ny, iz = t / (nx * ny);  // the tile's place
+    const Vec3 offset = kTile * Vec3(ix, iy, iz);
     bool placed = false;
     for (int attempt = 0; attempt < 64 && !placed; ++attempt) {
       std::optional<Scenario> tile = generate_case(cfg, case_seed, t * 64 + attempt);
