@@ -83,26 +83,20 @@ void BM_ScaleFullPlan(benchmark::State& state, const char* name) {
   state.counters["violations"] = static_cast<double>(violations);
   state.counters["peak_rss_MB"] = peak_memory_mb();
 }
-BENCHMARK_CAPTURE(BM_ScaleFullPlan, itaug, "itaug")
-    ->Arg(10)
-    ->Arg(100)
-    ->Arg(1000)
-    ->Unit(benchmark::kMillisecond)
-    ->UseRealTime()
-    ->MeasureProcessCPUTime();
-BENCHMARK_CAPTURE(BM_ScaleFullPlan, maql, "maql")
-    ->Arg(10)
-    ->Arg(100)
-    ->Arg(1000)
-    ->Unit(benchmark::kMillisecond)
-    ->UseRealTime()
-    ->MeasureProcessCPUTime();
-BENCHMARK_CAPTURE(BM_ScaleFullPlan, drho, "drho")
-    ->Arg(10)
-    ->Arg(100)
-    ->Unit(benchmark::kMillisecond)
-    ->UseRealTime()
-    ->MeasureProcessCPUTime();
+/// Wall time in ms over the whole process's CPU, at the given fleet sizes.
+void full_plan_sizes(benchmark::internal::Benchmark* b, std::initializer_list<int> sizes) {
+  for (const int n : sizes) b->Arg(n);
+  b->Unit(benchmark::kMillisecond)->UseRealTime()->MeasureProcessCPUTime();
+}
+BENCHMARK_CAPTURE(BM_ScaleFullPlan, itaug, "itaug")->Apply([](auto* b) {
+  full_plan_sizes(b, {10, 100, 1000});
+});
+BENCHMARK_CAPTURE(BM_ScaleFullPlan, maql, "maql")->Apply([](auto* b) {
+  full_plan_sizes(b, {10, 100, 1000});
+});
+BENCHMARK_CAPTURE(BM_ScaleFullPlan, drho, "drho")->Apply([](auto* b) {
+  full_plan_sizes(b, {10, 100});
+});
 
 /// One drho decision of the UAV nearest the centre at the first decision instant of a tiled case.
 void BM_ScaleDrhoDecision(benchmark::State& state) {

@@ -100,8 +100,7 @@ TEST_F(Export, CrazyswarmPolynomialsStayWithinACentimetreOfThePlanAndJoinSmoothl
     std::size_t piece = 0;
     for (std::size_t k = 0; k + 1 < u.samples.size(); ++k) {  // against the plan, densely
       const KinematicState &a = u.samples[k], &b = u.samples[k + 1];
-      const HermiteSegment seg = HermiteSegment::through(a.time, a.position, a.velocity,
-                                                         b.time - a.time, b.position, b.velocity);
+      const HermiteSegment seg = HermiteSegment::between(a, b);
       for (int q = 0; q < 16; ++q) {
         const double t = a.time + (b.time - a.time) * (q + 0.5) / 16.0;
         while (piece + 1 < pieces.size() && t > pieces[piece].t0 + pieces[piece].duration) ++piece;

@@ -53,8 +53,7 @@ KinematicState state_at(const std::vector<KinematicState>& s, double t) {
   if (t == a.time) return a;
   if (t == b.time) return b;
   const double h = b.time - a.time;
-  const HermiteSegment seg =
-      HermiteSegment::through(a.time, a.position, a.velocity, h, b.position, b.velocity);
+  const HermiteSegment seg = HermiteSegment::between(a, b);
   const double w = (t - a.time) / h;
   return {t, seg.position(t), seg.velocity(t), (1.0 - w) * a.acceleration + w * b.acceleration};
 }

@@ -53,6 +53,16 @@ std::vector<std::size_t> optimal_assignment(std::span<const double> cost, std::s
   return assignment;
 }
 
+std::vector<std::size_t> nearest_pairing(std::span<const Vec3> starts,
+                                         std::span<const Vec3> goals) {
+  if (starts.size() != goals.size()) throw std::invalid_argument("nearest_pairing: sizes differ");
+  const std::size_t n = starts.size();
+  std::vector<double> cost(n * n);
+  for (std::size_t a = 0; a < n; ++a)
+    for (std::size_t b = 0; b < n; ++b) cost[a * n + b] = (goals[b] - starts[a]).squaredNorm();
+  return optimal_assignment(cost, n);
+}
+
 bool interchangeable(const UavSpec& a, const UavSpec& b) {
   if (a.start.time != b.start.time || a.waypoints.size() != b.waypoints.size()) return false;
   for (std::size_t w = 0; w < a.waypoints.size(); ++w) {
@@ -78,15 +88,12 @@ std::vector<std::size_t> assign_goals(const Scenario& sc) {
     if (m > kMaxAssignedGroup)
       throw std::length_error("--assign: " + std::to_string(m) + " interchangeable UAVs, at most " +
                               std::to_string(kMaxAssignedGroup) + " in one group");
-    std::vector<double> cost(m * m);
-    for (std::size_t a = 0; a < m; ++a) {
-      for (std::size_t b = 0; b < m; ++b) {
-        const UavSpec& from = sc.uavs[members[a]];
-        const UavSpec& to = sc.uavs[members[b]];
-        cost[a * m + b] = (to.waypoints.front().position - from.start.position).squaredNorm();
-      }
+    std::vector<Vec3> starts, goals;
+    for (const std::size_t i : members) {
+      starts.push_back(sc.uavs[i].start.position);
+      goals.push_back(sc.uavs[i].waypoints.front().position);
     }
-    const std::vector<std::size_t> pick = optimal_assignment(cost, m);
+    const std::vector<std::size_t> pick = nearest_pairing(starts, goals);
     for (std::size_t a = 0; a < m; ++a) goals_of[members[a]] = members[pick[a]];
   }
   return goals_of;

@@ -121,8 +121,7 @@ bool check_samples(const PlannedUav& u, std::vector<Violation>& out) {
 HermiteSegment segment(const PlannedUav& u, std::size_t k) {
   const KinematicState& a = u.samples[k];
   const KinematicState& b = u.samples[k + 1];
-  return HermiteSegment::through(a.time, a.position, a.velocity, b.time - a.time, b.position,
-                                 b.velocity);
+  return HermiteSegment::between(a, b);
 }
 
 /// The Hermite state at time t (t inside the sampled span).
@@ -511,7 +510,6 @@ void check_clearance(const PlannedUav& u, const Scenario& sc, const std::vector<
 /// interchangeable UAVs (same start and waypoint times); otherwise the scenario as it is, and the
 /// reasons in `r` (every UAV is then checked against its own goals).
 Scenario assigned(const PlanData& plan, const Scenario& sc, CheckReport& r) {
-  if (plan.assignment.empty()) return sc;
   std::unordered_map<std::string, std::size_t> index;
   for (std::size_t i = 0; i < sc.uavs.size(); ++i) index.emplace(sc.uavs[i].id, i);
   std::vector<std::size_t> goals_of(sc.uavs.size());
@@ -599,7 +597,9 @@ std::vector<PlanEntry> entries_of(const PlanData& plan, const Scenario& sc,
 
 CheckReport check_plan(const PlanData& plan, const Scenario& scenario, const CheckOptions& o) {
   CheckReport r;
-  const Scenario sc = assigned(plan, scenario, r);
+  std::optional<Scenario> reassigned;
+  if (!plan.assignment.empty()) reassigned = assigned(plan, scenario, r);
+  const Scenario& sc = reassigned ? *reassigned : scenario;
   std::vector<char> seen(sc.uavs.size(), 0);
   std::vector<PlanEntry> entries = entries_of(plan, sc, seen);
   double t0 = kInf, t1 = -kInf;

@@ -47,8 +47,7 @@ double deviation(const PolynomialPiece& piece, const std::vector<KinematicState>
   for (std::size_t k = first; k < last; ++k) {
     const KinematicState& a = samples[k];
     const KinematicState& b = samples[k + 1];
-    const HermiteSegment seg = HermiteSegment::through(a.time, a.position, a.velocity,
-                                                       b.time - a.time, b.position, b.velocity);
+    const HermiteSegment seg = HermiteSegment::between(a, b);
     for (int q = 0; q <= 8; ++q) {
       const double t = a.time + (b.time - a.time) * q / 8.0;
       worst = std::max(worst, (evaluate(piece, t, 0) - seg.position(t)).norm());

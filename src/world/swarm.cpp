@@ -253,13 +253,10 @@ double arrival_time_for(double distance, const SwarmConfig& cfg) {
 
 /// The longest start-to-goal distance squared of the optimal pairing (what `plan --assign` flies).
 double farthest_assigned(const std::vector<Vec3>& starts, const std::vector<Vec3>& goals) {
-  const std::size_t n = starts.size();
-  std::vector<double> cost(n * n);
-  for (std::size_t a = 0; a < n; ++a)
-    for (std::size_t b = 0; b < n; ++b) cost[a * n + b] = (goals[b] - starts[a]).squaredNorm();
-  const std::vector<std::size_t> pick = optimal_assignment(cost, n);
+  const std::vector<std::size_t> pick = nearest_pairing(starts, goals);
   double farthest = 0.0;
-  for (std::size_t a = 0; a < n; ++a) farthest = std::max(farthest, cost[a * n + pick[a]]);
+  for (std::size_t a = 0; a < starts.size(); ++a)
+    farthest = std::max(farthest, (goals[pick[a]] - starts[a]).squaredNorm());
   return farthest;
 }
 

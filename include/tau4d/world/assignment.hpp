@@ -17,6 +17,9 @@ namespace tau4d {
 /// method in its shortest-augmenting-path form with potentials, O(n³) time, O(n) extra memory).
 std::vector<std::size_t> optimal_assignment(std::span<const double> cost, std::size_t n);
 
+/// For each start, the index of its goal in the pairing that minimises the total squared distance.
+std::vector<std::size_t> nearest_pairing(std::span<const Vec3> starts, std::span<const Vec3> goals);
+
 /// At most this many UAVs in one group of interchangeable UAVs (an n² matrix, n³ time).
 inline constexpr std::size_t kMaxAssignedGroup = 5000;
 

@@ -20,6 +20,10 @@ struct HermiteSegment {
   /// The Hermite curve through (p0, v0) at t0 and (p1, v1) at t0 + h.
   static HermiteSegment through(double t0, const Vec3& p0, const Vec3& v0, double h, const Vec3& p1,
                                 const Vec3& v1);
+  /// The curve a sampled track follows between two consecutive samples.
+  static HermiteSegment between(const KinematicState& a, const KinematicState& b) {
+    return through(a.time, a.position, a.velocity, b.time - a.time, b.position, b.velocity);
+  }
   [[nodiscard]] Vec3 position(double t) const;
   [[nodiscard]] Vec3 velocity(double t) const;
   /// The same curve restricted to [ta, tb] ⊂ [t0, t0 + h] (exact: a cubic restricted is a cubic).
