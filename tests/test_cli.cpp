@@ -372,5 +372,39 @@ TEST_F(Cli, PlansExportAsCsv) {
       run("plan --scenario " + sc + " --out " + path("p.xml").string() + " --format xml").code, 2);
 }
 
+TEST_F(Cli, SmoothPlanStartsAtRestAndVerifiesWithAJerkLimit) {
+  ASSERT_EQ(run("generate --count 6 --seed 9 --out " + path("c").string()).code, 0);
+  const std::string sc = (path("c") / "case-005.json").string();
+  const RunResult plan =
+      run("plan --scenario " + sc + " --planner itaug --k 0.4,0.4,0.4 --smooth --out " +
+          path("p.json").string());
+  ASSERT_EQ(plan.code, 0) << plan.err;
+  const nlohmann::json p = nlohmann::json::parse(slurp(path("p.json")));
+  EXPECT_EQ(p["config"]["smoothing"]["enabled"], true);
+  for (const auto& u : p["uavs"]) {
+    const auto& a0 = u["acceleration"][0];
+    EXPECT_EQ(a0, nlohmann::json::array({0, 0, 0})) << u["id"];
+  }
+  // The same scenario with a jerk limit: the plan (smooth because of it) verifies against it.
+  nlohmann::json limited = nlohmann::json::parse(slurp(sc));
+  limited["j_max"] = 15.0;
+  write("limited.json", limited.dump());
+  const RunResult again = run("plan --scenario " + path("limited.json").string() +
+                              " --planner itaug --k 0.4,0.4,0.4 --out " + path("q.json").string());
+  ASSERT_EQ(again.code, 0) << again.err;
+  EXPECT_EQ(run("verify --plan " + path("q.json").string() + " --scenario " +
+                path("limited.json").string())
+                .code,
+            0);
+  // The raw law's plan steps its acceleration: verify refuses it against the same limit.
+  const RunResult raw = run("plan --scenario " + sc + " --planner itaug --k 0.4,0.4,0.4 --out " +
+                            path("raw.json").string());
+  ASSERT_EQ(raw.code, 0) << raw.err;
+  const RunResult refused = run("verify --plan " + path("raw.json").string() + " --scenario " +
+                                path("limited.json").string());
+  EXPECT_EQ(refused.code, 3);
+  EXPECT_NE(refused.err.find("j_max"), std::string::npos) << refused.err;
+}
+
 }  // namespace
 }  // namespace tau4d

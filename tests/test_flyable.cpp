@@ -1,10 +1,15 @@
 // Tests of what keeps plans flyable and honest about themselves: the learned policy's warning
-// when it runs outside the inputs it was trained on, and the model file's record of them.
+// when it runs outside the inputs it was trained on, the model file's record of them, smooth
+// onsets and ends, the jerk limit, the command limits, the presets' limits and the 2 g warning.
 #include <gtest/gtest.h>
 
 #include "tau4d/experiments/training.hpp"
 #include "tau4d/io/model_io.hpp"
+#include "tau4d/planners/drho_planner.hpp"
+#include "tau4d/planners/itaug_planner.hpp"
 #include "tau4d/planners/maql_planner.hpp"
+#include "tau4d/planners/repair.hpp"
+#include "tau4d/world/command_limit.hpp"
 #include "tau4d/world/generator.hpp"
 #include "tau4d/world/swarm.hpp"
 
@@ -68,6 +73,131 @@ TEST(MaqlRange, AMalformedRangeInAModelFileIsAnInputError) {
   ASSERT_NE(at, std::string::npos);
   text.replace(at, 13, "\"input_range\":{\"min\":[1],\"max\":[2]},\"unused\"");
   EXPECT_THROW((void)parse_model(text, "model.json"), std::exception);
+}
+
+/// The largest sampled jerk |Δa|/Δt of a simulated plan.
+double sampled_jerk_max(const SimulationResult& r) {
+  double best = 0.0;
+  for (const UavResult& u : r.uavs) {
+    for (std::size_t s = 0; s + 1 < u.samples.size(); ++s) {
+      const KinematicState &a = u.samples[s], &b = u.samples[s + 1];
+      best = std::max(best, (b.acceleration - a.acceleration).norm() / (b.time - a.time));
+    }
+  }
+  return best;
+}
+
+SimulationResult fly_fixed_k(const Scenario& sc, bool smooth) {
+  ItaugPlanner planner(CouplingCoefficients::Constant(0.4));
+  SimulationConfig cfg;
+  cfg.smoothing.enabled = smooth;
+  return simulate(sc, planner, cfg);
+}
+
+TEST(OnsetBlend, StartsFromTheVehicleEndsOnTheLawAndKeepsItsJerkBudget) {
+  const SmoothingConfig cfg;
+  const Vec3 from(0.0, 0.0, 0.0), to(2.0, -1.0, 0.5);
+  const OnsetBlend blend(3.0, 20.0, from, to, 4.0, cfg);
+  EXPECT_NEAR(blend.length(), 2.0 * to.norm() / 4.0, 1e-12);
+  EXPECT_EQ(blend.apply(3.0, to), from);
+  EXPECT_EQ(blend.apply(3.0 + blend.length(), to), to);
+  EXPECT_FALSE(blend.active(3.0 + blend.length()));
+  double jerk = 0.0;
+  const double h = 1e-4;
+  for (double t = 3.0; t < 3.0 + blend.length(); t += h)
+    jerk = std::max(jerk, (blend.apply(t + h, to) - blend.apply(t, to)).norm() / h);
+  EXPECT_LE(jerk, 0.75 * 4.0 * (1 + 1e-6));
+  EXPECT_GT(jerk, 0.74 * 4.0);  // three quarters of the budget are used, not wasted
+  EXPECT_NEAR(OnsetBlend(0.0, 0.4, from, to, 1e-3, cfg).length(), 0.1, 1e-12);  // ≤ 25 % to go
+  EXPECT_EQ(OnsetBlend(0.0, 5.0, to, to, 1.0, cfg).length(), 0.0);              // nothing to blend
+}
+
+TEST(CommandLimit, KeepsTheStepsJerkThenTheAcceleration) {
+  const Vec3 start(1.0, 0.0, 0.0);
+  EXPECT_EQ(limit_command(Vec3(5, 0, 0), start, 0.1, std::nullopt, std::nullopt), Vec3(5, 0, 0));
+  EXPECT_NEAR((limit_command(Vec3(5, 0, 0), start, 0.1, std::nullopt, 20.0) - start).norm(), 2.0,
+              1e-12);
+  EXPECT_NEAR(limit_command(Vec3(0, 30, 0), Vec3::Zero(), 10.0, 8.0, 20.0).norm(), 8.0, 1e-12);
+  EXPECT_EQ(limit_command(start, start, 0.0, 8.0, 20.0), start);
+}
+
+TEST(Smooth, FromAHoverTheAccelerationStartsAtZeroAndNeverSteps) {
+  for (int index = 0; index < 4; ++index) {
+    const Scenario sc = *generate_case(GeneratorConfig{}, 31, index);
+    const SimulationResult raw = fly_fixed_k(sc, false), smooth = fly_fixed_k(sc, true);
+    const double onset_jerk = SmoothingConfig{}.onset_jerk;
+    for (std::size_t i = 0; i < smooth.uavs.size(); ++i) {
+      const UavResult& u = smooth.uavs[i];
+      EXPECT_LE(u.samples.front().acceleration.norm(), 1e-9);
+      const auto first_step_jerk = [](const UavResult& r) {
+        return (r.samples[1].acceleration - r.samples[0].acceleration).norm() /
+               (r.samples[1].time - r.samples[0].time);
+      };
+      EXPECT_LE(first_step_jerk(u), onset_jerk) << u.id;
+      EXPECT_GT(first_step_jerk(raw.uavs[i]), first_step_jerk(u)) << u.id;
+      EXPECT_LE(u.metrics.arrival_position_error, 1e-9) << u.id;
+      EXPECT_LE(u.metrics.arrival_velocity_error, 1e-9) << u.id;
+    }
+    EXPECT_NEAR(smooth.metrics.cost_mean, raw.metrics.cost_mean, 0.02 * raw.metrics.cost_mean);
+  }
+}
+
+TEST(Smooth, TheAccelerationIsContinuousAtAWaypointAndAJerkLimitIsKept) {
+  Scenario sc = *generate_case(GeneratorConfig{}, 32, 0);
+  sc.uavs.resize(1);  // alone: no repulsion, only the law's own jerk
+  sc.obstacles.clear();
+  sc.uavs[0].waypoints.push_back({40.0, sc.uavs[0].start.position, Vec3::Zero()});  // and back
+  sc.j_max = 1.0;  // on: smooth onsets come with a jerk limit
+  ItaugPlanner planner(CouplingCoefficients::Constant(0.4));
+  const PlanOutcome out = plan_scenario(sc, planner);
+  EXPECT_EQ(out.verdict.status, PlanStatus::kOk) << out.verdict.check.violations.size();
+  EXPECT_LE(sampled_jerk_max(out.result), 1.0);
+  for (const UavResult& u : out.result.uavs) {
+    EXPECT_LE(u.metrics.arrival_position_error, 1e-9);
+    EXPECT_LE(u.metrics.arrival_velocity_error, 1e-9);
+  }
+  sc.j_max.reset();  // off: the raw law steps its acceleration at the waypoint
+  EXPECT_GT(sampled_jerk_max(fly_fixed_k(sc, false)), 1.0);
+}
+
+TEST(Presets, MultirotorPresetsCarryRealisticLimitsAndThePaperPresetNone) {
+  const Scenario paper = *generate_case(GeneratorConfig{}, 1, 0);
+  EXPECT_FALSE(paper.a_max || paper.j_max);
+  const Scenario dense = *generate_case(dense_preset(12), 1, 0);
+  CrossingConfig crossing;
+  SwarmConfig swarm;
+  swarm.uavs = 20;
+  for (const Scenario& sc : {dense, crossing_case(crossing, 1, 0), swarm_case(swarm, 1, 0)}) {
+    ASSERT_TRUE(sc.a_max && sc.j_max) << sc.name;
+    EXPECT_EQ(*sc.a_max, kMultirotorAMax);
+    EXPECT_EQ(*sc.j_max, kMultirotorJMax);
+  }
+}
+
+TEST(Smooth, DrhoKeepsTheJerkLimitOnADenseCase) {
+  const Scenario sc = *generate_case(dense_preset(10), 4, 0);
+  DrhoPlanner drho;
+  const PlanOutcome out = plan_with_repair(sc, drho);
+  for (const Violation& v : out.verdict.check.violations) {
+    EXPECT_NE(v.kind, ViolationKind::kJMax) << v.uav << " at " << v.time;
+    EXPECT_NE(v.kind, ViolationKind::kAMax) << v.uav << " at " << v.time;
+  }
+  EXPECT_EQ(out.verdict.status, PlanStatus::kOk);
+  EXPECT_LE(sampled_jerk_max(out.result), *sc.j_max * (1 + 1e-9));
+}
+
+TEST(Warnings, AccelerationAboveTwoGWithoutAMaxIsWarnedAndWithAMaxJudged) {
+  Scenario sc = *generate_case(GeneratorConfig{}, 33, 0);
+  for (UavSpec& u : sc.uavs) u.waypoints.front().time = 1.5;  // a 1.5 s dash: far above 2 g
+  ItaugPlanner planner(CouplingCoefficients::Constant(0.3));
+  SimulationConfig cfg;
+  PlanOutcome out = plan_scenario(sc, planner, cfg);
+  ASSERT_FALSE(out.verdict.warnings.empty());
+  EXPECT_NE(out.verdict.warnings.front().find("2 g"), std::string::npos);
+  sc.a_max = 30.0;
+  ItaugPlanner again(CouplingCoefficients::Constant(0.3));
+  out = plan_scenario(sc, again, cfg);
+  for (const std::string& w : out.verdict.warnings) EXPECT_EQ(w.find("2 g"), std::string::npos);
 }
 
 }  // namespace

@@ -78,10 +78,13 @@ TEST(ItaugAxis, DerivativesMatchFiniteDifferences) {
                      sm = axis.evaluate(tau - h);
     const double v_fd = (sp.position - sm.position) / (2 * h);
     const double a_fd = (sp.velocity - sm.velocity) / (2 * h);
+    const double j_fd = (sp.acceleration - sm.acceleration) / (2 * h);
     const double vscale = std::abs(s.velocity) + std::abs(c.v0) + std::abs(c.vT) + 1.0;
     const double ascale = std::abs(s.acceleration) + vscale / c.T;
+    const double jscale = std::abs(axis.jerk(tau)) + ascale / c.T;
     ASSERT_LE(std::abs(v_fd - s.velocity) / vscale, 1e-6) << describe(c, i) << " tau=" << tau;
     ASSERT_LE(std::abs(a_fd - s.acceleration) / ascale, 1e-5) << describe(c, i) << " tau=" << tau;
+    ASSERT_LE(std::abs(j_fd - axis.jerk(tau)) / jscale, 1e-4) << describe(c, i) << " tau=" << tau;
     ASSERT_NEAR(axis.velocity(tau), s.velocity, 1e-12 * vscale);
   }
 }

@@ -239,9 +239,10 @@ TEST(SwarmCases, ShapesKeepTheirSpacingAndCasesAreValid) {
       const auto slots = shape_slots(static_cast<SwarmShape>(shape), n, 4.0, 9);
       ASSERT_EQ(slots.size(), static_cast<std::size_t>(n));
       double nearest = INFINITY;
-      for (std::size_t a = 0; a < slots.size(); ++a)
+      for (std::size_t a = 0; a < slots.size(); ++a) {
         for (std::size_t b = a + 1; b < slots.size(); ++b)
           nearest = std::min(nearest, (slots[a] - slots[b]).norm());
+      }
       if (n > 1) EXPECT_GE(nearest, 0.59 * 4.0) << to_string(static_cast<SwarmShape>(shape));
     }
   }

@@ -174,6 +174,7 @@ void print_violations(const CheckReport& report, std::size_t max_lines = 20) {
 
 struct PlanOptions {
   bool assign = false;
+  bool smooth = false;
   std::optional<double> sample_dt;  // unset: the configuration's
   int threads = 0;
 };
@@ -215,6 +216,7 @@ int cmd_plan(const std::string& scenario_path, const std::string& planner_name,
   RunConfig cfg;
   if (!config_path.empty()) apply_config_file(config_path, cfg);
   if (options.sample_dt) cfg.simulation.sample_dt = *options.sample_dt;
+  if (options.smooth) cfg.simulation.smoothing.enabled = true;
   if (!is_planner_name(planner_name)) {
     throw UsageError("--planner: unknown planner '" + planner_name + "' (itaug, maql, drho)");
   }
@@ -851,6 +853,9 @@ int run(int argc, char** argv) {
   plan->add_flag("--assign", plan_options.assign,
                  "interchangeable UAVs (same start and waypoint times) swap goals to minimise the "
                  "total squared distance; the plan file records the assignment");
+  plan->add_flag("--smooth", plan_options.smooth,
+                 "blend every change of the acceleration law in (take-offs, legs, new k) so that "
+                 "the acceleration never steps; always on when the scenario sets j_max");
   plan->add_option("--sample-dt", plan_options.sample_dt,
                    "simulation and output sample step in s, [0.005, 1] (default: the "
                    "configuration's, 0.05)");

@@ -94,6 +94,16 @@ double ItaugAxis::velocity(double tau) const {
   return v_goal_ - vel_gain_ * std::pow(sigma, n_minus_2_ + 1.0) * dsigma;
 }
 
+double ItaugAxis::jerk(double tau) const {
+  if (mode_ == AxisMode::kTrivial) return 0.0;
+  if (mode_ == AxisMode::kHermite) return 6.0 * h3_;
+  const double s = std::clamp(tau, 0.0, duration_) / duration_;
+  const double sigma = std::max(0.0, (1.0 - s) * (1.0 + one_plus_a_ * s));
+  const double dsigma = a_ - 2.0 * one_plus_a_ * s;
+  const double bracket = n_minus_2_ * dsigma * dsigma - 6.0 * one_plus_a_ * sigma;
+  return -acc_gain_ * c_ / duration_ * std::pow(sigma, n_minus_2_ - 1.0) * dsigma * bracket;
+}
+
 namespace {
 /// Roots in (0, 1) of c·σ'² + σσ'' = 0: s* = [a ± (a + 2)·r] / (2(1 + a)), r = 1/√(2c + 1) (§1.4).
 int interior_roots(double a, double r, double* out) {

@@ -38,6 +38,11 @@ Vec3 ItaugTrajectory::velocity(double t) const {
   return {axes_[0].velocity(tau), axes_[1].velocity(tau), axes_[2].velocity(tau)};
 }
 
+Vec3 ItaugTrajectory::jerk(double t) const {
+  const double tau = t - start_time_;
+  return {axes_[0].jerk(tau), axes_[1].jerk(tau), axes_[2].jerk(tau)};
+}
+
 double ItaugTrajectory::speed_bound() const {
   double sum = 0.0;
   for (const auto& axis : axes_) {

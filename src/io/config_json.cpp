@@ -20,6 +20,30 @@ void in_range(const Node& n, double& out, double lo, double hi, bool open_low) {
   out = v;
 }
 void non_negative(const Node& n, double& out) { in_range(n, out, 0.0, kMaxValue, false); }
+
+/// "smoothing": true | false | {"enabled", "onset_jerk", "jerk_share", "min_time", "max_fraction",
+/// "terminal_time", "terminal_fraction", "terminal_k"}
+void read_smoothing(const Node& n, SmoothingConfig& s) {
+  if (n.value().is_boolean()) {
+    s.enabled = n.value().get<bool>();
+    return;
+  }
+  n.expect_object({"enabled", "onset_jerk", "jerk_share", "min_time", "max_fraction",
+                   "terminal_time", "terminal_fraction", "terminal_k"});
+  if (n.has("enabled")) {
+    const Node e = n.child("enabled");
+    if (!e.value().is_boolean()) e.fail("must be true or false");
+    s.enabled = e.value().get<bool>();
+  }
+  if (n.has("onset_jerk")) in_range(n.child("onset_jerk"), s.onset_jerk, 1e-3, 1e7, false);
+  if (n.has("jerk_share")) in_range(n.child("jerk_share"), s.jerk_share, 0.0, 1.0, true);
+  if (n.has("min_time")) in_range(n.child("min_time"), s.min_time, 0.0, 100.0, false);
+  if (n.has("max_fraction")) in_range(n.child("max_fraction"), s.max_fraction, 0.0, 0.5, true);
+  if (n.has("terminal_time")) in_range(n.child("terminal_time"), s.terminal_time, 0.0, 1e6, false);
+  if (n.has("terminal_fraction"))
+    in_range(n.child("terminal_fraction"), s.terminal_fraction, 0.0, 0.5, false);
+  if (n.has("terminal_k")) in_range(n.child("terminal_k"), s.terminal_k, 0.01, 0.5, false);
+}
 }  // namespace
 
 void apply_config_text(std::string_view text, const std::string& file, RunConfig& run) {
@@ -27,7 +51,8 @@ void apply_config_text(std::string_view text, const std::string& file, RunConfig
   const io::Json doc = io::parse_json(text, file);
   const Node root(doc, "", file);
   root.expect_object({"format", "decision_interval", "sample_dt", "integration_substeps",
-                      "repulsion", "hold_time", "hold_fraction", "apf", "cost", "maql"});
+                      "repulsion", "hold_time", "hold_fraction", "smoothing", "apf", "cost",
+                      "maql"});
   if (root.has("maql")) io::read_maql_config(root.child("maql"), run.maql);
   if (root.has("format") && root.child("format").string() != kConfigFormat) {
     root.child("format").fail("must be \"" + std::string(kConfigFormat) + "\"");
@@ -54,6 +79,7 @@ void apply_config_text(std::string_view text, const std::string& file, RunConfig
   if (root.has("hold_time")) in_range(root.child("hold_time"), cfg.hold_time, 0.0, 10.0, false);
   if (root.has("hold_fraction"))
     in_range(root.child("hold_fraction"), cfg.hold_fraction, 0.0, 0.5, false);
+  if (root.has("smoothing")) read_smoothing(root.child("smoothing"), cfg.smoothing);
   if (root.has("apf")) {
     const Node apf = root.child("apf");
     apf.expect_object({"zeta", "epsilon", "speed_governor"});

@@ -23,6 +23,7 @@ struct Prediction {
   double speed_max = 0.0;
   double speed_min = kInfinity;
   double acceleration_max = 0.0;
+  double jerk_max = 0.0;  // of the law (with its terminal phase), when the scenario sets j_max
   double space_excess = -kInfinity;  // max over samples of how far a coordinate lies beyond the box
 };
 
@@ -36,6 +37,25 @@ std::vector<std::size_t> sensed_obstacles(const SimulationView& view, std::size_
     if (sensed(view, i, view.scenario->obstacles[o])) out.push_back(o);
   }
   return out;
+}
+
+/// The largest jerk of the smoothed law of `traj` (docs/ALGORITHMS.md §1.8): the closed form at
+/// the horizon's sample times up to the terminal phase, then the k ≤ terminal_k plan from the
+/// predicted state at its start.
+double smoothed_jerk_max(const ItaugTrajectory& traj, const Waypoint& goal, double leg, int samples,
+                         const SimulationConfig& sim) {
+  const double t0 = traj.start_time(), t_go = traj.duration();
+  const double terminal = std::min(terminal_phase(leg, sim.smoothing), t_go);
+  double best = 0.0;
+  for (int g = 0; g < samples; ++g) {
+    const double t = t0 + t_go * g / samples;
+    if (t < goal.time - terminal) best = std::max(best, traj.jerk(t).norm());
+  }
+  const KinematicState entry = traj.evaluate(goal.time - terminal);
+  const ItaugTrajectory last(entry, goal, traj.k().cwiseMin(sim.smoothing.terminal_k), sim.guard);
+  for (int g = 0; g <= 4; ++g)
+    best = std::max(best, last.jerk(entry.time + terminal * g / 4).norm());
+  return best;
 }
 
 }  // namespace
@@ -136,6 +156,8 @@ BoxSolution DrhoPlanner::solve(const SimulationView& view, std::size_t i,
     }
     cached.speed_max = cost.terms().speed_max;
     cached.acceleration_max = std::sqrt(amax2);
+    if (sc.j_max)
+      cached.jerk_max = smoothed_jerk_max(traj, u.goal, u.goal.time - u.leg_start_time, n, sim);
     cached.objective = cost.total();
     return cached;
   };
@@ -165,6 +187,11 @@ BoxSolution DrhoPlanner::solve(const SimulationView& view, std::size_t i,
       const double a_max = *sc.a_max;
       problem.constraints.push_back(
           [&, a_max](const Point3& x) { return predict(x).acceleration_max - a_max; });
+    }
+    if (sc.j_max) {  // the law's share of j_max; the onset blends keep theirs (§1.8)
+      const double law_jerk = (1.0 - sim.smoothing.jerk_share) * *sc.j_max;
+      problem.constraints.push_back(
+          [&, law_jerk](const Point3& x) { return predict(x).jerk_max - law_jerk; });
     }
   }
   // Bounds: the action box, tightened per axis by the feasibility cap (docs/ALGORITHMS.md §6.2).

@@ -83,6 +83,8 @@ GeneratorConfig dense_preset(int uavs) {
   GeneratorConfig c;
   c.uavs = uavs;
   c.lattice_fallback = true;
+  c.a_max = kMultirotorAMax;
+  c.j_max = kMultirotorJMax;
   return c;
 }
 
@@ -92,6 +94,8 @@ Scenario crossing_case(const CrossingConfig& cfg, std::uint64_t seed, int index)
       empty_case("crossing", index, cfg.size, cfg.v_max, cfg.r_safe, cfg.r_avoid, cfg.r_comm);
   const Vec3 centre = Vec3::Constant(0.5 * cfg.size);
   if (cfg.central_obstacle) sc.obstacles.push_back({centre, cfg.obstacle_radius});
+  sc.a_max = cfg.a_max;
+  sc.j_max = cfg.j_max;
   const Eigen::Matrix3d rot = random_rotation(rng);
   const double golden = std::numbers::pi * (3.0 - std::sqrt(5.0));
   for (int i = 0; i < cfg.uavs; ++i) {
@@ -233,6 +237,7 @@ std::optional<Scenario> generate_case(const GeneratorConfig& cfg, std::uint64_t 
     if (!flyable) continue;
     sc.a_max = cfg.a_max;
     sc.v_min = cfg.v_min;
+    sc.j_max = cfg.j_max;
     if (!speed_feasible_for_action_box(sc, cfg.k_min, cfg.k_max)) continue;
     if (!validate(sc).empty()) continue;
     return sc;

@@ -124,6 +124,8 @@ SimulationState::SimulationState(const Scenario& sc, const SimulationConfig& cfg
   view.config = &cfg;
   view.uavs = views;
   view.index = &fleet_index;
+  smooth = smooth_onsets(sc, cfg);
+  onset_jerk = onset_jerk_budget(sc, cfg);
 }
 
 SimulationResult simulate(const Scenario& sc, DecisionPolicy& policy, const SimulationConfig& cfg) {
@@ -144,6 +146,7 @@ SimulationResult simulate(const Scenario& sc, DecisionPolicy& policy, const Simu
     take_off(state, t);
     index_fleet(state, t1 - t);
     if (last) break;
+    enter_terminal_phases(state);
     decide(state, policy, grid[m].decision);
     advance(state, t, t1);
     account(state, t1 - t);

@@ -3,6 +3,7 @@
 
 #include "tau4d/core/parallel.hpp"
 #include "tau4d/guidance/feedback_law.hpp"
+#include "tau4d/world/command_limit.hpp"
 #include "tau4d/world/simulation_stages.hpp"
 
 namespace tau4d {
@@ -18,6 +19,7 @@ bool flies_free(const SimulationState& st, std::size_t i, double t, double h) {
   const UavView& u = st.views[i];
   const UavRuntime& rt = st.runtime[i];
   const double leg = u.goal.time - u.leg_start_time;
+  if (rt.blend.active(t + kInstantTolerance)) return false;  // the law is blended in (§1.8)
   const bool hold =
       u.goal.time - t <= std::max(cfg.hold_time, cfg.hold_fraction * leg) + kInstantTolerance;
   if (cfg.repulsion != RepulsionMode::kAcceleration || hold) return true;
@@ -109,8 +111,10 @@ class Rk4Step {
         const Vec3 push = governed_repulsion(
             repulsion_on(st_, i, s[m].p, stage_pos_, rt.nearby, rt.nearby_obstacles), s[m].v,
             sc.v_max, cfg.apf);
-        const Vec3 acc =
-            feedback_acceleration(s[m].p, s[m].v, u.goal, u.goal.time - ts, u.k, cfg.guard) + push;
+        const Vec3 law =
+            feedback_acceleration(s[m].p, s[m].v, u.goal, u.goal.time - ts, u.k, cfg.guard);
+        const Vec3 acc = limit_command(rt.blend.apply(ts, law + push), rt.previous.acceleration,
+                                       ts - rt.previous.time, sc.a_max, sc.j_max);
         out[m] = {s[m].v, acc};
       }
     });
@@ -171,13 +175,15 @@ void advance(SimulationState& st, double t, double t1) {
       UavView& u = st.views[i];
       const UavRuntime& rt = st.runtime[i];
       const double tgo = u.goal.time - t1;
-      u.state.acceleration =
-          (tgo > kInstantTolerance ? feedback_acceleration(u.state.position, u.state.velocity,
-                                                           u.goal, tgo, u.k, cfg.guard)
-                                   : Vec3::Zero().eval()) +
-          governed_repulsion(
-              repulsion_on(st, i, u.state.position, st.positions, rt.nearby, rt.nearby_obstacles),
-              u.state.velocity, sc.v_max, cfg.apf);
+      const Vec3 law = tgo > kInstantTolerance
+                           ? feedback_acceleration(u.state.position, u.state.velocity, u.goal, tgo,
+                                                   u.k, cfg.guard)
+                           : Vec3::Zero().eval();
+      const Vec3 push = governed_repulsion(
+          repulsion_on(st, i, u.state.position, st.positions, rt.nearby, rt.nearby_obstacles),
+          u.state.velocity, sc.v_max, cfg.apf);
+      u.state.acceleration = limit_command(rt.blend.apply(t1, law + push), rt.previous.acceleration,
+                                           t1 - rt.previous.time, sc.a_max, sc.j_max);
     }
   });
 }

@@ -102,18 +102,34 @@ void index_fleet(SimulationState& st, double h) {
 
 namespace {
 
+/// UAV i flies coefficients `k` from now on: a new plan from its state, entered by a blend when
+/// onsets are smoothed.
+void change_law(SimulationState& st, std::size_t i, const CouplingCoefficients& k) {
+  UavView& u = st.views[i];
+  UavRuntime& rt = st.runtime[i];
+  u.plan = ItaugTrajectory(u.state, u.goal, k, st.config.guard);
+  u.k = u.plan.k();
+  rt.requested_k = k;
+  if (st.smooth) {
+    const double t = st.view.time;
+    Vec3 target = u.plan.evaluate(t).acceleration;  // the new command at t
+    if (st.config.repulsion == RepulsionMode::kAcceleration)
+      target += governed_repulsion(u.repulsion, u.state.velocity, st.scenario.v_max, st.config.apf);
+    rt.blend = OnsetBlend(t, u.goal.time - t, u.state.acceleration, target, st.onset_jerk,
+                          st.config.smoothing);
+  }
+}
+
 /// Remakes UAV i's plan for decision d and records it; freezes its communication weights.
 void apply_decision(SimulationState& st, std::size_t i, const Decision& decision) {
   const Scenario& sc = st.scenario;
   UavView& u = st.views[i];
   UavRuntime& rt = st.runtime[i];
+  const CouplingCoefficients k =
+      rt.terminal ? decision.k.cwiseMin(st.config.smoothing.terminal_k).eval() : decision.k;
   // Repeating the same k on an undisturbed plan keeps the plan itself: by time consistency the
   // replan would be the same trajectory, and keeping it makes that exact.
-  if (!(rt.plan_fresh && decision.k == rt.requested_k)) {
-    u.plan = ItaugTrajectory(u.state, u.goal, decision.k, st.config.guard);
-    u.k = u.plan.k();
-    rt.requested_k = decision.k;
-  }
+  if (!(rt.plan_fresh && k == rt.requested_k)) change_law(st, i, k);
   rt.plan_fresh = true;
   rt.needs_decision = false;
   rt.has_decided = true;
@@ -140,6 +156,20 @@ void apply_decision(SimulationState& st, std::size_t i, const Decision& decision
 }
 
 }  // namespace
+
+void enter_terminal_phases(SimulationState& st) {
+  if (!st.smooth) return;
+  const SmoothingConfig& cfg = st.config.smoothing;
+  for (std::size_t i = 0; i < st.views.size(); ++i) {
+    const UavView& u = st.views[i];
+    UavRuntime& rt = st.runtime[i];
+    if (!u.active || rt.terminal || rt.needs_decision) continue;
+    const double t_go = u.goal.time - st.view.time;
+    if (t_go > terminal_phase(u.goal.time - u.leg_start_time, cfg) + kInstantTolerance) continue;
+    rt.terminal = true;
+    if (u.k.maxCoeff() > cfg.terminal_k) change_law(st, i, u.k.cwiseMin(cfg.terminal_k));
+  }
+}
 
 void decide(SimulationState& st, DecisionPolicy& policy, bool decision_instant) {
   std::vector<std::size_t> deciding;
@@ -182,6 +212,7 @@ void end_legs(SimulationState& st, DecisionPolicy& policy, double t1) {
       u.leg_start_time = t1;
       rt.needs_decision = true;
       rt.plan_fresh = false;
+      rt.terminal = false;
     }
   }
 }

@@ -296,6 +296,8 @@ Scenario swarm_case(const SwarmConfig& cfg, std::uint64_t seed, int index) {
   sc.name = name;
   sc.space = {Vec3::Zero(), Vec3::Constant(side)};
   sc.v_max = cfg.v_max;
+  sc.a_max = cfg.a_max;
+  sc.j_max = cfg.j_max;
   sc.r_safe = cfg.r_safe;
   sc.r_avoid = cfg.r_avoid;
   sc.r_comm = cfg.r_comm;

@@ -20,6 +20,8 @@ class ItaugTrajectory {
   [[nodiscard]] KinematicState evaluate(double t) const;
   [[nodiscard]] Vec3 position(double t) const;
   [[nodiscard]] Vec3 velocity(double t) const;
+  /// Jerk at absolute time t, per axis (ItaugAxis::jerk).
+  [[nodiscard]] Vec3 jerk(double t) const;
 
   /// Fast conservative speed check: true when max‖v‖ ≤ v_max. Uses the per-axis bound
   /// √(Σ max|v_i|²) first and the exact maximum only when the bound exceeds v_max.

@@ -13,6 +13,11 @@
 
 namespace tau4d {
 
+/// The limits of the multirotor presets (dense, crossing, swarm): a multirotor of the size the
+/// cases imply manages 5–10 m/s² and a jerk of tens of m/s³ (docs/INTERFACES.md, "Presets").
+inline constexpr double kMultirotorAMax = 8.0;   ///< m/s²
+inline constexpr double kMultirotorJMax = 20.0;  ///< m/s³
+
 struct GeneratorConfig {
   int uavs = 5;                ///< N ≥ 1
   int obstacles = 3;           ///< ≥ 0
@@ -40,6 +45,7 @@ struct GeneratorConfig {
       kInfinity;                ///< [min, max] (keeps fixed-wing cases flyable above stall)
   std::optional<double> a_max;  ///< m/s², written into the scenario when set
   std::optional<double> v_min;  ///< m/s, written into the scenario when set
+  std::optional<double> j_max;  ///< m/s³, written into the scenario when set
   double k_min = 0.05;          ///< action box checked for speed feasibility
   double k_max = 0.45;
   bool lattice_fallback = false;  ///< goals on a cubic lattice when a ring or line does not fit
@@ -48,7 +54,8 @@ struct GeneratorConfig {
 };
 
 /// The dense preset (`generate --preset dense`): the paper's cube and limits with `uavs` UAVs
-/// (10–40 in campaigns), formations that fall back to a lattice when a ring or a line does not fit.
+/// (10–40 in campaigns), formations that fall back to a lattice when a ring or a line does not fit,
+/// and the multirotor limits a_max and j_max.
 GeneratorConfig dense_preset(int uavs);
 
 /// Antipodal swaps (`generate --preset crossing`): N hovering UAVs on a sphere of `radius` around
@@ -63,6 +70,8 @@ struct CrossingConfig {
   double size = 25.0;            ///< m, cube edge
   double arrival_time = 20.0;    ///< s
   double v_max = 6.0, r_safe = 1.0, r_avoid = 15.0, r_comm = 20.0;
+  std::optional<double> a_max = kMultirotorAMax;  ///< m/s²
+  std::optional<double> j_max = kMultirotorJMax;  ///< m/s³
 };
 Scenario crossing_case(const CrossingConfig& config, std::uint64_t seed, int index);
 

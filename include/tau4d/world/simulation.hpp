@@ -14,6 +14,7 @@
 #include "tau4d/guidance/itaug_trajectory.hpp"
 #include "tau4d/world/apf.hpp"
 #include "tau4d/world/cost.hpp"
+#include "tau4d/world/onset_blend.hpp"
 #include "tau4d/world/scenario.hpp"
 
 namespace tau4d {
@@ -36,6 +37,7 @@ struct SimulationConfig {
   DegeneracyGuard guard;
   double hold_time = 0.05;      ///< s, below max(hold_time, hold_fraction·leg) to go the plan is
   double hold_fraction = 0.01;  ///< flown open-loop to the waypoint (§1.3 item 7)
+  SmoothingConfig smoothing;    ///< smooth onsets (§1.8), off unless asked for or j_max is set
 };
 
 /// What the simulation exposes to deciding planners: every UAV's current state and plan.

@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "tau4d/world/cost.hpp"
+#include "tau4d/world/onset_blend.hpp"
 #include "tau4d/world/simulation.hpp"
 #include "tau4d/world/spatial_grid.hpp"
 
@@ -35,6 +36,8 @@ struct UavRuntime {
   std::vector<std::size_t> nearby;               ///< this step's UAVs that may come within R_avoid
   std::vector<std::size_t> nearby_obstacles;     ///< this step's obstacles within R_avoid reach
   KinematicState previous;                       ///< the state at the step's start
+  OnsetBlend blend;                              ///< the onset of the latest law (§1.8)
+  bool terminal = false;                         ///< in the terminal phase of a smoothed leg
 };
 
 struct SimulationState {
@@ -51,7 +54,9 @@ struct SimulationState {
   std::vector<Vec3> obstacle_centres;
   SpatialGrid obstacle_index;
   double obstacle_radius_max = 0.0;
-  double speed_max = 0.0;  ///< the fastest active UAV at the step's start, m/s
+  double speed_max = 0.0;   ///< the fastest active UAV at the step's start, m/s
+  bool smooth = false;      ///< onsets are blended (smooth_onsets())
+  double onset_jerk = 0.0;  ///< m/s³, the blends' jerk budget
 };
 
 /// Stage 1: the UAVs whose start time is t take off (state, first goal, a decision pending).
@@ -60,6 +65,10 @@ void take_off(SimulationState& state, double t);
 /// Stage 2: the fleet index at the current positions, each active UAV's repulsion F_rep (Eq. 8)
 /// and, for a step of h s, its `nearby` UAVs and obstacles.
 void index_fleet(SimulationState& state, double h);
+
+/// Stage 3a: with smooth onsets, the UAVs that enter the terminal phase of their leg fly
+/// k ≤ terminal_k from now on (§1.8).
+void enter_terminal_phases(SimulationState& state);
 
 /// Stage 3: every UAV with a pending decision, at a decision instant or asking for one decides
 /// (all together); the plans are remade and the communication weights frozen.

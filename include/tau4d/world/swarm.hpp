@@ -11,6 +11,7 @@
 #include <string>
 #include <vector>
 
+#include "tau4d/world/generator.hpp"
 #include "tau4d/world/scenario.hpp"
 
 namespace tau4d {
@@ -31,6 +32,8 @@ struct SwarmConfig {
   double r_comm = 10.0;               ///< m
   double arrival_time_min = 20.0;     ///< s; longer where the farthest start–goal pair needs it
   double k_min = 0.05, k_max = 0.45;  ///< every pairing flies within v_max for k in this box
+  std::optional<double> a_max = kMultirotorAMax;  ///< m/s²
+  std::optional<double> j_max = kMultirotorJMax;  ///< m/s³
 };
 
 /// A formation change: N hovering UAVs in one shape fly to the slots of another, all arriving
