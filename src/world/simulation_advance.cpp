@@ -41,6 +41,21 @@ bool flies_free(const SimulationState& st, std::size_t i, double t, double h) {
   return true;
 }
 
+/// The share of F_rep that UAV i flies at t: 1, except with smooth onsets in the terminal phase,
+/// where it fades out smoothly towards the open-loop hold (§1.8), so that the switch to the
+/// closed form does not step the acceleration.
+double repulsion_share(const SimulationState& st, std::size_t i, double t) {
+  if (!st.smooth) return 1.0;
+  const UavView& u = st.views[i];
+  const double leg = u.goal.time - u.leg_start_time, t_go = u.goal.time - t;
+  const double hold = std::max(st.config.hold_time, st.config.hold_fraction * leg);
+  const double terminal = terminal_phase(leg, st.config.smoothing);
+  if (t_go >= terminal) return 1.0;
+  if (t_go <= hold || terminal <= hold) return 0.0;
+  const double x = (t_go - hold) / (terminal - hold);
+  return x * x * (3.0 - 2.0 * x);
+}
+
 struct Stage {
   Vec3 p, v;
 };
@@ -108,9 +123,10 @@ class Rk4Step {
         const std::size_t i = moving_[m];
         const UavView& u = st_.views[i];
         const UavRuntime& rt = st_.runtime[i];
-        const Vec3 push = governed_repulsion(
-            repulsion_on(st_, i, s[m].p, stage_pos_, rt.nearby, rt.nearby_obstacles), s[m].v,
-            sc.v_max, cfg.apf);
+        const Vec3 push = repulsion_share(st_, i, ts) *
+                          governed_repulsion(repulsion_on(st_, i, s[m].p, stage_pos_, rt.nearby,
+                                                          rt.nearby_obstacles),
+                                             s[m].v, sc.v_max, cfg.apf);
         const Vec3 law =
             feedback_acceleration(s[m].p, s[m].v, u.goal, u.goal.time - ts, u.k, cfg.guard);
         const Vec3 acc = limit_command(rt.blend.apply(ts, law + push), rt.previous.acceleration,
@@ -179,9 +195,10 @@ void advance(SimulationState& st, double t, double t1) {
                            ? feedback_acceleration(u.state.position, u.state.velocity, u.goal, tgo,
                                                    u.k, cfg.guard)
                            : Vec3::Zero().eval();
-      const Vec3 push = governed_repulsion(
-          repulsion_on(st, i, u.state.position, st.positions, rt.nearby, rt.nearby_obstacles),
-          u.state.velocity, sc.v_max, cfg.apf);
+      const Vec3 push = repulsion_share(st, i, t1) *
+                        governed_repulsion(repulsion_on(st, i, u.state.position, st.positions,
+                                                        rt.nearby, rt.nearby_obstacles),
+                                           u.state.velocity, sc.v_max, cfg.apf);
       u.state.acceleration = limit_command(rt.blend.apply(t1, law + push), rt.previous.acceleration,
                                            t1 - rt.previous.time, sc.a_max, sc.j_max);
     }

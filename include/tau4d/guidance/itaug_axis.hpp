@@ -67,7 +67,7 @@ class ItaugAxis {
   [[nodiscard]] double position(double tau) const { return evaluate(tau).position; }
   [[nodiscard]] double velocity(double tau) const;
   [[nodiscard]] double acceleration(double tau) const { return evaluate(tau).acceleration; }
-  /// Jerk x⃛ at τ (docs/ALGORITHMS.md §1.2): −ρ·n(n−1)/T³·σⁿ⁻³·σ'·[(n − 2)σ'² + 3σσ''] for
+  /// Jerk x⃛ at τ (docs/ALGORITHMS.md §1.7): −ρ·n(n−1)/T³·σⁿ⁻³·σ'·[(n − 2)σ'² + 3σσ''] for
   /// I-tau-G, 6·h3 for the Hermite fallback. At τ = T it is +∞ in magnitude for k > 1/3.
   [[nodiscard]] double jerk(double tau) const;
 
