@@ -39,24 +39,55 @@ std::vector<std::size_t> sensed_obstacles(const SimulationView& view, std::size_
   return out;
 }
 
-/// The largest jerk of the smoothed law of `traj` (docs/ALGORITHMS.md §1.8): the closed form at
-/// the horizon's sample times up to the terminal phase, then the k ≤ terminal_k plan from the
-/// predicted state at its start.
-double smoothed_jerk_max(const ItaugTrajectory& traj, const Waypoint& goal, double leg, int samples,
-                         const SimulationConfig& sim) {
-  const double t0 = traj.start_time(), t_go = traj.duration();
-  const double terminal = std::min(terminal_phase(leg, sim.smoothing), t_go);
-  double best = 0.0;
-  for (int g = 0; g < samples; ++g) {
-    const double t = t0 + t_go * g / samples;
-    if (t < goal.time - terminal) best = std::max(best, traj.jerk(t).norm());
+/// The remaining flight of a candidate k as the simulation flies it (docs/ALGORITHMS.md §1.8):
+/// the closed form, and with smooth onsets the terminal phase's k ≤ terminal_k plan from the
+/// predicted state at its start (or that plan alone when the terminal phase has begun).
+class PredictedFlight {
+ public:
+  PredictedFlight(const UavView& u, double t0, const Vec3& k, const SimulationConfig& sim,
+                  bool smooth) {
+    const SmoothingConfig& s = sim.smoothing;
+    if (smooth) switch_time_ = u.goal.time - terminal_phase(u.goal.time - u.leg_start_time, s);
+    const Vec3 capped = k.cwiseMin(s.terminal_k);
+    if (smooth && t0 >= switch_time_ - 1e-9) {
+      main_ = ItaugTrajectory(u.state, u.goal, capped, sim.guard);
+      switch_time_ = kInfinity;
+      return;
+    }
+    main_ = ItaugTrajectory(u.state, u.goal, k, sim.guard);
+    if (smooth && k.maxCoeff() > s.terminal_k) {
+      terminal_ = ItaugTrajectory(main_.evaluate(switch_time_), u.goal, capped, sim.guard);
+    } else {
+      switch_time_ = kInfinity;
+    }
   }
-  const KinematicState entry = traj.evaluate(goal.time - terminal);
-  const ItaugTrajectory last(entry, goal, traj.k().cwiseMin(sim.smoothing.terminal_k), sim.guard);
-  for (int g = 0; g <= 4; ++g)
-    best = std::max(best, last.jerk(entry.time + terminal * g / 4).norm());
-  return best;
-}
+
+  [[nodiscard]] KinematicState evaluate(double t) const {
+    return t >= switch_time_ ? terminal_.evaluate(t) : main_.evaluate(t);
+  }
+
+  /// The largest jerk (§1.7) at `samples` times over the horizon and at five points of the
+  /// terminal plan; the closed form's own end is left out where it is unbounded (k > 1/3).
+  [[nodiscard]] double jerk_max(int samples) const {
+    const double t0 = main_.start_time(), t_go = main_.duration();
+    const bool end_bounded = main_.k().maxCoeff() <= 1.0 / 3.0;
+    double best = 0.0;
+    for (int g = 0; g <= samples; ++g) {
+      const double t = t0 + t_go * g / samples;
+      if (t >= switch_time_) break;
+      if (g < samples || end_bounded) best = std::max(best, main_.jerk(t).norm());
+    }
+    if (switch_time_ < kInfinity) {
+      for (int g = 0; g <= 4; ++g)
+        best = std::max(best, terminal_.jerk(switch_time_ + terminal_.duration() * g / 4).norm());
+    }
+    return best;
+  }
+
+ private:
+  ItaugTrajectory main_, terminal_;
+  double switch_time_ = kInfinity;
+};
 
 }  // namespace
 
@@ -87,6 +118,7 @@ BoxSolution DrhoPlanner::solve(const SimulationView& view, std::size_t i,
   const UavView& u = view.uavs[i];
   const double t0 = view.time, t_go = u.goal.time - view.time;
   const int n = std::max(2, config_.horizon_samples);
+  const bool smooth = smooth_onsets(sc, sim);
 
   // Neighbours' predicted positions at the sample times (independent of this UAV's k).
   std::vector<double> weights;
@@ -113,7 +145,7 @@ BoxSolution DrhoPlanner::solve(const SimulationView& view, std::size_t i,
     if (x == cached_x) return cached;
     cached_x = x;
     cached = Prediction{};
-    const ItaugTrajectory traj(u.state, u.goal, Vec3(x[0], x[1], x[2]), sim.guard);
+    const PredictedFlight traj(u, t0, Vec3(x[0], x[1], x[2]), sim, smooth);
     CostAccumulator cost(w);  // Eq. 13 of the prediction, by the simulation's own rules
     double previous_speed = 0.0, amax2 = 0.0;
     const double dt = t_go / n;
@@ -156,8 +188,7 @@ BoxSolution DrhoPlanner::solve(const SimulationView& view, std::size_t i,
     }
     cached.speed_max = cost.terms().speed_max;
     cached.acceleration_max = std::sqrt(amax2);
-    if (sc.j_max)
-      cached.jerk_max = smoothed_jerk_max(traj, u.goal, u.goal.time - u.leg_start_time, n, sim);
+    if (sc.j_max) cached.jerk_max = traj.jerk_max(n);
     cached.objective = cost.total();
     return cached;
   };
