@@ -17,6 +17,10 @@ endif()
 option(TAU4D_BUILD_TESTS "Build the tests" ${TAU4D_TOP_LEVEL})
 option(TAU4D_BUILD_BENCH "Build the benchmarks" ${TAU4D_TOP_LEVEL})
 option(TAU4D_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+option(TAU4D_PYTHON "Build the Python module (needs pybind11-dev, python3-dev, python3-numpy)" OFF)
+if(TAU4D_PYTHON)
+  set(CMAKE_POSITION_INDEPENDENT_CODE ON)  # the static modules go into a shared extension
+endif()
 
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_package(nlohmann_json 3.10 REQUIRED)
@@ -62,7 +66,7 @@ tau4d_module(world
           src/world/conflicts.cpp src/world/simulation.cpp src/world/generator.cpp
           src/world/plan_data.cpp src/world/hermite_segment.cpp src/world/plan_check.cpp
           src/world/spatial_grid.cpp src/world/simulation_stages.cpp src/world/simulation_advance.cpp
-          src/world/simulation_account.cpp src/world/swarm.cpp src/world/assignment.cpp src/world/polynomial_pieces.cpp src/world/onset_blend.cpp
+          src/world/simulation_account.cpp src/world/swarm.cpp src/world/assignment.cpp src/world/polynomial_pieces.cpp src/world/onset_blend.cpp src/world/stepped_simulation.cpp
   PUBLIC_DEPS tau4d::core tau4d::guidance)
 
 tau4d_module(learning
@@ -150,4 +154,21 @@ if(TAU4D_BUILD_TESTS)
 endif()
 if(TAU4D_BUILD_BENCH AND NOT TAU4D_SANITIZE)
   add_subdirectory(bench)
+endif()
+
+# The Python package: build/python/tau4d (the pure-Python part copied beside the extension).
+if(TAU4D_PYTHON)
+  find_package(Python3 COMPONENTS Interpreter Development REQUIRED)
+  set(PYTHON_EXECUTABLE ${Python3_EXECUTABLE})
+  find_package(pybind11 CONFIG REQUIRED)
+  pybind11_add_module(tau4d_python python/tau4d_module.cpp)
+  target_link_libraries(tau4d_python PRIVATE tau4d_options tau4d::io tau4d::experiments
+                                             tau4d::planners tau4d::world)
+  set_target_properties(tau4d_python PROPERTIES OUTPUT_NAME _core
+                        LIBRARY_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/python/tau4d)
+  file(GLOB TAU4D_PY_SOURCES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/python/tau4d/*.py)
+  foreach(py ${TAU4D_PY_SOURCES})
+    get_filename_component(py_name ${py} NAME)
+    configure_file(${py} ${CMAKE_BINARY_DIR}/python/tau4d/${py_name} COPYONLY)
+  endforeach()
 endif()

@@ -9,6 +9,7 @@ packages=(
   libeigen3-dev nlohmann-json3-dev libcli11-dev libfmt-dev
   libgtest-dev libbenchmark-dev libopenmpi-dev openmpi-bin
   libnlopt-cxx-dev libboost-dev libtbb-dev
+  pybind11-dev python3-dev python3-numpy
   chromium
 )
 # Node.js and npm for the report's web part: Debian's, unless the machine already has them

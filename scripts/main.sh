@@ -6,6 +6,7 @@ set -euo pipefail
 cd "$(dirname "$0")/.."
 bash scripts/install-deps.sh
 jobs=$(nproc 2>/dev/null || echo 2)
-cmake -S . -B build -DCMAKE_BUILD_TYPE=Release -DTAU4D_BUILD_TESTS=OFF -DTAU4D_BUILD_BENCH=OFF >/dev/null
+cmake -S . -B build -DCMAKE_BUILD_TYPE=Release -DTAU4D_BUILD_TESTS=OFF -DTAU4D_BUILD_BENCH=OFF \
+  -DTAU4D_PYTHON=ON -DPython3_EXECUTABLE=/usr/bin/python3 >/dev/null  # Debian's, with numpy
 cmake --build build -j"$jobs"  # tau4d and the report's web bundle
 exec build/tau4d paper --out out/paper "$@"

@@ -2,7 +2,7 @@
 # Installs what is missing, builds tau4d and runs every test: the Release suite (100,000 random
 # cases per property test), the examples, a benchmark smoke run, the README figures against a
 # fresh `tau4d paper`, a consumer project built against the installed library, the report's
-# browser test, then
+# browser test (the Python module's unittest runs inside ctest), then
 # the whole suite again under AddressSanitizer + UndefinedBehaviorSanitizer with fewer random cases
 # (without MPI there: OpenMPI's own allocations trip LeakSanitizer; the Release run tests two ranks).
 set -euo pipefail
@@ -14,7 +14,8 @@ jobs=$(nproc 2>/dev/null || echo 2)
 git ls-files '*.cpp' '*.hpp' 2>/dev/null | xargs clang-format --dry-run --Werror \
   || { echo "clang-format: the files above break .clang-format" >&2; exit 1; }
 
-cmake -S . -B build -DCMAKE_BUILD_TYPE=Release -DTAU4D_BUILD_TESTS=ON -DTAU4D_BUILD_BENCH=ON -DTAU4D_TEST_CASES=100000 >/dev/null
+cmake -S . -B build -DCMAKE_BUILD_TYPE=Release -DTAU4D_BUILD_TESTS=ON -DTAU4D_BUILD_BENCH=ON -DTAU4D_TEST_CASES=100000 \
+  -DTAU4D_PYTHON=ON -DPython3_EXECUTABLE=/usr/bin/python3 >/dev/null  # the Python tests run in ctest
 cmake --build build -j"$jobs"
 ctest --test-dir build --output-on-failure --no-tests=error -j"$jobs"
 build/tau4d_bench --benchmark_min_time=0.01 >/dev/null

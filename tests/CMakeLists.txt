@@ -16,3 +16,11 @@ gtest_discover_tests(tau4d_tests
   EXTRA_ARGS --cases ${TAU4D_TEST_CASES}
   DISCOVERY_TIMEOUT 60
   PROPERTIES TIMEOUT 600)
+
+# The Python module's tests and examples (python3 -m unittest), when the module is built.
+if(TAU4D_PYTHON)
+  add_test(NAME python.unittest
+           COMMAND ${Python3_EXECUTABLE} -m unittest discover -s ${PROJECT_SOURCE_DIR}/python/tests)
+  set_tests_properties(python.unittest PROPERTIES TIMEOUT 600
+    ENVIRONMENT "PYTHONPATH=${CMAKE_BINARY_DIR}/python;TAU4D_BIN=$<TARGET_FILE:tau4d>")
+endif()

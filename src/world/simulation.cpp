@@ -36,19 +36,15 @@ int SimulationView::group_size(std::size_t i) const {
 }
 
 namespace {
-
 constexpr double kTimeTol = kInstantTolerance;
+}  // namespace
 
-struct GridPoint {
-  double time;
-  bool event;     // a start, waypoint or decision instant: kept exactly
-  bool decision;  // a decision instant of the global decision grid
-};
-
-/// Global time grid: t_ref + m·sample_dt, with every start, waypoint and decision instant inserted
-/// exactly; points closer than kTimeTol are merged (an event's time wins).
-std::vector<GridPoint> make_grid(const Scenario& sc, const SimulationConfig& cfg, double t_ref,
-                                 double t_end) {
+std::vector<GridPoint> make_grid(const Scenario& sc, const SimulationConfig& cfg) {
+  double t_ref = std::numeric_limits<double>::infinity(), t_end = -t_ref;
+  for (const UavSpec& u : sc.uavs) {
+    t_ref = std::min(t_ref, u.start.time);
+    t_end = std::max(t_end, u.waypoints.back().time);
+  }
   std::vector<GridPoint> pts;
   const auto steps = static_cast<long>(std::ceil((t_end - t_ref) / cfg.sample_dt - 1e-9));
   for (long m = 0; m <= steps; ++m) {
@@ -82,7 +78,6 @@ std::vector<GridPoint> make_grid(const Scenario& sc, const SimulationConfig& cfg
   return merged;
 }
 
-}  // namespace
 
 MissionSize mission_size(const Scenario& sc, const SimulationConfig& cfg) {
   MissionSize size;
@@ -130,12 +125,7 @@ SimulationState::SimulationState(const Scenario& sc, const SimulationConfig& cfg
 
 SimulationResult simulate(const Scenario& sc, DecisionPolicy& policy, const SimulationConfig& cfg) {
   if (sc.uavs.empty()) return {};
-  double t_ref = std::numeric_limits<double>::infinity(), t_end = -t_ref;
-  for (const UavSpec& u : sc.uavs) {
-    t_ref = std::min(t_ref, u.start.time);
-    t_end = std::max(t_end, u.waypoints.back().time);
-  }
-  const std::vector<GridPoint> grid = make_grid(sc, cfg, t_ref, t_end);
+  const std::vector<GridPoint> grid = make_grid(sc, cfg);
   SimulationState state(sc, cfg);
   for (UavResult& u : state.result.uavs) u.samples.reserve(grid.size());
   for (std::size_t m = 0; m < grid.size(); ++m) {

@@ -19,6 +19,18 @@ namespace tau4d {
 /// Instants closer than this (s) are the same instant: take-offs, waypoints and decisions.
 inline constexpr double kInstantTolerance = 1e-9;
 
+/// A point of the global time grid.
+struct GridPoint {
+  double time;
+  bool event;     ///< a start, waypoint or decision instant: kept exactly
+  bool decision;  ///< a decision instant of the global decision grid
+};
+
+/// The global time grid of a non-empty scenario: t_ref + m·sample_dt from the first start to the
+/// last waypoint, with every start, waypoint and decision instant inserted exactly; points closer
+/// than kInstantTolerance are merged (an event's time wins).
+std::vector<GridPoint> make_grid(const Scenario& scenario, const SimulationConfig& config);
+
 /// What the simulation keeps per UAV besides its view.
 struct UavRuntime {
   bool started = false;

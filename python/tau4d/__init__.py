@@ -1,0 +1,80 @@
+"""tau4d: exact-time 4D trajectories for UAV fleets (I-tau-G guidance, tau-MAQL, I-tau-GDRHO).
+
+The C++ library from Python: the I-tau-G closed form, scenarios, the planners, the independent
+plan check, the tau-MAQL learner, and a multi-agent environment (ParallelEnv) shaped like
+PettingZoo's parallel API. Bad input raises ValueError with the CLI's message.
+
+    import tau4d
+    sc = tau4d.generate("paper", seed=1, index=0)
+    plan = tau4d.plan(sc, planner="itaug", k=(0.3, 0.3, 0.3))
+    print(plan["status"], plan["metrics"]["cost_mean"])
+"""
+import json as _json
+
+import numpy as _np
+
+from . import _core
+from ._core import Model, Scenario, load_model, load_scenario, parse_model, parse_scenario
+from .env import ParallelEnv
+
+__version__ = _core.__version__
+
+__all__ = ["Model", "ParallelEnv", "Scenario", "generate", "itaug_axis", "itaug_trajectory",
+           "load_model", "load_scenario", "parse_model", "parse_scenario", "plan", "train",
+           "verify", "__version__"]
+
+
+def itaug_axis(x0, v0, x_goal, v_goal, duration, k, times):
+    """One I-tau-G axis from (x0, v0) to (x_goal, v_goal) in `duration` s with coefficient k.
+
+    Returns (position, velocity, acceleration, k_executed): three numpy arrays at `times` (s since
+    the start, clamped to [0, duration]) and the k flown after the feasibility cap.
+    """
+    return _core.itaug_axis(float(x0), float(v0), float(x_goal), float(v_goal), float(duration),
+                            float(k), _np.atleast_1d(_np.asarray(times, dtype=float)))
+
+
+def itaug_trajectory(start_position, start_velocity, goal_position, goal_velocity, duration, k,
+                     times):
+    """The 3-D I-tau-G trajectory (three axes, k per axis) at `times`.
+
+    Returns a dict: "position", "velocity", "acceleration" as (n, 3) arrays and "k" executed.
+    """
+    return _core.itaug_trajectory(start_position, start_velocity, goal_position, goal_velocity,
+                                  float(duration), k, _np.atleast_1d(_np.asarray(times, dtype=float)))
+
+
+def generate(preset="paper", seed=1, index=0, uavs=5, obstacles=-1):
+    """Case `index` of a preset family (paper, dense, crossing, swarm, fixedwing) as a Scenario.
+
+    Same seed and index, same case as `tau4d generate`. obstacles=-1 keeps the preset's count.
+    """
+    return _core.generate(preset, int(seed), int(index), int(uavs), int(obstacles))
+
+
+def plan(scenario, planner="itaug", k=(0.3, 0.3, 0.3), model=None, repair=False, smooth=False,
+         sample_dt=0.0):
+    """Plans every UAV of `scenario` and checks the plan, like `tau4d plan`.
+
+    planner: "itaug" (fixed k), "maql" (needs `model`) or "drho". Returns the plan as a dict
+    (tau4d.plan/1: "status", "metrics", "uavs" with "t", "position", ... per UAV, "violations").
+    """
+    text, _status = _core.plan(scenario, planner, _np.asarray(k, dtype=float), model,
+                               bool(repair), bool(smooth), float(sample_dt))
+    return _json.loads(text)
+
+
+def verify(plan, scenario=None):
+    """The independent check of a plan (a dict or JSON text), like `tau4d verify`.
+
+    Trusts nothing the plan says about itself; checks against `scenario`, or the facts the plan
+    carries. Returns {"ok": bool, "violations": [{"uav", "time", "kind", "limit", "value", ...}]}.
+    """
+    text = plan if isinstance(plan, str) else _json.dumps(plan)
+    violations = _json.loads(_core.verify(text, scenario))
+    return {"ok": not violations, "violations": violations}
+
+
+def train(cases, episodes=200, seed=1):
+    """Trains tau-MAQL on `cases` (Scenarios, one after another) and returns the Model."""
+    return _core.train(list(cases), int(episodes), int(seed))

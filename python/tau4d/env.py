@@ -1,0 +1,89 @@
+"""A multi-agent environment for learning the coupling coefficients k, shaped like PettingZoo's
+parallel API (without depending on PettingZoo).
+
+Each agent is a UAV. One step is one decision instant of the simulation: at take-off, at each leg
+start and every `decision_interval` seconds. The observation is the state vector of tau4d's
+tau-MAQL (13 numbers: χ/L, Δv/v_max, v_T/v_max and sign·log1p|F_rep| per axis, then the
+normalised time to go); the action is k per axis in [0.05, 0.45] (a number or three); the reward
+is minus the Eq. 13 cost the agent accrued since the previous step. An agent terminates when it
+has flown its last waypoint; truncation does not occur (missions have a fixed end).
+"""
+import numpy as _np
+
+from . import _core
+
+OBSERVATION_SIZE = 13
+ACTION_LOW, ACTION_HIGH = 0.05, 0.45
+
+
+class ParallelEnv:
+    """env = ParallelEnv(scenario=sc) or ParallelEnv(preset="paper", seed=1, uavs=5).
+
+    obs, infos = env.reset(seed)
+    obs, rewards, terminations, truncations, infos = env.step({agent: k, ...})
+    """
+
+    metadata = {"name": "tau4d_parallel_v0"}
+
+    def __init__(self, scenario=None, preset="paper", seed=1, index=0, uavs=5, obstacles=-1,
+                 decision_interval=1.0, sample_dt=0.05):
+        self._fixed = scenario
+        self._preset, self._seed, self._index = preset, seed, index
+        self._uavs, self._obstacles = uavs, obstacles
+        self._decision_interval, self._sample_dt = float(decision_interval), float(sample_dt)
+        self._episode = None
+        self._scenario = scenario if scenario is not None else self._generate(seed)
+        self.possible_agents = list(self._scenario.uav_ids)
+        self.agents = []
+
+    def _generate(self, seed):
+        return _core.generate(self._preset, int(seed), int(self._index), int(self._uavs),
+                              int(self._obstacles))
+
+    def observation_space(self, agent):
+        """Shape and bounds of an observation (unbounded reals; χ/L and Δv/v_max mostly in ±1)."""
+        return {"shape": (OBSERVATION_SIZE,), "low": -_np.inf, "high": _np.inf}
+
+    def action_space(self, agent):
+        """Shape and bounds of an action: k per axis (a number applies to all three axes)."""
+        return {"shape": (3,), "low": ACTION_LOW, "high": ACTION_HIGH}
+
+    def reset(self, seed=None, options=None):
+        """Starts an episode (a new case of the preset when `seed` is given and no scenario was
+        fixed). Returns (observations of the deciding agents, infos)."""
+        if seed is not None and self._fixed is None:
+            self._scenario = self._generate(seed)
+            self.possible_agents = list(self._scenario.uav_ids)
+        self._episode = _core.Episode(self._scenario, self._decision_interval, self._sample_dt)
+        self._episode.take_costs()
+        self.agents = list(self.possible_agents)
+        return self._observations(), {a: {} for a in self.agents}
+
+    def step(self, actions):
+        """Applies k to the agents deciding now and runs to the next decision instant."""
+        if self._episode is None:
+            raise RuntimeError("call reset() first")
+        index = {a: i for i, a in enumerate(self.possible_agents)}
+        ks = {}
+        for agent, k in actions.items():
+            if agent not in index:
+                raise ValueError(f"unknown agent {agent!r}")
+            k = _np.broadcast_to(_np.asarray(k, dtype=float), (3,))
+            ks[index[agent]] = [float(v) for v in _np.clip(k, ACTION_LOW, ACTION_HIGH)]
+        self._episode.step(ks)
+        costs = self._episode.take_costs()
+        rewards = {a: -costs[index[a]] for a in self.agents}
+        done = self._episode.done()
+        terminations = {a: done or not self._episode.active(index[a]) for a in self.agents}
+        truncations = {a: False for a in self.agents}
+        infos = {a: {"time": self._episode.time()} for a in self.agents}
+        self.agents = [a for a in self.agents if not terminations[a]]
+        return self._observations(), rewards, terminations, truncations, infos
+
+    def _observations(self):
+        index = {a: i for i, a in enumerate(self.possible_agents)}
+        return {a: self._episode.observation(index[a]) for a in self._episode.deciding()}
+
+    def metrics(self):
+        """The finished episode's plan metrics (cost_mean, conflicts, per-UAV cost, ...)."""
+        return self._episode.metrics()

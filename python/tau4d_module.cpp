@@ -1,0 +1,302 @@
+// The Python module tau4d._core: the C++ library's guidance, scenarios, planners, checker,
+// learner and a stepped episode for the environment (python/tau4d/env.py). Errors keep the CLI's
+// messages: bad input raises ValueError ("FILE: FIELD: what is wrong").
+#include <pybind11/numpy.h>
+#include <pybind11/pybind11.h>
+#include <pybind11/stl.h>
+
+#include <map>
+
+#include "tau4d/core/version.hpp"
+#include "tau4d/experiments/training.hpp"
+#include "tau4d/guidance/itaug_trajectory.hpp"
+#include "tau4d/io/errors.hpp"
+#include "tau4d/io/model_io.hpp"
+#include "tau4d/io/plan_io.hpp"
+#include "tau4d/io/scenario_io.hpp"
+#include "tau4d/planners/registry.hpp"
+#include "tau4d/planners/repair.hpp"
+#include "tau4d/world/generator.hpp"
+#include "tau4d/world/plan_data.hpp"
+#include "tau4d/world/stepped_simulation.hpp"
+#include "tau4d/world/swarm.hpp"
+
+namespace py = pybind11;
+using namespace tau4d;
+
+namespace {
+
+using Array = py::array_t<double, py::array::c_style | py::array::forcecast>;
+
+Vec3 vec3(const Array& a, const char* name) {
+  if (a.size() != 3) throw std::invalid_argument(std::string(name) + ": must have 3 numbers");
+  return {a.data()[0], a.data()[1], a.data()[2]};
+}
+
+/// x, ẋ, ẍ of one I-tau-G axis at `times` (s since the plan start).
+py::tuple itaug_axis(double x0, double v0, double x_goal, double v_goal, double duration, double k,
+                     const Array& times) {
+  if (!(duration > 0.0)) throw std::invalid_argument("duration: must be greater than 0");
+  if (!(k > 0.0 && k <= 0.5)) throw std::invalid_argument("k: must be in (0, 0.5]");
+  const ItaugAxis axis(x0, v0, x_goal, v_goal, duration, k);
+  Array x(times.size()), v(times.size()), a(times.size());
+  for (py::ssize_t i = 0; i < times.size(); ++i) {
+    const AxisSample s = axis.evaluate(times.data()[i]);
+    x.mutable_data()[i] = s.position;
+    v.mutable_data()[i] = s.velocity;
+    a.mutable_data()[i] = s.acceleration;
+  }
+  return py::make_tuple(x, v, a, axis.k());
+}
+
+/// The 3-D trajectory at `times`: a dict of (n, 3) arrays and the executed k.
+py::dict itaug_trajectory(const Array& p0, const Array& v0, const Array& p_goal,
+                          const Array& v_goal, double duration, const Array& k,
+                          const Array& times) {
+  if (!(duration > 0.0)) throw std::invalid_argument("duration: must be greater than 0");
+  KinematicState start;
+  start.position = vec3(p0, "start_position");
+  start.velocity = vec3(v0, "start_velocity");
+  const Waypoint goal{duration, vec3(p_goal, "goal_position"), vec3(v_goal, "goal_velocity")};
+  const Vec3 kk = vec3(k, "k");
+  if (!(kk.minCoeff() > 0.0 && kk.maxCoeff() <= 0.5))
+    throw std::invalid_argument("k: each must be in (0, 0.5]");
+  const ItaugTrajectory traj(start, goal, kk);
+  const auto n = times.size();
+  Array pos({n, py::ssize_t{3}}), vel({n, py::ssize_t{3}}), acc({n, py::ssize_t{3}});
+  for (py::ssize_t i = 0; i < n; ++i) {
+    const KinematicState s = traj.evaluate(times.data()[i]);
+    for (int a = 0; a < 3; ++a) {
+      pos.mutable_at(i, a) = s.position[a];
+      vel.mutable_at(i, a) = s.velocity[a];
+      acc.mutable_at(i, a) = s.acceleration[a];
+    }
+  }
+  const Vec3 executed = traj.k();
+  py::dict out;
+  out["position"] = pos;
+  out["velocity"] = vel;
+  out["acceleration"] = acc;
+  out["k"] = py::make_tuple(executed[0], executed[1], executed[2]);
+  return out;
+}
+
+Scenario generate(const std::string& preset, std::uint64_t seed, int index, int uavs,
+                  int obstacles) {
+  if (preset == "swarm") {
+    SwarmConfig c;
+    c.uavs = uavs;
+    c.obstacles = std::max(0, obstacles);
+    return swarm_case(c, seed, index);
+  }
+  if (preset == "crossing") {
+    CrossingConfig c;
+    c.uavs = uavs;
+    c.central_obstacle = obstacles > 0;
+    return crossing_case(c, seed, index);
+  }
+  GeneratorConfig c;
+  if (preset == "dense") {
+    c = dense_preset(uavs);
+  } else if (preset == "fixedwing") {
+    c = fixedwing_preset();
+  } else if (preset != "paper") {
+    throw std::invalid_argument("preset: must be paper, dense, crossing, swarm or fixedwing, not '" +
+                                preset + "'");
+  }
+  if (preset != "fixedwing") {
+    c.uavs = uavs;
+    if (obstacles >= 0) c.obstacles = obstacles;
+  }
+  const auto sc = generate_case(c, seed, index);
+  if (!sc) throw std::invalid_argument("generate: no case found for these settings");
+  return *sc;
+}
+
+/// Plans `sc` and returns (plan JSON text, status name).
+py::tuple plan(const Scenario& sc, const std::string& planner, const Array& k,
+               const MaqlModel* model, bool repair, bool smooth, double sample_dt) {
+  if (!validate(sc).empty()) throw std::invalid_argument("scenario: " + validate(sc).front().message);
+  PlannerChoice choice;
+  choice.name = planner;
+  choice.k = vec3(k, "k");
+  choice.model = model;
+  SimulationConfig base;
+  base.smoothing.enabled = smooth;
+  if (sample_dt > 0.0) base.sample_dt = sample_dt;
+  PreparedPlanner prepared = make_planner(choice, base);
+  PlanOutcome out;
+  {
+    py::gil_scoped_release release;
+    out = repair ? plan_with_repair(sc, *prepared.planner, prepared.simulation)
+                 : plan_scenario(sc, *prepared.planner, prepared.simulation);
+  }
+  return py::make_tuple(plan_to_json(sc, prepared.planner->name(), prepared.simulation, out.result,
+                                     out.verdict),
+                        std::string(to_string(out.verdict.status)));
+}
+
+/// The independent check of a plan's JSON text, against `scenario` or the facts it carries.
+std::string verify(const std::string& plan_text, const Scenario* scenario) {
+  const PlanData data = parse_plan(plan_text, "<plan>");
+  Scenario sc;
+  if (scenario) {
+    sc = *scenario;
+  } else {
+    if (!data.limits.r_safe || !data.limits.v_max)
+      throw std::invalid_argument("<plan>: the plan does not carry r_safe and v_max; pass scenario");
+    sc = embedded_scenario(data);
+  }
+  return violations_to_json(check_plan(data, sc, {}));
+}
+
+MaqlModel train(const std::vector<Scenario>& cases, int episodes, std::uint64_t seed) {
+  if (cases.empty()) throw std::invalid_argument("cases: at least one scenario");
+  if (episodes < 1) throw std::invalid_argument("episodes: must be at least 1");
+  TrainOptions o;
+  o.episodes = episodes;
+  o.seed = seed;
+  py::gil_scoped_release release;
+  return train_maql(cases, o).model;
+}
+
+/// Decides with the k the environment was given; keeps each UAV's Eq. 13 cost since its last
+/// report.
+class ActionPolicy final : public DecisionPolicy {
+ public:
+  explicit ActionPolicy(std::size_t n) : k_(n, CouplingCoefficients::Constant(0.3)), cost_(n, 0.0) {}
+  void decide(const SimulationView&, std::span<const std::size_t> deciding,
+              std::span<Decision> out) override {
+    for (std::size_t d = 0; d < deciding.size(); ++d) out[d].k = k_[deciding[d]];
+  }
+  void observe(std::size_t uav, double step_cost, bool) override { cost_[uav] += step_cost; }
+  std::vector<CouplingCoefficients> k_;
+  std::vector<double> cost_;
+};
+
+/// One episode of the environment: the stepped simulation with its action policy.
+class Episode {
+ public:
+  Episode(const Scenario& sc, double decision_interval, double sample_dt)
+      : policy_(sc.uavs.size()) {
+    if (!validate(sc).empty())
+      throw std::invalid_argument("scenario: " + validate(sc).front().message);
+    if (sc.uavs.empty()) throw std::invalid_argument("scenario: no UAVs");
+    config_.decision_interval = decision_interval;
+    config_.sample_dt = sample_dt;
+    sim_ = std::make_unique<SteppedSimulation>(sc, config_, policy_);
+    deciding_ = sim_->run_to_decision();
+  }
+  /// Ids of the UAVs that decide now (empty at the end).
+  std::vector<std::string> deciding() const {
+    std::vector<std::string> ids;
+    for (const std::size_t i : deciding_) ids.push_back(sim_->scenario().uavs[i].id);
+    return ids;
+  }
+  /// The state vector of docs/ALGORITHMS.md §5.4 of UAV `index` now.
+  Array observation(std::size_t index) const {
+    const Eigen::VectorXd s = maql_state(sim_->view(), index, maql_);
+    Array out(s.size());
+    for (Eigen::Index i = 0; i < s.size(); ++i) out.mutable_data()[i] = s[i];
+    return out;
+  }
+  /// Applies k to the deciding UAVs (index → k) and runs to the next decision.
+  void step(const std::map<std::size_t, std::array<double, 3>>& k) {
+    for (const auto& [i, kk] : k) {
+      if (i >= policy_.k_.size()) throw std::invalid_argument("unknown agent index");
+      for (double v : kk)
+        if (!(v > 0.0 && v <= 0.5)) throw std::invalid_argument("k: each must be in (0, 0.5]");
+      policy_.k_[i] = Vec3(kk[0], kk[1], kk[2]);
+    }
+    sim_->step();
+    deciding_ = sim_->run_to_decision();
+  }
+  /// The Eq. 13 cost each UAV accrued since the last call (and resets it).
+  std::vector<double> take_costs() {
+    std::vector<double> c = policy_.cost_;
+    std::fill(policy_.cost_.begin(), policy_.cost_.end(), 0.0);
+    return c;
+  }
+  bool active(std::size_t i) const { return sim_->view().uavs[i].active; }
+  bool done() const { return sim_->done(); }
+  double time() const { return sim_->view().time; }
+  py::dict metrics() const {
+    const SimulationResult& r = sim_->result();
+    py::dict m;
+    m["cost_mean"] = r.metrics.cost_mean;
+    m["uav_conflicts"] = r.metrics.uav_conflicts;
+    m["obstacle_conflicts"] = r.metrics.obstacle_conflicts;
+    m["arrival_position_error_max"] = r.metrics.arrival_position_error_max;
+    std::vector<double> costs;
+    for (const UavResult& u : r.uavs) costs.push_back(u.metrics.cost);
+    m["cost"] = costs;
+    return m;
+  }
+
+ private:
+  ActionPolicy policy_;
+  SimulationConfig config_;
+  MaqlConfig maql_;
+  std::unique_ptr<SteppedSimulation> sim_;
+  std::vector<std::size_t> deciding_;
+};
+
+}  // namespace
+
+PYBIND11_MODULE(_core, m) {
+  m.doc() = "tau4d's C++ core (use the tau4d package, which wraps it)";
+  m.attr("__version__") = std::string(version());
+  py::register_exception_translator([](std::exception_ptr p) {
+    try {
+      if (p) std::rethrow_exception(p);
+    } catch (const InputError& e) {
+      PyErr_SetString(PyExc_ValueError, e.what());
+    } catch (const OutputError& e) {
+      PyErr_SetString(PyExc_OSError, e.what());
+    }
+  });
+  py::class_<Scenario>(m, "Scenario", "A validated scenario (tau4d.scenario/1)")
+      .def_property_readonly("name", [](const Scenario& s) { return s.name; })
+      .def_property_readonly("uav_ids",
+                             [](const Scenario& s) {
+                               std::vector<std::string> ids;
+                               for (const UavSpec& u : s.uavs) ids.push_back(u.id);
+                               return ids;
+                             })
+      .def_property_readonly("r_safe", [](const Scenario& s) { return s.r_safe; })
+      .def_property_readonly("v_max", [](const Scenario& s) { return s.v_max; })
+      .def_property_readonly("a_max", [](const Scenario& s) { return s.a_max; })
+      .def_property_readonly("j_max", [](const Scenario& s) { return s.j_max; })
+      .def("to_json", [](const Scenario& s) { return scenario_to_json(s); },
+           "The scenario as tau4d.scenario/1 JSON text.")
+      .def("problems",
+           [](const Scenario& s) {
+             std::vector<std::string> out;
+             for (const auto& p : validate(s)) out.push_back(p.path + ": " + p.message);
+             return out;
+           },
+           "What makes the scenario invalid (empty when it is valid).");
+  py::class_<MaqlModel>(m, "Model", "A trained tau-MAQL model (tau4d.model/1)")
+      .def("to_json", [](const MaqlModel& mm) { return model_to_json(mm); });
+  m.def("load_scenario", &read_scenario_file, py::arg("path"));
+  m.def("parse_scenario", &parse_scenario, py::arg("text"), py::arg("name") = "<string>");
+  m.def("generate", &generate, py::arg("preset"), py::arg("seed"), py::arg("index"),
+        py::arg("uavs"), py::arg("obstacles"));
+  m.def("load_model", &read_model_file, py::arg("path"));
+  m.def("parse_model", &parse_model, py::arg("text"), py::arg("name") = "<string>");
+  m.def("itaug_axis", &itaug_axis);
+  m.def("itaug_trajectory", &itaug_trajectory);
+  m.def("plan", &plan);
+  m.def("verify", &verify);
+  m.def("train", &train);
+  py::class_<Episode>(m, "Episode")
+      .def(py::init<const Scenario&, double, double>())
+      .def("deciding", &Episode::deciding)
+      .def("observation", &Episode::observation)
+      .def("step", &Episode::step)
+      .def("take_costs", &Episode::take_costs)
+      .def("active", &Episode::active)
+      .def("done", &Episode::done)
+      .def("time", &Episode::time)
+      .def("metrics", &Episode::metrics);
+}

@@ -1,0 +1,161 @@
+"""Tests of the Python module: the closed form against the CLI, the environment against
+`plan --planner itaug`, errors, the checker, training, and the examples.
+
+    PYTHONPATH=build/python TAU4D_BIN=build/tau4d python3 -m unittest discover -s python/tests
+"""
+import json
+import os
+import pathlib
+import subprocess
+import sys
+import tempfile
+import unittest
+
+import numpy as np
+
+import tau4d
+
+ROOT = pathlib.Path(__file__).resolve().parents[2]
+BIN = os.environ.get("TAU4D_BIN", str(ROOT / "build" / "tau4d"))
+
+
+def lone_uav_scenario(rng):
+    start = rng.uniform(3, 22, size=3)
+    goal = rng.uniform(3, 22, size=3)
+    return {
+        "format": "tau4d.scenario/1", "name": "lone",
+        "space": {"min": [0, 0, 0], "max": [25, 25, 25]},
+        "r_safe": 1.0, "r_avoid": 3.0, "r_comm": 10.0, "v_max": 50.0,
+        "uavs": [{"id": "u", "start": {"time": 0.0, "position": list(start),
+                                       "velocity": list(rng.uniform(-0.3, 0.3, size=3))},
+                  "waypoints": [{"time": float(rng.uniform(8, 30)), "position": list(goal),
+                                 "velocity": list(rng.uniform(-0.3, 0.3, size=3))}]}],
+    }
+
+
+class ModuleTest(unittest.TestCase):
+    def test_version_and_help(self):
+        self.assertRegex(tau4d.__version__, r"^\d+\.\d+\.\d+$")
+        for name in tau4d.__all__:
+            if callable(getattr(tau4d, name)):
+                self.assertTrue(getattr(tau4d, name).__doc__, name)
+
+    def test_closed_form_matches_the_cli_on_random_cases(self):
+        rng = np.random.default_rng(7)
+        with tempfile.TemporaryDirectory() as tmp:
+            for case in range(8):
+                sc = lone_uav_scenario(rng)
+                k = rng.uniform(0.05, 0.45, size=3)
+                path = pathlib.Path(tmp) / f"s{case}.json"
+                path.write_text(json.dumps(sc))
+                out = pathlib.Path(tmp) / f"p{case}.json"
+                kk = ",".join(f"{v:.17g}" for v in k)
+                subprocess.run([BIN, "plan", "--scenario", str(path), "--planner", "itaug",
+                                "--k", kk, "--out", str(out)], check=True,
+                               stderr=subprocess.DEVNULL)
+                plan = json.loads(out.read_text())["uavs"][0]
+                u = sc["uavs"][0]
+                w = u["waypoints"][0]
+                traj = tau4d.itaug_trajectory(u["start"]["position"], u["start"]["velocity"],
+                                              w["position"], w["velocity"], w["time"], k,
+                                              plan["t"])
+                np.testing.assert_allclose(traj["position"], plan["position"], atol=1e-9)
+                np.testing.assert_allclose(traj["velocity"], plan["velocity"], atol=1e-9)
+
+    def test_axis_reaches_its_goal_exactly(self):
+        x, v, a, k = tau4d.itaug_axis(1.0, 0.2, 9.0, -0.1, 12.0, 0.4, [0.0, 12.0])
+        self.assertEqual(list(x), [1.0, 9.0])
+        self.assertAlmostEqual(v[1], -0.1, places=12)
+        self.assertEqual(k, 0.4)
+
+    def test_bad_input_raises_value_error_with_the_cli_message(self):
+        with self.assertRaisesRegex(ValueError, r"bad\.json: format"):
+            tau4d.parse_scenario('{"format": 1}', "bad.json")
+        with self.assertRaisesRegex(ValueError, "planner"):
+            tau4d.plan(tau4d.generate("paper", seed=1, index=0), planner="nope")
+        with self.assertRaises(ValueError):
+            tau4d.itaug_axis(0, 0, 1, 0, -1.0, 0.3, [0.0])
+
+    def test_verify_trusts_nothing_the_plan_says(self):
+        sc = tau4d.generate("paper", seed=2, index=1)
+        plan = tau4d.plan(sc, planner="itaug")
+        self.assertEqual(plan["status"], "ok")
+        self.assertTrue(tau4d.verify(plan, sc)["ok"])
+        plan["uavs"][1]["position"][-1][2] += 0.3
+        report = tau4d.verify(plan, sc)
+        self.assertFalse(report["ok"])
+        self.assertIn("arrival", {v["kind"] for v in report["violations"]})
+
+    def test_smooth_plan_starts_at_rest(self):
+        plan = tau4d.plan(tau4d.generate("paper", seed=4, index=0), smooth=True)
+        for u in plan["uavs"]:
+            self.assertEqual(u["acceleration"][0], [0, 0, 0])
+
+    def test_train_then_plan_with_the_model(self):
+        cases = [tau4d.generate("paper", seed=5, index=i) for i in range(2)]
+        model = tau4d.train(cases, episodes=3, seed=1)
+        again = tau4d.parse_model(model.to_json())
+        plan = tau4d.plan(tau4d.generate("paper", seed=5, index=3), planner="maql", model=again)
+        self.assertIn(plan["status"], ("ok", "violations"))
+        self.assertEqual(plan["planner"], "maql")
+
+
+class EnvTest(unittest.TestCase):
+    def test_fixed_k_equals_plan_itaug(self):
+        for index in range(3):
+            sc = tau4d.generate("paper", seed=6, index=index)
+            env = tau4d.ParallelEnv(scenario=sc)
+            obs, infos = env.reset()
+            self.assertEqual(sorted(obs), sorted(env.possible_agents))
+            rewards = 0.0
+            while env.agents:
+                obs, r, term, trunc, info = env.step({a: 0.3 for a in obs})
+                rewards += sum(r.values())
+                for o in obs.values():
+                    self.assertEqual(o.shape, (13,))
+                    self.assertTrue(np.all(np.isfinite(o)))
+            plan = tau4d.plan(sc, planner="itaug", k=(0.3, 0.3, 0.3))
+            self.assertEqual(env.metrics()["cost_mean"], plan["metrics"]["cost_mean"])
+            # The rewards are the Eq. 13 increments: they sum to minus the total cost.
+            self.assertAlmostEqual(-rewards, sum(env.metrics()["cost"]), places=9)
+
+    def test_any_n_and_determinism(self):
+        runs = []
+        for _ in range(2):
+            env = tau4d.ParallelEnv(preset="swarm", seed=3, uavs=40)
+            obs, _ = env.reset()
+            self.assertEqual(len(env.possible_agents), 40)
+            rng = np.random.default_rng(0)
+            while env.agents:
+                obs, *_ = env.step({a: rng.uniform(0.05, 0.45, 3) for a in obs})
+            runs.append(env.metrics()["cost_mean"])
+        self.assertEqual(runs[0], runs[1])
+
+    def test_reset_with_a_seed_draws_another_case(self):
+        env = tau4d.ParallelEnv(preset="paper", seed=1)
+        first, _ = env.reset()
+        other, _ = env.reset(seed=2)
+        self.assertFalse(all(np.array_equal(first[a], other[a]) for a in first))
+        self.assertEqual(env.action_space("uav1")["low"], 0.05)
+
+
+class ExamplesTest(unittest.TestCase):
+    def run_example(self, name, *args):
+        env = dict(os.environ)
+        env["PYTHONPATH"] = os.pathsep.join(filter(None, [str(pathlib.Path(tau4d.__file__).parents[1]),
+                                                          env.get("PYTHONPATH")]))
+        done = subprocess.run([sys.executable, str(ROOT / "examples" / "python" / name), *args],
+                              env=env, capture_output=True, text=True, timeout=300)
+        self.assertEqual(done.returncode, 0, done.stderr)
+        return done.stdout
+
+    def test_plan_and_verify(self):
+        out = self.run_example("plan_and_verify.py")
+        self.assertIn("tampered plan verified: False", out)
+
+    def test_random_search(self):
+        self.assertIn("held-out mean cost", self.run_example("random_search.py", "--samples", "6"))
+
+
+if __name__ == "__main__":
+    unittest.main()
