@@ -9,6 +9,7 @@
 #include "tau4d/planners/itaug_planner.hpp"
 #include "tau4d/world/generator.hpp"
 #include "tau4d/world/simulation.hpp"
+#include "tau4d/world/stepped_simulation.hpp"
 
 namespace {
 
@@ -86,6 +87,26 @@ void BM_FivePaperUavPlan(benchmark::State& state) {
   }
 }
 BENCHMARK(BM_FivePaperUavPlan)->Arg(5)->Arg(6)->Arg(7)->Unit(benchmark::kMicrosecond);
+
+/// The C++ side of the Python environment's step: one paper case (5 UAVs) driven decision by
+/// decision with SteppedSimulation (compare examples/python/env_overhead.py).
+void BM_SteppedEpisodePerDecision(benchmark::State& state) {
+  const auto sc = generate_case(GeneratorConfig{}, 1, 5);
+  std::int64_t instants = 0;
+  for (auto _ : state) {
+    ItaugPlanner planner;
+    SteppedSimulation sim(*sc, SimulationConfig{}, planner);
+    while (!sim.run_to_decision().empty()) {
+      sim.step();
+      ++instants;
+    }
+    benchmark::DoNotOptimize(sim.result().metrics.cost_mean);
+  }
+  // Decision instants per episode: the time per instant is the episode's time over this count.
+  state.counters["decisions"] =
+      benchmark::Counter(static_cast<double>(instants), benchmark::Counter::kAvgIterations);
+}
+BENCHMARK(BM_SteppedEpisodePerDecision)->Unit(benchmark::kMicrosecond);
 
 }  // namespace
 

@@ -101,8 +101,8 @@ Scenario generate(const std::string& preset, std::uint64_t seed, int index, int 
   } else if (preset == "fixedwing") {
     c = fixedwing_preset();
   } else if (preset != "paper") {
-    throw std::invalid_argument("preset: must be paper, dense, crossing, swarm or fixedwing, not '" +
-                                preset + "'");
+    throw std::invalid_argument(
+        "preset: must be paper, dense, crossing, swarm or fixedwing, not '" + preset + "'");
   }
   if (preset != "fixedwing") {
     c.uavs = uavs;
@@ -116,7 +116,8 @@ Scenario generate(const std::string& preset, std::uint64_t seed, int index, int 
 /// Plans `sc` and returns (plan JSON text, status name).
 py::tuple plan(const Scenario& sc, const std::string& planner, const Array& k,
                const MaqlModel* model, bool repair, bool smooth, double sample_dt) {
-  if (!validate(sc).empty()) throw std::invalid_argument("scenario: " + validate(sc).front().message);
+  if (!validate(sc).empty())
+    throw std::invalid_argument("scenario: " + validate(sc).front().message);
   PlannerChoice choice;
   choice.name = planner;
   choice.k = vec3(k, "k");
@@ -131,9 +132,9 @@ py::tuple plan(const Scenario& sc, const std::string& planner, const Array& k,
     out = repair ? plan_with_repair(sc, *prepared.planner, prepared.simulation)
                  : plan_scenario(sc, *prepared.planner, prepared.simulation);
   }
-  return py::make_tuple(plan_to_json(sc, prepared.planner->name(), prepared.simulation, out.result,
-                                     out.verdict),
-                        std::string(to_string(out.verdict.status)));
+  return py::make_tuple(
+      plan_to_json(sc, prepared.planner->name(), prepared.simulation, out.result, out.verdict),
+      std::string(to_string(out.verdict.status)));
 }
 
 /// The independent check of a plan's JSON text, against `scenario` or the facts it carries.
@@ -144,7 +145,8 @@ std::string verify(const std::string& plan_text, const Scenario* scenario) {
     sc = *scenario;
   } else {
     if (!data.limits.r_safe || !data.limits.v_max)
-      throw std::invalid_argument("<plan>: the plan does not carry r_safe and v_max; pass scenario");
+      throw std::invalid_argument(
+          "<plan>: the plan does not carry r_safe and v_max; pass scenario");
     sc = embedded_scenario(data);
   }
   return violations_to_json(check_plan(data, sc, {}));
@@ -164,7 +166,8 @@ MaqlModel train(const std::vector<Scenario>& cases, int episodes, std::uint64_t 
 /// report.
 class ActionPolicy final : public DecisionPolicy {
  public:
-  explicit ActionPolicy(std::size_t n) : k_(n, CouplingCoefficients::Constant(0.3)), cost_(n, 0.0) {}
+  explicit ActionPolicy(std::size_t n)
+      : k_(n, CouplingCoefficients::Constant(0.3)), cost_(n, 0.0) {}
   void decide(const SimulationView&, std::span<const std::size_t> deciding,
               std::span<Decision> out) override {
     for (std::size_t d = 0; d < deciding.size(); ++d) out[d].k = k_[deciding[d]];
@@ -267,15 +270,17 @@ PYBIND11_MODULE(_core, m) {
       .def_property_readonly("v_max", [](const Scenario& s) { return s.v_max; })
       .def_property_readonly("a_max", [](const Scenario& s) { return s.a_max; })
       .def_property_readonly("j_max", [](const Scenario& s) { return s.j_max; })
-      .def("to_json", [](const Scenario& s) { return scenario_to_json(s); },
-           "The scenario as tau4d.scenario/1 JSON text.")
-      .def("problems",
-           [](const Scenario& s) {
-             std::vector<std::string> out;
-             for (const auto& p : validate(s)) out.push_back(p.path + ": " + p.message);
-             return out;
-           },
-           "What makes the scenario invalid (empty when it is valid).");
+      .def(
+          "to_json", [](const Scenario& s) { return scenario_to_json(s); },
+          "The scenario as tau4d.scenario/1 JSON text.")
+      .def(
+          "problems",
+          [](const Scenario& s) {
+            std::vector<std::string> out;
+            for (const auto& p : validate(s)) out.push_back(p.path + ": " + p.message);
+            return out;
+          },
+          "What makes the scenario invalid (empty when it is valid).");
   py::class_<MaqlModel>(m, "Model", "A trained tau-MAQL model (tau4d.model/1)")
       .def("to_json", [](const MaqlModel& mm) { return model_to_json(mm); });
   m.def("load_scenario", &read_scenario_file, py::arg("path"));

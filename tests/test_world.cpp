@@ -13,6 +13,7 @@
 #include "tau4d/world/conflicts.hpp"
 #include "tau4d/world/generator.hpp"
 #include "tau4d/world/simulation.hpp"
+#include "tau4d/world/stepped_simulation.hpp"
 
 namespace tau4d {
 namespace {
@@ -159,6 +160,35 @@ TEST(Simulation, StepCostsSumExactlyToEquationThirteen) {
       EXPECT_LE(r.uavs[i].metrics.arrival_position_error, 1e-9);
       EXPECT_LE(r.uavs[i].metrics.arrival_velocity_error, 1e-9);
       EXPECT_GE(r.uavs[i].metrics.cost, r.uavs[i].metrics.length);  // every term is ≥ 0
+    }
+  }
+}
+
+TEST(SteppedSimulation, DrivenDecisionByDecisionItIsTheSimulation) {
+  for (int c = 0; c < 3; ++c) {
+    Scenario sc = *generate_case(GeneratorConfig{}, 78, c);
+    if (c == 2) {  // a second leg, smooth onsets and a jerk limit
+      for (UavSpec& u : sc.uavs) u.waypoints.push_back({35.0, u.start.position, Vec3::Zero()});
+      sc.j_max = 20.0;
+    }
+    ItaugPlanner whole(Vec3(0.2, 0.3, 0.4)), stepped(Vec3(0.2, 0.3, 0.4));
+    const SimulationResult expected = simulate(sc, whole);
+    SteppedSimulation sim(sc, SimulationConfig{}, stepped);
+    int instants = 0;
+    while (!sim.run_to_decision().empty()) {
+      sim.step();
+      ++instants;
+    }
+    EXPECT_EQ(instants, c == 2 ? 35 : 20);  // every second of the mission (t = 0, 1, …)
+    ASSERT_TRUE(sim.done());
+    const SimulationResult& got = sim.result();
+    EXPECT_EQ(got.metrics.cost_mean, expected.metrics.cost_mean);
+    for (std::size_t i = 0; i < sc.uavs.size(); ++i) {
+      ASSERT_EQ(got.uavs[i].samples.size(), expected.uavs[i].samples.size());
+      for (std::size_t s = 0; s < got.uavs[i].samples.size(); ++s) {
+        ASSERT_EQ(got.uavs[i].samples[s].position, expected.uavs[i].samples[s].position);
+        ASSERT_EQ(got.uavs[i].samples[s].acceleration, expected.uavs[i].samples[s].acceleration);
+      }
     }
   }
 }

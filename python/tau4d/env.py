@@ -16,6 +16,19 @@ OBSERVATION_SIZE = 13
 ACTION_LOW, ACTION_HIGH = 0.05, 0.45
 
 
+def _action(k):
+    """k per axis, clipped to the action box: from a number or three."""
+    if isinstance(k, (int, float)):
+        v = min(max(float(k), ACTION_LOW), ACTION_HIGH)
+        return [v, v, v]
+    values = [min(max(float(v), ACTION_LOW), ACTION_HIGH) for v in _np.ravel(k)]
+    if len(values) == 1:
+        values *= 3
+    if len(values) != 3:
+        raise ValueError(f"an action is k per axis: one number or three, not {len(values)}")
+    return values
+
+
 class ParallelEnv:
     """env = ParallelEnv(scenario=sc) or ParallelEnv(preset="paper", seed=1, uavs=5).
 
@@ -33,8 +46,12 @@ class ParallelEnv:
         self._decision_interval, self._sample_dt = float(decision_interval), float(sample_dt)
         self._episode = None
         self._scenario = scenario if scenario is not None else self._generate(seed)
-        self.possible_agents = list(self._scenario.uav_ids)
+        self._set_agents()
         self.agents = []
+
+    def _set_agents(self):
+        self.possible_agents = list(self._scenario.uav_ids)
+        self._index = {a: i for i, a in enumerate(self.possible_agents)}
 
     def _generate(self, seed):
         return _core.generate(self._preset, int(seed), int(self._index), int(self._uavs),
@@ -53,7 +70,7 @@ class ParallelEnv:
         fixed). Returns (observations of the deciding agents, infos)."""
         if seed is not None and self._fixed is None:
             self._scenario = self._generate(seed)
-            self.possible_agents = list(self._scenario.uav_ids)
+            self._set_agents()
         self._episode = _core.Episode(self._scenario, self._decision_interval, self._sample_dt)
         self._episode.take_costs()
         self.agents = list(self.possible_agents)
@@ -63,13 +80,12 @@ class ParallelEnv:
         """Applies k to the agents deciding now and runs to the next decision instant."""
         if self._episode is None:
             raise RuntimeError("call reset() first")
-        index = {a: i for i, a in enumerate(self.possible_agents)}
+        index = self._index
         ks = {}
         for agent, k in actions.items():
             if agent not in index:
                 raise ValueError(f"unknown agent {agent!r}")
-            k = _np.broadcast_to(_np.asarray(k, dtype=float), (3,))
-            ks[index[agent]] = [float(v) for v in _np.clip(k, ACTION_LOW, ACTION_HIGH)]
+            ks[index[agent]] = _action(k)
         self._episode.step(ks)
         costs = self._episode.take_costs()
         rewards = {a: -costs[index[a]] for a in self.agents}
@@ -81,7 +97,7 @@ class ParallelEnv:
         return self._observations(), rewards, terminations, truncations, infos
 
     def _observations(self):
-        index = {a: i for i, a in enumerate(self.possible_agents)}
+        index = self._index
         return {a: self._episode.observation(index[a]) for a in self._episode.deciding()}
 
     def metrics(self):
