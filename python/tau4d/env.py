@@ -51,7 +51,7 @@ class ParallelEnv:
 
     def _set_agents(self):
         self.possible_agents = list(self._scenario.uav_ids)
-        self._index = {a: i for i, a in enumerate(self.possible_agents)}
+        self._agent_index = {a: i for i, a in enumerate(self.possible_agents)}
 
     def _generate(self, seed):
         return _core.generate(self._preset, int(seed), int(self._index), int(self._uavs),
@@ -80,7 +80,7 @@ class ParallelEnv:
         """Applies k to the agents deciding now and runs to the next decision instant."""
         if self._episode is None:
             raise RuntimeError("call reset() first")
-        index = self._index
+        index = self._agent_index
         ks = {}
         for agent, k in actions.items():
             if agent not in index:
@@ -97,7 +97,7 @@ class ParallelEnv:
         return self._observations(), rewards, terminations, truncations, infos
 
     def _observations(self):
-        index = self._index
+        index = self._agent_index
         return {a: self._episode.observation(index[a]) for a in self._episode.deciding()}
 
     def metrics(self):
