@@ -78,7 +78,6 @@ std::vector<GridPoint> make_grid(const Scenario& sc, const SimulationConfig& cfg
   return merged;
 }
 
-
 MissionSize mission_size(const Scenario& sc, const SimulationConfig& cfg) {
   MissionSize size;
   double t_ref = std::numeric_limits<double>::infinity(), t_end = -t_ref;
