@@ -8,6 +8,7 @@
 #include <map>
 
 #include "tau4d/core/version.hpp"
+#include "tau4d/experiments/campaign.hpp"
 #include "tau4d/experiments/training.hpp"
 #include "tau4d/guidance/itaug_trajectory.hpp"
 #include "tau4d/io/errors.hpp"
@@ -162,6 +163,55 @@ MaqlModel train(const std::vector<Scenario>& cases, int episodes, std::uint64_t 
   return train_maql(cases, o).model;
 }
 
+/// A campaign (like `tau4d campaign`, one process): one record per (case, planner), in order.
+std::vector<py::dict> campaign(const std::string& preset, int count, std::uint64_t seed,
+                               const std::vector<std::string>& planners, const MaqlModel* model,
+                               bool repair, int threads) {
+  if (!is_campaign_preset(preset))
+    throw std::invalid_argument("preset: must be paper, dense, crossing or mixed, not '" + preset +
+                                "'");
+  if (count < 1) throw std::invalid_argument("count: must be at least 1");
+  for (const std::string& p : planners) {
+    if (!is_planner_name(p)) throw std::invalid_argument("planners: unknown planner '" + p + "'");
+    if (p == "maql" && !model) throw std::invalid_argument("model: maql needs a trained model");
+  }
+  CampaignOptions o;
+  o.preset = preset;
+  o.count = count;
+  o.seed = seed;
+  o.planners = planners;
+  o.model = model;
+  o.repair = repair;
+  o.threads = threads;
+  const IndependentCheck check = [](const Scenario& sc, const std::string& planner,
+                                    const SimulationConfig& sim, const PlanOutcome& outcome) {
+    return check_written_plan(sc, planner, sim, outcome.result, outcome.verdict);
+  };
+  std::vector<CampaignRecord> records;
+  {
+    py::gil_scoped_release release;
+    run_campaign(o, campaign_tasks(o, {}), check, [&](const std::vector<CampaignRecord>& chunk) {
+      records.insert(records.end(), chunk.begin(), chunk.end());
+    });
+  }
+  std::vector<py::dict> out;
+  for (const CampaignRecord& r : records) {
+    py::dict d;
+    d["case"] = r.case_index;
+    d["name"] = r.case_name;
+    d["class"] = r.case_class;
+    d["planner"] = r.planner;
+    d["uavs"] = r.uavs;
+    d["exit"] = r.exit;
+    d["verified"] = r.verified;
+    d["violations"] = r.violations;
+    d["cost_mean"] = r.cost_mean;
+    d["plan_seconds"] = r.plan_seconds;
+    out.push_back(std::move(d));
+  }
+  return out;
+}
+
 /// Decides with the k the environment was given; keeps each UAV's Eq. 13 cost since its last
 /// report.
 class ActionPolicy final : public DecisionPolicy {
@@ -294,6 +344,7 @@ PYBIND11_MODULE(_core, m) {
   m.def("plan", &plan);
   m.def("verify", &verify);
   m.def("train", &train);
+  m.def("campaign", &campaign);
   py::class_<Episode>(m, "Episode")
       .def(py::init<const Scenario&, double, double>())
       .def("deciding", &Episode::deciding)

@@ -702,11 +702,9 @@ std::vector<CampaignRecord> read_campaign_results(const std::string& path, bool 
 }
 
 /// The independent check of a campaign plan: the plan file's text, read back and checked.
-CheckReport check_written_plan(const Scenario& sc, const std::string& planner,
-                               const SimulationConfig& sim, const PlanOutcome& outcome) {
-  const PlanData plan = parse_plan(plan_to_json(sc, planner, sim, outcome.result, outcome.verdict),
-                                   sc.name + ".plan.json");
-  return check_plan(plan, sc);
+CheckReport check_campaign_plan(const Scenario& sc, const std::string& planner,
+                                const SimulationConfig& sim, const PlanOutcome& outcome) {
+  return check_written_plan(sc, planner, sim, outcome.result, outcome.verdict);
 }
 
 struct CampaignArgs {
@@ -765,7 +763,7 @@ int cmd_campaign(const CampaignArgs& a) {
       mine_index.push_back(t);
     }
     std::string lines;
-    run_campaign(o, mine, check_written_plan, [&](const std::vector<CampaignRecord>& chunk) {
+    run_campaign(o, mine, check_campaign_plan, [&](const std::vector<CampaignRecord>& chunk) {
       for (const CampaignRecord& r : chunk) lines += campaign_record_to_json(r);
     });
     const std::vector<std::string> gathered = ranks.gather(lines);

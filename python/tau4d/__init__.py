@@ -19,7 +19,7 @@ from .env import ParallelEnv
 
 __version__ = _core.__version__
 
-__all__ = ["Model", "ParallelEnv", "Scenario", "generate", "itaug_axis", "itaug_trajectory",
+__all__ = ["Model", "ParallelEnv", "Scenario", "campaign", "generate", "itaug_axis", "itaug_trajectory",
            "load_model", "load_scenario", "parse_model", "parse_scenario", "plan", "train",
            "verify", "__version__"]
 
@@ -78,3 +78,16 @@ def verify(plan, scenario=None):
 def train(cases, episodes=200, seed=1):
     """Trains tau-MAQL on `cases` (Scenarios, one after another) and returns the Model."""
     return _core.train(list(cases), int(episodes), int(seed))
+
+
+def campaign(preset="mixed", count=20, seed=1, planners=("itaug",), model=None, repair=False,
+             threads=0):
+    """A campaign like `tau4d campaign` (one process): generated cases of a class (paper, dense,
+    crossing, mixed), each planned by each planner and verified independently.
+
+    Returns one dict per (case, planner), in order: "case", "name", "class", "planner", "uavs",
+    "exit" (0 ok, 3 not), "verified", "violations" (kind -> count), "cost_mean", "plan_seconds".
+    The records do not depend on `threads` (0: all cores).
+    """
+    return _core.campaign(preset, int(count), int(seed), list(planners), model, bool(repair),
+                          int(threads))

@@ -100,6 +100,24 @@ class ModuleTest(unittest.TestCase):
         self.assertEqual(plan["planner"], "maql")
 
 
+    def test_campaign_records_match_the_cli(self):
+        records = tau4d.campaign("mixed", count=4, seed=5, planners=("itaug",), threads=1)
+        self.assertEqual([r["case"] for r in records], [0, 1, 2, 3])
+        with tempfile.TemporaryDirectory() as tmp:
+            out = pathlib.Path(tmp) / "r.jsonl"
+            subprocess.run([BIN, "campaign", "--preset", "mixed", "--count", "4", "--seed", "5",
+                            "--planners", "itaug", "--quiet", "--out", str(out)], check=True,
+                           stdout=subprocess.DEVNULL)
+            cli = sorted((json.loads(l) for l in out.read_text().splitlines()),
+                         key=lambda r: r["case"])
+        for mine, theirs in zip(records, cli):
+            for key in ("name", "class", "exit", "verified", "violations", "cost_mean"):
+                self.assertEqual(mine[key], theirs[key], key)
+        def strip(rs):
+            return [{k: v for k, v in r.items() if k != "plan_seconds"} for r in rs]
+        self.assertEqual(strip(tau4d.campaign("mixed", count=4, seed=5, threads=2)), strip(records))
+
+
 class EnvTest(unittest.TestCase):
     def test_fixed_k_equals_plan_itaug(self):
         for index in range(3):

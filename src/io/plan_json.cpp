@@ -390,4 +390,12 @@ void write_plan_csv(const std::string& path, const SimulationResult& result) {
 
 PlanData read_plan_file(const std::string& path) { return parse_plan(read_text_file(path), path); }
 
+CheckReport check_written_plan(const Scenario& sc, std::string_view planner,
+                               const SimulationConfig& config, const SimulationResult& result,
+                               const PlanVerdict& verdict) {
+  const PlanData plan =
+      parse_plan(plan_to_json(sc, planner, config, result, verdict), sc.name + ".plan.json");
+  return check_plan(plan, sc);
+}
+
 }  // namespace tau4d

@@ -39,6 +39,12 @@ std::string violations_to_json(const CheckReport& report);
 /// optionally acceleration, waypoints, start and the limits). Only the structure is checked here
 /// (exit 2 with the JSON path); what the numbers mean is for check_plan(). Throws InputError.
 PlanData parse_plan(std::string_view text, const std::string& file);
+
+/// The independent check of a plan as it would be written: its JSON text, read back and checked
+/// against `scenario` (what `campaign` records; nothing of the planner's own metrics is used).
+CheckReport check_written_plan(const Scenario& scenario, std::string_view planner,
+                               const SimulationConfig& config, const SimulationResult& result,
+                               const PlanVerdict& verdict);
 PlanData read_plan_file(const std::string& path);
 
 }  // namespace tau4d
