@@ -82,6 +82,13 @@ py::dict itaug_trajectory(const Array& p0, const Array& v0, const Array& p_goal,
   return out;
 }
 
+void require_valid(const Scenario& sc) {
+  const auto problems = validate(sc);
+  if (!problems.empty())
+    throw std::invalid_argument("scenario: " + problems.front().path + ": " +
+                                problems.front().message);
+}
+
 Scenario generate(const std::string& preset, std::uint64_t seed, int index, int uavs,
                   int obstacles) {
   if (preset == "swarm") {
@@ -117,8 +124,7 @@ Scenario generate(const std::string& preset, std::uint64_t seed, int index, int 
 /// Plans `sc` and returns (plan JSON text, status name).
 py::tuple plan(const Scenario& sc, const std::string& planner, const Array& k,
                const MaqlModel* model, bool repair, bool smooth, double sample_dt) {
-  if (!validate(sc).empty())
-    throw std::invalid_argument("scenario: " + validate(sc).front().message);
+  require_valid(sc);
   PlannerChoice choice;
   choice.name = planner;
   choice.k = vec3(k, "k");
@@ -232,8 +238,7 @@ class Episode {
  public:
   Episode(const Scenario& sc, double decision_interval, double sample_dt)
       : policy_(sc.uavs.size()) {
-    if (!validate(sc).empty())
-      throw std::invalid_argument("scenario: " + validate(sc).front().message);
+    require_valid(sc);
     if (sc.uavs.empty()) throw std::invalid_argument("scenario: no UAVs");
     config_.decision_interval = decision_interval;
     config_.sample_dt = sample_dt;

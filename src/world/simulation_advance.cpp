@@ -20,8 +20,7 @@ bool flies_free(const SimulationState& st, std::size_t i, double t, double h) {
   const UavRuntime& rt = st.runtime[i];
   const double leg = u.goal.time - u.leg_start_time;
   if (rt.blend.active(t + kInstantTolerance)) return false;  // the law is blended in (§1.8)
-  const bool hold =
-      u.goal.time - t <= std::max(cfg.hold_time, cfg.hold_fraction * leg) + kInstantTolerance;
+  const bool hold = u.goal.time - t <= hold_window(leg, cfg) + kInstantTolerance;
   if (cfg.repulsion != RepulsionMode::kAcceleration || hold) return true;
   const Scenario& sc = st.scenario;
   const double vi = u.state.velocity.norm();
@@ -48,7 +47,7 @@ double repulsion_share(const SimulationState& st, std::size_t i, double t) {
   if (!st.smooth) return 1.0;
   const UavView& u = st.views[i];
   const double leg = u.goal.time - u.leg_start_time, t_go = u.goal.time - t;
-  const double hold = std::max(st.config.hold_time, st.config.hold_fraction * leg);
+  const double hold = hold_window(leg, st.config);
   const double terminal = terminal_phase(leg, st.config.smoothing);
   if (t_go >= terminal) return 1.0;
   if (t_go <= hold || terminal <= hold) return 0.0;

@@ -171,15 +171,25 @@ void enter_terminal_phases(SimulationState& st) {
   }
 }
 
-void decide(SimulationState& st, DecisionPolicy& policy, bool decision_instant) {
+std::vector<std::size_t> deciding_uavs(const SimulationState& st, DecisionPolicy& policy,
+                                       bool decision_instant) {
   std::vector<std::size_t> deciding;
-  std::vector<Decision> decisions;
   for (std::size_t i = 0; i < st.views.size(); ++i) {
     if (!st.views[i].active) continue;
     if (st.runtime[i].needs_decision || decision_instant || policy.wants_replan(st.view, i))
       deciding.push_back(i);
   }
+  return deciding;
+}
+
+void decide(SimulationState& st, DecisionPolicy& policy, bool decision_instant) {
+  decide_for(st, policy, deciding_uavs(st, policy, decision_instant));
+}
+
+void decide_for(SimulationState& st, DecisionPolicy& policy,
+                const std::vector<std::size_t>& deciding) {
   if (deciding.empty()) return;
+  std::vector<Decision> decisions;
   for (const std::size_t i : deciding) {
     UavRuntime& rt = st.runtime[i];
     const double cost = rt.cost.take_increment();

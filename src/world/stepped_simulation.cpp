@@ -19,7 +19,7 @@ const SimulationView& SteppedSimulation::view() const { return state_->view; }
 const SimulationResult& SteppedSimulation::result() const { return state_->result; }
 
 std::vector<std::size_t> SteppedSimulation::run_to_decision() {
-  std::vector<std::size_t> deciding;
+  deciding_.clear();
   while (!done_) {
     SimulationState& st = *state_;
     const double t = grid_[point_].time;
@@ -36,22 +36,18 @@ std::vector<std::size_t> SteppedSimulation::run_to_decision() {
       enter_terminal_phases(st);
       prepared_ = true;
     }
-    for (std::size_t i = 0; i < st.views.size(); ++i) {
-      if (st.views[i].active && (st.runtime[i].needs_decision || grid_[point_].decision ||
-                                 policy_.wants_replan(st.view, i)))
-        deciding.push_back(i);
-    }
-    if (!deciding.empty()) break;
+    deciding_ = deciding_uavs(st, policy_, grid_[point_].decision);
+    if (!deciding_.empty()) break;
     finish_point();
   }
-  return deciding;
+  return deciding_;
 }
 
 void SteppedSimulation::step() {
   if (done_) return;
   if (!prepared_) run_to_decision();
   if (done_) return;
-  decide(*state_, policy_, grid_[point_].decision);
+  decide_for(*state_, policy_, deciding_);
   finish_point();
 }
 

@@ -5,6 +5,7 @@
 /// Eq. 13 accounting and the leg ends; `finish` adds the totals. Every per-UAV part writes only to
 /// that UAV's slots and sums over neighbours in ascending index order, so the result is the same
 /// for any thread count.
+#include <algorithm>
 #include <cstdint>
 #include <utility>
 #include <vector>
@@ -85,6 +86,18 @@ void enter_terminal_phases(SimulationState& state);
 /// Stage 3: every UAV with a pending decision, at a decision instant or asking for one decides
 /// (all together); the plans are remade and the communication weights frozen.
 void decide(SimulationState& state, DecisionPolicy& policy, bool decision_instant);
+
+/// Stage 3, in two parts: the active UAVs that decide now (ascending: a pending decision, a
+/// decision instant, or the policy asks), then their decisions.
+std::vector<std::size_t> deciding_uavs(const SimulationState& state, DecisionPolicy& policy,
+                                       bool decision_instant);
+void decide_for(SimulationState& state, DecisionPolicy& policy,
+                const std::vector<std::size_t>& deciding);
+
+/// The last max(hold_time, hold_fraction·leg) s of a leg of `leg` s, flown open-loop (§1.3 item 7).
+inline double hold_window(double leg, const SimulationConfig& config) {
+  return std::max(config.hold_time, config.hold_fraction * leg);
+}
 
 /// Stage 4: every active UAV advances from t to t1: by its closed-form plan where no repulsion can
 /// act, otherwise by RK4 on the feedback law plus the governed repulsion.

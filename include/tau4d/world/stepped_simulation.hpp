@@ -23,7 +23,8 @@ class SteppedSimulation {
   SteppedSimulation& operator=(const SteppedSimulation&) = delete;
 
   /// The UAVs (ascending indices) that decide at the next decision instant, reached by running
-  /// the mission up to it; empty once the mission is over (then result() is final).
+  /// the mission up to it; empty once the mission is over (then result() is final). The
+  /// policy's wants_replan is asked once per instant, as in `simulate`.
   std::vector<std::size_t> run_to_decision();
   /// The policy decides for those UAVs; the mission runs on to the next grid point.
   void step();
@@ -41,6 +42,7 @@ class SteppedSimulation {
   DecisionPolicy& policy_;
   std::vector<GridPoint> grid_;
   std::unique_ptr<SimulationState> state_;
+  std::vector<std::size_t> deciding_;  // who decides at grid_[point_], once it is prepared
   std::size_t point_ = 0;
   bool prepared_ = false;  // the stages before the decisions ran at grid_[point_]
   bool done_ = false;
