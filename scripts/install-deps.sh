@@ -10,6 +10,7 @@ packages=(
   libgtest-dev libbenchmark-dev libopenmpi-dev openmpi-bin
   libnlopt-cxx-dev libboost-dev libtbb-dev
   pybind11-dev python3-dev python3-numpy
+  cyclonedds-dev cyclonedds-tools
   chromium
 )
 # Node.js and npm for the report's web part: Debian's, unless the machine already has them

@@ -120,6 +120,15 @@ SimulationState::SimulationState(const Scenario& sc, const SimulationConfig& cfg
   view.index = &fleet_index;
   smooth = smooth_onsets(sc, cfg);
   onset_jerk = onset_jerk_budget(sc, cfg);
+  std::vector<std::size_t> all(sc.uavs.size());
+  for (std::size_t i = 0; i < all.size(); ++i) all[i] = i;
+  fly_only(std::move(all));
+}
+
+void SimulationState::fly_only(std::vector<std::size_t> uavs) {
+  flown = std::move(uavs);
+  is_flown.assign(views.size(), 0);
+  for (const std::size_t i : flown) is_flown[i] = 1;
 }
 
 SimulationResult simulate(const Scenario& sc, DecisionPolicy& policy, const SimulationConfig& cfg) {

@@ -88,8 +88,9 @@ void account_pairs(SimulationState& st, std::size_t i, double h) {
 }  // namespace
 
 void account(SimulationState& st, double h) {
-  parallel_for(st.views.size(), kGrain, [&](std::size_t begin, std::size_t end) {
-    for (std::size_t i = begin; i < end; ++i) {
+  parallel_for(st.flown.size(), kGrain, [&](std::size_t begin, std::size_t end) {
+    for (std::size_t f = begin; f < end; ++f) {
+      const std::size_t i = st.flown[f];
       if (!st.views[i].active) continue;
       account_motion(st, i, h);
       account_obstacles(st, i);

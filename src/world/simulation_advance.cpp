@@ -59,96 +59,79 @@ struct Stage {
   Vec3 p, v;
 };
 
-/// The RK4 rule over [t, t1] for the UAVs in `moving`: the feedback law (Eq. 6) plus the governed
-/// repulsion, with the other UAVs on their plans (or integrated alongside) at every stage.
+/// Where UAV j is predicted at t + tau from its broadcast state at t: constant acceleration
+/// (the information model of docs/ALGORITHMS.md §5.3, the same in a fleet of processes).
+Vec3 predicted_position(const KinematicState& s, double tau) {
+  return s.position + tau * s.velocity + 0.5 * tau * tau * s.acceleration;
+}
+
+/// The RK4 rule over [t, t1] for UAV i alone: the feedback law (Eq. 6) plus the governed
+/// repulsion of its step's candidates, predicted from their states at t.
 class Rk4Step {
  public:
-  Rk4Step(SimulationState& st, const std::vector<std::size_t>& moving) : st_(st), moving_(moving) {
-    const std::size_t n = st.views.size();
-    stage_pos_.assign(n, Vec3::Zero());
-    slot_.assign(n, kNone);
-    for (std::size_t m = 0; m < moving.size(); ++m) slot_[moving[m]] = m;
-    for (auto* v : {&y_, &k1_, &k2_, &k3_, &k4_, &tmp_}) v->resize(moving.size());
+  Rk4Step(const SimulationState& st, std::size_t i, double t)
+      : st_(st), i_(i), t_(t), u_(st.views[i]), rt_(st.runtime[i]) {
+    for (const std::size_t j : rt_.nearby) {
+      if (st.views[j].active) neighbours_.push_back(j);
+    }
+    others_.resize(neighbours_.size());
   }
 
-  void run(double t, double h) {
+  Stage run(double h) {
     // The feedback law's gains grow like 1/(k·T_go): keep k·T_go/hs ≥ 4 for RK4's stability.
-    double stiffest = kInfinity;
-    for (const std::size_t i : moving_)
-      stiffest = std::min(stiffest, st_.views[i].k.minCoeff() * (st_.views[i].goal.time - t));
-    const int substeps = std::clamp(static_cast<int>(std::ceil(4.0 * h / stiffest)),
+    const double stiffness = u_.k.minCoeff() * (u_.goal.time - t_);
+    const int substeps = std::clamp(static_cast<int>(std::ceil(4.0 * h / stiffness)),
                                     std::max(1, st_.config.integration_substeps), 256);
     const double hs = h / substeps;
-    for (std::size_t m = 0; m < moving_.size(); ++m)
-      y_[m] = {st_.views[moving_[m]].state.position, st_.views[moving_[m]].state.velocity};
+    Stage y{u_.state.position, u_.state.velocity};
     for (int sub = 0; sub < substeps; ++sub) {
-      const double ts = t + sub * hs;
-      derivative(ts, y_, k1_);
-      axpy(k1_, 0.5 * hs);
-      derivative(ts + 0.5 * hs, tmp_, k2_);
-      axpy(k2_, 0.5 * hs);
-      derivative(ts + 0.5 * hs, tmp_, k3_);
-      axpy(k3_, hs);
-      derivative(ts + hs, tmp_, k4_);
-      for (std::size_t m = 0; m < moving_.size(); ++m) {
-        y_[m].p += hs / 6.0 * (k1_[m].p + 2.0 * k2_[m].p + 2.0 * k3_[m].p + k4_[m].p);
-        y_[m].v += hs / 6.0 * (k1_[m].v + 2.0 * k2_[m].v + 2.0 * k3_[m].v + k4_[m].v);
-      }
+      const double ts = t_ + sub * hs;
+      const Stage k1 = derivative(ts, y);
+      const Stage k2 = derivative(ts + 0.5 * hs, {y.p + 0.5 * hs * k1.p, y.v + 0.5 * hs * k1.v});
+      const Stage k3 = derivative(ts + 0.5 * hs, {y.p + 0.5 * hs * k2.p, y.v + 0.5 * hs * k2.v});
+      const Stage k4 = derivative(ts + hs, {y.p + hs * k3.p, y.v + hs * k3.v});
+      y.p += hs / 6.0 * (k1.p + 2.0 * k2.p + 2.0 * k3.p + k4.p);
+      y.v += hs / 6.0 * (k1.v + 2.0 * k2.v + 2.0 * k3.v + k4.v);
     }
+    return y;
   }
 
-  [[nodiscard]] const Stage& result(std::size_t m) const { return y_[m]; }
-
- private:
-  static constexpr std::size_t kNone = static_cast<std::size_t>(-1);
-
-  void axpy(const std::vector<Stage>& k, double f) {
-    for (std::size_t m = 0; m < moving_.size(); ++m)
-      tmp_[m] = {y_[m].p + f * k[m].p, y_[m].v + f * k[m].v};
-  }
-
-  void derivative(double ts, const std::vector<Stage>& s, std::vector<Stage>& out) {
-    const std::size_t n = st_.views.size();
-    parallel_for(n, 4 * kGrain, [&](std::size_t begin, std::size_t end) {
-      for (std::size_t j = begin; j < end; ++j) {
-        if (!st_.views[j].active) continue;
-        stage_pos_[j] = slot_[j] != kNone ? s[slot_[j]].p : st_.views[j].plan.position(ts);
-      }
-    });
+  /// The commanded acceleration at ts in state s: blended law plus governed repulsion, limited.
+  Vec3 command(double ts, const Stage& s) {
     const Scenario& sc = st_.scenario;
     const SimulationConfig& cfg = st_.config;
-    parallel_for(moving_.size(), kGrain / 4, [&](std::size_t begin, std::size_t end) {
-      for (std::size_t m = begin; m < end; ++m) {
-        const std::size_t i = moving_[m];
-        const UavView& u = st_.views[i];
-        const UavRuntime& rt = st_.runtime[i];
-        const Vec3 push = repulsion_share(st_, i, ts) *
-                          governed_repulsion(repulsion_on(st_, i, s[m].p, stage_pos_, rt.nearby,
-                                                          rt.nearby_obstacles),
-                                             s[m].v, sc.v_max, cfg.apf);
-        const Vec3 law =
-            feedback_acceleration(s[m].p, s[m].v, u.goal, u.goal.time - ts, u.k, cfg.guard);
-        const Vec3 acc = limit_command(rt.blend.apply(ts, law + push), rt.previous.acceleration,
-                                       ts - rt.previous.time, sc.a_max, sc.j_max);
-        out[m] = {s[m].v, acc};
-      }
-    });
+    for (std::size_t a = 0; a < neighbours_.size(); ++a)
+      others_[a] = predicted_position(st_.views[neighbours_[a]].state, ts - t_);
+    const Vec3 push =
+        repulsion_share(st_, i_, ts) *
+        governed_repulsion(repulsion_from(st_, s.p, others_, rt_.nearby_obstacles), s.v, sc.v_max,
+                           cfg.apf);
+    const double tgo = u_.goal.time - ts;
+    const Vec3 law = tgo > kInstantTolerance
+                         ? feedback_acceleration(s.p, s.v, u_.goal, tgo, u_.k, cfg.guard)
+                         : Vec3::Zero().eval();
+    return limit_command(rt_.blend.apply(ts, law + push), rt_.previous.acceleration,
+                         ts - rt_.previous.time, sc.a_max, sc.j_max);
   }
 
-  SimulationState& st_;
-  const std::vector<std::size_t>& moving_;
-  std::vector<Vec3> stage_pos_;
-  std::vector<std::size_t> slot_;
-  std::vector<Stage> y_, k1_, k2_, k3_, k4_, tmp_;
+ private:
+  Stage derivative(double ts, const Stage& s) { return {s.v, command(ts, s)}; }
+
+  const SimulationState& st_;
+  std::size_t i_;
+  double t_;
+  const UavView& u_;
+  const UavRuntime& rt_;
+  std::vector<std::size_t> neighbours_;
+  std::vector<Vec3> others_;
 };
 
 }  // namespace
 
 void advance(SimulationState& st, double t, double t1) {
-  const std::size_t n = st.views.size();
   const double h = t1 - t;
   std::vector<std::size_t> moving;
-  for (std::size_t i = 0; i < n; ++i) {
+  for (const std::size_t i : st.flown) {
     UavRuntime& rt = st.runtime[i];
     rt.previous = st.views[i].state;
     rt.integrated = st.views[i].active && !flies_free(st, i, t, h);
@@ -156,52 +139,31 @@ void advance(SimulationState& st, double t, double t1) {
       moving.push_back(i);
     } else if (st.views[i].active && !rt.plan_fresh) {  // back on a plan after repulsion acted
       UavView& u = st.views[i];
-      u.plan = ItaugTrajectory(u.state, u.goal, u.k, st.config.guard);
+      replan(st, i, u.k);
       rt.plan_fresh = true;
     }
   }
-  std::vector<Stage> integrated_end;
-  if (!moving.empty()) {
-    Rk4Step rk4(st, moving);
-    rk4.run(t, h);
-    for (std::size_t m = 0; m < moving.size(); ++m) integrated_end.push_back(rk4.result(m));
-  }
+  // Every integrated UAV reads the others' states at t only, so each is integrated alone.
+  std::vector<KinematicState> integrated_end(moving.size());
+  parallel_for(moving.size(), kGrain / 4, [&](std::size_t begin, std::size_t end) {
+    for (std::size_t m = begin; m < end; ++m) {
+      Rk4Step rk4(st, moving[m], t);
+      const Stage y = rk4.run(h);
+      integrated_end[m] = {t1, y.p, y.v, rk4.command(t1, y)};
+    }
+  });
   std::size_t next = 0;
-  for (std::size_t i = 0; i < n; ++i) {
+  for (const std::size_t i : st.flown) {
     UavView& u = st.views[i];
     UavRuntime& rt = st.runtime[i];
     if (!u.active) continue;
     if (rt.integrated) {
-      u.state.time = t1;
-      u.state.position = integrated_end[next].p;
-      u.state.velocity = integrated_end[next].v;
-      ++next;
+      u.state = integrated_end[next++];
       rt.plan_fresh = false;
     } else {
       u.state = u.plan.evaluate(t1);
     }
   }
-  for (std::size_t i = 0; i < n; ++i) st.positions[i] = st.views[i].state.position;
-  const Scenario& sc = st.scenario;
-  const SimulationConfig& cfg = st.config;
-  parallel_for(moving.size(), kGrain, [&](std::size_t begin, std::size_t end) {
-    for (std::size_t m = begin; m < end; ++m) {
-      const std::size_t i = moving[m];
-      UavView& u = st.views[i];
-      const UavRuntime& rt = st.runtime[i];
-      const double tgo = u.goal.time - t1;
-      const Vec3 law = tgo > kInstantTolerance
-                           ? feedback_acceleration(u.state.position, u.state.velocity, u.goal, tgo,
-                                                   u.k, cfg.guard)
-                           : Vec3::Zero().eval();
-      const Vec3 push = repulsion_share(st, i, t1) *
-                        governed_repulsion(repulsion_on(st, i, u.state.position, st.positions,
-                                                        rt.nearby, rt.nearby_obstacles),
-                                           u.state.velocity, sc.v_max, cfg.apf);
-      u.state.acceleration = limit_command(rt.blend.apply(t1, law + push), rt.previous.acceleration,
-                                           t1 - rt.previous.time, sc.a_max, sc.j_max);
-    }
-  });
 }
 
 }  // namespace tau4d

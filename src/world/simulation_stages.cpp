@@ -31,20 +31,25 @@ void take_off(SimulationState& st, double t) {
   }
 }
 
-Vec3 repulsion_on(const SimulationState& st, std::size_t i, const Vec3& p,
-                  const std::vector<Vec3>& positions, const std::vector<std::size_t>& candidates,
-                  const std::vector<std::size_t>& obstacles) {
-  thread_local std::vector<Vec3> others;
+Vec3 repulsion_from(const SimulationState& st, const Vec3& p, const std::vector<Vec3>& others,
+                    const std::vector<std::size_t>& obstacles) {
   thread_local std::vector<Sphere> spheres;
-  others.clear();
   spheres.clear();
-  for (const std::size_t j : candidates) {
-    if (j != i && st.views[j].active) others.push_back(positions[j]);
-  }
   for (const std::size_t o : obstacles) spheres.push_back(st.scenario.obstacles[o]);
   const Scenario& sc = st.scenario;
   return repulsion(p, others, spheres, sc.r_safe, sc.r_avoid, st.config.apf) +
          wall_repulsion(p, sc.space, st.config.apf);
+}
+
+Vec3 repulsion_on(const SimulationState& st, std::size_t i, const Vec3& p,
+                  const std::vector<Vec3>& positions, const std::vector<std::size_t>& candidates,
+                  const std::vector<std::size_t>& obstacles) {
+  thread_local std::vector<Vec3> others;
+  others.clear();
+  for (const std::size_t j : candidates) {
+    if (j != i && st.views[j].active) others.push_back(positions[j]);
+  }
+  return repulsion_from(st, p, others, obstacles);
 }
 
 namespace {
@@ -89,8 +94,9 @@ void index_fleet(SimulationState& st, double h) {
   const Scenario& sc = st.scenario;
   st.fleet_index.build(st.positions, st.active,
                        std::max(0.5 * std::max(sc.r_avoid, sc.r_comm), 1.0));
-  parallel_for(n, kGrain, [&](std::size_t begin, std::size_t end) {
-    for (std::size_t i = begin; i < end; ++i) {
+  parallel_for(st.flown.size(), kGrain, [&](std::size_t begin, std::size_t end) {
+    for (std::size_t f = begin; f < end; ++f) {
+      const std::size_t i = st.flown[f];
       if (!st.views[i].active) continue;
       find_nearby(st, i, h);
       const UavRuntime& rt = st.runtime[i];
@@ -100,6 +106,27 @@ void index_fleet(SimulationState& st, double h) {
   });
 }
 
+void replan(SimulationState& st, std::size_t i, const CouplingCoefficients& k) {
+  UavView& u = st.views[i];
+  u.plan = ItaugTrajectory(u.state, u.goal, k, st.config.guard);
+  st.runtime[i].plan_inputs = {u.state, u.goal, k};
+}
+
+int freeze_weights(SimulationState& st, std::size_t i) {
+  const Scenario& sc = st.scenario;
+  const Vec3& p = st.views[i].state.position;
+  UavRuntime& rt = st.runtime[i];
+  thread_local std::vector<std::size_t> in_range;
+  in_range.clear();
+  st.view.neighbours(i, sc.r_comm, in_range);
+  rt.weights.clear();
+  for (const std::size_t j : in_range) {
+    const double w = comm_weight((st.views[j].state.position - p).norm(), sc.r_comm, sc.r_safe);
+    if (w > 0.0) rt.weights.emplace_back(static_cast<std::uint32_t>(j), w);
+  }
+  return 1 + static_cast<int>(in_range.size());
+}
+
 namespace {
 
 /// UAV i flies coefficients `k` from now on: a new plan from its state, entered by a blend when
@@ -107,7 +134,7 @@ namespace {
 void change_law(SimulationState& st, std::size_t i, const CouplingCoefficients& k) {
   UavView& u = st.views[i];
   UavRuntime& rt = st.runtime[i];
-  u.plan = ItaugTrajectory(u.state, u.goal, k, st.config.guard);
+  replan(st, i, k);
   u.k = u.plan.k();
   rt.requested_k = k;
   if (st.smooth) {
@@ -122,7 +149,6 @@ void change_law(SimulationState& st, std::size_t i, const CouplingCoefficients& 
 
 /// Remakes UAV i's plan for decision d and records it; freezes its communication weights.
 void apply_decision(SimulationState& st, std::size_t i, const Decision& decision) {
-  const Scenario& sc = st.scenario;
   UavView& u = st.views[i];
   UavRuntime& rt = st.runtime[i];
   const CouplingCoefficients k =
@@ -133,19 +159,10 @@ void apply_decision(SimulationState& st, std::size_t i, const Decision& decision
   rt.plan_fresh = true;
   rt.needs_decision = false;
   rt.has_decided = true;
-  thread_local std::vector<std::size_t> in_range;
-  in_range.clear();
-  st.view.neighbours(i, sc.r_comm, in_range);
-  rt.weights.clear();
-  for (const std::size_t j : in_range) {
-    const double w =
-        comm_weight((st.views[j].state.position - u.state.position).norm(), sc.r_comm, sc.r_safe);
-    if (w > 0.0) rt.weights.emplace_back(static_cast<std::uint32_t>(j), w);
-  }
   DecisionRecord rec;
   rec.time = st.view.time;
   rec.k = u.k;
-  rec.group_size = 1 + static_cast<int>(in_range.size());
+  rec.group_size = freeze_weights(st, i);
   rec.decision_time_s = decision.compute_time_s;
   rec.fallback_axes = u.plan.fallback_axes();
   rec.evaluations = decision.evaluations;
@@ -160,7 +177,7 @@ void apply_decision(SimulationState& st, std::size_t i, const Decision& decision
 void enter_terminal_phases(SimulationState& st) {
   if (!st.smooth) return;
   const SmoothingConfig& cfg = st.config.smoothing;
-  for (std::size_t i = 0; i < st.views.size(); ++i) {
+  for (const std::size_t i : st.flown) {
     const UavView& u = st.views[i];
     UavRuntime& rt = st.runtime[i];
     if (!u.active || rt.terminal || rt.needs_decision) continue;
@@ -174,7 +191,7 @@ void enter_terminal_phases(SimulationState& st) {
 std::vector<std::size_t> deciding_uavs(const SimulationState& st, DecisionPolicy& policy,
                                        bool decision_instant) {
   std::vector<std::size_t> deciding;
-  for (std::size_t i = 0; i < st.views.size(); ++i) {
+  for (const std::size_t i : st.flown) {
     if (!st.views[i].active) continue;
     if (st.runtime[i].needs_decision || decision_instant || policy.wants_replan(st.view, i))
       deciding.push_back(i);
@@ -208,12 +225,14 @@ void end_legs(SimulationState& st, DecisionPolicy& policy, double t1) {
     UavView& u = st.views[i];
     if (!u.active || std::abs(u.goal.time - t1) > kInstantTolerance) continue;
     UavRuntime& rt = st.runtime[i];
-    UavMetrics& mt = st.result.uavs[i].metrics;
-    mt.arrival_position_error =
-        std::max(mt.arrival_position_error, (u.state.position - u.goal.position).norm());
-    mt.arrival_velocity_error =
-        std::max(mt.arrival_velocity_error, (u.state.velocity - u.goal.velocity).norm());
-    policy.observe(i, rt.cost.take_increment(), true);
+    if (st.is_flown[i]) {
+      UavMetrics& mt = st.result.uavs[i].metrics;
+      mt.arrival_position_error =
+          std::max(mt.arrival_position_error, (u.state.position - u.goal.position).norm());
+      mt.arrival_velocity_error =
+          std::max(mt.arrival_velocity_error, (u.state.velocity - u.goal.velocity).norm());
+      policy.observe(i, rt.cost.take_increment(), true);
+    }
     rt.has_decided = false;
     if (++u.leg >= sc.uavs[i].waypoints.size()) {
       u.active = false;

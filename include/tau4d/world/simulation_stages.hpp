@@ -32,6 +32,13 @@ struct GridPoint {
 /// than kInstantTolerance are merged (an event's time wins).
 std::vector<GridPoint> make_grid(const Scenario& scenario, const SimulationConfig& config);
 
+/// What a plan of I-tau-G was made from: the plan is ItaugTrajectory(start, goal, k).
+struct PlanInputs {
+  KinematicState start;
+  Waypoint goal;
+  CouplingCoefficients k = CouplingCoefficients::Constant(0.3);  ///< as asked for
+};
+
 /// What the simulation keeps per UAV besides its view.
 struct UavRuntime {
   bool started = false;
@@ -51,6 +58,7 @@ struct UavRuntime {
   KinematicState previous;                       ///< the state at the step's start
   OnsetBlend blend;                              ///< the onset of the latest law (§1.8)
   bool terminal = false;                         ///< in the terminal phase of a smoothed leg
+  PlanInputs plan_inputs;                        ///< what the view's plan was made from
 };
 
 struct SimulationState {
@@ -70,6 +78,13 @@ struct SimulationState {
   double speed_max = 0.0;   ///< the fastest active UAV at the step's start, m/s
   bool smooth = false;      ///< onsets are blended (smooth_onsets())
   double onset_jerk = 0.0;  ///< m/s³, the blends' jerk budget
+  /// The UAVs whose repulsion, decisions, flight and Eq. 13 accounting this process runs
+  /// (ascending; every UAV by default). A fleet agent flies one and mirrors the others from their
+  /// broadcasts (§5.3); take-offs and leg switches follow the scenario for every UAV.
+  std::vector<std::size_t> flown;
+  std::vector<char> is_flown;  ///< per UAV, 1 when it is in `flown`
+  /// Run the stages for `uavs` only (ascending indices).
+  void fly_only(std::vector<std::size_t> uavs);
 };
 
 /// Stage 1: the UAVs whose start time is t take off (state, first goal, a decision pending).
@@ -94,6 +109,13 @@ std::vector<std::size_t> deciding_uavs(const SimulationState& state, DecisionPol
 void decide_for(SimulationState& state, DecisionPolicy& policy,
                 const std::vector<std::size_t>& deciding);
 
+/// UAV i's plan becomes I-tau-G from its state to its goal with `k` (the inputs are kept).
+void replan(SimulationState& state, std::size_t i, const CouplingCoefficients& k);
+
+/// Freezes UAV i's communication weights l_ij (Eq. 2) to its neighbours within R_c at their
+/// current positions; returns its group size (1 + the neighbours within R_c).
+int freeze_weights(SimulationState& state, std::size_t i);
+
 /// The last max(hold_time, hold_fraction·leg) s of a leg of `leg` s, flown open-loop (§1.3 item 7).
 inline double hold_window(double leg, const SimulationConfig& config) {
   return std::max(config.hold_time, config.hold_fraction * leg);
@@ -117,5 +139,10 @@ void finish(SimulationState& state);
 Vec3 repulsion_on(const SimulationState& state, std::size_t i, const Vec3& p,
                   const std::vector<Vec3>& positions, const std::vector<std::size_t>& candidates,
                   const std::vector<std::size_t>& obstacles);
+
+/// F_rep (Eq. 8 plus the geofence walls) at p from the UAVs at `others` and the obstacles in
+/// `obstacles`.
+Vec3 repulsion_from(const SimulationState& state, const Vec3& p, const std::vector<Vec3>& others,
+                    const std::vector<std::size_t>& obstacles);
 
 }  // namespace tau4d
