@@ -107,8 +107,30 @@ endif()
 set_source_files_properties(src/io/report_html.cpp PROPERTIES COMPILE_DEFINITIONS
   "TAU4D_REPORT_BUNDLE_PATH=\"${PROJECT_SOURCE_DIR}/report/web/dist/report.js\";TAU4D_GIT_REVISION=\"${TAU4D_GIT_REVISION}\"")
 
-add_executable(tau4d apps/cli/main.cpp apps/cli/ranks.cpp)
+add_executable(tau4d apps/cli/main.cpp apps/cli/ranks.cpp apps/cli/cli_common.cpp apps/cli/fleet_commands.cpp)
 target_link_libraries(tau4d PRIVATE tau4d_options tau4d::io tau4d::experiments tau4d::planners tau4d::world CLI11::CLI11 fmt::fmt)
+
+# The DDS fleet (tau4d agent, tau4d fleet) on Cyclone DDS, when it is installed. Its messages
+# are generated from idl/ by Cyclone's idlc (C code, hence the C language). The module belongs
+# to the program, not to the installed library.
+option(TAU4D_WITH_DDS "Build the DDS fleet (needs cyclonedds-dev and cyclonedds-tools)" ON)
+if(TAU4D_WITH_DDS)
+  find_package(CycloneDDS QUIET)
+  find_program(TAU4D_IDLC idlc)  # Debian's cyclonedds-tools
+  if(CycloneDDS_FOUND AND (TAU4D_IDLC OR TARGET CycloneDDS::idlc))
+    enable_language(C)
+    idlc_generate(TARGET tau4d_dds_messages FILES idl/tau4d_msgs.idl idl/px4_msgs.idl
+                  DEFAULT_EXTENSIBILITY final)
+    add_library(tau4d_fleet STATIC src/fleet/dds_bus.cpp src/fleet/agent.cpp src/fleet/fleet.cpp)
+    target_include_directories(tau4d_fleet PUBLIC ${PROJECT_SOURCE_DIR}/include)
+    target_link_libraries(tau4d_fleet PUBLIC tau4d::world tau4d::io
+                          PRIVATE tau4d_options tau4d_dds_messages CycloneDDS::ddsc fmt::fmt)
+    target_link_libraries(tau4d PRIVATE tau4d_fleet)
+    target_compile_definitions(tau4d PRIVATE TAU4D_WITH_DDS)
+  else()
+    message(STATUS "tau4d: Cyclone DDS or its idlc not found: no tau4d agent / tau4d fleet")
+  endif()
+endif()
 
 # Campaigns across the ranks of mpirun (OpenMPI), when it is installed.
 option(TAU4D_WITH_MPI "Split campaigns over MPI ranks (needs libopenmpi-dev)" ON)

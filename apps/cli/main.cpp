@@ -17,6 +17,8 @@
 #include <tuple>
 #include <vector>
 
+#include "cli_common.hpp"
+#include "fleet_commands.hpp"
 #include "progress.hpp"
 #include "ranks.hpp"
 #include "tau4d/core/parallel.hpp"
@@ -50,38 +52,7 @@
 namespace {
 
 using namespace tau4d;
-
-/// A usage problem (exit 2) that is not about a file.
-struct UsageError : std::runtime_error {
-  using std::runtime_error::runtime_error;
-};
-/// Valid input, but no plan or case meets the request (exit 3).
-struct InfeasibleError : std::runtime_error {
-  using std::runtime_error::runtime_error;
-};
-
-CouplingCoefficients parse_k(const std::string& text) {
-  std::vector<double> values;
-  std::stringstream ss(text);
-  std::string item;
-  while (std::getline(ss, item, ',')) {
-    try {
-      std::size_t used = 0;
-      const double v = std::stod(item, &used);
-      if (used != item.size()) throw std::invalid_argument(item);
-      values.push_back(v);
-    } catch (const std::exception&) {
-      throw UsageError("--k: '" + item + "' is not a number");
-    }
-  }
-  if (values.size() == 1) values.assign(3, values[0]);
-  if (values.size() != 3) throw UsageError("--k: expected KX,KY,KZ (or one value for all axes)");
-  for (const double v : values) {
-    if (!(v >= 0.01 && v <= 0.5))
-      throw UsageError(fmt::format("--k: {} is outside [0.01, 0.5]", v));
-  }
-  return {values[0], values[1], values[2]};
-}
+using namespace tau4d::cli;
 
 int cmd_generate(int count, std::uint64_t seed, const std::string& out_dir, int uavs, int obstacles,
                  bool quiet = false, const std::string& preset = "paper") {
@@ -141,35 +112,6 @@ int cmd_validate(const std::vector<std::string>& files) {
     std::printf("ok %s\n", f.c_str());
   }
   return 0;
-}
-
-/// The resource bound of one plan, checked before anything is allocated (exit 2).
-void check_mission_size(const Scenario& sc, const SimulationConfig& sim, const std::string& path) {
-  const MissionSize size = mission_size(sc, sim);
-  if (size.samples > kMaxPlanSamples || size.grid_points > kMaxPlanSamples) {
-    throw UsageError(fmt::format(
-        "{}: the mission needs {:.3g} samples at sample_dt {} s ({:.3g} time steps); the "
-        "limit is {:.3g}: shorten it, split it, or raise --sample-dt",
-        path, size.samples, sim.sample_dt, size.grid_points, kMaxPlanSamples));
-  }
-}
-
-/// One violation as a line: "uav3: v_max: speed 6.52 > limit 6 at t = 3.250 s".
-std::string describe(const Violation& v) {
-  const std::string who = v.other.empty() ? v.uav : v.uav + " and " + v.other;
-  return fmt::format("{}: {}: {} {:.6g} (limit {:.6g}) at t = {:.3f} s", who, to_string(v.kind),
-                     v.quantity, v.value, v.limit, v.time);
-}
-
-/// Prints the first `max_lines` violations on stderr.
-void print_violations(const CheckReport& report, std::size_t max_lines = 20) {
-  for (std::size_t i = 0; i < report.violations.size() && i < max_lines; ++i) {
-    std::fprintf(stderr, "  %s\n", describe(report.violations[i]).c_str());
-  }
-  if (report.violations.size() > max_lines) {
-    std::fprintf(stderr, "  ... and %zu more (all of them in the plan file)\n",
-                 report.violations.size() - max_lines);
-  }
 }
 
 struct PlanOptions {
@@ -1001,6 +943,9 @@ int run(int argc, char** argv) {
       "results.jsonl\n"
       "         mpirun -np 2 tau4d campaign --preset dense --count 100 --out results.jsonl");
 
+  FleetArgs fleet_args;
+  const FleetCommands fleet_commands = add_fleet_commands(app, fleet_args);
+
   std::string report_out;
   std::vector<std::string> report_inputs;
   auto* report = app.add_subcommand(
@@ -1035,6 +980,8 @@ int run(int argc, char** argv) {
                         threads, quiet, eval_repair);
   }
   if (report->parsed()) return cmd_report(report_out, report_inputs);
+  if (fleet_commands.agent->parsed()) return cmd_agent(fleet_args);
+  if (fleet_commands.fleet->parsed()) return cmd_fleet(fleet_args);
   if (campaign->parsed()) return cmd_campaign(camp);
   if (verify->parsed())
     return cmd_verify(verify_plan_path, verify_scenario, verify_tolerance, verify_format,

@@ -43,19 +43,18 @@ std::vector<KinematicState> with_accelerations(const PlannedUav& u) {
   return s;
 }
 
-/// The plan's state at t: cubic Hermite position and velocity, linear acceleration.
-KinematicState state_at(const std::vector<KinematicState>& s, double t) {
+/// The index of the sample that starts the interval holding t.
+std::size_t sample_before(const std::vector<KinematicState>& s, double t) {
   auto it = std::upper_bound(s.begin(), s.end(), t,
                              [](double x, const KinematicState& k) { return x < k.time; });
-  std::size_t k = static_cast<std::size_t>(std::max<std::ptrdiff_t>(it - s.begin(), 1)) - 1;
-  k = std::min(k, s.size() - 2);
-  const KinematicState &a = s[k], &b = s[k + 1];
-  if (t == a.time) return a;
-  if (t == b.time) return b;
-  const double h = b.time - a.time;
-  const HermiteSegment seg = HermiteSegment::between(a, b);
-  const double w = (t - a.time) / h;
-  return {t, seg.position(t), seg.velocity(t), (1.0 - w) * a.acceleration + w * b.acceleration};
+  const auto k = static_cast<std::size_t>(std::max<std::ptrdiff_t>(it - s.begin(), 1)) - 1;
+  return std::min(k, s.size() - 2);
+}
+
+/// The plan's state at t: cubic Hermite position and velocity, linear acceleration.
+KinematicState state_at(const std::vector<KinematicState>& s, double t) {
+  const std::size_t k = sample_before(s, t);
+  return state_between(s[k], s[k + 1], t);
 }
 
 /// Times from the first to the last sample every 1/rate s, the last sample's time included.
@@ -97,19 +96,31 @@ ExportSummary export_crazyswarm(const PlanData& plan, const std::string& folder,
   return summary;
 }
 
+KinematicState state_between(const KinematicState& a, const KinematicState& b, double t) {
+  if (t == a.time) return a;
+  if (t == b.time) return b;
+  const HermiteSegment seg = HermiteSegment::between(a, b);
+  const double w = (t - a.time) / (b.time - a.time);
+  return {t, seg.position(t), seg.velocity(t), (1.0 - w) * a.acceleration + w * b.acceleration};
+}
+
+Px4Setpoint px4_setpoint(const KinematicState& a, const KinematicState& b, double t) {
+  const KinematicState k = state_between(a, b, t);
+  return {static_cast<std::uint64_t>(std::llround(t * 1e6)), enu_to_ned(k.position),
+          enu_to_ned(k.velocity), enu_to_ned(k.acceleration), std::numbers::pi / 2.0};
+}
+
 ExportSummary export_px4(const PlanData& plan, const std::string& folder, double rate_hz) {
   ExportSummary summary;
-  const double yaw_ned = std::numbers::pi / 2.0;  // nose east: yaw_ENU = 0
   for (const PlannedUav& u : plan.uavs) {
     const std::string name = file_name(u, plan.scenario);
     const std::vector<KinematicState> s = with_accelerations(u);
     std::string out = "timestamp_us,x,y,z,vx,vy,vz,ax,ay,az,yaw\n";
     for (const double t : stream_times(s, rate_hz)) {
-      const KinematicState k = state_at(s, t);
-      const Vec3 p = enu_to_ned(k.position), v = enu_to_ned(k.velocity),
-                 a = enu_to_ned(k.acceleration);
-      out += fmt::format("{},{},{},{},{},{},{},{},{},{},{}\n", std::llround(t * 1e6), p.x(), p.y(),
-                         p.z(), v.x(), v.y(), v.z(), a.x(), a.y(), a.z(), yaw_ned);
+      const Px4Setpoint k = px4_setpoint(s[sample_before(s, t)], s[sample_before(s, t) + 1], t);
+      const Vec3 &p = k.position, &v = k.velocity, &a = k.acceleration;
+      out += fmt::format("{},{},{},{},{},{},{},{},{},{},{}\n", k.timestamp_us, p.x(), p.y(), p.z(),
+                         v.x(), v.y(), v.z(), a.x(), a.y(), a.z(), k.yaw);
       ++summary.setpoints;
     }
     write_file_atomic(folder_file(folder, name), out);

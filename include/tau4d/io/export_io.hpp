@@ -6,6 +6,7 @@
 ///   (x, y, z)_NED = (y, x, −z)_ENU, yaw_NED = π/2 − yaw_ENU (tau4d plans no yaw: yaw_ENU = 0).
 /// - MCAP: one file for Foxglove, JSON messages with the foxglove.SceneUpdate schema: the UAVs as
 ///   spheres of diameter R_safe on /tau4d/uavs at a fixed rate, the obstacles on /tau4d/obstacles.
+#include <cstdint>
 #include <string>
 
 #include "tau4d/core/types.hpp"
@@ -22,6 +23,19 @@ struct ExportSummary {
 
 /// (x, y, z)_NED = (y, x, −z)_ENU (adding 0 turns a −0 into 0).
 inline Vec3 enu_to_ned(const Vec3& v) { return {v.y() + 0.0, v.x() + 0.0, -v.z() + 0.0}; }
+
+/// One PX4 TrajectorySetpoint: NED, µs; tau4d plans no yaw (yaw_ENU = 0, nose east).
+struct Px4Setpoint {
+  std::uint64_t timestamp_us = 0;
+  Vec3 position, velocity, acceleration;
+  double yaw = 0.0;
+};
+
+/// The plan's state at t between consecutive samples a and b: cubic Hermite position and
+/// velocity, linear acceleration (the plan checker's model).
+KinematicState state_between(const KinematicState& a, const KinematicState& b, double t);
+/// The setpoint at t between consecutive samples a and b.
+Px4Setpoint px4_setpoint(const KinematicState& a, const KinematicState& b, double t);
 
 /// Throws InputError (naming the UAV) when an id cannot be a file name.
 ExportSummary export_crazyswarm(const PlanData& plan, const std::string& folder, double tolerance);

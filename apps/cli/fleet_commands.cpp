@@ -1,0 +1,247 @@
+#include "fleet_commands.hpp"
+
+#include <fmt/core.h>
+#include <unistd.h>
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+
+#include "cli_common.hpp"
+#include "progress.hpp"
+#include "tau4d/io/config_io.hpp"
+#include "tau4d/io/model_io.hpp"
+#include "tau4d/io/plan_io.hpp"
+#include "tau4d/io/scenario_io.hpp"
+#include "tau4d/planners/planner.hpp"
+#include "tau4d/planners/registry.hpp"
+#ifdef TAU4D_WITH_DDS
+#include "tau4d/fleet/fleet.hpp"
+#endif
+
+namespace tau4d::cli {
+
+namespace {
+
+void add_mission_options(CLI::App* c, FleetArgs& a) {
+  c->add_option("--scenario", a.scenario, "scenario file")->required();
+  c->add_option("--planner", a.planner, "itaug, maql or drho")->capture_default_str();
+  c->add_option("--k", a.k, "itaug: KX,KY,KZ or one value")->capture_default_str();
+  c->add_option("--model", a.model, "maql: trained model file");
+  c->add_option("--config", a.config, "tau4d.config/1 file");
+  c->add_option("--domain", a.domain, "DDS domain id (fleet: 0 picks one of its own)");
+  c->add_option("--drop", a.drop, "fraction of the others' messages dropped at each receiver")
+      ->capture_default_str();
+  c->add_option("--delay", a.delay, "s: messages are used only once they are this old")
+      ->capture_default_str();
+  c->add_option("--seed", a.seed, "seed of the drops")->capture_default_str();
+  c->add_option("--timeout", a.timeout, "s of wall time without progress before giving up")
+      ->capture_default_str();
+}
+
+/// The mission's settings and planner, as `plan` builds them.
+struct Mission {
+  Scenario scenario;
+  MaqlModel model;
+  PreparedPlanner planner;
+};
+
+std::unique_ptr<Mission> prepare(const FleetArgs& a) {
+  auto m = std::make_unique<Mission>();
+  m->scenario = read_scenario_file(a.scenario);
+  RunConfig cfg;
+  if (!a.config.empty()) apply_config_file(a.config, cfg);
+  if (!is_planner_name(a.planner))
+    throw UsageError("--planner: unknown planner '" + a.planner + "' (itaug, maql, drho)");
+  PlannerChoice choice;
+  choice.name = a.planner;
+  if (a.planner == "itaug") choice.k = parse_k(a.k);
+  if (a.planner == "maql") {
+    if (a.model.empty())
+      throw UsageError("--model: the maql planner needs a trained model (tau4d train)");
+    m->model = read_model_file(a.model);
+    choice.model = &m->model;
+  }
+  m->planner = make_planner(choice, cfg.simulation);
+  if (!(a.drop >= 0.0 && a.drop < 1.0)) throw UsageError("--drop: must be in [0, 1)");
+  if (!(a.delay >= 0.0 && a.delay <= 10.0)) throw UsageError("--delay: must be in [0, 10] s");
+  if (!(a.timeout > 0.0 && a.timeout <= 3600.0))
+    throw UsageError("--timeout: must be in (0, 3600] s");
+  if (a.domain > 230) throw UsageError("--domain: must be at most 230");
+  return m;
+}
+
+std::size_t uav_index(const Scenario& sc, const std::string& id, const std::string& option) {
+  for (std::size_t i = 0; i < sc.uavs.size(); ++i) {
+    if (sc.uavs[i].id == id) return i;
+  }
+  throw UsageError(fmt::format("{}: the scenario has no UAV '{}'", option, id));
+}
+
+}  // namespace
+
+FleetCommands add_fleet_commands(CLI::App& app, FleetArgs& a) {
+  FleetCommands c;
+  c.agent = app.add_subcommand(
+      "agent", "one UAV's decision loop as its own process on DDS (started by tau4d fleet)");
+  add_mission_options(c.agent, a);
+  c.agent->add_option("--uav", a.uav, "its UAV's id")->required();
+  c.agent->add_option("--mission", a.mission, "the fleet run's identifier");
+  c.agent->add_option("--px4", a.px4,
+                      "also publish PX4 setpoints on rt/NS/fmu/in/trajectory_setpoint "
+                      "(\"{uav}\" in NS becomes the UAV's id)");
+  c.fleet = app.add_subcommand(
+      "fleet", "fly a scenario with one agent process per UAV over DDS on loopback");
+  add_mission_options(c.fleet, a);
+  c.fleet->add_option("--out", a.out, "plan file to write (tau4d.plan/1)")->required();
+  c.fleet->add_option("--kill", a.kills, "ID@T: SIGKILL that UAV's agent at mission time T s");
+  c.fleet->add_flag("--px4", a.px4_all,
+                    "every agent also publishes PX4 setpoints in its UAV's namespace");
+  c.fleet->add_flag("--quiet", a.quiet, "no progress output");
+  c.fleet->footer(
+      "Example: tau4d fleet --scenario cases/case-005.json --planner maql --model model.json "
+      "--out fleet.json --kill uav3@5");
+  return c;
+}
+
+#ifdef TAU4D_WITH_DDS
+
+int cmd_agent(const FleetArgs& a) {
+  const std::unique_ptr<Mission> m = prepare(a);
+  AgentOptions o;
+  o.uav = uav_index(m->scenario, a.uav, "--uav");
+  o.domain = a.domain;
+  o.mission = a.mission;
+  o.faults = {a.drop, a.delay, a.seed};
+  o.timeout = a.timeout;
+  o.px4_namespace = a.px4;
+  if (const auto at = o.px4_namespace.find("{uav}"); at != std::string::npos)
+    o.px4_namespace.replace(at, 5, a.uav);
+  try {
+    run_agent(m->scenario, m->planner.simulation, *m->planner.planner, o);
+  } catch (const std::runtime_error& e) {
+    throw InfeasibleError(fmt::format("agent {}: {}", a.uav, e.what()));
+  }
+  return 0;
+}
+
+namespace {
+
+/// The fleet's size bound: one process each, and Cyclone's participant indices on one host.
+constexpr std::size_t kMaxAgents = 100;
+
+std::vector<AgentKill> parse_kills(const Scenario& sc, const std::vector<std::string>& kills) {
+  std::vector<AgentKill> out;
+  for (const std::string& k : kills) {
+    const auto at = k.rfind('@');
+    if (at == std::string::npos) throw UsageError("--kill: expected ID@T, not '" + k + "'");
+    AgentKill kill;
+    kill.uav = uav_index(sc, k.substr(0, at), "--kill");
+    try {
+      std::size_t used = 0;
+      kill.time = std::stod(k.substr(at + 1), &used);
+      if (used != k.size() - at - 1) throw std::invalid_argument(k);
+    } catch (const std::exception&) {
+      throw UsageError("--kill: '" + k.substr(at + 1) + "' is not a time in s");
+    }
+    if (!std::isfinite(kill.time)) throw UsageError("--kill: the time must be finite");
+    out.push_back(kill);
+  }
+  return out;
+}
+
+std::vector<std::string> agent_command(const FleetArgs& a, std::uint32_t domain,
+                                       std::uint64_t mission) {
+  std::vector<std::string> c = {std::filesystem::read_symlink("/proc/self/exe").string(),
+                                "agent", "--scenario", a.scenario, "--planner", a.planner,
+                                "--k", a.k, "--domain", std::to_string(domain), "--mission",
+                                std::to_string(mission), "--drop", fmt::format("{}", a.drop),
+                                "--delay", fmt::format("{}", a.delay), "--seed",
+                                std::to_string(a.seed), "--timeout", fmt::format("{}", a.timeout)};
+  if (!a.model.empty()) c.insert(c.end(), {"--model", a.model});
+  if (!a.config.empty()) c.insert(c.end(), {"--config", a.config});
+  if (a.px4_all) c.insert(c.end(), {"--px4", "{uav}"});
+  return c;
+}
+
+void print_usage(const FleetOutcome& f, double mission_seconds) {
+  std::vector<double> cpu;
+  for (const AgentUsage& u : f.agents) {
+    if (!u.killed) cpu.push_back(u.cpu_seconds);
+  }
+  std::sort(cpu.begin(), cpu.end());
+  const double median = cpu.empty() ? 0.0 : cpu[cpu.size() / 2];
+  const double max = cpu.empty() ? 0.0 : cpu.back();
+  std::fprintf(stderr,
+               "fleet: %zu agents, %zu rounds in %.2f s; CPU per agent median %.3f s, max %.3f "
+               "s (%.2f %% / %.2f %% of one core over the %.1f s mission)\n",
+               f.agents.size(), f.rounds, f.wall_seconds, median, max,
+               100.0 * median / mission_seconds, 100.0 * max / mission_seconds, mission_seconds);
+}
+
+}  // namespace
+
+int cmd_fleet(const FleetArgs& a) {
+  const std::unique_ptr<Mission> m = prepare(a);
+  const Scenario& sc = m->scenario;
+  if (sc.uavs.empty()) throw UsageError(a.scenario + ": no UAVs to fly");
+  if (sc.uavs.size() > kMaxAgents)
+    throw UsageError(fmt::format("{}: {} UAVs; a fleet on one host runs at most {} agents",
+                                 a.scenario, sc.uavs.size(), kMaxAgents));
+  check_mission_size(sc, m->planner.simulation, a.scenario);
+  FleetOptions o;
+  o.domain = a.domain != 0 ? a.domain : static_cast<std::uint32_t>(1 + getpid() % 200);
+  o.mission = (static_cast<std::uint64_t>(getpid()) << 32) ^
+              static_cast<std::uint64_t>(
+                  std::chrono::steady_clock::now().time_since_epoch().count());
+  o.agent_command = agent_command(a, o.domain, o.mission);
+  o.kills = parse_kills(sc, a.kills);
+  o.timeout = a.timeout;
+  Progress progress("fleet", a.quiet);
+  o.progress = [&](std::size_t round, std::size_t rounds) {
+    progress.update(static_cast<int>(round + 1), static_cast<int>(rounds));
+  };
+  FleetOutcome f;
+  try {
+    f = run_fleet(sc, m->planner.simulation, o);
+  } catch (const std::runtime_error& e) {
+    throw InfeasibleError(fmt::format("fleet: {}", e.what()));
+  }
+  PlanVerdict verdict = judge_plan(sc, f.result);
+  for (const AgentKill& k : o.kills) {
+    verdict.warnings.push_back(fmt::format(
+        "{}: its agent was killed at t = {} s; its path after its last broadcast is the "
+        "prediction the others flew against (I-tau-G from that state with its last k)",
+        sc.uavs[k.uav].id, k.time));
+  }
+  write_plan_json(a.out, sc, m->planner.planner->name(), m->planner.simulation, f.result, verdict);
+  const double t0 = f.result.uavs.front().samples.front().time;
+  double t1 = t0;
+  for (const UavResult& u : f.result.uavs) t1 = std::max(t1, u.samples.back().time);
+  print_usage(f, std::max(t1 - t0, 1e-9));
+  const CheckReport& check = verdict.check;
+  std::fprintf(stderr, "wrote %s: status %s%s%s, cost_mean %.3f, min separation %.3f m\n",
+               a.out.c_str(), std::string(to_string(verdict.status)).c_str(),
+               check.ok() ? "" : " (", check.ok() ? "" : (violation_summary(check) + ")").c_str(),
+               f.result.metrics.cost_mean,
+               std::isfinite(check.min_separation) ? check.min_separation : 0.0);
+  for (const std::string& w : verdict.warnings) std::fprintf(stderr, "warning: %s\n", w.c_str());
+  if (check.ok()) return 0;
+  print_violations(check);
+  return 3;
+}
+
+#else
+
+int cmd_agent(const FleetArgs&) {
+  throw UsageError("agent: this tau4d was built without Cyclone DDS (cyclonedds-dev)");
+}
+int cmd_fleet(const FleetArgs&) {
+  throw UsageError("fleet: this tau4d was built without Cyclone DDS (cyclonedds-dev)");
+}
+
+#endif
+
+}  // namespace tau4d::cli

@@ -1,0 +1,171 @@
+// One UAV's decision loop as its own process (docs/DESIGN.md, "The DDS fleet").
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <deque>
+#include <optional>
+#include <random>
+#include <stdexcept>
+#include <thread>
+
+#include <fmt/format.h>
+
+#include "dds_bus.hpp"
+#include "tau4d/core/random.hpp"
+#include "tau4d/fleet/fleet.hpp"
+#include "tau4d/io/export_io.hpp"
+#include "tau4d/world/fleet_mission.hpp"
+
+namespace tau4d {
+
+namespace {
+
+using Clock = std::chrono::steady_clock;
+
+/// What this agent has received from the others, and which of it survives the faults.
+class Inbox {
+ public:
+  Inbox(std::size_t uavs, std::size_t own, const ReceiveFaults& faults, double sample_dt)
+      : own_(own), faults_(faults), heard_(uavs) {
+    keep_ = static_cast<std::size_t>(std::ceil(faults.delay / sample_dt)) + 32;
+  }
+
+  void add(const Broadcast& b) {
+    if (b.uav >= heard_.size() || b.uav == own_) return;
+    std::deque<Broadcast>& h = heard_[b.uav];
+    if (!h.empty() && b.round <= h.back().round) return;  // a repeat
+    h.push_back(b);
+    if (h.size() > keep_) h.pop_front();
+  }
+
+  [[nodiscard]] bool has(std::size_t uav, std::uint32_t round) const {
+    return !heard_[uav].empty() && heard_[uav].back().round >= round;
+  }
+
+  /// Per UAV, the newest broadcast of round ≤ `round` that is not dropped and old enough at t.
+  [[nodiscard]] std::vector<std::optional<Broadcast>> usable(std::uint32_t round, double t) const {
+    std::vector<std::optional<Broadcast>> out(heard_.size());
+    for (std::size_t j = 0; j < heard_.size(); ++j) {
+      for (auto b = heard_[j].rbegin(); b != heard_[j].rend(); ++b) {
+        if (b->round > round || b->state.time > t - faults_.delay + 1e-9 || dropped(j, b->round))
+          continue;
+        out[j] = *b;
+        break;
+      }
+    }
+    return out;
+  }
+
+ private:
+  [[nodiscard]] bool dropped(std::size_t from, std::uint32_t round) const {
+    if (faults_.drop <= 0.0) return false;
+    Rng rng(mix_seed(mix_seed(faults_.seed, own_), (static_cast<std::uint64_t>(from) << 32) | round));
+    return std::uniform_real_distribution<double>(0.0, 1.0)(rng) < faults_.drop;
+  }
+
+  std::size_t own_;
+  ReceiveFaults faults_;
+  std::vector<std::deque<Broadcast>> heard_;
+  std::size_t keep_ = 32;
+};
+
+/// PX4 setpoints of the step from a to b at the instants t0 + n/rate in [a.time, b.time).
+std::size_t publish_setpoints(dds_entity_t writer, const KinematicState& a, const KinematicState& b,
+                              double t0, double rate) {
+  std::size_t count = 0;
+  const auto first = static_cast<long>(std::ceil((a.time - t0) * rate - 1e-9));
+  for (long n = first;; ++n) {
+    const double t = t0 + static_cast<double>(n) / rate;
+    if (t >= b.time - 1e-9) break;
+    const Px4Setpoint s = px4_setpoint(a, b, t);
+    px4_msgs_msg_dds__TrajectorySetpoint_ m{};
+    m.timestamp = s.timestamp_us;
+    for (int i = 0; i < 3; ++i) {
+      m.position[i] = static_cast<float>(s.position[i]);
+      m.velocity[i] = static_cast<float>(s.velocity[i]);
+      m.acceleration[i] = static_cast<float>(s.acceleration[i]);
+      m.jerk[i] = std::nanf("");
+    }
+    m.yaw = static_cast<float>(s.yaw);
+    m.yawspeed = std::nanf("");
+    fleet::checked(dds_write(writer, &m), "publish a setpoint");
+    ++count;
+  }
+  return count;
+}
+
+/// Waits until `ready()` holds, reading `reader` as data comes; throws after `timeout` s.
+template <typename Ready>
+void wait_until(fleet::Bus& bus, dds_entity_t reader, double timeout, const char* what,
+                Ready&& ready, const std::function<void()>& read) {
+  const auto deadline = Clock::now() + std::chrono::duration<double>(timeout);
+  for (;;) {
+    read();
+    if (ready()) return;
+    if (Clock::now() > deadline) throw std::runtime_error(fmt::format("timed out {}", what));
+    bus.wait_for_data(reader, 0.05);
+  }
+}
+
+}  // namespace
+
+AgentSummary run_agent(const Scenario& sc, const SimulationConfig& config, DecisionPolicy& policy,
+                       const AgentOptions& o) {
+  if (o.uav >= sc.uavs.size()) throw std::runtime_error("no such UAV");
+  const std::size_t n = sc.uavs.size();
+  fleet::Bus bus(o.domain, static_cast<int>(n) + 1);
+  const dds_entity_t state_writer = bus.writer(&tau4d_msgs_msg_dds__UavState__desc, fleet::kStateTopic);
+  const dds_entity_t state_reader = bus.reader(&tau4d_msgs_msg_dds__UavState__desc, fleet::kStateTopic);
+  const dds_entity_t clock_reader = bus.reader(&tau4d_msgs_msg_dds__Clock__desc, fleet::kClockTopic);
+  dds_entity_t setpoint_writer = 0;
+  if (!o.px4_namespace.empty()) {
+    const std::string topic = "rt/" + o.px4_namespace + "/fmu/in/trajectory_setpoint";
+    setpoint_writer = bus.writer(&px4_msgs_msg_dds__TrajectorySetpoint__desc, topic.c_str());
+  }
+  AgentMission mission(sc, config, policy, o.uav);
+  Inbox inbox(n, o.uav, o.faults, config.sample_dt);
+  std::optional<tau4d_msgs_msg_dds__Clock_> tick;
+  std::vector<std::uint32_t> gone;
+  const auto read = [&] {
+    fleet::take_all<tau4d_msgs_msg_dds__UavState_>(state_reader, [&](const auto& m) {
+      if (m.mission == o.mission) inbox.add(fleet::from_message(m));
+    });
+    fleet::take_all<tau4d_msgs_msg_dds__Clock_>(clock_reader, [&](const auto& m) {
+      if (m.mission != o.mission || (tick && m.round <= tick->round)) return;
+      tick = m;
+      gone.assign(m.gone._buffer, m.gone._buffer + m.gone._length);
+      tick->gone = {};  // the buffer belongs to the loan
+    });
+  };
+  // Every other agent and the fleet hear this one before its first broadcast.
+  wait_until(bus, state_reader, o.timeout, "waiting for the fleet to discover this agent",
+             [&] { return fleet::Bus::readers_matched(state_writer) >= static_cast<int>(n); }, read);
+  AgentSummary summary;
+  const double t_ref = mission.time(0);
+  KinematicState flown = sc.uavs[o.uav].start;  // the state up to which setpoints went out
+  while (!mission.done()) {
+    const Broadcast own = mission.broadcast();
+    const tau4d_msgs_msg_dds__UavState_ message = fleet::to_message(own, o.mission);
+    fleet::checked(dds_write(state_writer, &message), "publish the state");
+    if (setpoint_writer != 0 && own.state.time > flown.time + 1e-9) {
+      summary.setpoints += publish_setpoints(setpoint_writer, flown, own.state, t_ref, o.px4_rate);
+      flown = own.state;
+    }
+    const auto round = static_cast<std::uint32_t>(mission.round());
+    wait_until(bus, clock_reader, o.timeout, "waiting for the fleet's clock",
+               [&] { return tick && tick->round >= round; }, read);
+    const auto heard_all = [&] {
+      for (std::size_t j = 0; j < n; ++j) {
+        if (j == o.uav || std::find(gone.begin(), gone.end(), j) != gone.end()) continue;
+        if (!inbox.has(j, round)) return false;
+      }
+      return true;
+    };
+    wait_until(bus, state_reader, o.timeout, "waiting for the others' broadcasts", heard_all, read);
+    mission.next(inbox.usable(round, mission.time(round)));
+    ++summary.rounds;
+  }
+  return summary;
+}
+
+}  // namespace tau4d

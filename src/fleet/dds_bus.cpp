@@ -1,0 +1,162 @@
+#include "dds_bus.hpp"
+
+#include <fmt/format.h>
+
+#include <stdexcept>
+
+namespace tau4d::fleet {
+
+std::string loopback_config(int participants) {
+  return fmt::format(
+      "<CycloneDDS><Domain Id=\"any\">"
+      "<General><Interfaces><NetworkInterface name=\"lo\"/></Interfaces>"
+      "<AllowMulticast>false</AllowMulticast></General>"
+      "<Discovery><ParticipantIndex>auto</ParticipantIndex>"
+      "<MaxAutoParticipantIndex>{}</MaxAutoParticipantIndex>"
+      "<Peers><Peer Address=\"127.0.0.1\"/></Peers></Discovery>"
+      "</Domain></CycloneDDS>",
+      participants + 1);
+}
+
+dds_return_t checked(dds_return_t rc, const char* what) {
+  if (rc < 0) throw std::runtime_error(fmt::format("DDS: {}: {}", what, dds_strretcode(rc)));
+  return rc;
+}
+
+Bus::Bus(std::uint32_t domain, int participants) {
+  const std::string config = loopback_config(participants);
+  domain_ = checked(dds_create_domain(domain, config.c_str()), "create the domain");
+  participant_ = dds_create_participant(domain, nullptr, nullptr);
+  if (participant_ < 0) {
+    dds_delete(domain_);
+    checked(participant_, "create the participant");
+  }
+  waitset_ = checked(dds_create_waitset(participant_), "create a waitset");
+}
+
+Bus::~Bus() {
+  dds_delete(participant_);
+  dds_delete(domain_);
+}
+
+namespace {
+dds_qos_t* fleet_qos() {
+  dds_qos_t* qos = dds_create_qos();
+  dds_qset_reliability(qos, DDS_RELIABILITY_RELIABLE, DDS_SECS(10));
+  dds_qset_durability(qos, DDS_DURABILITY_VOLATILE);
+  dds_qset_history(qos, DDS_HISTORY_KEEP_LAST, 64);
+  return qos;
+}
+}  // namespace
+
+dds_entity_t Bus::writer(const dds_topic_descriptor_t* type, const char* topic) {
+  const dds_entity_t t = checked(dds_create_topic(participant_, type, topic, nullptr, nullptr),
+                                 "create a topic");
+  dds_qos_t* qos = fleet_qos();
+  const dds_entity_t w = dds_create_writer(participant_, t, qos, nullptr);
+  dds_delete_qos(qos);
+  return checked(w, "create a writer");
+}
+
+dds_entity_t Bus::reader(const dds_topic_descriptor_t* type, const char* topic) {
+  const dds_entity_t t = checked(dds_create_topic(participant_, type, topic, nullptr, nullptr),
+                                 "create a topic");
+  dds_qos_t* qos = fleet_qos();
+  const dds_entity_t r = dds_create_reader(participant_, t, qos, nullptr);
+  dds_delete_qos(qos);
+  checked(r, "create a reader");
+  const dds_entity_t cond = checked(dds_create_readcondition(r, DDS_ANY_STATE), "a condition");
+  checked(dds_waitset_attach(waitset_, cond, r), "attach a reader");
+  return r;
+}
+
+int Bus::readers_matched(dds_entity_t writer) {
+  dds_publication_matched_status_t s;
+  checked(dds_get_publication_matched_status(writer, &s), "matched readers");
+  return static_cast<int>(s.current_count);
+}
+
+int Bus::writers_matched(dds_entity_t reader) {
+  dds_subscription_matched_status_t s;
+  checked(dds_get_subscription_matched_status(reader, &s), "matched writers");
+  return static_cast<int>(s.current_count);
+}
+
+bool Bus::wait_for_data(dds_entity_t reader, double seconds) {
+  dds_attach_t triggered[8];
+  const dds_return_t n = dds_waitset_wait(waitset_, triggered, 8,
+                                          static_cast<dds_duration_t>(seconds * 1e9));
+  checked(n, "wait");
+  for (dds_return_t a = 0; a < n; ++a) {
+    if (triggered[a] == reader) return true;
+  }
+  return false;
+}
+
+namespace {
+void put(double (&out)[3], const Vec3& v) {
+  for (int a = 0; a < 3; ++a) out[a] = v[a];
+}
+Vec3 get(const double (&in)[3]) { return {in[0], in[1], in[2]}; }
+}  // namespace
+
+tau4d_msgs_msg_dds__UavState_ to_message(const Broadcast& b, std::uint64_t mission) {
+  tau4d_msgs_msg_dds__UavState_ m{};
+  m.mission = mission;
+  m.uav = b.uav;
+  m.round = b.round;
+  m.time = b.state.time;
+  put(m.position, b.state.position);
+  put(m.velocity, b.state.velocity);
+  put(m.acceleration, b.state.acceleration);
+  put(m.k, b.k);
+  m.plan_start_time = b.plan.start.time;
+  put(m.plan_start_position, b.plan.start.position);
+  put(m.plan_start_velocity, b.plan.start.velocity);
+  m.plan_goal_time = b.plan.goal.time;
+  put(m.plan_goal_position, b.plan.goal.position);
+  put(m.plan_goal_velocity, b.plan.goal.velocity);
+  put(m.plan_k, b.plan.k);
+  m.decided = b.decision.has_value();
+  if (b.decision) {
+    const DecisionRecord& d = *b.decision;
+    m.decision_time = d.time;
+    put(m.decision_k, d.k);
+    m.group_size = d.group_size;
+    m.decision_seconds = d.decision_time_s;
+    m.fallback_axes = d.fallback_axes;
+    m.evaluations = d.evaluations;
+    m.constraint_violation = d.constraint_violation;
+    m.feasible = d.feasible;
+    m.stop = static_cast<std::uint8_t>(d.stop);
+  }
+  return m;
+}
+
+Broadcast from_message(const tau4d_msgs_msg_dds__UavState_& m) {
+  Broadcast b;
+  b.uav = m.uav;
+  b.round = m.round;
+  b.state = {m.time, get(m.position), get(m.velocity), get(m.acceleration)};
+  b.k = get(m.k);
+  b.plan.start = {m.plan_start_time, get(m.plan_start_position), get(m.plan_start_velocity),
+                  Vec3::Zero()};
+  b.plan.goal = {m.plan_goal_time, get(m.plan_goal_position), get(m.plan_goal_velocity)};
+  b.plan.k = get(m.plan_k);
+  if (m.decided) {
+    DecisionRecord d;
+    d.time = m.decision_time;
+    d.k = get(m.decision_k);
+    d.group_size = m.group_size;
+    d.decision_time_s = m.decision_seconds;
+    d.fallback_axes = m.fallback_axes;
+    d.evaluations = m.evaluations;
+    d.constraint_violation = m.constraint_violation;
+    d.feasible = m.feasible;
+    d.stop = static_cast<OptimizerStop>(m.stop);
+    b.decision = d;
+  }
+  return b;
+}
+
+}  // namespace tau4d::fleet

@@ -1,0 +1,71 @@
+#pragma once
+// The fleet's DDS side (Cyclone DDS's C API, private to the fleet module): one participant on a
+// loopback-only domain, the state and clock topics of tau4d_msgs and PX4's setpoint topic, and
+// the conversions between tau4d's broadcasts and the generated message structs.
+#include <dds/dds.h>
+
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "px4_msgs.h"
+#include "tau4d/world/broadcast.hpp"
+#include "tau4d_msgs.h"
+
+namespace tau4d::fleet {
+
+inline constexpr const char* kStateTopic = "rt/tau4d/state";
+inline constexpr const char* kClockTopic = "rt/tau4d/clock";
+
+/// The Cyclone configuration of a loopback fleet: interface lo, no multicast, unicast discovery
+/// of 127.0.0.1 with room for `participants` participant indices.
+std::string loopback_config(int participants);
+
+/// One participant on its own domain (created with the loopback configuration); closes both.
+class Bus {
+ public:
+  Bus(std::uint32_t domain, int participants);
+  ~Bus();
+  Bus(const Bus&) = delete;
+  Bus& operator=(const Bus&) = delete;
+
+  /// Reliable, volatile, keep-last 64: what ROS 2 tools read with their own reliable QoS.
+  dds_entity_t writer(const dds_topic_descriptor_t* type, const char* topic);
+  dds_entity_t reader(const dds_topic_descriptor_t* type, const char* topic);
+  /// How many remote readers a writer reaches / remote writers a reader hears.
+  static int readers_matched(dds_entity_t writer);
+  static int writers_matched(dds_entity_t reader);
+  /// Blocks up to `seconds` for data on `reader` (false on timeout).
+  bool wait_for_data(dds_entity_t reader, double seconds);
+
+ private:
+  dds_entity_t domain_ = 0;
+  dds_entity_t participant_ = 0;
+  dds_entity_t waitset_ = 0;
+  std::vector<dds_entity_t> attached_;
+};
+
+/// Throws std::runtime_error naming `what` when a DDS call returned an error.
+dds_return_t checked(dds_return_t rc, const char* what);
+
+tau4d_msgs_msg_dds__UavState_ to_message(const Broadcast& b, std::uint64_t mission);
+Broadcast from_message(const tau4d_msgs_msg_dds__UavState_& m);
+
+/// Takes every sample waiting on `reader` and hands each valid one to `use`.
+template <typename Message, typename Use>
+void take_all(dds_entity_t reader, Use&& use) {
+  constexpr int kBatch = 64;
+  void* samples[kBatch] = {};
+  dds_sample_info_t infos[kBatch];
+  for (;;) {
+    const dds_return_t n = dds_take(reader, samples, infos, kBatch, kBatch);
+    if (n <= 0) return;
+    for (int s = 0; s < n; ++s) {
+      if (infos[s].valid_data) use(*static_cast<const Message*>(samples[s]));
+    }
+    dds_return_loan(reader, samples, n);
+    if (n < kBatch) return;
+  }
+}
+
+}  // namespace tau4d::fleet

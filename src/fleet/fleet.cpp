@@ -1,0 +1,205 @@
+// The fleet: one agent process per UAV, the lockstep clock, the kills, and the record of what was
+// flown (docs/DESIGN.md, "The DDS fleet").
+#include <signal.h>
+#include <sys/prctl.h>
+#include <sys/resource.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <optional>
+#include <stdexcept>
+
+#include <fmt/format.h>
+
+#include "dds_bus.hpp"
+#include "tau4d/fleet/fleet.hpp"
+#include "tau4d/world/fleet_mission.hpp"
+
+namespace tau4d {
+
+namespace {
+
+using Clock = std::chrono::steady_clock;
+
+double cpu_seconds(const rusage& r) {
+  return static_cast<double>(r.ru_utime.tv_sec + r.ru_stime.tv_sec) +
+         1e-6 * static_cast<double>(r.ru_utime.tv_usec + r.ru_stime.tv_usec);
+}
+
+/// The agent processes: started with the fleet, SIGKILLed with it (PR_SET_PDEATHSIG) and by
+/// the destructor if they are still running, so none outlives the fleet.
+class AgentProcesses {
+ public:
+  AgentProcesses(const std::vector<std::string>& command, const Scenario& sc) {
+    usage_.resize(sc.uavs.size());
+    for (std::size_t i = 0; i < sc.uavs.size(); ++i) {
+      usage_[i].uav = sc.uavs[i].id;
+      std::vector<std::string> args = command;
+      args.insert(args.end(), {"--uav", sc.uavs[i].id});
+      pids_.push_back(spawn(args));
+    }
+  }
+  ~AgentProcesses() {
+    for (std::size_t i = 0; i < pids_.size(); ++i) {
+      if (pids_[i] > 0) kill(i);
+    }
+  }
+  AgentProcesses(const AgentProcesses&) = delete;
+  AgentProcesses& operator=(const AgentProcesses&) = delete;
+
+  /// SIGKILL for agent i, and its exit collected.
+  void kill(std::size_t i) {
+    ::kill(pids_[i], SIGKILL);
+    reap(i, 0);
+    usage_[i].killed = true;
+  }
+
+  /// Throws when an agent that should be running has exited.
+  void check_running() {
+    for (std::size_t i = 0; i < pids_.size(); ++i) {
+      if (pids_[i] <= 0) continue;
+      const int status = reap(i, WNOHANG);
+      if (status >= 0) {
+        throw std::runtime_error(fmt::format("agent {} stopped early ({})", usage_[i].uav,
+                                             describe(status)));
+      }
+    }
+  }
+
+  /// Waits up to `timeout` s for every agent to end by itself; throws for one that failed.
+  void wait_all(double timeout) {
+    const auto deadline = Clock::now() + std::chrono::duration<double>(timeout);
+    for (std::size_t i = 0; i < pids_.size(); ++i) {
+      while (pids_[i] > 0) {
+        const int status = reap(i, WNOHANG);
+        if (status >= 0) {
+          if (!(WIFEXITED(status) && WEXITSTATUS(status) == 0))
+            throw std::runtime_error(fmt::format("agent {} failed ({})", usage_[i].uav,
+                                                 describe(status)));
+          break;
+        }
+        if (Clock::now() > deadline)
+          throw std::runtime_error(fmt::format("agent {} did not finish", usage_[i].uav));
+        usleep(2000);
+      }
+    }
+  }
+
+  [[nodiscard]] const std::vector<AgentUsage>& usage() const { return usage_; }
+
+ private:
+  static pid_t spawn(const std::vector<std::string>& args) {
+    std::vector<char*> argv;
+    for (const std::string& a : args) argv.push_back(const_cast<char*>(a.c_str()));
+    argv.push_back(nullptr);
+    const pid_t parent = getpid();
+    const pid_t pid = fork();
+    if (pid < 0) throw std::runtime_error("cannot start an agent process (fork)");
+    if (pid == 0) {
+      prctl(PR_SET_PDEATHSIG, SIGKILL);
+      if (getppid() != parent) _exit(127);
+      execv(argv[0], argv.data());
+      _exit(127);
+    }
+    return pid;
+  }
+
+  /// The exit status of agent i once it has ended (its CPU time recorded), else −1.
+  int reap(std::size_t i, int options) {
+    int status = 0;
+    rusage r{};
+    const pid_t got = wait4(pids_[i], &status, options, &r);
+    if (got != pids_[i]) return -1;
+    usage_[i].cpu_seconds = cpu_seconds(r);
+    pids_[i] = 0;
+    return status;
+  }
+
+  static std::string describe(int status) {
+    if (WIFEXITED(status)) return fmt::format("exit code {}", WEXITSTATUS(status));
+    if (WIFSIGNALED(status)) return fmt::format("signal {}", WTERMSIG(status));
+    return "unknown status";
+  }
+
+  std::vector<pid_t> pids_;
+  std::vector<AgentUsage> usage_;
+};
+
+/// Waits for `ready()`, reading as data comes and checking the agents; throws after `timeout` s.
+template <typename Ready, typename Read>
+void wait_until(fleet::Bus& bus, dds_entity_t reader, AgentProcesses& agents, double timeout,
+                const char* what, Ready&& ready, Read&& read) {
+  const auto deadline = Clock::now() + std::chrono::duration<double>(timeout);
+  for (;;) {
+    read();
+    if (ready()) return;
+    agents.check_running();
+    if (Clock::now() > deadline) throw std::runtime_error(fmt::format("timed out {}", what));
+    bus.wait_for_data(reader, 0.05);
+  }
+}
+
+}  // namespace
+
+FleetOutcome run_fleet(const Scenario& sc, const SimulationConfig& config,
+                       const FleetOptions& o) {
+  const auto start = Clock::now();
+  const std::size_t n = sc.uavs.size();
+  fleet::Bus bus(o.domain, static_cast<int>(n) + 1);
+  const dds_entity_t state_reader = bus.reader(&tau4d_msgs_msg_dds__UavState__desc, fleet::kStateTopic);
+  const dds_entity_t clock_writer = bus.writer(&tau4d_msgs_msg_dds__Clock__desc, fleet::kClockTopic);
+  AgentProcesses agents(o.agent_command, sc);
+  MissionRecorder recorder(sc, config);
+  std::vector<std::optional<Broadcast>> newest(n);
+  const auto read = [&] {
+    fleet::take_all<tau4d_msgs_msg_dds__UavState_>(state_reader, [&](const auto& m) {
+      if (m.mission != o.mission || m.uav >= n) return;
+      if (!newest[m.uav] || m.round > newest[m.uav]->round) newest[m.uav] = fleet::from_message(m);
+    });
+  };
+  wait_until(bus, state_reader, agents, o.timeout, "waiting for the agents to start",
+             [&] { return fleet::Bus::readers_matched(clock_writer) >= static_cast<int>(n); }, read);
+  std::vector<std::uint32_t> gone;
+  std::vector<char> killed(o.kills.size(), 0);
+  while (!recorder.done()) {
+    const auto round = static_cast<std::uint32_t>(recorder.round());
+    const auto heard_all = [&] {
+      for (std::size_t j = 0; j < n; ++j) {
+        if (std::find(gone.begin(), gone.end(), j) != gone.end()) continue;
+        if (!newest[j] || newest[j]->round < round) return false;
+      }
+      return true;
+    };
+    wait_until(bus, state_reader, agents, o.timeout, "waiting for the agents' broadcasts",
+               heard_all, read);
+    // A kill at T: the agent dies after its last broadcast before T, while it waits for this clock.
+    const bool last = round + 1 == recorder.rounds();
+    for (std::size_t k = 0; k < o.kills.size() && !last; ++k) {
+      if (killed[k] || recorder.time(round + 1) < o.kills[k].time - 1e-9) continue;
+      agents.kill(o.kills[k].uav);
+      gone.push_back(static_cast<std::uint32_t>(o.kills[k].uav));
+      killed[k] = 1;
+    }
+    tau4d_msgs_msg_dds__Clock_ tick{};
+    tick.mission = o.mission;
+    tick.round = round;
+    tick.time = recorder.time(round);
+    tick.gone._buffer = gone.data();
+    tick.gone._length = tick.gone._maximum = static_cast<std::uint32_t>(gone.size());
+    fleet::checked(dds_write(clock_writer, &tick), "publish the clock");
+    recorder.record(newest);
+    if (o.progress) o.progress(round, recorder.rounds());
+  }
+  agents.wait_all(o.timeout);
+  FleetOutcome out;
+  out.result = recorder.result();
+  out.agents = agents.usage();
+  out.rounds = recorder.rounds();
+  out.wall_seconds = std::chrono::duration<double>(Clock::now() - start).count();
+  return out;
+}
+
+}  // namespace tau4d
