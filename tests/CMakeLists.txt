@@ -24,3 +24,14 @@ if(TAU4D_PYTHON)
   set_tests_properties(python.unittest PROPERTIES TIMEOUT 600
     ENVIRONMENT "PYTHONPATH=${CMAKE_BINARY_DIR}/python;TAU4D_BIN=$<TARGET_FILE:tau4d>")
 endif()
+
+# The DDS fleet end to end (tau4d fleet over Cyclone DDS on loopback), when it is built.
+if(TARGET tau4d_fleet)
+  add_executable(tau4d_fleet_tests test_dds_fleet.cpp)
+  target_include_directories(tau4d_fleet_tests PRIVATE ${PROJECT_SOURCE_DIR}/src/fleet)
+  target_link_libraries(tau4d_fleet_tests PRIVATE tau4d_options tau4d_fleet tau4d_dds_messages
+    CycloneDDS::ddsc nlohmann_json::nlohmann_json GTest::gtest GTest::gtest_main)
+  target_compile_definitions(tau4d_fleet_tests PRIVATE TAU4D_BIN="$<TARGET_FILE:tau4d>")
+  add_dependencies(tau4d_fleet_tests tau4d)
+  gtest_discover_tests(tau4d_fleet_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
+endif()

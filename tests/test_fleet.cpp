@@ -128,7 +128,8 @@ TEST(FleetMission, TheRepulsionActsInTheCasesCompared) {
   double moved = 0.0;
   for (std::size_t i = 0; i < sc.uavs.size(); ++i) {
     for (std::size_t s = 0; s < r.uavs[i].samples.size(); ++s)
-      moved = std::max(moved, (r.uavs[i].samples[s].position - f.uavs[i].samples[s].position).norm());
+      moved =
+          std::max(moved, (r.uavs[i].samples[s].position - f.uavs[i].samples[s].position).norm());
   }
   EXPECT_GT(moved, 0.01);
 }

@@ -155,11 +155,25 @@ std::vector<AgentKill> parse_kills(const Scenario& sc, const std::vector<std::st
 std::vector<std::string> agent_command(const FleetArgs& a, std::uint32_t domain,
                                        std::uint64_t mission) {
   std::vector<std::string> c = {std::filesystem::read_symlink("/proc/self/exe").string(),
-                                "agent", "--scenario", a.scenario, "--planner", a.planner,
-                                "--k", a.k, "--domain", std::to_string(domain), "--mission",
-                                std::to_string(mission), "--drop", fmt::format("{}", a.drop),
-                                "--delay", fmt::format("{}", a.delay), "--seed",
-                                std::to_string(a.seed), "--timeout", fmt::format("{}", a.timeout)};
+                                "agent",
+                                "--scenario",
+                                a.scenario,
+                                "--planner",
+                                a.planner,
+                                "--k",
+                                a.k,
+                                "--domain",
+                                std::to_string(domain),
+                                "--mission",
+                                std::to_string(mission),
+                                "--drop",
+                                fmt::format("{}", a.drop),
+                                "--delay",
+                                fmt::format("{}", a.delay),
+                                "--seed",
+                                std::to_string(a.seed),
+                                "--timeout",
+                                fmt::format("{}", a.timeout)};
   if (!a.model.empty()) c.insert(c.end(), {"--model", a.model});
   if (!a.config.empty()) c.insert(c.end(), {"--config", a.config});
   if (a.px4_all) c.insert(c.end(), {"--px4", "{uav}"});
@@ -193,9 +207,9 @@ int cmd_fleet(const FleetArgs& a) {
   check_mission_size(sc, m->planner.simulation, a.scenario);
   FleetOptions o;
   o.domain = a.domain != 0 ? a.domain : static_cast<std::uint32_t>(1 + getpid() % 200);
-  o.mission = (static_cast<std::uint64_t>(getpid()) << 32) ^
-              static_cast<std::uint64_t>(
-                  std::chrono::steady_clock::now().time_since_epoch().count());
+  o.mission =
+      (static_cast<std::uint64_t>(getpid()) << 32) ^
+      static_cast<std::uint64_t>(std::chrono::steady_clock::now().time_since_epoch().count());
   o.agent_command = agent_command(a, o.domain, o.mission);
   o.kills = parse_kills(sc, a.kills);
   o.timeout = a.timeout;

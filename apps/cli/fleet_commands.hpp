@@ -10,9 +10,9 @@ namespace tau4d::cli {
 
 struct FleetArgs {
   std::string scenario, planner = "itaug", k = "0.3", model, config, out;
-  std::string uav;               // agent: its UAV's id
-  std::uint32_t domain = 0;      // 0: the fleet picks one of its own
-  std::uint64_t mission = 0;     // agent: the fleet run's identifier
+  std::string uav;            // agent: its UAV's id
+  std::uint32_t domain = 0;   // 0: the fleet picks one of its own
+  std::uint64_t mission = 0;  // agent: the fleet run's identifier
   double drop = 0.0, delay = 0.0;
   std::uint64_t seed = 1;
   std::vector<std::string> kills;  // fleet: ID@T

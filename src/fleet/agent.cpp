@@ -1,4 +1,6 @@
 // One UAV's decision loop as its own process (docs/DESIGN.md, "The DDS fleet").
+#include <fmt/format.h>
+
 #include <algorithm>
 #include <chrono>
 #include <cmath>
@@ -7,8 +9,6 @@
 #include <random>
 #include <stdexcept>
 #include <thread>
-
-#include <fmt/format.h>
 
 #include "dds_bus.hpp"
 #include "tau4d/core/random.hpp"
@@ -31,7 +31,7 @@ class Inbox {
   }
 
   void add(const Broadcast& b) {
-    if (b.uav >= heard_.size() || b.uav == own_) return;
+    if (b.uav >= heard_.size() || b.uav == own_ || b.round == 0) return;  // round 0: "ready"
     std::deque<Broadcast>& h = heard_[b.uav];
     if (!h.empty() && b.round <= h.back().round) return;  // a repeat
     h.push_back(b);
@@ -59,7 +59,8 @@ class Inbox {
  private:
   [[nodiscard]] bool dropped(std::size_t from, std::uint32_t round) const {
     if (faults_.drop <= 0.0) return false;
-    Rng rng(mix_seed(mix_seed(faults_.seed, own_), (static_cast<std::uint64_t>(from) << 32) | round));
+    Rng rng(
+        mix_seed(mix_seed(faults_.seed, own_), (static_cast<std::uint64_t>(from) << 32) | round));
     return std::uniform_real_distribution<double>(0.0, 1.0)(rng) < faults_.drop;
   }
 
@@ -95,14 +96,18 @@ std::size_t publish_setpoints(dds_entity_t writer, const KinematicState& a, cons
 }
 
 /// Waits until `ready()` holds, reading `reader` as data comes; throws after `timeout` s.
+/// (Or returns quietly on timeout when `fail` is false.)
 template <typename Ready>
 void wait_until(fleet::Bus& bus, dds_entity_t reader, double timeout, const char* what,
-                Ready&& ready, const std::function<void()>& read) {
+                Ready&& ready, const std::function<void()>& read, bool fail = true) {
   const auto deadline = Clock::now() + std::chrono::duration<double>(timeout);
   for (;;) {
     read();
     if (ready()) return;
-    if (Clock::now() > deadline) throw std::runtime_error(fmt::format("timed out {}", what));
+    if (Clock::now() > deadline) {
+      if (!fail) return;
+      throw std::runtime_error(fmt::format("timed out {}", what));
+    }
     bus.wait_for_data(reader, 0.05);
   }
 }
@@ -114,13 +119,17 @@ AgentSummary run_agent(const Scenario& sc, const SimulationConfig& config, Decis
   if (o.uav >= sc.uavs.size()) throw std::runtime_error("no such UAV");
   const std::size_t n = sc.uavs.size();
   fleet::Bus bus(o.domain, static_cast<int>(n) + 1);
-  const dds_entity_t state_writer = bus.writer(&tau4d_msgs_msg_dds__UavState__desc, fleet::kStateTopic);
-  const dds_entity_t state_reader = bus.reader(&tau4d_msgs_msg_dds__UavState__desc, fleet::kStateTopic);
-  const dds_entity_t clock_reader = bus.reader(&tau4d_msgs_msg_dds__Clock__desc, fleet::kClockTopic);
+  const dds_entity_t state_writer =
+      bus.writer(&tau4d_msgs_msg_dds__UavState__desc, fleet::kStateTopic);
+  const dds_entity_t state_reader =
+      bus.reader(&tau4d_msgs_msg_dds__UavState__desc, fleet::kStateTopic);
+  const dds_entity_t clock_reader =
+      bus.reader(&tau4d_msgs_msg_dds__Clock__desc, fleet::kClockTopic);
   dds_entity_t setpoint_writer = 0;
   if (!o.px4_namespace.empty()) {
     const std::string topic = "rt/" + o.px4_namespace + "/fmu/in/trajectory_setpoint";
-    setpoint_writer = bus.writer(&px4_msgs_msg_dds__TrajectorySetpoint__desc, topic.c_str());
+    setpoint_writer =  // a stream: keep-last 10, ROS 2's default depth
+        bus.writer(&px4_msgs_msg_dds__TrajectorySetpoint__desc, topic.c_str(), 10);
   }
   AgentMission mission(sc, config, policy, o.uav);
   Inbox inbox(n, o.uav, o.faults, config.sample_dt);
@@ -137,9 +146,27 @@ AgentSummary run_agent(const Scenario& sc, const SimulationConfig& config, Decis
       tick->gone = {};  // the buffer belongs to the loan
     });
   };
-  // Every other agent and the fleet hear this one before its first broadcast.
-  wait_until(bus, state_reader, o.timeout, "waiting for the fleet to discover this agent",
-             [&] { return fleet::Bus::readers_matched(state_writer) >= static_cast<int>(n); }, read);
+  // Discovery on both sides, then "ready" (a round-0 message, repeated until the fleet's start
+  // clock of round 0 comes): a broadcast is never sent before its readers know its writer.
+  wait_until(
+      bus, state_reader, o.timeout, "waiting to discover the fleet",
+      [&] {
+        return fleet::Bus::readers_matched(state_writer) >= static_cast<int>(n) &&
+               fleet::Bus::writers_matched(state_reader) >= static_cast<int>(n) - 1 &&
+               fleet::Bus::writers_matched(clock_reader) >= 1;
+      },
+      read);
+  Broadcast ready;
+  ready.uav = static_cast<std::uint32_t>(o.uav);
+  const tau4d_msgs_msg_dds__UavState_ ready_message = fleet::to_message(ready, o.mission);
+  const auto deadline = Clock::now() + std::chrono::duration<double>(o.timeout);
+  while (!tick) {
+    fleet::checked(dds_write(state_writer, &ready_message), "publish ready");
+    wait_until(
+        bus, clock_reader, 0.1, "", [&] { return tick.has_value(); }, read, false);
+    if (Clock::now() > deadline)
+      throw std::runtime_error("timed out waiting for the fleet's start");
+  }
   AgentSummary summary;
   const double t_ref = mission.time(0);
   KinematicState flown = sc.uavs[o.uav].start;  // the state up to which setpoints went out
@@ -152,8 +179,9 @@ AgentSummary run_agent(const Scenario& sc, const SimulationConfig& config, Decis
       flown = own.state;
     }
     const auto round = static_cast<std::uint32_t>(mission.round());
-    wait_until(bus, clock_reader, o.timeout, "waiting for the fleet's clock",
-               [&] { return tick && tick->round >= round; }, read);
+    wait_until(
+        bus, clock_reader, o.timeout, "waiting for the fleet's clock",
+        [&] { return tick && tick->round >= round; }, read);
     const auto heard_all = [&] {
       for (std::size_t j = 0; j < n; ++j) {
         if (j == o.uav || std::find(gone.begin(), gone.end(), j) != gone.end()) continue;
@@ -161,7 +189,18 @@ AgentSummary run_agent(const Scenario& sc, const SimulationConfig& config, Decis
       }
       return true;
     };
-    wait_until(bus, state_reader, o.timeout, "waiting for the others' broadcasts", heard_all, read);
+    try {
+      wait_until(bus, state_reader, o.timeout, "waiting for the others' broadcasts", heard_all,
+                 read);
+    } catch (const std::runtime_error& e) {
+      std::string ids;
+      for (std::size_t j = 0; j < n; ++j) {
+        if (j != o.uav && std::find(gone.begin(), gone.end(), j) == gone.end() &&
+            !inbox.has(j, round))
+          ids += (ids.empty() ? "" : ", ") + sc.uavs[j].id;
+      }
+      throw std::runtime_error(fmt::format("{} of round {} from {}", e.what(), round, ids));
+    }
     mission.next(inbox.usable(round, mission.time(round)));
     ++summary.rounds;
   }

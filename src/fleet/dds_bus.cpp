@@ -40,28 +40,40 @@ Bus::~Bus() {
 }
 
 namespace {
-dds_qos_t* fleet_qos() {
+/// Reliable. The fleet's topics (depth 0): transient-local, a writer keeping its last 8 samples
+/// and a reader keeping all (the lockstep bounds what is outstanding to about two rounds): a
+/// reader that syncs with a writer late still gets what it wrote since. A stream (depth > 0):
+/// volatile keep-last `depth`, ROS 2's default.
+dds_qos_t* fleet_qos(int depth, bool writer) {
   dds_qos_t* qos = dds_create_qos();
   dds_qset_reliability(qos, DDS_RELIABILITY_RELIABLE, DDS_SECS(10));
-  dds_qset_durability(qos, DDS_DURABILITY_VOLATILE);
-  dds_qset_history(qos, DDS_HISTORY_KEEP_LAST, 64);
+  if (depth > 0) {
+    dds_qset_durability(qos, DDS_DURABILITY_VOLATILE);
+    dds_qset_history(qos, DDS_HISTORY_KEEP_LAST, depth);
+  } else {
+    dds_qset_durability(qos, DDS_DURABILITY_TRANSIENT_LOCAL);
+    if (writer)
+      dds_qset_history(qos, DDS_HISTORY_KEEP_LAST, 8);
+    else
+      dds_qset_history(qos, DDS_HISTORY_KEEP_ALL, 0);
+  }
   return qos;
 }
 }  // namespace
 
-dds_entity_t Bus::writer(const dds_topic_descriptor_t* type, const char* topic) {
-  const dds_entity_t t = checked(dds_create_topic(participant_, type, topic, nullptr, nullptr),
-                                 "create a topic");
-  dds_qos_t* qos = fleet_qos();
+dds_entity_t Bus::writer(const dds_topic_descriptor_t* type, const char* topic, int depth) {
+  const dds_entity_t t =
+      checked(dds_create_topic(participant_, type, topic, nullptr, nullptr), "create a topic");
+  dds_qos_t* qos = fleet_qos(depth, true);
   const dds_entity_t w = dds_create_writer(participant_, t, qos, nullptr);
   dds_delete_qos(qos);
   return checked(w, "create a writer");
 }
 
-dds_entity_t Bus::reader(const dds_topic_descriptor_t* type, const char* topic) {
-  const dds_entity_t t = checked(dds_create_topic(participant_, type, topic, nullptr, nullptr),
-                                 "create a topic");
-  dds_qos_t* qos = fleet_qos();
+dds_entity_t Bus::reader(const dds_topic_descriptor_t* type, const char* topic, int depth) {
+  const dds_entity_t t =
+      checked(dds_create_topic(participant_, type, topic, nullptr, nullptr), "create a topic");
+  dds_qos_t* qos = fleet_qos(depth, false);
   const dds_entity_t r = dds_create_reader(participant_, t, qos, nullptr);
   dds_delete_qos(qos);
   checked(r, "create a reader");
@@ -84,8 +96,8 @@ int Bus::writers_matched(dds_entity_t reader) {
 
 bool Bus::wait_for_data(dds_entity_t reader, double seconds) {
   dds_attach_t triggered[8];
-  const dds_return_t n = dds_waitset_wait(waitset_, triggered, 8,
-                                          static_cast<dds_duration_t>(seconds * 1e9));
+  const dds_return_t n =
+      dds_waitset_wait(waitset_, triggered, 8, static_cast<dds_duration_t>(seconds * 1e9));
   checked(n, "wait");
   for (dds_return_t a = 0; a < n; ++a) {
     if (triggered[a] == reader) return true;

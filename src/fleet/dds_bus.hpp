@@ -29,9 +29,10 @@ class Bus {
   Bus(const Bus&) = delete;
   Bus& operator=(const Bus&) = delete;
 
-  /// Reliable, volatile, keep-last 64: what ROS 2 tools read with their own reliable QoS.
-  dds_entity_t writer(const dds_topic_descriptor_t* type, const char* topic);
-  dds_entity_t reader(const dds_topic_descriptor_t* type, const char* topic);
+  /// Reliable and volatile, as ROS 2's default; keep-all unless a keep-last `depth` is given
+  /// (ROS 2 tools read either with their reliable default QoS).
+  dds_entity_t writer(const dds_topic_descriptor_t* type, const char* topic, int depth = 0);
+  dds_entity_t reader(const dds_topic_descriptor_t* type, const char* topic, int depth = 0);
   /// How many remote readers a writer reaches / remote writers a reader hears.
   static int readers_matched(dds_entity_t writer);
   static int writers_matched(dds_entity_t reader);

@@ -1,5 +1,8 @@
 // The fleet: one agent process per UAV, the lockstep clock, the kills, and the record of what was
 // flown (docs/DESIGN.md, "The DDS fleet").
+#include "tau4d/fleet/fleet.hpp"
+
+#include <fmt/format.h>
 #include <signal.h>
 #include <sys/prctl.h>
 #include <sys/resource.h>
@@ -12,10 +15,7 @@
 #include <optional>
 #include <stdexcept>
 
-#include <fmt/format.h>
-
 #include "dds_bus.hpp"
-#include "tau4d/fleet/fleet.hpp"
 #include "tau4d/world/fleet_mission.hpp"
 
 namespace tau4d {
@@ -63,8 +63,8 @@ class AgentProcesses {
       if (pids_[i] <= 0) continue;
       const int status = reap(i, WNOHANG);
       if (status >= 0) {
-        throw std::runtime_error(fmt::format("agent {} stopped early ({})", usage_[i].uav,
-                                             describe(status)));
+        throw std::runtime_error(
+            fmt::format("agent {} stopped early ({})", usage_[i].uav, describe(status)));
       }
     }
   }
@@ -77,8 +77,8 @@ class AgentProcesses {
         const int status = reap(i, WNOHANG);
         if (status >= 0) {
           if (!(WIFEXITED(status) && WEXITSTATUS(status) == 0))
-            throw std::runtime_error(fmt::format("agent {} failed ({})", usage_[i].uav,
-                                                 describe(status)));
+            throw std::runtime_error(
+                fmt::format("agent {} failed ({})", usage_[i].uav, describe(status)));
           break;
         }
         if (Clock::now() > deadline)
@@ -144,25 +144,45 @@ void wait_until(fleet::Bus& bus, dds_entity_t reader, AgentProcesses& agents, do
 
 }  // namespace
 
-FleetOutcome run_fleet(const Scenario& sc, const SimulationConfig& config,
-                       const FleetOptions& o) {
+FleetOutcome run_fleet(const Scenario& sc, const SimulationConfig& config, const FleetOptions& o) {
   const auto start = Clock::now();
   const std::size_t n = sc.uavs.size();
   fleet::Bus bus(o.domain, static_cast<int>(n) + 1);
-  const dds_entity_t state_reader = bus.reader(&tau4d_msgs_msg_dds__UavState__desc, fleet::kStateTopic);
-  const dds_entity_t clock_writer = bus.writer(&tau4d_msgs_msg_dds__Clock__desc, fleet::kClockTopic);
+  const dds_entity_t state_reader =
+      bus.reader(&tau4d_msgs_msg_dds__UavState__desc, fleet::kStateTopic);
+  const dds_entity_t clock_writer =
+      bus.writer(&tau4d_msgs_msg_dds__Clock__desc, fleet::kClockTopic);
   AgentProcesses agents(o.agent_command, sc);
   MissionRecorder recorder(sc, config);
   std::vector<std::optional<Broadcast>> newest(n);
+  std::vector<char> ready(n, 0);
   const auto read = [&] {
     fleet::take_all<tau4d_msgs_msg_dds__UavState_>(state_reader, [&](const auto& m) {
       if (m.mission != o.mission || m.uav >= n) return;
-      if (!newest[m.uav] || m.round > newest[m.uav]->round) newest[m.uav] = fleet::from_message(m);
+      if (m.round == 0) ready[m.uav] = 1;  // discovered everyone, waiting for the start
+      if (m.round > 0 && (!newest[m.uav] || m.round > newest[m.uav]->round))
+        newest[m.uav] = fleet::from_message(m);
     });
   };
-  wait_until(bus, state_reader, agents, o.timeout, "waiting for the agents to start",
-             [&] { return fleet::Bus::readers_matched(clock_writer) >= static_cast<int>(n); }, read);
   std::vector<std::uint32_t> gone;
+  const auto publish_clock = [&](std::uint32_t round, double time) {
+    tau4d_msgs_msg_dds__Clock_ tick{};
+    tick.mission = o.mission;
+    tick.round = round;
+    tick.time = time;
+    tick.gone._buffer = gone.data();
+    tick.gone._length = tick.gone._maximum = static_cast<std::uint32_t>(gone.size());
+    fleet::checked(dds_write(clock_writer, &tick), "publish the clock");
+  };
+  wait_until(
+      bus, state_reader, agents, o.timeout, "waiting for the agents to start",
+      [&] {
+        return fleet::Bus::readers_matched(clock_writer) >= static_cast<int>(n) &&
+               fleet::Bus::writers_matched(state_reader) >= static_cast<int>(n) &&
+               std::count(ready.begin(), ready.end(), 1) == static_cast<std::ptrdiff_t>(n);
+      },
+      read);
+  publish_clock(0, recorder.time(0));  // the start
   std::vector<char> killed(o.kills.size(), 0);
   while (!recorder.done()) {
     const auto round = static_cast<std::uint32_t>(recorder.round());
@@ -173,8 +193,22 @@ FleetOutcome run_fleet(const Scenario& sc, const SimulationConfig& config,
       }
       return true;
     };
-    wait_until(bus, state_reader, agents, o.timeout, "waiting for the agents' broadcasts",
-               heard_all, read);
+    const auto silent = [&] {
+      std::string ids;
+      for (std::size_t j = 0; j < n; ++j) {
+        if (std::find(gone.begin(), gone.end(), j) == gone.end() &&
+            (!newest[j] || newest[j]->round < round))
+          ids += (ids.empty() ? "" : ", ") + sc.uavs[j].id;
+      }
+      return ids;
+    };
+    try {
+      wait_until(bus, state_reader, agents, o.timeout, "waiting for the agents' broadcasts",
+                 heard_all, read);
+    } catch (const std::runtime_error& e) {
+      throw std::runtime_error(fmt::format("{} of round {} (t = {} s) from {}", e.what(), round,
+                                           recorder.time(round), silent()));
+    }
     // A kill at T: the agent dies after its last broadcast before T, while it waits for this clock.
     const bool last = round + 1 == recorder.rounds();
     for (std::size_t k = 0; k < o.kills.size() && !last; ++k) {
@@ -183,13 +217,7 @@ FleetOutcome run_fleet(const Scenario& sc, const SimulationConfig& config,
       gone.push_back(static_cast<std::uint32_t>(o.kills[k].uav));
       killed[k] = 1;
     }
-    tau4d_msgs_msg_dds__Clock_ tick{};
-    tick.mission = o.mission;
-    tick.round = round;
-    tick.time = recorder.time(round);
-    tick.gone._buffer = gone.data();
-    tick.gone._length = tick.gone._maximum = static_cast<std::uint32_t>(gone.size());
-    fleet::checked(dds_write(clock_writer, &tick), "publish the clock");
+    publish_clock(round, recorder.time(round));
     recorder.record(newest);
     if (o.progress) o.progress(round, recorder.rounds());
   }

@@ -59,10 +59,11 @@ void MirroredMission::mirror(std::span<const std::optional<Broadcast>> newest, b
   for (std::size_t j = 0; j < st.views.size(); ++j) {
     UavView& u = st.views[j];
     if (j == own_ || !u.active) continue;
-    const Broadcast b = newest[j] && newest[j]->round == round
-                            ? *newest[j]
-                            : predict(scenario_, newest[j] ? *newest[j] : as_broadcast(st, j, round),
-                                      round, t, config_.guard);
+    const Broadcast b =
+        newest[j] && newest[j]->round == round
+            ? *newest[j]
+            : predict(scenario_, newest[j] ? *newest[j] : as_broadcast(st, j, round), round, t,
+                      config_.guard);
     UavRuntime& rt = st.runtime[j];
     rt.previous = u.state;
     u.state = b.state;

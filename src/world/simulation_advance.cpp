@@ -102,10 +102,9 @@ class Rk4Step {
     const SimulationConfig& cfg = st_.config;
     for (std::size_t a = 0; a < neighbours_.size(); ++a)
       others_[a] = predicted_position(st_.views[neighbours_[a]].state, ts - t_);
-    const Vec3 push =
-        repulsion_share(st_, i_, ts) *
-        governed_repulsion(repulsion_from(st_, s.p, others_, rt_.nearby_obstacles), s.v, sc.v_max,
-                           cfg.apf);
+    const Vec3 push = repulsion_share(st_, i_, ts) *
+                      governed_repulsion(repulsion_from(st_, s.p, others_, rt_.nearby_obstacles),
+                                         s.v, sc.v_max, cfg.apf);
     const double tgo = u_.goal.time - ts;
     const Vec3 law = tgo > kInstantTolerance
                          ? feedback_acceleration(s.p, s.v, u_.goal, tgo, u_.k, cfg.guard)

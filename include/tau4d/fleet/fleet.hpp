@@ -20,13 +20,13 @@ struct ReceiveFaults {
 };
 
 struct AgentOptions {
-  std::size_t uav = 0;            ///< index in the scenario
-  std::uint32_t domain = 1;       ///< DDS domain of the fleet
-  std::uint64_t mission = 0;      ///< the fleet run's identifier (messages of others are ignored)
+  std::size_t uav = 0;        ///< index in the scenario
+  std::uint32_t domain = 1;   ///< DDS domain of the fleet
+  std::uint64_t mission = 0;  ///< the fleet run's identifier (messages of others are ignored)
   ReceiveFaults faults;
-  std::string px4_namespace;      ///< non-empty: also publish rt/NS/fmu/in/trajectory_setpoint
-  double px4_rate = 50.0;         ///< Hz of mission time
-  double timeout = 60.0;          ///< s of wall time without progress before giving up
+  std::string px4_namespace;  ///< non-empty: also publish rt/NS/fmu/in/trajectory_setpoint
+  double px4_rate = 50.0;     ///< Hz of mission time
+  double timeout = 60.0;      ///< s of wall time without progress before giving up
 };
 
 struct AgentSummary {

@@ -33,7 +33,8 @@ class MirroredMission {
   [[nodiscard]] const Scenario& scenario() const { return scenario_; }
 
  protected:
-  MirroredMission(Scenario scenario, const SimulationConfig& config, std::optional<std::size_t> own);
+  MirroredMission(Scenario scenario, const SimulationConfig& config,
+                  std::optional<std::size_t> own);
   /// The other UAVs at grid point round(): from their broadcast of this round when there is one,
   /// else predicted from their newest (from the mirror itself when never heard). `newest` is
   /// indexed by UAV. With `record`, the decisions they report are recorded too.
