@@ -82,6 +82,7 @@ tau4d_module(planners
 
 tau4d_module(dynamics
   SOURCES src/dynamics/reference.cpp src/dynamics/quadrotor.cpp src/dynamics/fixedwing.cpp
+          src/dynamics/mixer.cpp src/dynamics/quadrotor_model.cpp src/dynamics/se3_controller.cpp
   PUBLIC_DEPS tau4d::core
   PRIVATE_DEPS Boost::headers)
 

@@ -4,8 +4,11 @@
 
 #include <cmath>
 
+#include "tau4d/core/random.hpp"
 #include "tau4d/dynamics/fixedwing.hpp"
+#include "tau4d/dynamics/mixer.hpp"
 #include "tau4d/dynamics/quadrotor.hpp"
+#include "tau4d/dynamics/quadrotor_model.hpp"
 #include "tau4d/experiments/tracking.hpp"
 #include "tau4d/experiments/training.hpp"
 #include "tau4d/io/scenario_io.hpp"
@@ -16,6 +19,100 @@
 
 namespace tau4d {
 namespace {
+
+TEST(Mixer, TheAllocationIsTheRotorGeometrysJacobian) {
+  // Thrust and moments of rotor thrusts f, from the rotors' positions (X frame, arm l, rotor i at
+  // 45° + 90°·i) and their drag torques: M = Σ r_i × (0, 0, f_i) + Σ ±c_Q f_i e3.
+  const QuadrotorParams p;
+  const Mixer mixer(p);
+  Rng rng(3);
+  std::uniform_real_distribution<double> thrust(0.0, p.rotor_thrust_max);
+  for (int trial = 0; trial < 100; ++trial) {
+    const Eigen::Vector4d f(thrust(rng), thrust(rng), thrust(rng), thrust(rng));
+    Eigen::Vector4d expected = Eigen::Vector4d::Zero();
+    for (int i = 0; i < 4; ++i) {
+      const double theta = M_PI / 4 + i * M_PI / 2;
+      const Vec3 r(p.arm_length * std::cos(theta), p.arm_length * std::sin(theta), 0.0);
+      const Vec3 m = r.cross(Vec3(0, 0, f(i))) +
+                     Vec3(0, 0, (i % 2 == 0 ? 1.0 : -1.0) * p.drag_torque_ratio * f(i));
+      expected += Eigen::Vector4d(f(i), m.x(), m.y(), m.z());
+    }
+    EXPECT_LT((mixer.wrench(f) - expected).norm(), 1e-12);
+  }
+}
+
+TEST(Mixer, WithinTheRotorsRangeItGivesTheWrenchAsked) {
+  const QuadrotorParams p;
+  const Mixer mixer(p);
+  const RotorCommand c = mixer.allocate(15.0, Vec3(0.2, -0.3, 0.02));
+  EXPECT_FALSE(c.saturated);
+  EXPECT_LT((mixer.wrench(c.thrusts) - Eigen::Vector4d(15.0, 0.2, -0.3, 0.02)).norm(), 1e-12);
+}
+
+TEST(Mixer, SaturationKeepsTheThrustAndGivesUpYawFirst) {
+  const QuadrotorParams p;
+  const Mixer mixer(p);
+  // Moderate roll and pitch with far more yaw than the rotors can give: roll, pitch and thrust
+  // stay exact, yaw is cut to what is left, every rotor within its range.
+  const RotorCommand c = mixer.allocate(20.0, Vec3(0.3, 0.2, 5.0));
+  EXPECT_TRUE(c.saturated);
+  const Eigen::Vector4d w = mixer.wrench(c.thrusts);
+  EXPECT_NEAR(w(0), 20.0, 1e-12);
+  EXPECT_NEAR(w(1), 0.3, 1e-12);
+  EXPECT_NEAR(w(2), 0.2, 1e-12);
+  EXPECT_GT(w(3), 0.0);
+  EXPECT_LT(w(3), 5.0);
+  // A roll moment beyond the rotors: roll and pitch are scaled together (their ratio kept), the
+  // thrust kept, and yaw gets only what the rotors still have.
+  const RotorCommand r = mixer.allocate(20.0, Vec3(40.0, 20.0, 1.0));
+  const Eigen::Vector4d wr = mixer.wrench(r.thrusts);
+  EXPECT_TRUE(r.saturated);
+  EXPECT_NEAR(wr(0), 20.0, 1e-12);
+  EXPECT_NEAR(wr(1) / wr(2), 2.0, 1e-9);
+  EXPECT_LT(wr(1), 40.0);
+  EXPECT_GE(wr(3), 0.0);
+  EXPECT_LT(wr(3), 1.0);
+  for (const RotorCommand& cmd : {c, r}) {
+    for (int i = 0; i < 4; ++i) {
+      EXPECT_GE(cmd.thrusts(i), p.rotor_thrust_min);
+      EXPECT_LE(cmd.thrusts(i), p.rotor_thrust_max);
+    }
+  }
+}
+
+TEST(QuadrotorModel, ItsDerivativeMatchesFiniteDifferencesOfTheExactMotion) {
+  // Torque-free spin about a principal axis with hover thrust and no drag: the exact motion is
+  // q(t) = q0 ⊗ (cos(|ω|t/2), sin(|ω|t/2) ω̂), ω constant, and v̇ = (T/m) R e3 − g e3. The model's
+  // q̇ and v̇ must equal central differences of it.
+  QuadrotorParams p;
+  p.linear_drag = 0.0;
+  const QuadrotorModel model(p);
+  for (int axis = 0; axis < 3; ++axis) {
+    const Vec3 w = 0.7 * Vec3::Unit(axis);
+    const Eigen::Quaterniond q0(Eigen::AngleAxisd(0.3, Vec3(1, 2, 3).normalized()));
+    const auto q_at = [&](double t) {
+      return q0 * Eigen::Quaterniond(Eigen::AngleAxisd(w.norm() * t, w.normalized()));
+    };
+    QuadrotorState x{};
+    const Eigen::Quaterniond q = q_at(0.0);
+    x[6] = q.w(), x[7] = q.x(), x[8] = q.y(), x[9] = q.z();
+    set3(x, 10, w);
+    for (std::size_t i = 0; i < 4; ++i) x[13 + i] = 3.0;
+    QuadrotorState dx{};
+    const Eigen::Vector4d rotors = Eigen::Vector4d::Constant(3.0);
+    model.derivative(x, dx, rotors, Vec3::Zero());
+    const double h = 1e-5;
+    const Eigen::Quaterniond qp = q_at(h), qm = q_at(-h);
+    const Eigen::Vector4d fd((qp.w() - qm.w()) / (2 * h), (qp.x() - qm.x()) / (2 * h),
+                             (qp.y() - qm.y()) / (2 * h), (qp.z() - qm.z()) / (2 * h));
+    EXPECT_LT((fd - Eigen::Vector4d(dx[6], dx[7], dx[8], dx[9])).norm(), 1e-8) << axis;
+    EXPECT_LT(get3(dx, 10).norm(), 1e-12) << axis;  // principal axis: no ω̇
+    const Vec3 expected_acc =
+        (12.0 / p.mass) * (q.toRotationMatrix() * Vec3::UnitZ()) - p.gravity * Vec3::UnitZ();
+    EXPECT_LT((get3(dx, 3) - expected_acc).norm(), 1e-12) << axis;
+    for (std::size_t i = 0; i < 4; ++i) EXPECT_EQ(dx[13 + i], 0.0);  // thrusts at their command
+  }
+}
 
 std::vector<KinematicState> constant_reference(const Vec3& p, double duration, double dt = 0.05) {
   std::vector<KinematicState> out;

@@ -1,4 +1,4 @@
-// Tests of the fleet's information model (docs/ALGORITHMS.md §5.3) in one process: agents that
+// Tests of the fleet's information model (docs/ALGORITHMS.md §5.9) in one process: agents that
 // each fly one UAV from the others' broadcasts fly the plan of `simulate`, and the recorder
 // accounts it as `simulate` does; with messages lost, late or a UAV gone silent, the prediction
 // from the newest broadcast keeps the mission going.

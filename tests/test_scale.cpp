@@ -243,7 +243,9 @@ TEST(SwarmCases, ShapesKeepTheirSpacingAndCasesAreValid) {
         for (std::size_t b = a + 1; b < slots.size(); ++b)
           nearest = std::min(nearest, (slots[a] - slots[b]).norm());
       }
-      if (n > 1) EXPECT_GE(nearest, 0.59 * 4.0) << to_string(static_cast<SwarmShape>(shape));
+      if (n > 1) {
+        EXPECT_GE(nearest, 0.59 * 4.0) << to_string(static_cast<SwarmShape>(shape));
+      }
     }
   }
   for (int index = 0; index < 10; ++index) {

@@ -60,7 +60,7 @@ struct Stage {
 };
 
 /// Where UAV j is predicted at t + tau from its broadcast state at t: constant acceleration
-/// (the information model of docs/ALGORITHMS.md §5.3, the same in a fleet of processes).
+/// (the information model of docs/ALGORITHMS.md §5.9, the same in a fleet of processes).
 Vec3 predicted_position(const KinematicState& s, double tau) {
   return s.position + tau * s.velocity + 0.5 * tau * tau * s.acceleration;
 }

@@ -7,34 +7,11 @@
 #include <vector>
 
 #include "tau4d/core/types.hpp"
+#include "tau4d/dynamics/quadrotor_params.hpp"
 #include "tau4d/dynamics/reference.hpp"
+#include "tau4d/dynamics/se3_controller.hpp"
 
 namespace tau4d {
-
-struct QuadrotorParams {
-  double mass = 1.5;                         ///< kg
-  Vec3 inertia = Vec3(0.029, 0.029, 0.055);  ///< kg·m², principal moments (body x, y, z)
-  double arm_length = 0.225;                 ///< m, centre to rotor (X configuration)
-  double thrust_coefficient = 1.0e-5;  ///< N/(rad/s)², f = c_T·Ω² (documents the rotor; the
-                                       ///< model commands thrust directly)
-  double drag_torque_ratio = 0.016;    ///< m, yaw torque per newton of rotor thrust (c_Q/c_T)
-  double motor_time_constant = 0.02;   ///< s, first-order lag of each rotor's thrust
-  double rotor_thrust_max = 9.0;       ///< N per rotor (thrust-to-weight ≈ 2.4)
-  double rotor_thrust_min = 0.0;       ///< N per rotor
-  double linear_drag = 0.05;           ///< kg/s, air drag on the relative velocity to the wind
-  double gravity = 9.81;               ///< m/s²
-};
-
-struct QuadrotorGains {
-  double position = 25.0;      ///< k_x / m, 1/s² (position loop ω_n = 5 rad/s)
-  double velocity = 10.0;      ///< k_v / m, 1/s (ζ = 1)
-  double attitude = 400.0;     ///< k_R / J per axis, 1/s² (attitude loop ω_n = 20 rad/s)
-  double rate = 32.0;          ///< k_Ω / J per axis, 1/s (ζ = 0.8)
-  double attitude_yaw = 16.0;  ///< yaw: k_R / J_z, 1/s² (rotor drag gives little yaw authority)
-  double rate_yaw = 6.0;       ///< yaw: k_Ω / J_z, 1/s
-  double max_tilt = 1.0;  ///< rad, the commanded thrust direction is kept within this of vertical
-  double max_feedforward_rate = 1.0;  ///< rad/s, cap on the jerk feed-forward body rate Ω_d
-};
 
 struct QuadrotorConfig {
   QuadrotorParams params;

@@ -1,7 +1,7 @@
 #pragma once
 /// The DDS fleet (docs/DESIGN.md, "The DDS fleet"): every UAV's decision loop in its own process,
 /// exchanging broadcasts over Cyclone DDS on loopback, in lockstep with a clock that `run_fleet`
-/// keeps. The information model is the in-process simulation's (docs/ALGORITHMS.md §5.3), so
+/// keeps. The information model is the in-process simulation's (docs/ALGORITHMS.md §5.9), so
 /// without faults the fleet flies the plan of `simulate`.
 #include <cstdint>
 #include <functional>

@@ -1,6 +1,6 @@
 #pragma once
 /// What a UAV tells the others once per sample step, and how a UAV that has not been heard from is
-/// predicted (docs/ALGORITHMS.md §5.3): the information model shared by the in-process simulation
+/// predicted (docs/ALGORITHMS.md §5.9): the information model shared by the in-process simulation
 /// and a fleet of processes.
 #include <cstdint>
 #include <optional>

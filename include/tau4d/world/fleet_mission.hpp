@@ -1,5 +1,5 @@
 #pragma once
-/// A mission flown by separate processes (docs/ALGORITHMS.md §5.3). Every process runs the
+/// A mission flown by separate processes (docs/ALGORITHMS.md §5.9). Every process runs the
 /// simulation's stages on the same global time grid, for its own UAV only; the other UAVs are
 /// mirrors whose states come from their broadcasts, one per grid point. An `AgentMission` flies
 /// one UAV; a `MissionRecorder` flies none and accounts every UAV from the broadcasts, which gives

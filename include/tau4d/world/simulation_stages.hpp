@@ -80,7 +80,7 @@ struct SimulationState {
   double onset_jerk = 0.0;  ///< m/s³, the blends' jerk budget
   /// The UAVs whose repulsion, decisions, flight and Eq. 13 accounting this process runs
   /// (ascending; every UAV by default). A fleet agent flies one and mirrors the others from their
-  /// broadcasts (§5.3); take-offs and leg switches follow the scenario for every UAV.
+  /// broadcasts (§5.9); take-offs and leg switches follow the scenario for every UAV.
   std::vector<std::size_t> flown;
   std::vector<char> is_flown;  ///< per UAV, 1 when it is in `flown`
   /// Run the stages for `uavs` only (ascending indices).
