@@ -71,7 +71,7 @@ tau4d_module(world
   PUBLIC_DEPS tau4d::core tau4d::guidance)
 
 tau4d_module(learning
-  SOURCES src/learning/mlp.cpp src/learning/wire_fitting.cpp src/learning/wolf_phc.cpp src/learning/wfnnq_agent.cpp
+  SOURCES src/learning/mlp.cpp src/learning/wire_fitting.cpp src/learning/wolf_phc.cpp src/learning/wfnnq_agent.cpp src/learning/maql_model.cpp
   PUBLIC_DEPS tau4d::core)
 
 tau4d_module(planners
@@ -94,10 +94,19 @@ tau4d_module(experiments
 
 tau4d_module(io
   SOURCES src/io/json_util.cpp src/io/scenario_json.cpp src/io/config_json.cpp src/io/plan_json.cpp
-          src/io/atomic_file.cpp src/io/maql_json.cpp src/io/model_json.cpp src/io/eval_json.cpp src/io/track_json.cpp src/io/report_html.cpp
-          src/io/campaign_json.cpp src/io/export_io.cpp src/io/mcap_writer.cpp
-  PUBLIC_DEPS tau4d::core tau4d::world tau4d::planners tau4d::experiments
+          src/io/atomic_file.cpp src/io/maql_json.cpp src/io/model_json.cpp src/io/export_io.cpp
+          src/io/mcap_writer.cpp
+  PUBLIC_DEPS tau4d::core tau4d::world tau4d::learning
   PRIVATE_DEPS nlohmann_json::nlohmann_json fmt::fmt)
+
+# The experiments' result files (evaluation, track, campaign, train log) and the HTML report:
+# above experiments, on io's JSON helpers.
+tau4d_module(results
+  SOURCES src/results/eval_json.cpp src/results/track_json.cpp src/results/campaign_json.cpp
+          src/results/trainlog_json.cpp src/results/report_html.cpp
+  PUBLIC_DEPS tau4d::io tau4d::experiments
+  PRIVATE_DEPS nlohmann_json::nlohmann_json fmt::fmt)
+target_include_directories(tau4d_results PRIVATE ${PROJECT_SOURCE_DIR}/src/io)
 
 find_package(Git QUIET)
 set(TAU4D_GIT_REVISION "unknown")
@@ -105,11 +114,11 @@ if(GIT_FOUND AND EXISTS "${PROJECT_SOURCE_DIR}/.git")
   execute_process(COMMAND ${GIT_EXECUTABLE} rev-parse --short HEAD WORKING_DIRECTORY ${PROJECT_SOURCE_DIR}
                   OUTPUT_VARIABLE TAU4D_GIT_REVISION OUTPUT_STRIP_TRAILING_WHITESPACE ERROR_QUIET)
 endif()
-set_source_files_properties(src/io/report_html.cpp PROPERTIES COMPILE_DEFINITIONS
+set_source_files_properties(src/results/report_html.cpp PROPERTIES COMPILE_DEFINITIONS
   "TAU4D_REPORT_BUNDLE_PATH=\"${PROJECT_SOURCE_DIR}/report/web/dist/report.js\";TAU4D_GIT_REVISION=\"${TAU4D_GIT_REVISION}\"")
 
 add_executable(tau4d apps/cli/main.cpp apps/cli/ranks.cpp apps/cli/cli_common.cpp apps/cli/fleet_commands.cpp)
-target_link_libraries(tau4d PRIVATE tau4d_options tau4d::io tau4d::experiments tau4d::planners tau4d::world CLI11::CLI11 fmt::fmt)
+target_link_libraries(tau4d PRIVATE tau4d_options tau4d::results tau4d::io tau4d::experiments tau4d::planners tau4d::world CLI11::CLI11 fmt::fmt)
 
 # The DDS fleet (tau4d agent, tau4d fleet) on Cyclone DDS, when it is installed. Its messages
 # are generated from idl/ by Cyclone's idlc (C code, hence the C language). The module belongs
@@ -156,7 +165,7 @@ if(TAU4D_NPM AND EXISTS ${TAU4D_WEB}/node_modules)
   add_custom_target(report_bundle ALL DEPENDS ${TAU4D_WEB}/dist/report.js)
 endif()
 
-# Install and export: find_package(tau4d) gives tau4d::core ... tau4d::io.
+# Install and export: find_package(tau4d) gives tau4d::core ... tau4d::io, tau4d::results.
 include(GNUInstallDirs)
 include(CMakePackageConfigHelpers)
 get_property(tau4d_modules GLOBAL PROPERTY TAU4D_MODULES)
@@ -186,7 +195,7 @@ if(TAU4D_PYTHON)
   set(PYTHON_EXECUTABLE ${Python3_EXECUTABLE})
   find_package(pybind11 CONFIG REQUIRED)
   pybind11_add_module(tau4d_python python/tau4d_module.cpp)
-  target_link_libraries(tau4d_python PRIVATE tau4d_options tau4d::io tau4d::experiments
+  target_link_libraries(tau4d_python PRIVATE tau4d_options tau4d::results tau4d::io tau4d::experiments
                                              tau4d::planners tau4d::world)
   set_target_properties(tau4d_python PROPERTIES OUTPUT_NAME _core
                         LIBRARY_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/python/tau4d)

@@ -1,7 +1,7 @@
 #pragma once
 // MaqlConfig ↔ JSON, shared by the run configuration and the model file (private to io).
 #include "json_util.hpp"
-#include "tau4d/planners/maql_planner.hpp"
+#include "tau4d/learning/maql_model.hpp"
 
 namespace tau4d::io {
 

@@ -162,28 +162,4 @@ MaqlModel read_model_file(const std::string& path) {
   return parse_model(read_text_file(path), path);
 }
 
-std::string trainlog_to_json(const TrainResult& result, const TrainOptions& options) {
-  Json doc;
-  doc["format"] = kTrainLogFormat;
-  doc["seed"] = options.seed;
-  doc["episodes_per_case"] = options.episodes;
-  Json cases = Json::array();
-  for (const auto& e : result.log) {
-    if (e.episode == 0) cases.push_back(e.case_name);
-  }
-  doc["cases"] = cases;
-  Json episodes = Json::array();
-  for (const auto& e : result.log) {
-    episodes.push_back(
-        {{"case", e.case_index}, {"episode", e.episode}, {"cost_mean", e.cost_mean}});
-  }
-  doc["episodes"] = std::move(episodes);
-  doc["last_case_cost_mean"] = result.last_case_mean;
-  doc["last_case_cost_std"] = result.last_case_std;
-  doc["converged"] = result.converged;
-  doc["training_seconds"] = result.seconds;
-  doc["config"] = io::maql_config_json(options.maql);
-  return doc.dump(1) + "\n";
-}
-
 }  // namespace tau4d

@@ -11,19 +11,6 @@
 
 namespace tau4d {
 
-MaqlModel MaqlModel::create(const MaqlConfig& config, std::uint64_t seed) {
-  MaqlModel model;
-  model.config = config;
-  model.config.learner.state_dim = config.time_to_go_input ? 13 : 12;
-  model.seed = seed;
-  const int count = config.shared_network ? 1 : std::max(1, config.networks);
-  for (int i = 0; i < count; ++i) {
-    Rng rng(mix_seed(seed, 1000 + static_cast<std::uint64_t>(i)));
-    model.agents.emplace_back(model.config.learner, rng);
-  }
-  return model;
-}
-
 SimulationConfig maql_simulation_config(const SimulationConfig& base, const MaqlConfig& config) {
   SimulationConfig out = base;
   out.decision_interval = config.decision_interval > 0.0 ? config.decision_interval : 1e12;
@@ -45,22 +32,6 @@ Eigen::VectorXd maql_state(const SimulationView& view, std::size_t i, const Maql
   }
   if (config.time_to_go_input) s(12) = leg > 0.0 ? t_go / leg : 0.0;
   return s;
-}
-
-void InputRange::widen(const Eigen::VectorXd& state) {
-  if (empty()) {
-    lo = hi = state;
-    return;
-  }
-  lo = lo.cwiseMin(state);
-  hi = hi.cwiseMax(state);
-}
-
-std::string_view maql_input_name(int input) {
-  static constexpr std::string_view kNames[] = {"chi_x",  "chi_y",  "chi_z", "dv_x", "dv_y",
-                                                "dv_z",   "vT_x",   "vT_y",  "vT_z", "frep_x",
-                                                "frep_y", "frep_z", "tgo"};
-  return input >= 0 && input < 13 ? kNames[input] : "?";
 }
 
 MaqlPlanner::MaqlPlanner(const MaqlModel& model) : model_(model) {}

@@ -4,7 +4,7 @@
 #include <string>
 #include <string_view>
 
-#include "tau4d/planners/maql_planner.hpp"
+#include "tau4d/learning/maql_model.hpp"
 #include "tau4d/world/simulation.hpp"
 
 namespace tau4d {

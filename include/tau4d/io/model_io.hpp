@@ -1,23 +1,18 @@
 #pragma once
-/// The tau-MAQL model file `tau4d.model/1` and the train log `tau4d.trainlog/1`.
+/// The tau-MAQL model file `tau4d.model/1`.
 #include <string>
 #include <string_view>
 
-#include "tau4d/experiments/training.hpp"
-#include "tau4d/planners/maql_planner.hpp"
+#include "tau4d/learning/maql_model.hpp"
 
 namespace tau4d {
 
 inline constexpr std::string_view kModelFormat = "tau4d.model/1";
-inline constexpr std::string_view kTrainLogFormat = "tau4d.trainlog/1";
 
 /// JSON text of a model: format, seed, the full configuration and every network's parameters.
 std::string model_to_json(const MaqlModel& model);
 /// Parses a model, checking format, configuration and every dimension. Throws InputError.
 MaqlModel parse_model(std::string_view text, const std::string& file);
 MaqlModel read_model_file(const std::string& path);
-
-/// JSON text of a train log.
-std::string trainlog_to_json(const TrainResult& result, const TrainOptions& options);
 
 }  // namespace tau4d

@@ -1,5 +1,5 @@
 #include "json_util.hpp"
-#include "tau4d/io/track_io.hpp"
+#include "tau4d/results/track_io.hpp"
 
 namespace tau4d {
 

@@ -1,5 +1,5 @@
 #include "json_util.hpp"
-#include "tau4d/io/campaign_io.hpp"
+#include "tau4d/results/campaign_io.hpp"
 
 namespace tau4d {
 

@@ -1,7 +1,7 @@
 #include <fmt/core.h>
 
 #include "json_util.hpp"
-#include "tau4d/io/eval_io.hpp"
+#include "tau4d/results/eval_io.hpp"
 
 namespace tau4d {
 
