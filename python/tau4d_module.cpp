@@ -19,6 +19,7 @@
 #include "tau4d/planners/repair.hpp"
 #include "tau4d/world/generator.hpp"
 #include "tau4d/world/plan_data.hpp"
+#include "tau4d/world/presets.hpp"
 #include "tau4d/world/stepped_simulation.hpp"
 #include "tau4d/world/swarm.hpp"
 
@@ -91,32 +92,7 @@ void require_valid(const Scenario& sc) {
 
 Scenario generate(const std::string& preset, std::uint64_t seed, int index, int uavs,
                   int obstacles) {
-  if (preset == "swarm") {
-    SwarmConfig c;
-    c.uavs = uavs;
-    c.obstacles = std::max(0, obstacles);
-    return swarm_case(c, seed, index);
-  }
-  if (preset == "crossing") {
-    CrossingConfig c;
-    c.uavs = uavs;
-    c.central_obstacle = obstacles > 0;
-    return crossing_case(c, seed, index);
-  }
-  GeneratorConfig c;
-  if (preset == "dense") {
-    c = dense_preset(uavs);
-  } else if (preset == "fixedwing") {
-    c = fixedwing_preset();
-  } else if (preset != "paper") {
-    throw std::invalid_argument(
-        "preset: must be paper, dense, crossing, swarm or fixedwing, not '" + preset + "'");
-  }
-  if (preset != "fixedwing") {
-    c.uavs = uavs;
-    if (obstacles >= 0) c.obstacles = obstacles;
-  }
-  const auto sc = generate_case(c, seed, index);
+  const auto sc = preset_case({preset, uavs, obstacles}, seed, index);
   if (!sc) throw std::invalid_argument("generate: no case found for these settings");
   return *sc;
 }

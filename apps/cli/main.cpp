@@ -48,6 +48,7 @@
 #include "tau4d/world/generator.hpp"
 #include "tau4d/world/plan_check.hpp"
 #include "tau4d/world/plan_data.hpp"
+#include "tau4d/world/presets.hpp"
 #include "tau4d/world/swarm.hpp"
 
 namespace {
@@ -58,47 +59,18 @@ using namespace tau4d::cli;
 int cmd_generate(int count, std::uint64_t seed, const std::string& out_dir, int uavs, int obstacles,
                  bool quiet = false, const std::string& preset = "paper") {
   if (count < 0) throw UsageError("--count: must be at least 0");
-  if (uavs < 1) throw UsageError("--uavs: must be at least 1");
   if (obstacles < 0) throw UsageError("--obstacles: must be at least 0");
-  GeneratorConfig cfg;
-  if (preset == "fixedwing") {
-    cfg = fixedwing_preset();
-  } else if (preset == "paper" || preset == "dense") {
-    cfg = preset == "dense" ? dense_preset(uavs) : GeneratorConfig{};
-    cfg.uavs = uavs;
-    cfg.obstacles = obstacles;
-  } else if (preset != "crossing" && preset != "swarm" && preset != "tiled") {
-    throw UsageError("--preset: must be paper, dense, crossing, swarm, tiled or fixedwing, not '" +
-                     preset + "'");
+  const PresetRequest request{preset, uavs, obstacles};
+  try {
+    validate(request);
+  } catch (const std::invalid_argument& e) {
+    throw UsageError(std::string("--") + e.what());
   }
-  if (uavs > 10000) throw UsageError("--uavs: at most 10000");
   for (int c = 0; c < count; ++c) {
-    std::optional<Scenario> sc;
-    if (preset == "swarm") {
-      if (static_cast<std::size_t>(uavs) > kMaxAssignedGroup)
-        throw UsageError(
-            fmt::format("--uavs: at most {} for the swarm preset (its arrival time "
-                        "comes from an optimal assignment)",
-                        kMaxAssignedGroup));
-      SwarmConfig swarm;
-      swarm.uavs = uavs;
-      swarm.obstacles = obstacles;
-      sc = swarm_case(swarm, seed, c);
-    } else if (preset == "tiled") {
-      sc = tiled_case(uavs, seed, c);
-    } else if (preset == "crossing") {
-      CrossingConfig crossing;
-      crossing.uavs = std::max(2, uavs);
-      crossing.central_obstacle = obstacles > 0;
-      sc = crossing_case(crossing, seed, c);
-    } else {
-      sc = generate_case(cfg, seed, c);
-    }
+    const std::optional<Scenario> sc = preset_case(request, seed, c);
     if (!sc) {
-      throw InfeasibleError(
-          fmt::format("case {}: no admissible case found in {} attempts "
-                      "(too many UAVs or obstacles for the cube?)",
-                      c, cfg.max_attempts));
+      throw InfeasibleError(fmt::format(
+          "case {}: no admissible case found (too many UAVs or obstacles for the cube?)", c));
     }
     const std::string path = (std::filesystem::path(out_dir) / (sc->name + ".json")).string();
     write_file_atomic(path, scenario_to_json(*sc));

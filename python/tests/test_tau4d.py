@@ -100,6 +100,22 @@ class ModuleTest(unittest.TestCase):
         self.assertEqual(plan["planner"], "maql")
 
 
+    def test_generate_gives_the_cases_of_the_cli(self):
+        with tempfile.TemporaryDirectory() as tmp:
+            for preset in ("tiled", "crossing", "swarm", "dense"):
+                out = pathlib.Path(tmp) / preset
+                subprocess.run([BIN, "generate", "--preset", preset, "--uavs", "8", "--count", "2",
+                                "--seed", "3", "--obstacles", "0", "--out", str(out)], check=True,
+                               stderr=subprocess.DEVNULL)
+                cli = tau4d.load_scenario(str(sorted(out.iterdir())[1]))
+                mine = tau4d.generate(preset, seed=3, index=1, uavs=8, obstacles=0)
+                a, b = tau4d.plan(mine)["metrics"], tau4d.plan(cli)["metrics"]
+                for key in ("cost_mean", "min_separation", "uav_conflicts", "decisions"):
+                    self.assertEqual(a[key], b[key], preset + " " + key)
+        with self.assertRaisesRegex(ValueError, "preset: must be paper, dense, crossing, swarm, "
+                                                "tiled or fixedwing"):
+            tau4d.generate("nope")
+
     def test_campaign_records_match_the_cli(self):
         records = tau4d.campaign("mixed", count=4, seed=5, planners=("itaug",), threads=1)
         self.assertEqual([r["case"] for r in records], [0, 1, 2, 3])

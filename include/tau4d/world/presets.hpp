@@ -1,0 +1,33 @@
+#pragma once
+/// The case generators by name, as `tau4d generate --preset` and the Python module's
+/// `generate` offer them: paper, dense, crossing, swarm, tiled, fixedwing.
+#include <cstdint>
+#include <optional>
+#include <string>
+#include <string_view>
+
+#include "tau4d/world/scenario.hpp"
+
+namespace tau4d {
+
+struct PresetRequest {
+  std::string preset = "paper";
+  int uavs = 5;        ///< 1 … 10,000 (swarm: up to kMaxAssignedGroup; fixedwing: its own 3)
+  int obstacles = -1;  ///< < 0: the preset's own (paper and dense 3, swarm 0, crossing none);
+                       ///< crossing: > 0 puts a sphere at the centre
+};
+
+/// "paper, dense, crossing, swarm, tiled or fixedwing".
+inline constexpr std::string_view kPresetNames =
+    "paper, dense, crossing, swarm, tiled or fixedwing";
+[[nodiscard]] bool is_preset_name(std::string_view name);
+
+/// Throws std::invalid_argument, naming the field ("preset: …", "uavs: …"), for a request out of
+/// range.
+void validate(const PresetRequest& request);
+
+/// Case `index` of `seed` for the request (validated first); no value when the generator finds no
+/// admissible case.
+std::optional<Scenario> preset_case(const PresetRequest& request, std::uint64_t seed, int index);
+
+}  // namespace tau4d

@@ -1,0 +1,57 @@
+#include "tau4d/world/presets.hpp"
+
+#include <algorithm>
+#include <array>
+#include <stdexcept>
+
+#include "tau4d/world/assignment.hpp"
+#include "tau4d/world/generator.hpp"
+#include "tau4d/world/swarm.hpp"
+
+namespace tau4d {
+
+bool is_preset_name(std::string_view name) {
+  constexpr std::array<std::string_view, 6> kNames = {"paper", "dense", "crossing",
+                                                      "swarm", "tiled", "fixedwing"};
+  return std::find(kNames.begin(), kNames.end(), name) != kNames.end();
+}
+
+void validate(const PresetRequest& r) {
+  if (!is_preset_name(r.preset))
+    throw std::invalid_argument("preset: must be " + std::string(kPresetNames) + ", not '" +
+                                r.preset + "'");
+  if (r.uavs < 1) throw std::invalid_argument("uavs: must be at least 1");
+  if (r.uavs > 10000) throw std::invalid_argument("uavs: at most 10000");
+  if (r.preset == "swarm" && static_cast<std::size_t>(r.uavs) > kMaxAssignedGroup)
+    throw std::invalid_argument("uavs: at most " + std::to_string(kMaxAssignedGroup) +
+                                " for the swarm preset (its arrival time comes from an optimal "
+                                "assignment)");
+}
+
+std::optional<Scenario> preset_case(const PresetRequest& r, std::uint64_t seed, int index) {
+  validate(r);
+  if (r.preset == "swarm") {
+    SwarmConfig swarm;
+    swarm.uavs = r.uavs;
+    swarm.obstacles = std::max(0, r.obstacles);
+    return swarm_case(swarm, seed, index);
+  }
+  if (r.preset == "tiled") return tiled_case(r.uavs, seed, index);
+  if (r.preset == "crossing") {
+    CrossingConfig crossing;
+    crossing.uavs = std::max(2, r.uavs);
+    crossing.central_obstacle = r.obstacles > 0;
+    return crossing_case(crossing, seed, index);
+  }
+  GeneratorConfig cfg;
+  if (r.preset == "fixedwing") {
+    cfg = fixedwing_preset();
+  } else {
+    cfg = r.preset == "dense" ? dense_preset(r.uavs) : GeneratorConfig{};
+    cfg.uavs = r.uavs;
+    if (r.obstacles >= 0) cfg.obstacles = r.obstacles;
+  }
+  return generate_case(cfg, seed, index);
+}
+
+}  // namespace tau4d
