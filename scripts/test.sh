@@ -3,7 +3,8 @@
 # cases per property test), the examples, a benchmark smoke run, the README figures against a
 # fresh `tau4d paper`, a consumer project built against the installed library, the report's
 # browser test (the Python module's unittest runs inside ctest), then
-# the whole suite again under AddressSanitizer + UndefinedBehaviorSanitizer with fewer random cases
+# the whole suite again (but the thread-count determinism test) under AddressSanitizer +
+# UndefinedBehaviorSanitizer with fewer random cases
 # (without MPI there: OpenMPI's own allocations trip LeakSanitizer; the Release run tests two ranks).
 set -euo pipefail
 cd "$(dirname "$0")/.."
@@ -35,6 +36,9 @@ node report/web/test/browser-test.mjs build/paper-test/report.html build/paper-t
 
 cmake -S . -B build-asan -DCMAKE_BUILD_TYPE=RelWithDebInfo -DTAU4D_SANITIZE=ON -DTAU4D_WITH_MPI=OFF -DTAU4D_BUILD_TESTS=ON -DTAU4D_TEST_CASES=5000 >/dev/null
 cmake --build build-asan -j"$jobs"
+# Determinism (plans equal for 1, 2 and 8 threads) runs in the Release suite; under the sanitizers
+# it took 111 s alone and adds no memory check the other plans do not make.
 ASAN_OPTIONS=detect_leaks=1 UBSAN_OPTIONS=print_stacktrace=1 \
-  ctest --test-dir build-asan --output-on-failure --no-tests=error -j"$jobs"
+  ctest --test-dir build-asan --output-on-failure --no-tests=error -j"$jobs" -E '^Determinism\.'
+
 echo "all tests passed"
