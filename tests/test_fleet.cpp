@@ -4,6 +4,7 @@
 // from the newest broadcast keeps the mission going.
 #include <gtest/gtest.h>
 
+#include "small_model.hpp"
 #include "tau4d/core/random.hpp"
 #include "tau4d/experiments/training.hpp"
 #include "tau4d/planners/registry.hpp"
@@ -84,17 +85,6 @@ void expect_same_plan(const SimulationResult& got, const SimulationResult& expec
   }
 }
 
-const MaqlModel& small_model() {
-  static const MaqlModel model = [] {
-    std::vector<Scenario> cases{*generate_case(GeneratorConfig{}, 11, 0),
-                                *generate_case(GeneratorConfig{}, 11, 1)};
-    TrainOptions options;
-    options.episodes = 10;
-    return train_maql(cases, options).model;
-  }();
-  return model;
-}
-
 TEST(FleetMission, AgentsFedEveryBroadcastFlyTheSimulationsPlan) {
   for (const std::string name : {"itaug", "maql"}) {
     for (int c = 0; c < 3; ++c) {
@@ -106,7 +96,7 @@ TEST(FleetMission, AgentsFedEveryBroadcastFlyTheSimulationsPlan) {
       PlannerChoice choice;
       choice.name = name;
       choice.k = Vec3(0.2, 0.3, 0.4);
-      choice.model = &small_model();
+      choice.model = &test::small_model();
       PreparedPlanner whole = make_planner(choice, SimulationConfig{});
       const SimulationResult expected = simulate(sc, *whole.planner, whole.simulation);
       SCOPED_TRACE(name + " case " + std::to_string(c));

@@ -7,6 +7,7 @@
 #include <cmath>
 
 #include "property.hpp"
+#include "small_model.hpp"
 #include "tau4d/core/random.hpp"
 #include "tau4d/experiments/training.hpp"
 #include "tau4d/planners/registry.hpp"
@@ -14,18 +15,6 @@
 
 namespace tau4d {
 namespace {
-
-/// A small model trained once for the maql runs (two paper cases, a few episodes).
-const MaqlModel& small_model() {
-  static const MaqlModel model = [] {
-    std::vector<Scenario> cases{*generate_case(GeneratorConfig{}, 11, 0),
-                                *generate_case(GeneratorConfig{}, 11, 1)};
-    TrainOptions options;
-    options.episodes = 10;
-    return train_maql(cases, options).model;
-  }();
-  return model;
-}
 
 Scenario lone_uav(const KinematicState& start, const Waypoint& goal) {
   Scenario sc;
@@ -55,7 +44,7 @@ class EveryPlanner : public ::testing::TestWithParam<std::string> {
     PlannerChoice choice;
     choice.name = GetParam();
     choice.k = k;
-    choice.model = &small_model();
+    choice.model = &test::small_model();
     PreparedPlanner p = make_planner(choice, SimulationConfig{});
     return plan_scenario(sc, *p.planner, p.simulation);
   }

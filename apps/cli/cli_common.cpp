@@ -6,6 +6,8 @@
 #include <sstream>
 #include <vector>
 
+#include "tau4d/io/model_io.hpp"
+
 namespace tau4d::cli {
 
 CouplingCoefficients parse_k(const std::string& text) {
@@ -29,6 +31,22 @@ CouplingCoefficients parse_k(const std::string& text) {
       throw UsageError(fmt::format("--k: {} is outside [0.01, 0.5]", v));
   }
   return {values[0], values[1], values[2]};
+}
+
+PlannerChoice choose_planner(const std::string& name, const std::string& k_text,
+                             const std::string& model_path, MaqlModel& model) {
+  if (!is_planner_name(name))
+    throw UsageError("--planner: unknown planner '" + name + "' (itaug, maql, drho)");
+  PlannerChoice choice;
+  choice.name = name;
+  if (name == "itaug") choice.k = parse_k(k_text);
+  if (name == "maql") {
+    if (model_path.empty())
+      throw UsageError("--model: the maql planner needs a trained model (tau4d train)");
+    model = read_model_file(model_path);
+    choice.model = &model;
+  }
+  return choice;
 }
 
 /// The resource bound of one plan, checked before anything is allocated (exit 2).

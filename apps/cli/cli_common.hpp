@@ -5,6 +5,8 @@
 #include <string>
 
 #include "tau4d/core/types.hpp"
+#include "tau4d/learning/maql_model.hpp"
+#include "tau4d/planners/registry.hpp"
 #include "tau4d/world/plan_check.hpp"
 #include "tau4d/world/scenario.hpp"
 #include "tau4d/world/simulation.hpp"
@@ -22,6 +24,11 @@ struct InfeasibleError : std::runtime_error {
 
 /// "KX,KY,KZ" or one value for all axes, each in [0.01, 0.5]. Throws UsageError.
 CouplingCoefficients parse_k(const std::string& text);
+
+/// The planner of `--planner NAME` with `--k` (itaug) or `--model` (maql, read into `model`,
+/// which must outlive the choice). Throws UsageError, InputError for a bad model file.
+PlannerChoice choose_planner(const std::string& name, const std::string& k_text,
+                             const std::string& model_path, MaqlModel& model);
 
 /// The resource bound of one plan, checked before anything is allocated (exit 2).
 void check_mission_size(const Scenario& sc, const SimulationConfig& sim, const std::string& path);

@@ -53,17 +53,7 @@ std::unique_ptr<Mission> prepare(const FleetArgs& a) {
   m->scenario = read_scenario_file(a.scenario);
   RunConfig cfg;
   if (!a.config.empty()) apply_config_file(a.config, cfg);
-  if (!is_planner_name(a.planner))
-    throw UsageError("--planner: unknown planner '" + a.planner + "' (itaug, maql, drho)");
-  PlannerChoice choice;
-  choice.name = a.planner;
-  if (a.planner == "itaug") choice.k = parse_k(a.k);
-  if (a.planner == "maql") {
-    if (a.model.empty())
-      throw UsageError("--model: the maql planner needs a trained model (tau4d train)");
-    m->model = read_model_file(a.model);
-    choice.model = &m->model;
-  }
+  const PlannerChoice choice = choose_planner(a.planner, a.k, a.model, m->model);
   m->planner = make_planner(choice, cfg.simulation);
   if (!(a.drop >= 0.0 && a.drop < 1.0)) throw UsageError("--drop: must be in [0, 1)");
   if (!(a.delay >= 0.0 && a.delay <= 10.0)) throw UsageError("--delay: must be in [0, 10] s");

@@ -132,19 +132,8 @@ int cmd_plan(const std::string& scenario_path, const std::string& planner_name,
   if (!config_path.empty()) apply_config_file(config_path, cfg);
   if (options.sample_dt) cfg.simulation.sample_dt = *options.sample_dt;
   if (options.smooth) cfg.simulation.smoothing.enabled = true;
-  if (!is_planner_name(planner_name)) {
-    throw UsageError("--planner: unknown planner '" + planner_name + "' (itaug, maql, drho)");
-  }
-  PlannerChoice choice;
-  choice.name = planner_name;
   MaqlModel model;
-  if (planner_name == "itaug") choice.k = parse_k(k_text);
-  if (planner_name == "maql") {
-    if (model_path.empty())
-      throw UsageError("--model: the maql planner needs a trained model (tau4d train)");
-    model = read_model_file(model_path);
-    choice.model = &model;
-  }
+  const PlannerChoice choice = choose_planner(planner_name, k_text, model_path, model);
   const PreparedPlanner prepared = make_planner(choice, cfg.simulation);
   Planner& planner = *prepared.planner;
   const SimulationConfig& simulation = prepared.simulation;

@@ -95,23 +95,6 @@ std::size_t publish_setpoints(dds_entity_t writer, const KinematicState& a, cons
   return count;
 }
 
-/// Waits until `ready()` holds, reading `reader` as data comes; throws after `timeout` s.
-/// (Or returns quietly on timeout when `fail` is false.)
-template <typename Ready>
-void wait_until(fleet::Bus& bus, dds_entity_t reader, double timeout, const char* what,
-                Ready&& ready, const std::function<void()>& read, bool fail = true) {
-  const auto deadline = Clock::now() + std::chrono::duration<double>(timeout);
-  for (;;) {
-    read();
-    if (ready()) return;
-    if (Clock::now() > deadline) {
-      if (!fail) return;
-      throw std::runtime_error(fmt::format("timed out {}", what));
-    }
-    bus.wait_for_data(reader, 0.05);
-  }
-}
-
 }  // namespace
 
 AgentSummary run_agent(const Scenario& sc, const SimulationConfig& config, DecisionPolicy& policy,
@@ -146,26 +129,28 @@ AgentSummary run_agent(const Scenario& sc, const SimulationConfig& config, Decis
       tick->gone = {};  // the buffer belongs to the loan
     });
   };
+  const auto nothing = [] {};
+  const auto require = [](bool ok, const char* what) {
+    if (!ok) throw std::runtime_error(std::string("timed out waiting ") + what);
+  };
   // Discovery on both sides, then "ready" (a round-0 message, repeated until the fleet's start
   // clock of round 0 comes): a broadcast is never sent before its readers know its writer.
-  wait_until(
-      bus, state_reader, o.timeout, "waiting to discover the fleet",
-      [&] {
-        return fleet::Bus::readers_matched(state_writer) >= static_cast<int>(n) &&
-               fleet::Bus::writers_matched(state_reader) >= static_cast<int>(n) - 1 &&
-               fleet::Bus::writers_matched(clock_reader) >= 1;
-      },
-      read);
+  const auto discovered = [&] {
+    return fleet::Bus::readers_matched(state_writer) >= static_cast<int>(n) &&
+           fleet::Bus::writers_matched(state_reader) >= static_cast<int>(n) - 1 &&
+           fleet::Bus::writers_matched(clock_reader) >= 1;
+  };
+  require(fleet::wait_until(bus, state_reader, o.timeout, discovered, read, nothing),
+          "to discover the fleet");
   Broadcast ready;
   ready.uav = static_cast<std::uint32_t>(o.uav);
   const tau4d_msgs_msg_dds__UavState_ ready_message = fleet::to_message(ready, o.mission);
   const auto deadline = Clock::now() + std::chrono::duration<double>(o.timeout);
   while (!tick) {
     fleet::checked(dds_write(state_writer, &ready_message), "publish ready");
-    wait_until(
-        bus, clock_reader, 0.1, "", [&] { return tick.has_value(); }, read, false);
-    if (Clock::now() > deadline)
-      throw std::runtime_error("timed out waiting for the fleet's start");
+    fleet::wait_until(
+        bus, clock_reader, 0.1, [&] { return tick.has_value(); }, read, nothing);
+    require(Clock::now() <= deadline, "for the fleet's start");
   }
   AgentSummary summary;
   const double t_ref = mission.time(0);
@@ -179,27 +164,25 @@ AgentSummary run_agent(const Scenario& sc, const SimulationConfig& config, Decis
       flown = own.state;
     }
     const auto round = static_cast<std::uint32_t>(mission.round());
-    wait_until(
-        bus, clock_reader, o.timeout, "waiting for the fleet's clock",
-        [&] { return tick && tick->round >= round; }, read);
-    const auto heard_all = [&] {
-      for (std::size_t j = 0; j < n; ++j) {
-        if (j == o.uav || std::find(gone.begin(), gone.end(), j) != gone.end()) continue;
-        if (!inbox.has(j, round)) return false;
-      }
-      return true;
-    };
-    try {
-      wait_until(bus, state_reader, o.timeout, "waiting for the others' broadcasts", heard_all,
-                 read);
-    } catch (const std::runtime_error& e) {
-      std::string ids;
+    require(fleet::wait_until(
+                bus, clock_reader, o.timeout, [&] { return tick && tick->round >= round; }, read,
+                nothing),
+            "for the fleet's clock");
+    const auto unheard = [&] {
+      std::vector<std::size_t> out;
       for (std::size_t j = 0; j < n; ++j) {
         if (j != o.uav && std::find(gone.begin(), gone.end(), j) == gone.end() &&
             !inbox.has(j, round))
-          ids += (ids.empty() ? "" : ", ") + sc.uavs[j].id;
+          out.push_back(j);
       }
-      throw std::runtime_error(fmt::format("{} of round {} from {}", e.what(), round, ids));
+      return out;
+    };
+    if (!fleet::wait_until(
+            bus, state_reader, o.timeout, [&] { return unheard().empty(); }, read, nothing)) {
+      throw std::runtime_error(
+          fmt::format("timed out waiting for the others' broadcasts of "
+                      "round {} from {}",
+                      round, fleet::ids_of(sc, unheard())));
     }
     mission.next(inbox.usable(round, mission.time(round)));
     ++summary.rounds;

@@ -61,18 +61,20 @@ dds_qos_t* fleet_qos(int depth, bool writer) {
 }
 }  // namespace
 
-dds_entity_t Bus::writer(const dds_topic_descriptor_t* type, const char* topic, int depth) {
-  const dds_entity_t t =
-      checked(dds_create_topic(participant_, type, topic, nullptr, nullptr), "create a topic");
+dds_entity_t Bus::topic(const dds_topic_descriptor_t* type, const char* name) {
+  return checked(dds_create_topic(participant_, type, name, nullptr, nullptr), "create a topic");
+}
+
+dds_entity_t Bus::writer(const dds_topic_descriptor_t* type, const char* topic_name, int depth) {
+  const dds_entity_t t = topic(type, topic_name);
   dds_qos_t* qos = fleet_qos(depth, true);
   const dds_entity_t w = dds_create_writer(participant_, t, qos, nullptr);
   dds_delete_qos(qos);
   return checked(w, "create a writer");
 }
 
-dds_entity_t Bus::reader(const dds_topic_descriptor_t* type, const char* topic, int depth) {
-  const dds_entity_t t =
-      checked(dds_create_topic(participant_, type, topic, nullptr, nullptr), "create a topic");
+dds_entity_t Bus::reader(const dds_topic_descriptor_t* type, const char* topic_name, int depth) {
+  const dds_entity_t t = topic(type, topic_name);
   dds_qos_t* qos = fleet_qos(depth, false);
   const dds_entity_t r = dds_create_reader(participant_, t, qos, nullptr);
   dds_delete_qos(qos);
@@ -103,6 +105,12 @@ bool Bus::wait_for_data(dds_entity_t reader, double seconds) {
     if (triggered[a] == reader) return true;
   }
   return false;
+}
+
+std::string ids_of(const Scenario& sc, const std::vector<std::size_t>& uavs) {
+  std::string ids;
+  for (const std::size_t j : uavs) ids += (ids.empty() ? "" : ", ") + sc.uavs[j].id;
+  return ids;
 }
 
 namespace {

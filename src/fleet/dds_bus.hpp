@@ -4,6 +4,7 @@
 // the conversions between tau4d's broadcasts and the generated message structs.
 #include <dds/dds.h>
 
+#include <chrono>
 #include <cstdint>
 #include <string>
 #include <vector>
@@ -40,6 +41,8 @@ class Bus {
   bool wait_for_data(dds_entity_t reader, double seconds);
 
  private:
+  dds_entity_t topic(const dds_topic_descriptor_t* type, const char* name);
+
   dds_entity_t domain_ = 0;
   dds_entity_t participant_ = 0;
   dds_entity_t waitset_ = 0;
@@ -68,5 +71,23 @@ void take_all(dds_entity_t reader, Use&& use) {
     if (n < kBatch) return;
   }
 }
+
+/// Calls `read()` and `check()` until `ready()` holds, blocking on `reader`'s data between tries;
+/// false once `timeout` s have passed without it.
+template <typename Ready, typename Read, typename Check>
+bool wait_until(Bus& bus, dds_entity_t reader, double timeout, Ready&& ready, Read&& read,
+                Check&& check) {
+  const auto deadline = std::chrono::steady_clock::now() + std::chrono::duration<double>(timeout);
+  for (;;) {
+    read();
+    if (ready()) return true;
+    check();
+    if (std::chrono::steady_clock::now() > deadline) return false;
+    bus.wait_for_data(reader, 0.05);
+  }
+}
+
+/// "uav1, uav4": the ids of `uavs` in `scenario`.
+std::string ids_of(const Scenario& scenario, const std::vector<std::size_t>& uavs);
 
 }  // namespace tau4d::fleet

@@ -128,20 +128,6 @@ class AgentProcesses {
   std::vector<AgentUsage> usage_;
 };
 
-/// Waits for `ready()`, reading as data comes and checking the agents; throws after `timeout` s.
-template <typename Ready, typename Read>
-void wait_until(fleet::Bus& bus, dds_entity_t reader, AgentProcesses& agents, double timeout,
-                const char* what, Ready&& ready, Read&& read) {
-  const auto deadline = Clock::now() + std::chrono::duration<double>(timeout);
-  for (;;) {
-    read();
-    if (ready()) return;
-    agents.check_running();
-    if (Clock::now() > deadline) throw std::runtime_error(fmt::format("timed out {}", what));
-    bus.wait_for_data(reader, 0.05);
-  }
-}
-
 }  // namespace
 
 FleetOutcome run_fleet(const Scenario& sc, const SimulationConfig& config, const FleetOptions& o) {
@@ -174,40 +160,32 @@ FleetOutcome run_fleet(const Scenario& sc, const SimulationConfig& config, const
     tick.gone._length = tick.gone._maximum = static_cast<std::uint32_t>(gone.size());
     fleet::checked(dds_write(clock_writer, &tick), "publish the clock");
   };
-  wait_until(
-      bus, state_reader, agents, o.timeout, "waiting for the agents to start",
-      [&] {
-        return fleet::Bus::readers_matched(clock_writer) >= static_cast<int>(n) &&
-               fleet::Bus::writers_matched(state_reader) >= static_cast<int>(n) &&
-               std::count(ready.begin(), ready.end(), 1) == static_cast<std::ptrdiff_t>(n);
-      },
-      read);
+  const auto check_agents = [&] { agents.check_running(); };
+  const auto started = [&] {
+    return fleet::Bus::readers_matched(clock_writer) >= static_cast<int>(n) &&
+           fleet::Bus::writers_matched(state_reader) >= static_cast<int>(n) &&
+           std::count(ready.begin(), ready.end(), 1) == static_cast<std::ptrdiff_t>(n);
+  };
+  if (!fleet::wait_until(bus, state_reader, o.timeout, started, read, check_agents))
+    throw std::runtime_error("timed out waiting for the agents to start");
   publish_clock(0, recorder.time(0));  // the start
   std::vector<char> killed(o.kills.size(), 0);
   while (!recorder.done()) {
     const auto round = static_cast<std::uint32_t>(recorder.round());
-    const auto heard_all = [&] {
-      for (std::size_t j = 0; j < n; ++j) {
-        if (std::find(gone.begin(), gone.end(), j) != gone.end()) continue;
-        if (!newest[j] || newest[j]->round < round) return false;
-      }
-      return true;
-    };
-    const auto silent = [&] {
-      std::string ids;
+    const auto unheard = [&] {
+      std::vector<std::size_t> out;
       for (std::size_t j = 0; j < n; ++j) {
         if (std::find(gone.begin(), gone.end(), j) == gone.end() &&
             (!newest[j] || newest[j]->round < round))
-          ids += (ids.empty() ? "" : ", ") + sc.uavs[j].id;
+          out.push_back(j);
       }
-      return ids;
+      return out;
     };
-    try {
-      wait_until(bus, state_reader, agents, o.timeout, "waiting for the agents' broadcasts",
-                 heard_all, read);
-    } catch (const std::runtime_error& e) {
-      throw std::runtime_error(fmt::format("{} of round {} (t = {} s) from {}", e.what(), round,
-                                           recorder.time(round), silent()));
+    if (!fleet::wait_until(
+            bus, state_reader, o.timeout, [&] { return unheard().empty(); }, read, check_agents)) {
+      throw std::runtime_error(
+          fmt::format("timed out waiting for the agents' broadcasts of round {} (t = {} s) from {}",
+                      round, recorder.time(round), fleet::ids_of(sc, unheard())));
     }
     // A kill at T: the agent dies after its last broadcast before T, while it waits for this clock.
     const bool last = round + 1 == recorder.rounds();
