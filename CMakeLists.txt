@@ -26,6 +26,12 @@ find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_package(nlohmann_json 3.10 REQUIRED)
 find_package(CLI11 REQUIRED)
 find_package(fmt REQUIRED)
+# Debian's libfmt is built by g++; clang 14 mangles fmt 9's vformat_to<char> differently, so a clang
+# build uses fmt header-only.
+set(TAU4D_FMT fmt::fmt)
+if(CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
+  set(TAU4D_FMT fmt::fmt-header-only)
+endif()
 find_package(NLopt CONFIG REQUIRED)
 find_package(TBB CONFIG REQUIRED)
 find_package(Boost 1.74 REQUIRED)  # Boost.Odeint (header-only), inside the dynamics module
@@ -90,14 +96,14 @@ tau4d_module(experiments
   SOURCES src/experiments/training.cpp src/experiments/evaluation.cpp src/experiments/tracking.cpp
           src/experiments/campaign.cpp src/experiments/paper.cpp
   PUBLIC_DEPS tau4d::planners tau4d::dynamics
-  PRIVATE_DEPS TBB::tbb fmt::fmt)
+  PRIVATE_DEPS TBB::tbb ${TAU4D_FMT})
 
 tau4d_module(io
   SOURCES src/io/json_util.cpp src/io/scenario_json.cpp src/io/config_json.cpp src/io/plan_json.cpp
           src/io/atomic_file.cpp src/io/maql_json.cpp src/io/model_json.cpp src/io/export_io.cpp
           src/io/mcap_writer.cpp
   PUBLIC_DEPS tau4d::core tau4d::world tau4d::learning
-  PRIVATE_DEPS nlohmann_json::nlohmann_json fmt::fmt)
+  PRIVATE_DEPS nlohmann_json::nlohmann_json ${TAU4D_FMT})
 
 # The experiments' result files (evaluation, track, campaign, train log) and the HTML report:
 # above experiments, on io's JSON helpers.
@@ -105,7 +111,7 @@ tau4d_module(results
   SOURCES src/results/eval_json.cpp src/results/track_json.cpp src/results/campaign_json.cpp
           src/results/trainlog_json.cpp src/results/report_html.cpp
   PUBLIC_DEPS tau4d::io tau4d::experiments
-  PRIVATE_DEPS nlohmann_json::nlohmann_json fmt::fmt)
+  PRIVATE_DEPS nlohmann_json::nlohmann_json ${TAU4D_FMT})
 target_include_directories(tau4d_results PRIVATE ${PROJECT_SOURCE_DIR}/src/io)
 
 find_package(Git QUIET)
@@ -118,7 +124,7 @@ set_source_files_properties(src/results/report_html.cpp PROPERTIES COMPILE_DEFIN
   "TAU4D_REPORT_BUNDLE_PATH=\"${PROJECT_SOURCE_DIR}/report/web/dist/report.js\";TAU4D_GIT_REVISION=\"${TAU4D_GIT_REVISION}\"")
 
 add_executable(tau4d apps/cli/main.cpp apps/cli/ranks.cpp apps/cli/cli_common.cpp apps/cli/fleet_commands.cpp)
-target_link_libraries(tau4d PRIVATE tau4d_options tau4d::results tau4d::io tau4d::experiments tau4d::planners tau4d::world CLI11::CLI11 fmt::fmt)
+target_link_libraries(tau4d PRIVATE tau4d_options tau4d::results tau4d::io tau4d::experiments tau4d::planners tau4d::world CLI11::CLI11 ${TAU4D_FMT})
 
 # The DDS fleet (tau4d agent, tau4d fleet) on Cyclone DDS, when it is installed. Its messages
 # are generated from idl/ by Cyclone's idlc (C code, hence the C language). The module belongs
@@ -134,7 +140,7 @@ if(TAU4D_WITH_DDS)
     add_library(tau4d_fleet STATIC src/fleet/dds_bus.cpp src/fleet/agent.cpp src/fleet/fleet.cpp)
     target_include_directories(tau4d_fleet PUBLIC ${PROJECT_SOURCE_DIR}/include)
     target_link_libraries(tau4d_fleet PUBLIC tau4d::world tau4d::io
-                          PRIVATE tau4d_options tau4d_dds_messages CycloneDDS::ddsc fmt::fmt)
+                          PRIVATE tau4d_options tau4d_dds_messages CycloneDDS::ddsc ${TAU4D_FMT})
     target_link_libraries(tau4d PRIVATE tau4d_fleet)
     target_compile_definitions(tau4d PRIVATE TAU4D_WITH_DDS)
   else()

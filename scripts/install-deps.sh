@@ -5,7 +5,7 @@ set -euo pipefail
 cd "$(dirname "$0")/.."
 
 packages=(
-  build-essential cmake git ca-certificates clang-format
+  build-essential cmake git ca-certificates clang clang-format clang-tidy
   libeigen3-dev nlohmann-json3-dev libcli11-dev libfmt-dev
   libgtest-dev libbenchmark-dev libopenmpi-dev openmpi-bin
   libnlopt-cxx-dev libboost-dev libtbb-dev

@@ -1,10 +1,10 @@
 #!/usr/bin/env bash
-# Installs what is missing, builds tau4d and runs every test: the Release suite (100,000 random
-# cases per property test), the examples, a benchmark smoke run, the README figures against a
-# fresh `tau4d paper`, a consumer project built against the installed library, the report's
-# browser test (the Python module's unittest runs inside ctest), then
-# the whole suite again (but the thread-count determinism test) under AddressSanitizer +
-# UndefinedBehaviorSanitizer with fewer random cases
+# Installs what is missing, builds tau4d and runs every test: the Release suite built by g++
+# (100,000 random cases per property test), the examples, a benchmark smoke run, the README figures
+# against a fresh `tau4d paper`, a consumer project built against the installed library, the
+# report's browser test (the Python module's unittest runs inside ctest), then a second build by
+# clang with AddressSanitizer + UndefinedBehaviorSanitizer, its suite (but the thread-count
+# determinism test) with fewer random cases, and clang-tidy over src/ and apps/ on that build
 # (without MPI there: OpenMPI's own allocations trip LeakSanitizer; the Release run tests two ranks).
 set -euo pipefail
 cd "$(dirname "$0")/.."
@@ -34,11 +34,15 @@ build/consumer/consumer
 build/tau4d paper --out build/paper-test --count 8 --first 2 --episodes 20 --quiet >/dev/null
 node report/web/test/browser-test.mjs build/paper-test/report.html build/paper-test/report.png
 
-cmake -S . -B build-asan -DCMAKE_BUILD_TYPE=RelWithDebInfo -DTAU4D_SANITIZE=ON -DTAU4D_WITH_MPI=OFF -DTAU4D_BUILD_TESTS=ON -DTAU4D_TEST_CASES=5000 >/dev/null
-cmake --build build-asan -j"$jobs"
+# clang builds the sanitizer suite: a second compiler on the whole tree (it found an order of
+# evaluation g++ and clang differ on), and 3.6 min of build where g++ with the sanitizers took 10.
+cmake -S . -B build-clang -DCMAKE_C_COMPILER=clang -DCMAKE_CXX_COMPILER=clang++ -DCMAKE_EXPORT_COMPILE_COMMANDS=ON \
+  -DCMAKE_BUILD_TYPE=RelWithDebInfo -DTAU4D_SANITIZE=ON -DTAU4D_WITH_MPI=OFF -DTAU4D_BUILD_TESTS=ON -DTAU4D_TEST_CASES=5000 >/dev/null
+cmake --build build-clang -j"$jobs"
 # Determinism (plans equal for 1, 2 and 8 threads) runs in the Release suite; under the sanitizers
 # it took 111 s alone and adds no memory check the other plans do not make.
 ASAN_OPTIONS=detect_leaks=1 UBSAN_OPTIONS=print_stacktrace=1 \
-  ctest --test-dir build-asan --output-on-failure --no-tests=error -j"$jobs" -E '^Determinism\.'
+  ctest --test-dir build-clang --output-on-failure --no-tests=error -j"$jobs" -E '^Determinism\.'
+bash scripts/tidy.sh build-clang  # .clang-tidy's checks, warnings are errors
 
 echo "all tests passed"

@@ -323,6 +323,19 @@ TEST(Generator, FixedWingPresetGivesCruisingFormationCases) {
   }
 }
 
+// The vector draws have one order on every compiler (g++ evaluates call arguments right to left,
+// clang left to right): the last component first.
+TEST(Random, VectorDrawsTakeTheLastComponentFirst) {
+  Rng a(mix_seed(11, 4)), b(mix_seed(11, 4));
+  const Vec3 u = uniform_vec3(a, -2.0, 3.0);
+  const double z = uniform(b, -2.0, 3.0), y = uniform(b, -2.0, 3.0), x = uniform(b, -2.0, 3.0);
+  EXPECT_EQ(u, Vec3(x, y, z));
+  const Vec3 n = normal_vec3(a);
+  const double nz = normal01(b), ny = normal01(b), nx = normal01(b);
+  EXPECT_EQ(n, Vec3(nx, ny, nz));
+  EXPECT_NE(u.x(), u.z());
+}
+
 TEST(Generator, ImpossibleRequestsReturnNothing) {
   GeneratorConfig cfg;
   cfg.size = 5.0;

@@ -29,4 +29,16 @@ std::uint64_t uniform_index(Rng& rng, std::uint64_t n) {
   return r % n;
 }
 
+Vec3 uniform_vec3(Rng& rng, double lo, double hi) {
+  Vec3 v;
+  for (int a = 2; a >= 0; --a) v[a] = uniform(rng, lo, hi);
+  return v;
+}
+
+Vec3 normal_vec3(Rng& rng) {
+  Vec3 v;
+  for (int a = 2; a >= 0; --a) v[a] = normal01(rng);
+  return v;
+}
+
 }  // namespace tau4d

@@ -52,10 +52,8 @@ class QuadrotorFlight {
   void control(double t, const State& s) {
     const KinematicState ref = reference_.at(t);
     Vec3 p = get3(s, 0), v = get3(s, 3);
-    if (cfg_.position_noise_std > 0)
-      p += cfg_.position_noise_std * Vec3(normal01(rng_), normal01(rng_), normal01(rng_));
-    if (cfg_.velocity_noise_std > 0)
-      v += cfg_.velocity_noise_std * Vec3(normal01(rng_), normal01(rng_), normal01(rng_));
+    if (cfg_.position_noise_std > 0) p += cfg_.position_noise_std * normal_vec3(rng_);
+    if (cfg_.velocity_noise_std > 0) v += cfg_.velocity_noise_std * normal_vec3(rng_);
     const Eigen::Matrix3d R = attitude(s).normalized().toRotationMatrix();
     const double h = 0.01;  // the reference's jerk by central differences
     const Vec3 jerk =

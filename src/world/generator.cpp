@@ -12,13 +12,14 @@ namespace tau4d {
 namespace {
 
 Vec3 random_unit(Rng& rng) {
-  Vec3 v(normal01(rng), normal01(rng), normal01(rng));
+  const Vec3 v = normal_vec3(rng);
   const double n = v.norm();
   return n > 1e-12 ? Vec3(v / n) : Vec3::UnitX();
 }
 
 Eigen::Matrix3d random_rotation(Rng& rng) {
-  Eigen::Quaterniond q(normal01(rng), normal01(rng), normal01(rng), normal01(rng));
+  const Vec3 xyz = normal_vec3(rng);  // drawn before w (see uniform_vec3)
+  const Eigen::Quaterniond q(normal01(rng), xyz.x(), xyz.y(), xyz.z());
   if (q.norm() < 1e-12) return Eigen::Matrix3d::Identity();
   return q.normalized().toRotationMatrix();
 }
@@ -173,7 +174,7 @@ std::optional<Scenario> generate_case(const GeneratorConfig& cfg, std::uint64_t 
     // Starts: hovering, uniform in the cube, pairwise apart.
     std::vector<Vec3> starts;
     for (int tries = 0; starts.size() < n && tries < 1000 * cfg.uavs; ++tries) {
-      const Vec3 p(uniform(rng, lo, hi), uniform(rng, lo, hi), uniform(rng, lo, hi));
+      const Vec3 p = uniform_vec3(rng, lo, hi);
       bool ok = true;
       for (const Vec3& q : starts) ok = ok && (p - q).norm() >= cfg.start_spacing;
       if (ok) starts.push_back(p);
@@ -193,7 +194,8 @@ std::optional<Scenario> generate_case(const GeneratorConfig& cfg, std::uint64_t 
     if (((hi - lo) * Vec3::Ones() - 2.0 * extent).minCoeff() <= 0.0) continue;
     Vec3 centre;
     for (int a = 0; a < 3; ++a) centre[a] = uniform(rng, lo + extent[a], hi - extent[a]);
-    Vec3 goal_velocity = uniform(rng, cfg.goal_speed_min, cfg.goal_speed_max) * random_unit(rng);
+    const Vec3 goal_direction = random_unit(rng);  // drawn before the speed
+    Vec3 goal_velocity = uniform(rng, cfg.goal_speed_min, cfg.goal_speed_max) * goal_direction;
     if (cfg.cruise_speed > 0.0) {
       Vec3 centroid = Vec3::Zero();
       for (const Vec3& p : starts) centroid += p / static_cast<double>(n);
@@ -208,8 +210,7 @@ std::optional<Scenario> generate_case(const GeneratorConfig& cfg, std::uint64_t 
     for (const Vec3& s : slots) anchors.push_back(centre + s);
     for (int o = 0, tries = 0; o < cfg.obstacles && tries < 1000; ++tries) {
       const double r = uniform(rng, cfg.obstacle_radius_min, cfg.obstacle_radius_max);
-      const Vec3 c(uniform(rng, r, cfg.size - r), uniform(rng, r, cfg.size - r),
-                   uniform(rng, r, cfg.size - r));
+      const Vec3 c = uniform_vec3(rng, r, cfg.size - r);
       const Sphere sphere{c, r};
       bool ok = true;
       for (const Vec3& p : anchors)

@@ -192,8 +192,7 @@ std::vector<Vec3> random_slots(int n, double s, std::uint64_t seed) {
   for (std::size_t a = lattice.size(); a > 1; --a)  // Fisher–Yates
     std::swap(lattice[a - 1], lattice[uniform_index(rng, a)]);
   lattice.resize(static_cast<std::size_t>(n));
-  for (Vec3& p : lattice)
-    p += 0.2 * s * Vec3(uniform(rng, -1, 1), uniform(rng, -1, 1), uniform(rng, -1, 1));
+  for (Vec3& p : lattice) p += 0.2 * s * uniform_vec3(rng, -1, 1);
   return lattice;
 }
 
@@ -311,8 +310,7 @@ Scenario swarm_case(const SwarmConfig& cfg, std::uint64_t seed, int index) {
   for (int tries = 0; static_cast<int>(sc.obstacles.size()) < cfg.obstacles && tries < 100000;
        ++tries) {
     const double r = uniform(rng, 1.5, 3.0);
-    const Sphere s{
-        Vec3(uniform(rng, r, side - r), uniform(rng, r, side - r), uniform(rng, r, side - r)), r};
+    const Sphere s{uniform_vec3(rng, r, side - r), r};
     bool clear = true;
     for (std::size_t i = 0; i < starts.size() && clear; ++i)
       clear =

@@ -5,6 +5,8 @@
 #include <cstdint>
 #include <random>
 
+#include "tau4d/core/types.hpp"
+
 namespace tau4d {
 
 using Rng = std::mt19937_64;
@@ -20,5 +22,14 @@ double uniform(Rng& rng, double lo, double hi);
 double normal01(Rng& rng);
 /// Uniform integer in [0, n), n > 0, without modulo bias.
 std::uint64_t uniform_index(Rng& rng, std::uint64_t n);
+
+// Several draws for one value are taken in a fixed order, never as the arguments of one call (whose
+// order of evaluation C++ leaves to the compiler). The order is the one g++ used for the first
+// releases, last component first, so that seeded case sets stay what they were.
+
+/// A point with each coordinate uniform in [lo, hi) (z drawn first, then y, then x).
+Vec3 uniform_vec3(Rng& rng, double lo, double hi);
+/// Three standard normal deviates (z drawn first, then y, then x).
+Vec3 normal_vec3(Rng& rng);
 
 }  // namespace tau4d
