@@ -99,12 +99,24 @@ Scenario generate(const std::string& preset, std::uint64_t seed, int index, int 
 
 /// Plans `sc` and returns (plan JSON text, status name).
 py::tuple plan(const Scenario& sc, const std::string& planner, const Array& k,
-               const MaqlModel* model, bool repair, bool smooth, double sample_dt) {
+               const MaqlModel* model, bool repair, bool smooth, double sample_dt,
+               const std::string& decisions) {
   require_valid(sc);
   PlannerChoice choice;
   choice.name = planner;
   choice.k = vec3(k, "k");
   choice.model = model;
+  MaqlModel with_mode;  // the model with the mode asked for
+  if (!decisions.empty()) {
+    if (planner != "maql" || model == nullptr)
+      throw std::invalid_argument("decisions: only the maql planner (with a model) has modes");
+    if (decisions != "one-shot" && decisions != "event")
+      throw std::invalid_argument("decisions: must be one-shot or event, not '" + decisions + "'");
+    with_mode = *model;
+    with_mode.config.decisions =
+        decisions == "event" ? MaqlDecisions::kEvent : MaqlDecisions::kOneShot;
+    choice.model = &with_mode;
+  }
   SimulationConfig base;
   base.smoothing.enabled = smooth;
   if (sample_dt > 0.0) base.sample_dt = sample_dt;
@@ -115,9 +127,9 @@ py::tuple plan(const Scenario& sc, const std::string& planner, const Array& k,
     out = repair ? plan_with_repair(sc, *prepared.planner, prepared.simulation)
                  : plan_scenario(sc, *prepared.planner, prepared.simulation);
   }
-  return py::make_tuple(
-      plan_to_json(sc, prepared.planner->name(), prepared.simulation, out.result, out.verdict),
-      std::string(to_string(out.verdict.status)));
+  return py::make_tuple(plan_to_json(sc, {prepared.planner->name(), prepared.planner->mode()},
+                                     prepared.simulation, out.result, out.verdict),
+                        std::string(to_string(out.verdict.status)));
 }
 
 /// The independent check of a plan's JSON text, against `scenario` or the facts it carries.

@@ -206,9 +206,22 @@ TEST_F(Cli, TrainAndPlanWithTheLearnedPolicy) {
   ASSERT_EQ(p.code, 0) << p.err;
   const Json plan = Json::parse(slurp(out));
   EXPECT_EQ(plan["planner"], "maql");
+  EXPECT_EQ(plan["decisions"], "one-shot");  // the model's mode
   EXPECT_LE(plan["metrics"]["arrival_position_error_max"].get<double>(), 1e-6);
   EXPECT_GT(plan["metrics"]["decision_time_mean_s"].get<double>(), 0.0);
+  const RunResult events = run("plan --scenario " + sc + " --planner maql --model " + model +
+                               " --decisions event --out " + out);
+  ASSERT_EQ(events.code, 0) << events.err;
+  EXPECT_EQ(Json::parse(slurp(out))["decisions"], "event");
+  EXPECT_LE(Json::parse(slurp(out))["metrics"]["arrival_position_error_max"].get<double>(), 1e-6);
   fs::remove(out);
+  for (const std::string wrong : {" --planner maql --model " + model + " --decisions twice",
+                                  std::string(" --planner itaug --decisions event")}) {
+    const RunResult r = run("plan --scenario " + sc + wrong + " --out " + out);
+    EXPECT_EQ(r.code, 2) << wrong;
+    EXPECT_NE(r.err.find("--decisions"), std::string::npos) << r.err;
+  }
+  EXPECT_FALSE(fs::exists(out));
   EXPECT_EQ(run("plan --scenario " + sc + " --planner maql --out " + out).code, 2);  // no model
   write("bad-model.json", slurp(model).substr(0, 1000));
   const RunResult bad = run("plan --scenario " + sc + " --planner maql --model " +

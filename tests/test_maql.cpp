@@ -4,12 +4,15 @@
 
 #include <nlohmann/json.hpp>
 
+#include "small_model.hpp"
 #include "tau4d/experiments/training.hpp"
 #include "tau4d/io/errors.hpp"
 #include "tau4d/io/model_io.hpp"
+#include "tau4d/planners/event_trigger.hpp"
 #include "tau4d/planners/itaug_planner.hpp"
 #include "tau4d/planners/maql_planner.hpp"
 #include "tau4d/world/generator.hpp"
+#include "tau4d/world/swarm.hpp"
 
 namespace tau4d {
 namespace {
@@ -62,6 +65,103 @@ TEST(Maql, TrainingIsDeterministicAndTheModelRoundTrips) {
   EXPECT_EQ(model_to_json(back), text);
   options.seed = 10;
   EXPECT_NE(model_to_json(train_maql(train_cases, options).model), text);
+}
+
+TEST(Maql, TheDecisionModeRoundTripsAndBadModesAreRejected) {
+  MaqlModel model = test::small_model();
+  model.config.decisions = MaqlDecisions::kEvent;
+  model.config.events.check_interval = 0.25;
+  model.config.events.samples = 12;
+  const MaqlModel back = parse_model(model_to_json(model), "m.json");
+  EXPECT_EQ(back.config.decisions, MaqlDecisions::kEvent);
+  EXPECT_EQ(back.config.events.check_interval, 0.25);
+  EXPECT_EQ(back.config.events.samples, 12);
+  nlohmann::ordered_json doc = nlohmann::ordered_json::parse(model_to_json(model));
+  doc["config"]["decisions"] = "sometimes";
+  try {
+    (void)parse_model(doc.dump(), "m.json");
+    ADD_FAILURE() << "an unknown decision mode was accepted";
+  } catch (const InputError& e) {
+    EXPECT_EQ(e.path(), "config.decisions");
+  }
+}
+
+// Two UAVs fly straight at each other; their one-shot plans meet head on.
+Scenario head_on() {
+  CrossingConfig c;
+  c.uavs = 2;
+  c.a_max.reset();
+  c.j_max.reset();
+  return crossing_case(c, 3, 0);
+}
+
+TEST(MaqlEvents, APredictedConflictAsksForADecisionAndAClearPlanDoesNot) {
+  const Scenario sc = head_on();
+  MaqlPlanner planner(test::small_model(), MaqlDecisions::kEvent);
+  EXPECT_EQ(planner.mode(), "event");
+  const SimulationConfig sim =
+      maql_simulation_config(SimulationConfig{}, test::small_model().config);
+  const SimulationResult r = simulate(sc, planner, sim);
+  EXPECT_GT(planner.event_decisions(), 0);
+  EXPECT_GT(r.uavs[0].decisions.size() + r.uavs[1].decisions.size(), 2u);
+  for (const UavResult& u : r.uavs) {
+    for (const DecisionRecord& d : u.decisions) {  // never in the last quiet_time of the leg
+      if (d.time > 0.0) {
+        EXPECT_LE(d.time, 20.0 - test::small_model().config.events.quiet_time);
+      }
+    }
+  }
+  EXPECT_LE(r.metrics.arrival_position_error_max, 1e-6);
+
+  // A lone UAV has nothing to predict: one decision, as in one-shot mode.
+  Scenario lone = sc;
+  lone.uavs.resize(1);
+  MaqlPlanner alone(test::small_model(), MaqlDecisions::kEvent);
+  const SimulationResult one = simulate(lone, alone, sim);
+  EXPECT_EQ(alone.event_decisions(), 0);
+  EXPECT_EQ(one.uavs[0].decisions.size(), 1u);
+}
+
+TEST(MaqlEvents, EventDecisionsWidenTheClosestApproachesOfCrossings) {
+  const SimulationConfig sim =
+      maql_simulation_config(SimulationConfig{}, test::small_model().config);
+  CrossingConfig c;
+  c.uavs = 8;
+  c.a_max.reset();
+  c.j_max.reset();
+  double once_closest = 0.0, event_closest = 0.0, event_cost = -1.0;
+  for (int index = 0; index < 4; ++index) {
+    const Scenario sc = crossing_case(c, 11, index);
+    MaqlPlanner once(test::small_model()), events(test::small_model(), MaqlDecisions::kEvent);
+    const SimulationResult a = simulate(sc, once, sim), b = simulate(sc, events, sim);
+    EXPECT_EQ(once.event_decisions(), 0);
+    once_closest += a.metrics.min_separation;
+    event_closest += b.metrics.min_separation;
+    EXPECT_GE(b.metrics.min_separation, sc.r_safe) << sc.name;
+    EXPECT_LE(b.metrics.arrival_position_error_max, 1e-6);
+    if (index == 0) event_cost = b.metrics.cost_mean;
+  }
+  EXPECT_GT(event_closest, once_closest + 0.5);  // measured: 7.8 m against 6.0 m over the four
+  MaqlPlanner again(test::small_model(), MaqlDecisions::kEvent);  // deterministic
+  EXPECT_EQ(simulate(crossing_case(c, 11, 0), again, sim).metrics.cost_mean, event_cost);
+}
+
+TEST(MaqlEvents, TheForecastFindsTheClosestApproachBetweenSamples) {
+  // Two plans that cross between two prediction samples: the continuous check sees the crossing.
+  Scenario sc = head_on();
+  SimulationConfig sim;
+  std::vector<UavView> views(2);
+  for (std::size_t i = 0; i < 2; ++i) {
+    views[i].active = true;
+    views[i].state = {0.0, sc.uavs[i].start.position, Vec3::Zero(), Vec3::Zero()};
+    views[i].goal = sc.uavs[i].waypoints[0];
+    views[i].plan = ItaugTrajectory(views[i].state, views[i].goal, Vec3::Constant(0.3), sim.guard);
+  }
+  SimulationView view{&sc, &sim, 0.0, views};
+  NeighbourForecast forecast;
+  forecast.predict(view, 0, 3);  // samples at 0, 6.7, 13.3 and 20 s; they pass at 10 s
+  ASSERT_FALSE(forecast.empty());
+  EXPECT_LT(forecast.separation(views[0].plan), 1e-6);
 }
 
 TEST(Maql, CorruptModelsAreRejectedWithAPath) {

@@ -92,7 +92,17 @@ struct PlanOptions {
   bool smooth = false;
   std::optional<double> sample_dt;  // unset: the configuration's
   int threads = 0;
+  std::string decisions;  // maql: one-shot or event; empty: the model's
 };
+
+/// `--decisions` for maql: the model's decision mode, overridden.
+void apply_decisions(const std::string& text, const PlannerChoice& choice, MaqlModel& model) {
+  if (text.empty()) return;
+  if (choice.name != "maql") throw UsageError("--decisions: only the maql planner has modes");
+  if (text != "one-shot" && text != "event")
+    throw UsageError("--decisions: must be one-shot or event, not '" + text + "'");
+  model.config.decisions = text == "event" ? MaqlDecisions::kEvent : MaqlDecisions::kOneShot;
+}
 
 /// The scenario with goals assigned (or as read), and the assignment for the plan file.
 Scenario assigned_scenario(const Scenario& read, bool assign, const std::string& path,
@@ -134,6 +144,7 @@ int cmd_plan(const std::string& scenario_path, const std::string& planner_name,
   if (options.smooth) cfg.simulation.smoothing.enabled = true;
   MaqlModel model;
   const PlannerChoice choice = choose_planner(planner_name, k_text, model_path, model);
+  apply_decisions(options.decisions, choice, model);
   const PreparedPlanner prepared = make_planner(choice, cfg.simulation);
   Planner& planner = *prepared.planner;
   const SimulationConfig& simulation = prepared.simulation;
@@ -151,8 +162,8 @@ int cmd_plan(const std::string& scenario_path, const std::string& planner_name,
   if (format == "csv")
     write_plan_csv(out, outcome.result);
   else
-    write_plan_json(out, sc, planner.name(), simulation, outcome.result, outcome.verdict,
-                    assignment);
+    write_plan_json(out, sc, {planner.name(), planner.mode()}, simulation, outcome.result,
+                    outcome.verdict, assignment);
   const PlanMetrics& m = outcome.result.metrics;
   const CheckReport& check = outcome.verdict.check;
   std::fprintf(stderr,
@@ -761,6 +772,9 @@ int run(int argc, char** argv) {
   plan->add_option("--sample-dt", plan_options.sample_dt,
                    "simulation and output sample step in s, [0.005, 1] (default: the "
                    "configuration's, 0.05)");
+  plan->add_option("--decisions", plan_options.decisions,
+                   "maql: one-shot (once per leg) or event (also when a conflict is predicted, the "
+                   "repulsion sets in or a neighbour's plan moves); default: the model's");
   plan->add_option("--threads", plan_options.threads,
                    "worker threads (0: all cores); the plan does not depend on it")
       ->capture_default_str();

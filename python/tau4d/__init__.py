@@ -53,14 +53,16 @@ def generate(preset="paper", seed=1, index=0, uavs=5, obstacles=-1):
 
 
 def plan(scenario, planner="itaug", k=(0.3, 0.3, 0.3), model=None, repair=False, smooth=False,
-         sample_dt=0.0):
+         sample_dt=0.0, decisions=""):
     """Plans every UAV of `scenario` and checks the plan, like `tau4d plan`.
 
-    planner: "itaug" (fixed k), "maql" (needs `model`) or "drho". Returns the plan as a dict
-    (tau4d.plan/1: "status", "metrics", "uavs" with "t", "position", ... per UAV, "violations").
+    planner: "itaug" (fixed k), "maql" (needs `model`) or "drho". decisions (maql): "one-shot"
+    or "event" (`plan --decisions`; "" keeps the model's). Returns the plan as a dict
+    (tau4d.plan/1: "status", "metrics", "uavs" with "t", "position", ... per UAV, "violations";
+    maql plans also "decisions", the mode they ran).
     """
     text, _status = _core.plan(scenario, planner, _np.asarray(k, dtype=float), model,
-                               bool(repair), bool(smooth), float(sample_dt))
+                               bool(repair), bool(smooth), float(sample_dt), str(decisions))
     return _json.loads(text)
 
 

@@ -98,6 +98,13 @@ class ModuleTest(unittest.TestCase):
         plan = tau4d.plan(tau4d.generate("paper", seed=5, index=3), planner="maql", model=again)
         self.assertIn(plan["status"], ("ok", "violations"))
         self.assertEqual(plan["planner"], "maql")
+        self.assertEqual(plan["decisions"], "one-shot")
+        events = tau4d.plan(tau4d.generate("crossing", uavs=4, seed=5), planner="maql", model=again,
+                            decisions="event")
+        self.assertEqual(events["decisions"], "event")
+        self.assertLessEqual(events["metrics"]["arrival_position_error_max"], 1e-6)
+        with self.assertRaisesRegex(ValueError, "decisions"):
+            tau4d.plan(cases[0], planner="itaug", decisions="event")
 
 
     def test_generate_gives_the_cases_of_the_cli(self):

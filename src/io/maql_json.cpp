@@ -19,6 +19,12 @@ Json maql_config_json(const MaqlConfig& c) {
           {"distance_shaping", c.distance_shaping},
           {"shield", c.shield},
           {"shield_margin", c.shield_margin},
+          {"decisions", to_string(c.decisions)},
+          {"event_check_interval", c.events.check_interval},
+          {"event_conflict_margin", c.events.conflict_margin},
+          {"event_quiet_time", c.events.quiet_time},
+          {"event_plan_change", c.events.plan_change},
+          {"event_samples", c.events.samples},
           {"wires", l.wires},
           {"hidden", l.hidden},
           {"smoothing", l.fit.smoothing},
@@ -84,6 +90,12 @@ void read_maql_config(const Node& node, MaqlConfig& c) {
                       "distance_shaping",
                       "shield",
                       "shield_margin",
+                      "decisions",
+                      "event_check_interval",
+                      "event_conflict_margin",
+                      "event_quiet_time",
+                      "event_plan_change",
+                      "event_samples",
                       "wires",
                       "hidden",
                       "smoothing",
@@ -115,6 +127,17 @@ void read_maql_config(const Node& node, MaqlConfig& c) {
   boolean(node, "distance_shaping", c.distance_shaping);
   boolean(node, "shield", c.shield);
   number_in(node, "shield_margin", c.shield_margin, 0.0, 1e6);
+  if (node.has("decisions")) {
+    const Node d = node.child("decisions");
+    const std::string mode = d.string();
+    if (mode != "one-shot" && mode != "event") d.fail("must be \"one-shot\" or \"event\"");
+    c.decisions = mode == "event" ? MaqlDecisions::kEvent : MaqlDecisions::kOneShot;
+  }
+  number_in(node, "event_check_interval", c.events.check_interval, 1e-3, 1e6);
+  number_in(node, "event_conflict_margin", c.events.conflict_margin, 0.0, 1e6);
+  number_in(node, "event_quiet_time", c.events.quiet_time, 0.0, 1e6);
+  number_in(node, "event_plan_change", c.events.plan_change, 0.0, 1e6, true);
+  integer_in(node, "event_samples", c.events.samples, 2, 1000);
   number_in(node, "reward_scale", c.reward_scale, 0.0, 1e9, true);
   number_in(node, "explore_start", c.explore_start, 0.0, 1.0, true);
   number_in(node, "explore_end", c.explore_end, 0.0, 1.0, true);

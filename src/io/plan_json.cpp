@@ -40,12 +40,13 @@ std::string dump_checked(const Json& j, const char* where) {
   return j.dump();
 }
 
-Json header(const Scenario& sc, std::string_view planner, const SimulationConfig& cfg,
+Json header(const Scenario& sc, const PlannerLabel& planner, const SimulationConfig& cfg,
             const PlanVerdict& verdict) {
   Json doc;
   doc["format"] = kPlanFormat;
   doc["scenario"] = sc.name;
-  doc["planner"] = planner;
+  doc["planner"] = planner.name;
+  if (!planner.mode.empty()) doc["decisions"] = planner.mode;
   doc["status"] = to_string(verdict.status);
   doc["sample_dt"] = cfg.sample_dt;
   // The scenario facts a checker needs, so that `track` and `verify` can work from the plan alone.
@@ -164,7 +165,7 @@ Json violations_json(const CheckReport& report) {
 
 /// Streams the plan into `sink` in pieces of about a megabyte.
 template <class Sink>
-void emit_plan(Sink&& sink, const Scenario& sc, std::string_view planner,
+void emit_plan(Sink&& sink, const Scenario& sc, const PlannerLabel& planner,
                const SimulationConfig& cfg, const SimulationResult& result,
                const PlanVerdict& verdict, const GoalAssignment& assignment) {
   Json head = header(sc, planner, cfg, verdict);
@@ -216,16 +217,16 @@ void emit_plan(Sink&& sink, const Scenario& sc, std::string_view planner,
 
 }  // namespace
 
-std::string plan_to_json(const Scenario& sc, std::string_view planner, const SimulationConfig& cfg,
-                         const SimulationResult& result, const PlanVerdict& verdict,
-                         const GoalAssignment& assignment) {
+std::string plan_to_json(const Scenario& sc, const PlannerLabel& planner,
+                         const SimulationConfig& cfg, const SimulationResult& result,
+                         const PlanVerdict& verdict, const GoalAssignment& assignment) {
   std::string text;
   emit_plan([&](const std::string& piece) { text += piece; }, sc, planner, cfg, result, verdict,
             assignment);
   return text;
 }
 
-void write_plan_json(const std::string& path, const Scenario& sc, std::string_view planner,
+void write_plan_json(const std::string& path, const Scenario& sc, const PlannerLabel& planner,
                      const SimulationConfig& cfg, const SimulationResult& result,
                      const PlanVerdict& verdict, const GoalAssignment& assignment) {
   AtomicFileWriter file(path);

@@ -28,6 +28,10 @@ void InputRange::widen(const Eigen::VectorXd& state) {
   hi = hi.cwiseMax(state);
 }
 
+std::string_view to_string(MaqlDecisions decisions) {
+  return decisions == MaqlDecisions::kEvent ? "event" : "one-shot";
+}
+
 std::string_view maql_input_name(int input) {
   static constexpr std::string_view kNames[] = {"chi_x",  "chi_y",  "chi_z", "dv_x", "dv_y",
                                                 "dv_z",   "vT_x",   "vT_y",  "vT_z", "frep_x",

@@ -34,7 +34,10 @@ Eigen::VectorXd maql_state(const SimulationView& view, std::size_t i, const Maql
   return s;
 }
 
-MaqlPlanner::MaqlPlanner(const MaqlModel& model) : model_(model) {}
+MaqlPlanner::MaqlPlanner(const MaqlModel& model) : MaqlPlanner(model, model.config.decisions) {}
+
+MaqlPlanner::MaqlPlanner(const MaqlModel& model, MaqlDecisions decisions)
+    : model_(model), mode_(decisions), trigger_(model.config.events) {}
 
 namespace {
 /// An input counts as outside its trained range beyond this many widths of it on either side:
@@ -82,7 +85,11 @@ std::vector<std::string> MaqlPlanner::warnings() const {
 }
 
 MaqlPlanner::MaqlPlanner(MaqlModel& model, Rng& rng, double progress)
-    : model_(model), learner_(&model), rng_(&rng) {
+    : model_(model),
+      learner_(&model),
+      rng_(&rng),
+      mode_(model.config.decisions),
+      trigger_(model.config.events) {
   const MaqlConfig& c = model.config;
   const double p = std::clamp(progress, 0.0, 1.0);
   explore_ = c.explore_start * std::pow(c.explore_end / c.explore_start, p);
@@ -112,7 +119,8 @@ double MaqlPlanner::potential(const SimulationView& view, std::size_t i) const {
          model_.config.reward_scale;
 }
 
-bool MaqlPlanner::plan_is_safe(const SimulationView& view, std::size_t i, const Vec3& u) const {
+bool MaqlPlanner::plan_is_safe(const SimulationView& view, std::size_t i, const Vec3& u,
+                               bool clear_of_neighbours) const {
   const UavView& uav = view.uavs[i];
   const Scenario& sc = *view.scenario;
   const ItaugTrajectory plan(uav.state, uav.goal, Vec3(to_k(u[0]), to_k(u[1]), to_k(u[2])),
@@ -126,6 +134,9 @@ bool MaqlPlanner::plan_is_safe(const SimulationView& view, std::size_t i, const 
         return false;
     }
   }
+  if (clear_of_neighbours &&
+      forecast_.separation(plan) < sc.r_safe + model_.config.events.conflict_margin)
+    return false;
   constexpr int kSamples = 20;  // segments of the plan, checked in continuous time
   const double needed = sc.r_safe + model_.config.shield_margin;
   bool sensed = false;
@@ -145,19 +156,35 @@ bool MaqlPlanner::plan_is_safe(const SimulationView& view, std::size_t i, const 
   return true;
 }
 
+/// The wire the shield flies: the policy's, else the next by π whose plan is safe, else the safe
+/// point of a 3×3×3 grid of the action box nearest to the policy's choice; in event mode first
+/// among plans clear of the neighbours' broadcast plans, then among the others.
 std::size_t MaqlPlanner::shielded_wire(const SimulationView& view, std::size_t i,
                                        std::size_t first) {
-  if (plan_is_safe(view, i, wires_.u[first])) return first;
+  if (mode_ == MaqlDecisions::kEvent) {
+    forecast_.predict(view, i, model_.config.events.samples);
+    if (!forecast_.empty()) {
+      const std::size_t clear = first_safe_wire(view, i, first, true);
+      if (clear != wires_.pi.size()) return clear;
+    }
+  }
+  const std::size_t safe = first_safe_wire(view, i, first, false);
+  return safe != wires_.pi.size() ? safe : first;
+}
+
+/// The first safe wire in the shield's order, or the number of wires when there is none. A grid
+/// point that is safe replaces the policy's wire and is returned as `first`.
+std::size_t MaqlPlanner::first_safe_wire(const SimulationView& view, std::size_t i,
+                                         std::size_t first, bool clear_of_neighbours) {
+  if (plan_is_safe(view, i, wires_.u[first], clear_of_neighbours)) return first;
   std::vector<std::size_t> order(wires_.pi.size());
   for (std::size_t w = 0; w < order.size(); ++w) order[w] = w;
   std::sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) {
     return wires_.pi[a] != wires_.pi[b] ? wires_.pi[a] > wires_.pi[b] : wires_.f[a] > wires_.f[b];
   });
   for (const std::size_t w : order) {
-    if (w != first && plan_is_safe(view, i, wires_.u[w])) return w;
+    if (w != first && plan_is_safe(view, i, wires_.u[w], clear_of_neighbours)) return w;
   }
-  // No wire is safe: search the action box (a 3×3×3 grid, nearest to the policy's choice first)
-  // and move the chosen wire there; if nothing is safe, keep the policy's choice.
   std::vector<Vec3> grid;
   for (int a = -1; a <= 1; ++a) {
     for (int b = -1; b <= 1; ++b) {
@@ -169,12 +196,12 @@ std::size_t MaqlPlanner::shielded_wire(const SimulationView& view, std::size_t i
     return (p - chosen).squaredNorm() < (q - chosen).squaredNorm();
   });
   for (const Vec3& u : grid) {
-    if (plan_is_safe(view, i, u)) {
+    if (plan_is_safe(view, i, u, clear_of_neighbours)) {
       wires_.u[first] = u;
       return first;
     }
   }
-  return first;
+  return wires_.pi.size();
 }
 
 void MaqlPlanner::decide(const SimulationView& view, std::span<const std::size_t> deciding,
@@ -221,6 +248,7 @@ void MaqlPlanner::decide(const SimulationView& view, std::span<const std::size_t
     }
     Vec3 k(to_k(u[0]), to_k(u[1]), to_k(u[2]));
     out[d].k = k;
+    if (mode_ == MaqlDecisions::kEvent) trigger_.decided(view, i);
     out[d].compute_time_s =
         std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     if (rng_ != nullptr) {
@@ -241,6 +269,10 @@ void MaqlPlanner::decide(const SimulationView& view, std::span<const std::size_t
       p.potential = potential(view, i);
     }
   }
+}
+
+bool MaqlPlanner::wants_replan(const SimulationView& view, std::size_t i) {
+  return mode_ == MaqlDecisions::kEvent && trigger_.due(view, i);
 }
 
 void MaqlPlanner::observe(std::size_t uav, double step_cost, bool leg_done) {

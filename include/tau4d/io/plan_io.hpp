@@ -16,12 +16,22 @@ inline constexpr std::string_view kPlanFormat = "tau4d.plan/1";
 /// samples, decisions, every metric, and the verdict ("status", "violations", "warnings").
 /// Throws NonFiniteError (naming the field) instead of writing a non-finite number.
 /// `assignment` (from `plan --assign`) lists (UAV, UAV whose goals it flies) for every UAV.
-std::string plan_to_json(const Scenario& scenario, std::string_view planner,
+/// Who made a plan: the planner's name and, where it has modes, the mode it ran (maql: "one-shot"
+/// or "event", written as "decisions").
+struct PlannerLabel {
+  PlannerLabel(std::string_view planner_name, std::string_view planner_mode = {})  // NOLINT
+      : name(planner_name), mode(planner_mode) {}
+  PlannerLabel(const std::string& planner_name) : name(planner_name) {}  // NOLINT
+  PlannerLabel(const char* planner_name) : name(planner_name) {}         // NOLINT
+  std::string_view name, mode;
+};
+
+std::string plan_to_json(const Scenario& scenario, const PlannerLabel& planner,
                          const SimulationConfig& config, const SimulationResult& result,
                          const PlanVerdict& verdict, const GoalAssignment& assignment = {});
 
 /// The same, streamed into `path` atomically (memory stays that of the samples).
-void write_plan_json(const std::string& path, const Scenario& scenario, std::string_view planner,
+void write_plan_json(const std::string& path, const Scenario& scenario, const PlannerLabel& planner,
                      const SimulationConfig& config, const SimulationResult& result,
                      const PlanVerdict& verdict, const GoalAssignment& assignment = {});
 

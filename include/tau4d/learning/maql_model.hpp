@@ -10,6 +10,22 @@
 
 namespace tau4d {
 
+/// When the learned policy decides (docs/ALGORITHMS.md §5.10).
+enum class MaqlDecisions {
+  kOneShot,  ///< at the leg's start (and every decision_interval when one is set)
+  kEvent,    ///< also on events: a predicted conflict, the repulsion setting in, a neighbour's plan
+};
+std::string_view to_string(MaqlDecisions decisions);
+
+/// The settings of the event trigger (planners/event_trigger.hpp).
+struct EventTriggerConfig {
+  double check_interval = 0.5;   ///< s between two checks of one UAV
+  double conflict_margin = 1.0;  ///< m above R_safe: a predicted approach this close is an event
+  double quiet_time = 2.0;       ///< s before the waypoint time without events
+  double plan_change = 1.0;      ///< m: a neighbour's plan moved this far at some sample
+  int samples = 20;              ///< samples of the remaining leg in a prediction
+};
+
 struct MaqlConfig {
   MaqlConfig() {
     learner.hidden = {16, 16};
@@ -42,6 +58,10 @@ struct MaqlConfig {
   /// π is tried, then a 3×3×3 grid of the action box, nearest first.
   bool shield = true;
   double shield_margin = 0.5;  ///< m
+  MaqlDecisions decisions = MaqlDecisions::kOneShot;
+  /// The trigger of event decisions; in event mode the shield also keeps the plan R_safe +
+  /// conflict_margin from the neighbours' broadcast plans where some wire can.
+  EventTriggerConfig events;
 };
 
 /// The box of state vectors a policy met in training, per input (empty for models that predate it).

@@ -10,6 +10,7 @@
 #include "tau4d/core/random.hpp"
 #include "tau4d/learning/maql_model.hpp"
 #include "tau4d/learning/wfnnq_agent.hpp"
+#include "tau4d/planners/event_trigger.hpp"
 #include "tau4d/planners/planner.hpp"
 
 namespace tau4d {
@@ -26,14 +27,22 @@ class MaqlPlanner final : public Planner {
   /// Greedy (test-time) planner on a trained model, which it only reads: planners on many
   /// threads may share one model (each keeps its own network workspaces).
   explicit MaqlPlanner(const MaqlModel& model);
+  /// The same with the decision mode chosen here instead of the model's.
+  MaqlPlanner(const MaqlModel& model, MaqlDecisions decisions);
   /// Training planner: explores with `rng` and trains `model`; `progress` ∈ [0, 1] sets the
   /// exploration decay.
   MaqlPlanner(MaqlModel& model, Rng& rng, double progress);
 
   [[nodiscard]] std::string_view name() const override { return "maql"; }
+  [[nodiscard]] std::string_view mode() const override { return to_string(mode_); }
   void decide(const SimulationView& view, std::span<const std::size_t> deciding,
               std::span<Decision> out) override;
   void observe(std::size_t uav, double step_cost, bool leg_done) override;
+  /// Event mode: the trigger of docs/ALGORITHMS.md §5.10.
+  bool wants_replan(const SimulationView& view, std::size_t uav) override;
+  [[nodiscard]] MaqlDecisions decisions() const { return mode_; }
+  /// Decisions asked for by events so far.
+  [[nodiscard]] int event_decisions() const { return trigger_.events(); }
   /// When states fell outside the model's trained input range (widened by half its width on each
   /// side): how many decisions, and which inputs by how much (in widths of their trained range).
   [[nodiscard]] std::vector<std::string> warnings() const override;
@@ -52,13 +61,19 @@ class MaqlPlanner final : public Planner {
   [[nodiscard]] double to_k(double u) const;
   [[nodiscard]] double to_u(double k) const;
   [[nodiscard]] double potential(const SimulationView& view, std::size_t uav) const;
-  [[nodiscard]] bool plan_is_safe(const SimulationView& view, std::size_t uav, const Vec3& u) const;
+  [[nodiscard]] bool plan_is_safe(const SimulationView& view, std::size_t uav, const Vec3& u,
+                                  bool clear_of_neighbours) const;
+  [[nodiscard]] std::size_t first_safe_wire(const SimulationView& view, std::size_t uav,
+                                            std::size_t first, bool clear_of_neighbours);
   [[nodiscard]] std::size_t shielded_wire(const SimulationView& view, std::size_t uav,
                                           std::size_t first);
 
   const MaqlModel& model_;
   MaqlModel* learner_ = nullptr;  ///< the model being trained (training planner only)
   Rng* rng_ = nullptr;
+  MaqlDecisions mode_ = MaqlDecisions::kOneShot;
+  EventTrigger trigger_;
+  NeighbourForecast forecast_;              ///< event mode's shield: the deciding UAV's neighbours
   std::vector<Mlp::Workspace> workspaces_;  ///< one per network, made on first use
   double explore_ = 0.0, noise_ = 0.0;
   std::vector<Pending> pending_;

@@ -15,6 +15,8 @@ namespace tau4d {
 class Planner : public DecisionPolicy {
  public:
   [[nodiscard]] virtual std::string_view name() const = 0;
+  /// The mode it ran in, for planners that have modes (maql: "one-shot" or "event"); else empty.
+  [[nodiscard]] virtual std::string_view mode() const { return {}; }
   /// What the planner noticed about its own run (e.g. a learned policy outside its training
   /// range); plan_scenario() adds it to the verdict's warnings.
   [[nodiscard]] virtual std::vector<std::string> warnings() const { return {}; }

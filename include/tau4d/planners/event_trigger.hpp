@@ -1,0 +1,64 @@
+#pragma once
+/// The event trigger of the learned policy (docs/ALGORITHMS.md §5.10): between its decisions a UAV
+/// asks for a new one only when something it planned against has changed — a conflict predicted
+/// between its plan and a neighbour's broadcast plan, its repulsion becoming active, or a
+/// neighbour's plan moved beyond a threshold. Checked every `check_interval`, never in the last
+/// `quiet_time` of a leg (the terminal phase flies what was decided).
+#include <cstddef>
+#include <span>
+#include <vector>
+
+#include "tau4d/guidance/itaug_trajectory.hpp"
+#include "tau4d/learning/maql_model.hpp"
+#include "tau4d/world/simulation.hpp"
+
+namespace tau4d {
+
+/// The neighbours' broadcast plans sampled at `samples` + 1 times from now to UAV i's waypoint
+/// time: what one UAV predicts of the UAVs within R_c.
+class NeighbourForecast {
+ public:
+  void predict(const SimulationView& view, std::size_t uav, int samples);
+  /// The closest approach of `plan` to the predicted neighbours at those times, m (+∞ without
+  /// neighbours).
+  [[nodiscard]] double separation(const ItaugTrajectory& plan) const;
+  [[nodiscard]] bool empty() const { return neighbours_ == 0; }
+
+ private:
+  std::vector<std::size_t> ids_;
+  std::vector<double> times_;
+  std::vector<Vec3> points_;  ///< time-major: points_[g · neighbours + j]
+  std::size_t neighbours_ = 0;
+};
+
+class EventTrigger {
+ public:
+  explicit EventTrigger(const EventTriggerConfig& config = {}) : config_(config) {}
+  [[nodiscard]] const EventTriggerConfig& config() const { return config_; }
+  /// Whether UAV i should decide again now (polled at every sample).
+  bool due(const SimulationView& view, std::size_t uav);
+  /// Records what UAV i planned against when it decided (its neighbours' plans, its repulsion).
+  void decided(const SimulationView& view, std::size_t uav);
+  /// Decisions asked for by events so far.
+  [[nodiscard]] int events() const { return events_; }
+
+ private:
+  struct Memory {
+    bool known = false;
+    bool snapshot_due = false;  ///< take the neighbours' plans at the next sample
+    double last_check = 0.0;
+    bool repulsed = false;
+    std::vector<std::size_t> neighbours;
+    std::vector<ItaugTrajectory> neighbour_plans;
+  };
+  Memory& memory_of(std::size_t uav);
+  void snapshot(const SimulationView& view, std::size_t uav, Memory& m) const;
+  [[nodiscard]] bool plans_moved(const SimulationView& view, const Memory& m, double until) const;
+
+  EventTriggerConfig config_;
+  std::vector<Memory> memory_;
+  NeighbourForecast forecast_;
+  int events_ = 0;
+};
+
+}  // namespace tau4d

@@ -1,0 +1,48 @@
+#!/usr/bin/env bash
+# The README's event-decision figures: the paper-trained tau-MAQL model (the paper's 100 cases of
+# seed 1, trained on the first 5 as `tau4d paper` does) one-shot and with event decisions, and
+# DRHO, on the paper's 95 test cases and on 30 held-out antipodal crossings (4, 8 and 16 UAVs,
+# with and without a central sphere, seed 11). Costs are deterministic; decision times are not.
+#   bash scripts/event-figures.sh      # prints the table rows (expects build/tau4d)
+set -euo pipefail
+cd "$(dirname "$0")/.."
+bin=$PWD/build/tau4d
+work=build/event-figures
+rm -rf "$work" && mkdir -p "$work" && cd "$work"
+"$bin" generate --count 100 --seed 1 --out paper >/dev/null
+"$bin" train --cases paper --first 5 --episodes 200 --seed 1 --quiet --out model.json
+for n in 4 8 16; do
+  for o in 0 1; do
+    "$bin" generate --preset crossing --uavs $n --obstacles $o --count 5 --seed 11 \
+      --out crossing/n$n-o$o >/dev/null
+  done
+done
+python3 - "$bin" <<'PY'
+import glob, json, statistics, subprocess, sys
+from concurrent.futures import ThreadPoolExecutor
+tau4d = sys.argv[1]
+runs = {"one-shot": ["--planner", "maql", "--model", "model.json", "--decisions", "one-shot"],
+        "event": ["--planner", "maql", "--model", "model.json", "--decisions", "event"],
+        "drho": ["--planner", "drho"]}
+def plan(job):
+    case, name = job
+    out = f"{case}.{name}.plan.json"
+    subprocess.run([tau4d, "plan", "--scenario", case, "--out", out, "--threads", "1"] + runs[name],
+                   capture_output=True)  # exit 3 (a limit broken) is counted below
+    m = json.load(open(out))
+    return name, m["metrics"]["cost_mean"], m["status"] == "ok", m["metrics"]["decisions"]
+for label, pattern in (("paper, 95 test cases", "paper/case-*.json"),
+                       ("crossings, 30 held out", "crossing/*/*.json")):
+    cases = sorted(glob.glob(pattern))
+    if label.startswith("paper"):
+        cases = cases[5:]
+    with ThreadPoolExecutor(2) as pool:
+        rows = list(pool.map(plan, [(c, n) for c in cases for n in runs]))
+    drho = statistics.mean(r[1] for r in rows if r[0] == "drho")
+    for name in runs:
+        mine = [r for r in rows if r[0] == name]
+        cost = statistics.mean(r[1] for r in mine)
+        print(f"| {label} | {name} | {cost:.2f} | {statistics.median(r[1] for r in mine):.2f} | "
+              f"{cost / drho:.2f} | {sum(not r[2] for r in mine)} of {len(mine)} | "
+              f"{sum(r[3] for r in mine) / len(mine):.1f} |")
+PY

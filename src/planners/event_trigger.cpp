@@ -1,0 +1,100 @@
+#include "tau4d/planners/event_trigger.hpp"
+
+#include <algorithm>
+#include <limits>
+
+#include "tau4d/world/conflicts.hpp"
+
+namespace tau4d {
+
+void NeighbourForecast::predict(const SimulationView& view, std::size_t i, int samples) {
+  ids_.clear();
+  view.neighbours(i, view.scenario->r_comm, ids_);
+  neighbours_ = ids_.size();
+  times_.clear();
+  points_.clear();
+  const double from = view.time, until = view.uavs[i].goal.time;
+  if (neighbours_ == 0 || until <= from) {
+    neighbours_ = 0;
+    return;
+  }
+  const int n = std::max(2, samples);
+  for (int g = 0; g <= n; ++g) {
+    times_.push_back(from + (until - from) * g / n);
+    for (const std::size_t j : ids_) points_.push_back(view.uavs[j].plan.position(times_.back()));
+  }
+}
+
+double NeighbourForecast::separation(const ItaugTrajectory& plan) const {
+  double closest = std::numeric_limits<double>::infinity();
+  Vec3 previous = Vec3::Zero();
+  for (std::size_t g = 0; g < times_.size(); ++g) {
+    const Vec3 p = plan.position(times_[g]);
+    for (std::size_t j = 0; j < neighbours_; ++j) {
+      const Vec3& q = points_[g * neighbours_ + j];
+      closest = std::min(closest, g == 0 ? (q - p).norm()
+                                         : min_distance_moving_points(
+                                               previous, p, points_[(g - 1) * neighbours_ + j], q));
+    }
+    previous = p;
+  }
+  return closest;
+}
+
+EventTrigger::Memory& EventTrigger::memory_of(std::size_t uav) {
+  if (memory_.size() <= uav) memory_.resize(uav + 1);
+  return memory_[uav];
+}
+
+void EventTrigger::decided(const SimulationView& view, std::size_t i) {
+  Memory& m = memory_of(i);
+  m.known = true;
+  m.snapshot_due = true;  // neighbours deciding at this instant broadcast their plans after it
+  m.last_check = view.time;
+  m.repulsed = view.uavs[i].repulsion.squaredNorm() > 0.0;
+}
+
+void EventTrigger::snapshot(const SimulationView& view, std::size_t i, Memory& m) const {
+  m.snapshot_due = false;
+  m.neighbours.clear();
+  view.neighbours(i, view.scenario->r_comm, m.neighbours);
+  m.neighbour_plans.clear();
+  for (const std::size_t j : m.neighbours) m.neighbour_plans.push_back(view.uavs[j].plan);
+}
+
+bool EventTrigger::plans_moved(const SimulationView& view, const Memory& m, double until) const {
+  const int n = std::max(2, config_.samples);
+  for (std::size_t a = 0; a < m.neighbours.size(); ++a) {
+    const ItaugTrajectory& now = view.uavs[m.neighbours[a]].plan;
+    for (int g = 0; g <= n; g += n / 2) {  // now, halfway and at the waypoint time
+      const double t = view.time + (until - view.time) * g / n;
+      if ((now.position(t) - m.neighbour_plans[a].position(t)).norm() > config_.plan_change)
+        return true;
+    }
+  }
+  return false;
+}
+
+bool EventTrigger::due(const SimulationView& view, std::size_t i) {
+  Memory& m = memory_of(i);
+  const UavView& u = view.uavs[i];
+  if (!m.known || u.goal.time - view.time < config_.quiet_time) return false;
+  if (m.snapshot_due) {
+    snapshot(view, i, m);
+    return false;
+  }
+  if (view.time - m.last_check < config_.check_interval - 1e-9) return false;
+  m.last_check = view.time;
+  const bool repulsed = u.repulsion.squaredNorm() > 0.0;
+  const bool newly_repulsed = repulsed && !m.repulsed;
+  m.repulsed = repulsed;
+  bool event = newly_repulsed || plans_moved(view, m, u.goal.time);
+  if (!event) {
+    forecast_.predict(view, i, config_.samples);
+    event = forecast_.separation(u.plan) < view.scenario->r_safe + config_.conflict_margin;
+  }
+  events_ += event ? 1 : 0;
+  return event;
+}
+
+}  // namespace tau4d
