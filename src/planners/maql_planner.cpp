@@ -125,6 +125,9 @@ bool MaqlPlanner::plan_is_safe(const SimulationView& view, std::size_t i, const 
   const Scenario& sc = *view.scenario;
   const ItaugTrajectory plan(uav.state, uav.goal, Vec3(to_k(u[0]), to_k(u[1]), to_k(u[2])),
                              view.config->guard);
+  if (clear_of_neighbours &&  // first: in traffic the check that fails most
+      forecast_.separation(plan) < sc.r_safe + model_.config.events.conflict_margin)
+    return false;
   if (!plan.speed_within(sc.v_max)) return false;
   if (sc.a_max && plan.acceleration_max() > *sc.a_max) return false;
   if (sc.v_min) {
@@ -134,9 +137,6 @@ bool MaqlPlanner::plan_is_safe(const SimulationView& view, std::size_t i, const 
         return false;
     }
   }
-  if (clear_of_neighbours &&
-      forecast_.separation(plan) < sc.r_safe + model_.config.events.conflict_margin)
-    return false;
   constexpr int kSamples = 20;  // segments of the plan, checked in continuous time
   const double needed = sc.r_safe + model_.config.shield_margin;
   bool sensed = false;
