@@ -215,8 +215,8 @@ TEST_F(Cli, TrainAndPlanWithTheLearnedPolicy) {
   EXPECT_EQ(Json::parse(slurp(out))["decisions"], "event");
   EXPECT_LE(Json::parse(slurp(out))["metrics"]["arrival_position_error_max"].get<double>(), 1e-6);
   fs::remove(out);
-  for (const std::string wrong : {" --planner maql --model " + model + " --decisions twice",
-                                  std::string(" --planner itaug --decisions event")}) {
+  for (const std::string& wrong : {" --planner maql --model " + model + " --decisions twice",
+                                   std::string(" --planner itaug --decisions event")}) {
     const RunResult r = run("plan --scenario " + sc + wrong + " --out " + out);
     EXPECT_EQ(r.code, 2) << wrong;
     EXPECT_NE(r.err.find("--decisions"), std::string::npos) << r.err;
