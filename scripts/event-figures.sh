@@ -2,7 +2,8 @@
 # The README's event-decision figures: the paper-trained tau-MAQL model (the paper's 100 cases of
 # seed 1, trained on the first 5 as `tau4d paper` does) one-shot and with event decisions, and
 # DRHO, on the paper's 95 test cases and on 30 held-out antipodal crossings (4, 8 and 16 UAVs,
-# with and without a central sphere, seed 11). Costs are deterministic; decision times are not.
+# with and without a central sphere, seed 11), each without and with `--repair`. Costs are
+# deterministic; decision times are not.
 #   bash scripts/event-figures.sh      # prints the table rows (expects build/tau4d)
 set -euo pipefail
 cd "$(dirname "$0")/.."
@@ -24,9 +25,10 @@ tau4d = sys.argv[1]
 runs = {"one-shot": ["--planner", "maql", "--model", "model.json", "--decisions", "one-shot"],
         "event": ["--planner", "maql", "--model", "model.json", "--decisions", "event"],
         "drho": ["--planner", "drho"]}
+runs.update({name + " + repair": args + ["--repair"] for name, args in list(runs.items())})
 def plan(job):
     case, name = job
-    out = f"{case}.{name}.plan.json"
+    out = f"{case}.{name.replace(' + ', '-')}.plan.json"
     subprocess.run([tau4d, "plan", "--scenario", case, "--out", out, "--threads", "1"] + runs[name],
                    capture_output=True)  # exit 3 (a limit broken) is counted below
     m = json.load(open(out))
@@ -38,8 +40,9 @@ for label, pattern in (("paper, 95 test cases", "paper/case-*.json"),
         cases = cases[5:]
     with ThreadPoolExecutor(2) as pool:
         rows = list(pool.map(plan, [(c, n) for c in cases for n in runs]))
-    drho = statistics.mean(r[1] for r in rows if r[0] == "drho")
     for name in runs:
+        reference = "drho + repair" if name.endswith("repair") else "drho"
+        drho = statistics.mean(r[1] for r in rows if r[0] == reference)
         mine = [r for r in rows if r[0] == name]
         cost = statistics.mean(r[1] for r in mine)
         print(f"| {label} | {name} | {cost:.2f} | {statistics.median(r[1] for r in mine):.2f} | "
