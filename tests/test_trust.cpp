@@ -295,6 +295,12 @@ TEST_F(Trust, ACampaignRefusesAResultsFileAnotherCampaignIsWriting) {
   EXPECT_NE(r.err.find("another campaign"), std::string::npos) << r.err;
   ::close(fd);
   EXPECT_EQ(run("campaign --preset paper --count 1 --planners itaug --quiet --out " + out).code, 0);
+  const RunResult modes =
+      run("campaign --preset paper --count 1 --planners itaug --decisions "
+          "event --quiet --out " +
+          path("modes.jsonl").string());
+  EXPECT_EQ(modes.code, 2);  // only maql has decision modes
+  EXPECT_NE(modes.err.find("--decisions"), std::string::npos) << modes.err;
 }
 
 TEST(Geofence, FacesPushInwardWithinTheirRangeOnly) {

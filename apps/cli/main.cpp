@@ -95,10 +95,9 @@ struct PlanOptions {
   std::string decisions;  // maql: one-shot or event; empty: the model's
 };
 
-/// `--decisions` for maql: the model's decision mode, overridden.
-void apply_decisions(const std::string& text, const PlannerChoice& choice, MaqlModel& model) {
+/// `--decisions` for maql (plan, campaign): the model's decision mode, overridden.
+void apply_decisions(const std::string& text, MaqlModel& model) {
   if (text.empty()) return;
-  if (choice.name != "maql") throw UsageError("--decisions: only the maql planner has modes");
   if (text != "one-shot" && text != "event")
     throw UsageError("--decisions: must be one-shot or event, not '" + text + "'");
   model.config.decisions = text == "event" ? MaqlDecisions::kEvent : MaqlDecisions::kOneShot;
@@ -144,7 +143,9 @@ int cmd_plan(const std::string& scenario_path, const std::string& planner_name,
   if (options.smooth) cfg.simulation.smoothing.enabled = true;
   MaqlModel model;
   const PlannerChoice choice = choose_planner(planner_name, k_text, model_path, model);
-  apply_decisions(options.decisions, choice, model);
+  if (!options.decisions.empty() && choice.name != "maql")
+    throw UsageError("--decisions: only the maql planner has modes");
+  apply_decisions(options.decisions, model);
   const PreparedPlanner prepared = make_planner(choice, cfg.simulation);
   Planner& planner = *prepared.planner;
   const SimulationConfig& simulation = prepared.simulation;
@@ -623,7 +624,7 @@ CheckReport check_campaign_plan(const Scenario& sc, const std::string& planner,
 }
 
 struct CampaignArgs {
-  std::string preset = "mixed", planners = "itaug", model, out, shard = "0/1";
+  std::string preset = "mixed", planners = "itaug", model, decisions, out, shard = "0/1";
   int count = 100, threads = 0;
   std::uint64_t seed = 1;
   bool repair = false, quiet = false;
@@ -655,8 +656,11 @@ int cmd_campaign(const CampaignArgs& a) {
     if (p == "maql" && a.model.empty())
       throw UsageError("--model: the maql planner needs a trained model");
   }
+  if (!a.decisions.empty() && a.model.empty())
+    throw UsageError("--decisions: only the maql planner (with --model) has modes");
   if (!a.model.empty()) {
     model = read_model_file(a.model);
+    apply_decisions(a.decisions, model);
     o.model = &model;
   }
   std::vector<CampaignRecord> records = read_campaign_results(a.out, ranks.rank() == 0);
@@ -905,6 +909,8 @@ int run(int argc, char** argv) {
   campaign->add_option("--planners", camp.planners, "comma-separated: itaug, maql, drho")
       ->capture_default_str();
   campaign->add_option("--model", camp.model, "trained tau-MAQL model (for maql)");
+  campaign->add_option("--decisions", camp.decisions,
+                       "maql: one-shot or event (as plan --decisions); default: the model's");
   campaign->add_flag("--repair", camp.repair, "plan with the repair layer");
   campaign->add_option("--threads", camp.threads,
                        "worker threads (0: all cores); results do not depend on it");
