@@ -33,8 +33,12 @@ class Inbox {
   void add(const Broadcast& b) {
     if (b.uav >= heard_.size() || b.uav == own_ || b.round == 0) return;  // round 0: "ready"
     std::deque<Broadcast>& h = heard_[b.uav];
-    if (!h.empty() && b.round <= h.back().round) return;  // a repeat
-    h.push_back(b);
+    // In round order; an older round that comes late is kept, a repeat is not.
+    const auto at =
+        std::lower_bound(h.begin(), h.end(), b.round,
+                         [](const Broadcast& x, std::uint32_t r) { return x.round < r; });
+    if (at != h.end() && at->round == b.round) return;
+    h.insert(at, b);
     if (h.size() > keep_) h.pop_front();
   }
 
