@@ -110,11 +110,11 @@ py::tuple plan(const Scenario& sc, const std::string& planner, const Array& k,
   if (!decisions.empty()) {
     if (planner != "maql" || model == nullptr)
       throw std::invalid_argument("decisions: only the maql planner (with a model) has modes");
-    if (decisions != "one-shot" && decisions != "event")
+    const auto mode = decisions_from_string(decisions);
+    if (!mode)
       throw std::invalid_argument("decisions: must be one-shot or event, not '" + decisions + "'");
     with_mode = *model;
-    with_mode.config.decisions =
-        decisions == "event" ? MaqlDecisions::kEvent : MaqlDecisions::kOneShot;
+    with_mode.config.decisions = *mode;
     choice.model = &with_mode;
   }
   SimulationConfig base;

@@ -98,9 +98,9 @@ struct PlanOptions {
 /// `--decisions` for maql (plan, campaign): the model's decision mode, overridden.
 void apply_decisions(const std::string& text, MaqlModel& model) {
   if (text.empty()) return;
-  if (text != "one-shot" && text != "event")
-    throw UsageError("--decisions: must be one-shot or event, not '" + text + "'");
-  model.config.decisions = text == "event" ? MaqlDecisions::kEvent : MaqlDecisions::kOneShot;
+  const auto mode = decisions_from_string(text);
+  if (!mode) throw UsageError("--decisions: must be one-shot or event, not '" + text + "'");
+  model.config.decisions = *mode;
 }
 
 /// The scenario with goals assigned (or as read), and the assignment for the plan file.

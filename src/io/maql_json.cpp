@@ -129,9 +129,9 @@ void read_maql_config(const Node& node, MaqlConfig& c) {
   number_in(node, "shield_margin", c.shield_margin, 0.0, 1e6);
   if (node.has("decisions")) {
     const Node d = node.child("decisions");
-    const std::string mode = d.string();
-    if (mode != "one-shot" && mode != "event") d.fail("must be \"one-shot\" or \"event\"");
-    c.decisions = mode == "event" ? MaqlDecisions::kEvent : MaqlDecisions::kOneShot;
+    const auto mode = decisions_from_string(d.string());
+    if (!mode) d.fail("must be \"one-shot\" or \"event\"");
+    c.decisions = *mode;
   }
   number_in(node, "event_check_interval", c.events.check_interval, 1e-3, 1e6);
   number_in(node, "event_conflict_margin", c.events.conflict_margin, 0.0, 1e6);

@@ -32,6 +32,12 @@ std::string_view to_string(MaqlDecisions decisions) {
   return decisions == MaqlDecisions::kEvent ? "event" : "one-shot";
 }
 
+std::optional<MaqlDecisions> decisions_from_string(std::string_view text) {
+  if (text == "one-shot") return MaqlDecisions::kOneShot;
+  if (text == "event") return MaqlDecisions::kEvent;
+  return std::nullopt;
+}
+
 std::string_view maql_input_name(int input) {
   static constexpr std::string_view kNames[] = {"chi_x",  "chi_y",  "chi_z", "dv_x", "dv_y",
                                                 "dv_z",   "vT_x",   "vT_y",  "vT_z", "frep_x",

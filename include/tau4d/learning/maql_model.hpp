@@ -3,6 +3,7 @@
 /// inputs they met in training. What a model file holds; the planner that runs it is
 /// planners/maql_planner.hpp.
 #include <cstdint>
+#include <optional>
 #include <string_view>
 #include <vector>
 
@@ -16,6 +17,8 @@ enum class MaqlDecisions {
   kEvent,    ///< also on events: a predicted conflict, the repulsion setting in, a neighbour's plan
 };
 std::string_view to_string(MaqlDecisions decisions);
+/// The mode named "one-shot" or "event"; none for any other text.
+std::optional<MaqlDecisions> decisions_from_string(std::string_view text);
 
 /// The settings of the event trigger (planners/event_trigger.hpp).
 struct EventTriggerConfig {
