@@ -330,6 +330,16 @@ PYBIND11_MODULE(_core, m) {
   m.def("parse_scenario", &parse_scenario, py::arg("text"), py::arg("name") = "<string>");
   m.def("generate", &generate, py::arg("preset"), py::arg("seed"), py::arg("index"),
         py::arg("uavs"), py::arg("obstacles"));
+  m.def(
+      "campaign_case",
+      [](const std::string& preset, std::uint64_t seed, int index) {
+        if (!is_campaign_preset(preset))
+          throw std::invalid_argument("preset: must be paper, dense, crossing or mixed, not '" +
+                                      preset + "'");
+        if (index < 0) throw std::invalid_argument("index: must be at least 0");
+        return campaign_case(preset, seed, index);
+      },
+      py::arg("preset"), py::arg("seed"), py::arg("index"));
   m.def("load_model", &read_model_file, py::arg("path"));
   m.def("parse_model", &parse_model, py::arg("text"), py::arg("name") = "<string>");
   m.def("itaug_axis", &itaug_axis);

@@ -234,6 +234,29 @@ TEST_F(Cli, TrainAndPlanWithTheLearnedPolicy) {
   EXPECT_EQ(run("train --cases " + path("c").string() + " --out " + model + " --first 9").code, 2);
 }
 
+TEST_F(Cli, TrainOnAPresetTakesTheCampaignsCases) {
+  // Campaign's paper cases of seed 2 are `generate --seed 2`'s: the same training, the same model.
+  ASSERT_EQ(run("generate --count 2 --seed 2 --out " + path("c").string()).code, 0);
+  const std::string folder = path("folder.json").string(), preset = path("preset.json").string();
+  ASSERT_EQ(run("train --cases " + path("c").string() + " --out " + folder +
+                " --first 2 --episodes 4 --quiet")
+                .code,
+            0);
+  ASSERT_EQ(
+      run("train --preset paper --case-seed 2 --out " + preset + " --first 2 --episodes 4 --quiet")
+          .code,
+      0);
+  EXPECT_EQ(slurp(folder), slurp(preset));
+  for (const std::string& wrong :
+       {std::string(" --preset big"), " --preset paper --cases " + path("c").string(),
+        std::string("")}) {
+    const RunResult r = run("train --out " + path("x.json").string() + " --first 1" + wrong);
+    EXPECT_EQ(r.code, 2) << wrong;
+    EXPECT_TRUE(r.err.find("--preset") != std::string::npos) << wrong << ": " << r.err;
+  }
+  EXPECT_FALSE(fs::exists(path("x.json")));
+}
+
 TEST_F(Cli, EvaluateWritesTheTablesAndPaperRunsTheWholePipeline) {
   ASSERT_EQ(run("generate --count 7 --seed 5 --out " + path("c").string()).code, 0);
   ASSERT_EQ(run("train --cases " + path("c").string() + " --out " + path("m.json").string() +

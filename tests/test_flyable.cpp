@@ -67,6 +67,25 @@ TEST(MaqlRange, NoWarningInsideTheRangeOrWithoutARecordedRange) {
   EXPECT_EQ(warnings_of(narrow, sc).size(), 1u);
 }
 
+/// The "up to X range widths beyond" figure the warning gives for `input`, or -1 when not named.
+double widths_beyond(const std::string& warning, const std::string& input) {
+  const auto at = warning.find(input + " up to ");
+  return at == std::string::npos ? -1.0 : std::stod(warning.substr(at + input.size() + 7));
+}
+
+TEST(MaqlRange, AnInputTrainedAtOneValueIsMeasuredInTenthsNotMillionths) {
+  MaqlModel one_shot = trained();  // one-shot training: T_go/T is 1 at every decision
+  ASSERT_EQ(one_shot.trained_inputs.lo[12], one_shot.trained_inputs.hi[12]);
+  one_shot.config.decisions = MaqlDecisions::kEvent;  // decisions in flight: T_go/T below 1
+  CrossingConfig c;
+  c.uavs = 8;
+  const std::vector<std::string> warnings = warnings_of(one_shot, crossing_case(c, 11, 0));
+  ASSERT_EQ(warnings.size(), 1u);
+  const double beyond = widths_beyond(warnings[0], "tgo");
+  EXPECT_GT(beyond, 0.5) << warnings[0];   // T_go/T went below 1 − 0.05
+  EXPECT_LE(beyond, 10.0) << warnings[0];  // |T_go/T − 1| ≤ 1 over a width of 0.1
+}
+
 TEST(MaqlRange, AMalformedRangeInAModelFileIsAnInputError) {
   std::string text = model_to_json(trained());
   const auto at = text.find("\"input_range\"");
@@ -87,44 +106,51 @@ double sampled_jerk_max(const SimulationResult& r) {
   return best;
 }
 
-SimulationResult fly_fixed_k(const Scenario& sc, bool smooth) {
+SimulationResult fly_fixed_k(const Scenario& sc, bool smooth, double sample_dt = 0.05) {
   ItaugPlanner planner(CouplingCoefficients::Constant(0.4));
   SimulationConfig cfg;
   cfg.smoothing.enabled = smooth;
+  cfg.sample_dt = sample_dt;
   return simulate(sc, planner, cfg);
 }
 
-TEST(OnsetBlend, StartsFromTheVehicleEndsOnTheLawAndKeepsItsJerkBudget) {
+TEST(OnsetWindow, LastsTheCatchUpTimeAtTheOnsetsJerkWithinItsBounds) {
   const SmoothingConfig cfg;
   const Vec3 from(0.0, 0.0, 0.0), to(2.0, -1.0, 0.5);
-  const OnsetBlend blend(3.0, 20.0, from, to, 4.0, cfg);
-  EXPECT_NEAR(blend.length(), 2.0 * to.norm() / 4.0, 1e-12);
-  EXPECT_EQ(blend.apply(3.0, to), from);
-  EXPECT_EQ(blend.apply(3.0 + blend.length(), to), to);
-  EXPECT_FALSE(blend.active(3.0 + blend.length()));
-  double jerk = 0.0;
-  const double h = 1e-4;
-  for (double t = 3.0; t < 3.0 + blend.length(); t += h)
-    jerk = std::max(jerk, (blend.apply(t + h, to) - blend.apply(t, to)).norm() / h);
-  EXPECT_LE(jerk, 0.75 * 4.0 * (1 + 1e-6));
-  EXPECT_GT(jerk, 0.74 * 4.0);  // three quarters of the budget are used, not wasted
-  EXPECT_NEAR(OnsetBlend(0.0, 0.4, from, to, 1e-3, cfg).length(), 0.1, 1e-12);  // ≤ 25 % to go
-  EXPECT_EQ(OnsetBlend(0.0, 5.0, to, to, 1.0, cfg).length(), 0.0);              // nothing to blend
+  const OnsetWindow window(3.0, 20.0, from, to, 4.0, cfg);
+  EXPECT_NEAR(window.length(), cfg.catch_up * to.norm() / 4.0, 1e-12);
+  EXPECT_TRUE(window.active(3.0));
+  EXPECT_TRUE(window.active(3.0 + 0.99 * window.length()));
+  EXPECT_FALSE(window.active(3.0 + window.length()));
+  EXPECT_NEAR(OnsetWindow(0.0, 0.4, from, to, 1e-3, cfg).length(), 0.1, 1e-12);  // ≤ 25 % to go
+  EXPECT_NEAR(OnsetWindow(0.0, 5.0, from, 1e-3 * to, 1e3, cfg).length(), cfg.min_time, 1e-12);
+  EXPECT_EQ(OnsetWindow(0.0, 5.0, to, to, 1.0, cfg).length(), 0.0);  // nothing to catch up with
 }
 
-TEST(CommandLimit, KeepsTheStepsJerkThenTheAcceleration) {
-  const Vec3 start(1.0, 0.0, 0.0);
-  EXPECT_EQ(limit_command(Vec3(5, 0, 0), start, 0.1, std::nullopt, std::nullopt), Vec3(5, 0, 0));
-  EXPECT_NEAR((limit_command(Vec3(5, 0, 0), start, 0.1, std::nullopt, 20.0) - start).norm(), 2.0,
-              1e-12);
-  EXPECT_NEAR(limit_command(Vec3(0, 30, 0), Vec3::Zero(), 10.0, 8.0, 20.0).norm(), 8.0, 1e-12);
-  EXPECT_EQ(limit_command(start, start, 0.0, 8.0, 20.0), start);
+TEST(CommandLimit, KeepsTheSpeedThenTheStepsJerkThenTheAcceleration) {
+  const Vec3 start(1.0, 0.0, 0.0), still = Vec3::Zero();
+  const CommandLimits none{}, jerk{std::nullopt, std::nullopt, 20.0};
+  EXPECT_EQ(limit_command(Vec3(5, 0, 0), still, start, 0.1, none), Vec3(5, 0, 0));
+  EXPECT_NEAR((limit_command(Vec3(5, 0, 0), still, start, 0.1, jerk) - start).norm(), 2.0, 1e-12);
+  EXPECT_NEAR(limit_command(Vec3(0, 30, 0), still, Vec3::Zero(), 10.0, {6.0, 8.0, 20.0}).norm(),
+              8.0, 1e-12);
+  EXPECT_EQ(limit_command(start, still, start, 0.0, {6.0, 8.0, 20.0}), start);
+  // At v_max no push along the velocity is left; braking and turning are.
+  const Vec3 v(6.0, 0.0, 0.0);
+  const CommandLimits speed{6.0, std::nullopt, std::nullopt};
+  EXPECT_EQ(limit_command(Vec3(2, 1, 0), v, still, 0.1, speed), Vec3(0, 1, 0));
+  EXPECT_EQ(limit_command(Vec3(-2, 1, 0), v, still, 0.1, speed), Vec3(-2, 1, 0));
+  EXPECT_EQ(limit_command(Vec3(2, 1, 0), 0.9 * v, still, 0.1, speed), Vec3(2, 1, 0));  // below
+  const Vec3 half = limit_command(Vec3(2, 0, 0), 0.975 * v, still, 0.1, speed);  // in the band
+  EXPECT_NEAR(half.x(), 1.0, 1e-9);
 }
 
 TEST(Smooth, FromAHoverTheAccelerationStartsAtZeroAndNeverSteps) {
   for (int index = 0; index < 4; ++index) {
     const Scenario sc = *generate_case(GeneratorConfig{}, 31, index);
-    const SimulationResult raw = fly_fixed_k(sc, false), smooth = fly_fixed_k(sc, true);
+    // Fine samples (5 ms): the raw law's step at take-off shows as a jerk far above the onset's.
+    const SimulationResult raw = fly_fixed_k(sc, false, 0.005),
+                           smooth = fly_fixed_k(sc, true, 0.005);
     const double onset_jerk = SmoothingConfig{}.onset_jerk;
     for (std::size_t i = 0; i < smooth.uavs.size(); ++i) {
       const UavResult& u = smooth.uavs[i];
@@ -133,8 +159,8 @@ TEST(Smooth, FromAHoverTheAccelerationStartsAtZeroAndNeverSteps) {
         return (r.samples[1].acceleration - r.samples[0].acceleration).norm() /
                (r.samples[1].time - r.samples[0].time);
       };
-      EXPECT_LE(first_step_jerk(u), onset_jerk) << u.id;
-      EXPECT_GT(first_step_jerk(raw.uavs[i]), first_step_jerk(u)) << u.id;
+      EXPECT_LE(first_step_jerk(u), onset_jerk * (1.0 + 1e-9)) << u.id;
+      EXPECT_GT(first_step_jerk(raw.uavs[i]), onset_jerk) << u.id;
       EXPECT_LE(u.metrics.arrival_position_error, 1e-9) << u.id;
       EXPECT_LE(u.metrics.arrival_velocity_error, 1e-9) << u.id;
     }
@@ -151,7 +177,7 @@ TEST(Smooth, TheAccelerationIsContinuousAtAWaypointAndAJerkLimitIsKept) {
   ItaugPlanner planner(CouplingCoefficients::Constant(0.4));
   const PlanOutcome out = plan_scenario(sc, planner);
   EXPECT_EQ(out.verdict.status, PlanStatus::kOk) << out.verdict.check.violations.size();
-  EXPECT_LE(sampled_jerk_max(out.result), 1.0);
+  EXPECT_LE(sampled_jerk_max(out.result), 1.0 * (1.0 + 1e-9));  // onsets catch up at j_max
   for (const UavResult& u : out.result.uavs) {
     EXPECT_LE(u.metrics.arrival_position_error, 1e-9);
     EXPECT_LE(u.metrics.arrival_velocity_error, 1e-9);

@@ -202,20 +202,39 @@ std::vector<std::string> scenario_files(const std::string& dir) {
   return files;
 }
 
-int cmd_train(const std::string& cases_dir, const std::string& out, int first, int episodes,
+/// Where `train` takes its cases: the first of a folder, or of a campaign preset.
+struct TrainCases {
+  std::string folder;      ///< --cases
+  std::string preset;      ///< --preset (a campaign preset), instead of a folder
+  std::uint64_t seed = 1;  ///< --case-seed: the preset's cases are campaign's with this seed
+};
+
+std::vector<Scenario> training_cases(const TrainCases& from, int first) {
+  std::vector<Scenario> cases;
+  if (!from.preset.empty()) {
+    if (!is_campaign_preset(from.preset))
+      throw UsageError("--preset: must be paper, dense, crossing or mixed, not '" + from.preset +
+                       "'");
+    for (int i = 0; i < first; ++i) cases.push_back(campaign_case(from.preset, from.seed, i).first);
+    return cases;
+  }
+  const std::vector<std::string> files = scenario_files(from.folder);
+  if (static_cast<int>(files.size()) < first) {
+    throw UsageError(fmt::format("--cases: {} holds {} scenario file(s), --first asks for {}",
+                                 from.folder, files.size(), first));
+  }
+  for (int i = 0; i < first; ++i)
+    cases.push_back(read_scenario_file(files[static_cast<std::size_t>(i)]));
+  return cases;
+}
+
+int cmd_train(const TrainCases& from, const std::string& out, int first, int episodes,
               std::uint64_t seed, const std::string& config_path, bool quiet) {
   if (first < 1) throw UsageError("--first: must be at least 1");
   if (episodes < 1) throw UsageError("--episodes: must be at least 1");
   RunConfig cfg;
   if (!config_path.empty()) apply_config_file(config_path, cfg);
-  const std::vector<std::string> files = scenario_files(cases_dir);
-  if (static_cast<int>(files.size()) < first) {
-    throw UsageError(fmt::format("--cases: {} holds {} scenario file(s), --first asks for {}",
-                                 cases_dir, files.size(), first));
-  }
-  std::vector<Scenario> cases;
-  for (int i = 0; i < first; ++i)
-    cases.push_back(read_scenario_file(files[static_cast<std::size_t>(i)]));
+  const std::vector<Scenario> cases = training_cases(from, first);
   TrainOptions options;
   options.episodes = episodes;
   options.seed = seed;
@@ -422,7 +441,9 @@ int cmd_paper(const std::string& out_dir, std::uint64_t seed, int count, int fir
   fs::remove_all(cases_dir, ec);  // a fresh case set: old files of another --count must not mix in
   cmd_generate(count, seed, cases_dir, 5, 3, quiet);
   const std::string model_path = (fs::path(out_dir) / "model.json").string();
-  cmd_train(cases_dir, model_path, first, episodes, seed, "", quiet);
+  TrainCases from;
+  from.folder = cases_dir;
+  cmd_train(from, model_path, first, episodes, seed, "", quiet);
   const std::string eval_path = (fs::path(out_dir) / "eval.json").string();
   const std::vector<std::string> files = scenario_files(cases_dir);
   const std::vector<Scenario> cases = read_cases(files, static_cast<std::size_t>(first));
@@ -786,13 +807,24 @@ int run(int argc, char** argv) {
       "Example: tau4d plan --scenario cases/case-005.json --planner itaug --k 0.3,0.3,0.3 --out "
       "plan.json");
 
-  std::string cases_dir, train_out, train_config;
+  std::string train_out, train_config;
+  TrainCases train_cases;
   int first = 5, episodes = 200;
   std::uint64_t train_seed = 1;
   bool quiet = false;
   auto* train = app.add_subcommand(
-      "train", "train tau-MAQL on the first cases of a folder, one after another");
-  train->add_option("--cases", cases_dir, "folder of scenario files (sorted by name)")->required();
+      "train", "train tau-MAQL on the first cases of a folder or a preset, one after another");
+  auto* train_folder =
+      train->add_option("--cases", train_cases.folder, "folder of scenario files (sorted by name)");
+  auto* train_preset = train->add_option(
+      "--preset", train_cases.preset,
+      "instead of --cases: the first cases of `tau4d campaign --preset P` (paper, dense, crossing, "
+      "mixed)");
+  train_folder->excludes(train_preset);
+  train
+      ->add_option("--case-seed", train_cases.seed,
+                   "with --preset: the campaign seed of the cases (evaluate on another)")
+      ->capture_default_str();
   train->add_option("--out", train_out, "model file to write (the log goes to MODEL.log.json)")
       ->required();
   train->add_option("--first", first, "number of training cases")->capture_default_str();
@@ -803,7 +835,8 @@ int run(int argc, char** argv) {
                     "run configuration (tau4d.config/1, its maql section)");
   train->add_flag("--quiet", quiet, "no progress output");
   train->footer(
-      "Example: tau4d train --cases cases --out model.json --first 5 --episodes 200 --seed 1");
+      "Example: tau4d train --cases cases --out model.json --first 5 --episodes 200 --seed 1\n"
+      "         tau4d train --preset mixed --first 9 --episodes 60 --out model.json");
 
   std::string eval_cases, eval_out, eval_model, eval_planners = "maql,drho", eval_k = "0.3,0.3,0.3",
                                                 eval_config;
@@ -955,8 +988,11 @@ int run(int argc, char** argv) {
   if (plan->parsed())
     return cmd_plan(scenario, planner, out, k_text, config, model, plan_format, plan_repair,
                     plan_options);
-  if (train->parsed())
-    return cmd_train(cases_dir, train_out, first, episodes, train_seed, train_config, quiet);
+  if (train->parsed()) {
+    if (train_cases.folder.empty() == train_cases.preset.empty())
+      throw UsageError("train: give --cases FOLDER or --preset P");
+    return cmd_train(train_cases, train_out, first, episodes, train_seed, train_config, quiet);
+  }
   if (evaluate->parsed()) {
     return cmd_evaluate(eval_cases, eval_out, eval_model, skip, eval_planners, eval_k, eval_config,
                         threads, quiet, eval_repair);

@@ -19,7 +19,7 @@ from .env import ParallelEnv
 
 __version__ = _core.__version__
 
-__all__ = ["Model", "ParallelEnv", "Scenario", "campaign", "generate", "itaug_axis", "itaug_trajectory",
+__all__ = ["Model", "ParallelEnv", "Scenario", "campaign", "campaign_case", "generate", "itaug_axis", "itaug_trajectory",
            "load_model", "load_scenario", "parse_model", "parse_scenario", "plan", "train",
            "verify", "__version__"]
 
@@ -50,6 +50,15 @@ def generate(preset="paper", seed=1, index=0, uavs=5, obstacles=-1):
     Same seed and index, same case as `tau4d generate`. obstacles=-1 keeps the preset's count.
     """
     return _core.generate(preset, int(seed), int(index), int(uavs), int(obstacles))
+
+
+def campaign_case(preset="mixed", seed=1, index=0):
+    """Case `index` of `tau4d campaign --preset P --seed S` as (Scenario, class).
+
+    preset: paper, dense, crossing or mixed; class is the case's class (mixed draws one of the
+    other three). Reproduces a campaign record's case, e.g. to plan it again by hand.
+    """
+    return _core.campaign_case(str(preset), int(seed), int(index))
 
 
 def plan(scenario, planner="itaug", k=(0.3, 0.3, 0.3), model=None, repair=False, smooth=False,

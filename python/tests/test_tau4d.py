@@ -126,6 +126,12 @@ class ModuleTest(unittest.TestCase):
     def test_campaign_records_match_the_cli(self):
         records = tau4d.campaign("mixed", count=4, seed=5, planners=("itaug",), threads=1)
         self.assertEqual([r["case"] for r in records], [0, 1, 2, 3])
+        for record in records:  # each record's case, planned again by hand
+            sc, cls = tau4d.campaign_case("mixed", seed=5, index=record["case"])
+            self.assertEqual((sc.name, cls), (record["name"], record["class"]))
+            self.assertEqual(tau4d.plan(sc)["metrics"]["cost_mean"], record["cost_mean"])
+        with self.assertRaisesRegex(ValueError, "preset: must be paper, dense, crossing or mixed"):
+            tau4d.campaign_case("swarm", seed=5, index=0)
         with tempfile.TemporaryDirectory() as tmp:
             out = pathlib.Path(tmp) / "r.jsonl"
             subprocess.run([BIN, "campaign", "--preset", "mixed", "--count", "4", "--seed", "5",

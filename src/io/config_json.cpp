@@ -21,14 +21,14 @@ void in_range(const Node& n, double& out, double lo, double hi, bool open_low) {
 }
 void non_negative(const Node& n, double& out) { in_range(n, out, 0.0, kMaxValue, false); }
 
-/// "smoothing": true | false | {"enabled", "onset_jerk", "jerk_share", "min_time", "max_fraction",
-/// "terminal_time", "terminal_fraction", "terminal_k"}
+/// "smoothing": true | false | {"enabled", "onset_jerk", "jerk_share", "catch_up", "min_time",
+/// "max_fraction", "terminal_time", "terminal_fraction", "terminal_k"}
 void read_smoothing(const Node& n, SmoothingConfig& s) {
   if (n.value().is_boolean()) {
     s.enabled = n.value().get<bool>();
     return;
   }
-  n.expect_object({"enabled", "onset_jerk", "jerk_share", "min_time", "max_fraction",
+  n.expect_object({"enabled", "onset_jerk", "jerk_share", "catch_up", "min_time", "max_fraction",
                    "terminal_time", "terminal_fraction", "terminal_k"});
   if (n.has("enabled")) {
     const Node e = n.child("enabled");
@@ -37,6 +37,7 @@ void read_smoothing(const Node& n, SmoothingConfig& s) {
   }
   if (n.has("onset_jerk")) in_range(n.child("onset_jerk"), s.onset_jerk, 1e-3, 1e7, false);
   if (n.has("jerk_share")) in_range(n.child("jerk_share"), s.jerk_share, 0.0, 1.0, true);
+  if (n.has("catch_up")) in_range(n.child("catch_up"), s.catch_up, 1.0, 100.0, false);
   if (n.has("min_time")) in_range(n.child("min_time"), s.min_time, 0.0, 100.0, false);
   if (n.has("max_fraction")) in_range(n.child("max_fraction"), s.max_fraction, 0.0, 0.5, true);
   if (n.has("terminal_time")) in_range(n.child("terminal_time"), s.terminal_time, 0.0, 1e6, false);

@@ -134,6 +134,7 @@ Json config_json(const SimulationConfig& cfg) {
            {{"enabled", cfg.smoothing.enabled},
             {"onset_jerk", cfg.smoothing.onset_jerk},
             {"jerk_share", cfg.smoothing.jerk_share},
+            {"catch_up", cfg.smoothing.catch_up},
             {"min_time", cfg.smoothing.min_time},
             {"max_fraction", cfg.smoothing.max_fraction},
             {"terminal_time", cfg.smoothing.terminal_time},

@@ -219,7 +219,7 @@ BoxSolution DrhoPlanner::solve(const SimulationView& view, std::size_t i,
       problem.constraints.push_back(
           [&, a_max](const Point3& x) { return predict(x).acceleration_max - a_max; });
     }
-    if (sc.j_max) {  // the law's share of j_max; the onset blends keep theirs (§1.8)
+    if (sc.j_max) {  // the law's share of j_max; the onsets keep the rest (§1.8)
       const double law_jerk = (1.0 - sim.smoothing.jerk_share) * *sc.j_max;
       problem.constraints.push_back(
           [&, law_jerk](const Point3& x) { return predict(x).jerk_max - law_jerk; });

@@ -4,6 +4,7 @@
 #include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <optional>
 
 #include "tau4d/guidance/itaug_axis.hpp"
 #include "tau4d/guidance/itaug_trajectory.hpp"
@@ -43,6 +44,9 @@ namespace {
 /// An input counts as outside its trained range beyond this many widths of it on either side:
 /// five training cases span a narrow box, and a test case a little beyond it is no news.
 constexpr double kRangeSlack = 0.5;
+/// The narrowest width a trained range counts with (the inputs are scaled to order 1): an input
+/// trained at one value (T_go/T is 1 at every one-shot decision) is not "10⁶ widths beyond".
+constexpr double kNarrowestRange = 0.1;
 }  // namespace
 
 void MaqlPlanner::note_range(const Eigen::VectorXd& s) {
@@ -56,7 +60,7 @@ void MaqlPlanner::note_range(const Eigen::VectorXd& s) {
   if (outside_by_.size() != s.size()) outside_by_ = Eigen::VectorXd::Zero(s.size());
   bool outside = false;
   for (Eigen::Index a = 0; a < s.size(); ++a) {
-    const double width = std::max(range.hi[a] - range.lo[a], 1e-6);
+    const double width = std::max(range.hi[a] - range.lo[a], kNarrowestRange);
     const double excess = std::max(range.lo[a] - s[a], s[a] - range.hi[a]) / width;
     if (excess > kRangeSlack) {
       outside = true;
@@ -119,15 +123,10 @@ double MaqlPlanner::potential(const SimulationView& view, std::size_t i) const {
          model_.config.reward_scale;
 }
 
-bool MaqlPlanner::plan_is_safe(const SimulationView& view, std::size_t i, const Vec3& u,
-                               bool clear_of_neighbours) const {
+bool MaqlPlanner::within_limits(const SimulationView& view, std::size_t i,
+                                const ItaugTrajectory& plan) const {
   const UavView& uav = view.uavs[i];
   const Scenario& sc = *view.scenario;
-  const ItaugTrajectory plan(uav.state, uav.goal, Vec3(to_k(u[0]), to_k(u[1]), to_k(u[2])),
-                             view.config->guard);
-  if (clear_of_neighbours &&  // first: in traffic the check that fails most
-      forecast_.separation(plan) < sc.r_safe + model_.config.events.conflict_margin)
-    return false;
   if (!plan.speed_within(sc.v_max)) return false;
   if (sc.a_max && plan.acceleration_max() > *sc.a_max) return false;
   if (sc.v_min) {
@@ -156,52 +155,70 @@ bool MaqlPlanner::plan_is_safe(const SimulationView& view, std::size_t i, const 
   return true;
 }
 
-/// The wire the shield flies: the policy's, else the next by π whose plan is safe, else the safe
-/// point of a 3×3×3 grid of the action box nearest to the policy's choice; in event mode first
-/// among plans clear of the neighbours' broadcast plans, then among the others.
-std::size_t MaqlPlanner::shielded_wire(const SimulationView& view, std::size_t i,
-                                       std::size_t first) {
-  if (mode_ == MaqlDecisions::kEvent) {
-    forecast_.predict(view, i, model_.config.events.samples);
-    if (!forecast_.empty()) {
-      const std::size_t clear = first_safe_wire(view, i, first, true);
-      if (clear != wires_.pi.size()) return clear;
-    }
-  }
-  const std::size_t safe = first_safe_wire(view, i, first, false);
-  return safe != wires_.pi.size() ? safe : first;
-}
-
-/// The first safe wire in the shield's order, or the number of wires when there is none. A grid
-/// point that is safe replaces the policy's wire and is returned as `first`.
-std::size_t MaqlPlanner::first_safe_wire(const SimulationView& view, std::size_t i,
-                                         std::size_t first, bool clear_of_neighbours) {
-  if (plan_is_safe(view, i, wires_.u[first], clear_of_neighbours)) return first;
+/// The shield's candidates in order: the policy's wire, the other wires by π (then by value),
+/// then the points of a 3×3×3 grid of the action box nearest to the policy's choice.
+std::vector<MaqlPlanner::Candidate> MaqlPlanner::shield_candidates(std::size_t first) const {
   std::vector<std::size_t> order(wires_.pi.size());
   for (std::size_t w = 0; w < order.size(); ++w) order[w] = w;
   std::sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) {
     return wires_.pi[a] != wires_.pi[b] ? wires_.pi[a] > wires_.pi[b] : wires_.f[a] > wires_.f[b];
   });
+  std::vector<Candidate> out{{wires_.u[first], first}};
   for (const std::size_t w : order) {
-    if (w != first && plan_is_safe(view, i, wires_.u[w], clear_of_neighbours)) return w;
+    if (w != first) out.push_back({wires_.u[w], w});
   }
-  std::vector<Vec3> grid;
+  const std::size_t grid_from = out.size();
   for (int a = -1; a <= 1; ++a) {
     for (int b = -1; b <= 1; ++b) {
-      for (int c = -1; c <= 1; ++c) grid.emplace_back(a, b, c);
+      for (int c = -1; c <= 1; ++c) out.push_back({Vec3(a, b, c), kGridPoint});
     }
   }
   const Vec3 chosen = wires_.u[first];
-  std::stable_sort(grid.begin(), grid.end(), [&](const Vec3& p, const Vec3& q) {
-    return (p - chosen).squaredNorm() < (q - chosen).squaredNorm();
-  });
-  for (const Vec3& u : grid) {
-    if (plan_is_safe(view, i, u, clear_of_neighbours)) {
-      wires_.u[first] = u;
-      return first;
-    }
+  std::stable_sort(out.begin() + static_cast<std::ptrdiff_t>(grid_from), out.end(),
+                   [&](const Candidate& p, const Candidate& q) {
+                     return (p.u - chosen).squaredNorm() < (q.u - chosen).squaredNorm();
+                   });
+  return out;
+}
+
+/// The wire the shield flies: the first candidate whose plan meets the limits, and in event mode
+/// with neighbours the first that is also clear of their broadcast plans (by R_safe plus the
+/// event margin), if any; the policy's wire when none meets the limits. One pass: the neighbour
+/// check (in traffic the one that fails most) comes first once a plan within the limits is known.
+/// A grid point replaces the policy's wire and is returned as `first`.
+std::size_t MaqlPlanner::shielded_wire(const SimulationView& view, std::size_t i,
+                                       std::size_t first) {
+  bool want_clear = false;
+  if (mode_ == MaqlDecisions::kEvent) {
+    forecast_.predict(view, i, model_.config.events.samples);
+    want_clear = !forecast_.empty();
   }
-  return wires_.pi.size();
+  const double needed = view.scenario->r_safe + model_.config.events.conflict_margin;
+  const UavView& uav = view.uavs[i];
+  const auto plan_of = [&](const Vec3& u) {
+    return ItaugTrajectory(uav.state, uav.goal, Vec3(to_k(u[0]), to_k(u[1]), to_k(u[2])),
+                           view.config->guard);
+  };
+  const auto take = [&](const Candidate& c) {
+    if (c.wire != kGridPoint) return c.wire;
+    wires_.u[first] = c.u;
+    return first;
+  };
+  std::optional<Candidate> within;              // the first candidate within the limits
+  const auto judge = [&](const Candidate& c) {  // true: fly c
+    const ItaugTrajectory plan = plan_of(c.u);
+    if (within) return forecast_.separation(plan) >= needed && within_limits(view, i, plan);
+    if (!within_limits(view, i, plan)) return false;
+    if (!want_clear || forecast_.separation(plan) >= needed) return true;
+    within = c;
+    return false;
+  };
+  if (judge({wires_.u[first], first})) return first;  // before any list of candidates is built
+  const std::vector<Candidate> candidates = shield_candidates(first);
+  for (auto c = candidates.begin() + 1; c != candidates.end(); ++c) {
+    if (judge(*c)) return take(*c);
+  }
+  return within ? take(*within) : first;
 }
 
 void MaqlPlanner::decide(const SimulationView& view, std::span<const std::size_t> deciding,

@@ -84,6 +84,7 @@ PlanOutcome plan_with_repair(const Scenario& sc, Planner& base, const Simulation
   std::vector<double> from(sc.uavs.size(), kNever), margins(sc.uavs.size(), 0.0);
   SimulationConfig fenced = config;
   fenced.apf.wall_range = std::max(config.apf.wall_range, options.wall_range);
+  fenced.smoothing.terminal_time = std::max(config.smoothing.terminal_time, options.terminal_time);
   RepairSummary local;
   for (int round = 0; round < options.max_rounds; ++round) {
     // Earliest breach first: each UAV at fault re-decides from its last decision before it.

@@ -119,7 +119,7 @@ SimulationState::SimulationState(const Scenario& sc, const SimulationConfig& cfg
   view.uavs = views;
   view.index = &fleet_index;
   smooth = smooth_onsets(sc, cfg);
-  onset_jerk = onset_jerk_budget(sc, cfg);
+  onset_jerk = tau4d::onset_jerk(sc, cfg);
   std::vector<std::size_t> all(sc.uavs.size());
   for (std::size_t i = 0; i < all.size(); ++i) all[i] = i;
   fly_only(std::move(all));

@@ -19,7 +19,7 @@ bool flies_free(const SimulationState& st, std::size_t i, double t, double h) {
   const UavView& u = st.views[i];
   const UavRuntime& rt = st.runtime[i];
   const double leg = u.goal.time - u.leg_start_time;
-  if (rt.blend.active(t + kInstantTolerance)) return false;  // the law is blended in (§1.8)
+  if (rt.onset.active(t + kInstantTolerance)) return false;  // catching up with the law (§1.8)
   const bool hold = u.goal.time - t <= hold_window(leg, cfg) + kInstantTolerance;
   if (cfg.repulsion != RepulsionMode::kAcceleration || hold) return true;
   const Scenario& sc = st.scenario;
@@ -96,7 +96,7 @@ class Rk4Step {
     return y;
   }
 
-  /// The commanded acceleration at ts in state s: blended law plus governed repulsion, limited.
+  /// The commanded acceleration at ts in state s: the law plus the governed repulsion, limited.
   Vec3 command(double ts, const Stage& s) {
     const Scenario& sc = st_.scenario;
     const SimulationConfig& cfg = st_.config;
@@ -109,8 +109,13 @@ class Rk4Step {
     const Vec3 law = tgo > kInstantTolerance
                          ? feedback_acceleration(s.p, s.v, u_.goal, tgo, u_.k, cfg.guard)
                          : Vec3::Zero().eval();
-    return limit_command(rt_.blend.apply(ts, law + push), rt_.previous.acceleration,
-                         ts - rt_.previous.time, sc.a_max, sc.j_max);
+    // In an onset window the command catches up at the onset's jerk (j_max, or onset_jerk).
+    const std::optional<double> jerk =
+        rt_.onset.active(ts) ? std::optional<double>(st_.onset_jerk) : sc.j_max;
+    const std::optional<double> v_max =
+        sc.a_max || sc.j_max ? std::optional<double>(sc.v_max) : std::nullopt;
+    return limit_command(law + push, s.v, rt_.previous.acceleration, ts - rt_.previous.time,
+                         {v_max, sc.a_max, jerk});
   }
 
  private:

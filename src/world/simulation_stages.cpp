@@ -129,8 +129,8 @@ int freeze_weights(SimulationState& st, std::size_t i) {
 
 namespace {
 
-/// UAV i flies coefficients `k` from now on: a new plan from its state, entered by a blend when
-/// onsets are smoothed.
+/// UAV i flies coefficients `k` from now on: a new plan from its state, entered through an onset
+/// window when onsets are smoothed.
 void change_law(SimulationState& st, std::size_t i, const CouplingCoefficients& k) {
   UavView& u = st.views[i];
   UavRuntime& rt = st.runtime[i];
@@ -142,8 +142,8 @@ void change_law(SimulationState& st, std::size_t i, const CouplingCoefficients& 
     Vec3 target = u.plan.evaluate(t).acceleration;  // the new command at t
     if (st.config.repulsion == RepulsionMode::kAcceleration)
       target += governed_repulsion(u.repulsion, u.state.velocity, st.scenario.v_max, st.config.apf);
-    rt.blend = OnsetBlend(t, u.goal.time - t, u.state.acceleration, target, st.onset_jerk,
-                          st.config.smoothing);
+    rt.onset = OnsetWindow(t, u.goal.time - t, u.state.acceleration, target, st.onset_jerk,
+                           st.config.smoothing);
   }
 }
 

@@ -61,10 +61,16 @@ class MaqlPlanner final : public Planner {
   [[nodiscard]] double to_k(double u) const;
   [[nodiscard]] double to_u(double k) const;
   [[nodiscard]] double potential(const SimulationView& view, std::size_t uav) const;
-  [[nodiscard]] bool plan_is_safe(const SimulationView& view, std::size_t uav, const Vec3& u,
-                                  bool clear_of_neighbours) const;
-  [[nodiscard]] std::size_t first_safe_wire(const SimulationView& view, std::size_t uav,
-                                            std::size_t first, bool clear_of_neighbours);
+  /// A plan the shield may fly: an action and its wire (kGridPoint for a point of the grid).
+  struct Candidate {
+    Vec3 u;
+    std::size_t wire;
+  };
+  static constexpr std::size_t kGridPoint = static_cast<std::size_t>(-1);
+  /// Whether `plan` keeps v_max, a_max, v_min and the sensed obstacles' clearance.
+  [[nodiscard]] bool within_limits(const SimulationView& view, std::size_t uav,
+                                   const ItaugTrajectory& plan) const;
+  [[nodiscard]] std::vector<Candidate> shield_candidates(std::size_t first) const;
   [[nodiscard]] std::size_t shielded_wire(const SimulationView& view, std::size_t uav,
                                           std::size_t first);
 

@@ -18,7 +18,11 @@ struct RepairOptions {
   double decision_interval = 1.0;  ///< s, how often a repaired UAV re-decides
   double margin_step = 0.5;        ///< m of extra margin for each further round a UAV is at fault
   double wall_range = 2.0;  ///< m, the geofence the re-plans fly with (ApfParams::wall_range)
-  DrhoConfig drho;          ///< the optimiser of the repaired UAVs
+  /// s, the shortest terminal phase of the re-plans' smoothed legs (SmoothingConfig): the
+  /// repulsion fades out over it, so that a neighbour near the waypoint does not push a UAV off
+  /// its law in the last second, where the law's gains are highest.
+  double terminal_time = 2.0;
+  DrhoConfig drho;  ///< the optimiser of the repaired UAVs
 };
 
 struct RepairSummary {

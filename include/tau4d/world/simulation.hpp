@@ -14,7 +14,7 @@
 #include "tau4d/guidance/itaug_trajectory.hpp"
 #include "tau4d/world/apf.hpp"
 #include "tau4d/world/cost.hpp"
-#include "tau4d/world/onset_blend.hpp"
+#include "tau4d/world/onset_window.hpp"
 #include "tau4d/world/scenario.hpp"
 
 namespace tau4d {

@@ -11,7 +11,7 @@
 #include <vector>
 
 #include "tau4d/world/cost.hpp"
-#include "tau4d/world/onset_blend.hpp"
+#include "tau4d/world/onset_window.hpp"
 #include "tau4d/world/simulation.hpp"
 #include "tau4d/world/spatial_grid.hpp"
 
@@ -56,7 +56,7 @@ struct UavRuntime {
   std::vector<std::size_t> nearby;               ///< this step's UAVs that may come within R_avoid
   std::vector<std::size_t> nearby_obstacles;     ///< this step's obstacles within R_avoid reach
   KinematicState previous;                       ///< the state at the step's start
-  OnsetBlend blend;                              ///< the onset of the latest law (§1.8)
+  OnsetWindow onset;                             ///< the onset of the latest law (§1.8)
   bool terminal = false;                         ///< in the terminal phase of a smoothed leg
   PlanInputs plan_inputs;                        ///< what the view's plan was made from
 };
@@ -76,8 +76,8 @@ struct SimulationState {
   SpatialGrid obstacle_index;
   double obstacle_radius_max = 0.0;
   double speed_max = 0.0;   ///< the fastest active UAV at the step's start, m/s
-  bool smooth = false;      ///< onsets are blended (smooth_onsets())
-  double onset_jerk = 0.0;  ///< m/s³, the blends' jerk budget
+  bool smooth = false;      ///< onsets are smoothed (smooth_onsets())
+  double onset_jerk = 0.0;  ///< m/s³, the onsets' jerk (§1.8)
   /// The UAVs whose repulsion, decisions, flight and Eq. 13 accounting this process runs
   /// (ascending; every UAV by default). A fleet agent flies one and mirrors the others from their
   /// broadcasts (§5.9); take-offs and leg switches follow the scenario for every UAV.

@@ -1,0 +1,83 @@
+// tau-MAQL decisions in flight: the time of one UAV decision (state, network, shield, and in
+// event mode the neighbours' forecast and the trigger's snapshot) over whole missions, one-shot
+// against event decisions, on a paper case and on crossings. A policy wrapper times the planner's
+// decide() alone; the mission around it is not counted.
+#include <benchmark/benchmark.h>
+
+#include <chrono>
+
+#include "tau4d/experiments/training.hpp"
+#include "tau4d/planners/maql_planner.hpp"
+#include "tau4d/world/generator.hpp"
+
+namespace {
+
+using namespace tau4d;
+
+/// A model trained as a short `tau4d train` would: two paper cases, 10 episodes each.
+const MaqlModel& trained_model() {
+  static const MaqlModel model = [] {
+    std::vector<Scenario> cases{*generate_case(GeneratorConfig{}, 11, 0),
+                                *generate_case(GeneratorConfig{}, 11, 1)};
+    TrainOptions options;
+    options.episodes = 10;
+    return train_maql(cases, options).model;
+  }();
+  return model;
+}
+
+/// Forwards to the planner and adds up the time of its decide() calls and the UAVs decided.
+class TimedPolicy final : public DecisionPolicy {
+ public:
+  explicit TimedPolicy(MaqlPlanner& planner) : planner_(planner) {}
+  void decide(const SimulationView& view, std::span<const std::size_t> deciding,
+              std::span<Decision> out) override {
+    const auto start = std::chrono::steady_clock::now();
+    planner_.decide(view, deciding, out);
+    seconds += std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    decisions += static_cast<double>(deciding.size());
+  }
+  void observe(std::size_t uav, double cost, bool leg_done) override {
+    planner_.observe(uav, cost, leg_done);
+  }
+  bool wants_replan(const SimulationView& view, std::size_t i) override {
+    return planner_.wants_replan(view, i);
+  }
+  double seconds = 0.0, decisions = 0.0;
+
+ private:
+  MaqlPlanner& planner_;
+};
+
+Scenario bench_case(int which) {
+  if (which == 0) return *generate_case(GeneratorConfig{}, 1, 5);  // a paper case, 5 UAVs
+  CrossingConfig c;
+  c.uavs = which;
+  c.central_obstacle = true;
+  return crossing_case(c, 11, 0);
+}
+
+/// Arg 0: mode (0 one-shot, 1 event); arg 1: case (0 paper, N a crossing of N UAVs).
+void BM_MaqlDecisionInFlight(benchmark::State& state) {
+  const Scenario sc = bench_case(static_cast<int>(state.range(1)));
+  const MaqlDecisions mode = state.range(0) == 0 ? MaqlDecisions::kOneShot : MaqlDecisions::kEvent;
+  const MaqlModel& model = trained_model();
+  double seconds = 0.0, decisions = 0.0;
+  for (auto _ : state) {
+    MaqlPlanner planner(model, mode);
+    TimedPolicy timed(planner);
+    const SimulationResult r =
+        simulate(sc, timed, maql_simulation_config(SimulationConfig{}, model.config));
+    benchmark::DoNotOptimize(r.metrics.cost_mean);
+    seconds += timed.seconds;
+    decisions += timed.decisions;
+  }
+  state.counters["us_per_decision"] = decisions > 0.0 ? 1e6 * seconds / decisions : 0.0;
+  state.counters["decisions"] = benchmark::Counter(decisions, benchmark::Counter::kAvgIterations);
+}
+BENCHMARK(BM_MaqlDecisionInFlight)
+    ->ArgsProduct({{0, 1}, {0, 8, 16}})
+    ->ArgNames({"event", "crossing"})
+    ->Unit(benchmark::kMillisecond);
+
+}  // namespace
