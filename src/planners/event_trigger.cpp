@@ -25,7 +25,7 @@ void NeighbourForecast::predict(const SimulationView& view, std::size_t i, int s
   }
 }
 
-double NeighbourForecast::separation(const ItaugTrajectory& plan) const {
+double NeighbourForecast::separation(const ItaugTrajectory& plan, double enough) const {
   double closest = std::numeric_limits<double>::infinity();
   Vec3 previous = Vec3::Zero();
   for (std::size_t g = 0; g < times_.size(); ++g) {
@@ -36,9 +36,20 @@ double NeighbourForecast::separation(const ItaugTrajectory& plan) const {
                                          : min_distance_moving_points(
                                                previous, p, points_[(g - 1) * neighbours_ + j], q));
     }
+    if (closest < enough) return closest;
     previous = p;
   }
   return closest;
+}
+
+bool NeighbourForecast::keeps(const ItaugTrajectory& plan, double distance) const {
+  return separation(plan, distance) >= distance;
+}
+
+const NeighbourForecast* EventTrigger::forecast_for(const SimulationView& view,
+                                                    std::size_t uav) const {
+  if (uav >= memory_.size() || memory_[uav].forecast_time != view.time) return nullptr;
+  return &memory_[uav].forecast;
 }
 
 EventTrigger::Memory& EventTrigger::memory_of(std::size_t uav) {
@@ -90,8 +101,9 @@ bool EventTrigger::due(const SimulationView& view, std::size_t i) {
   m.repulsed = repulsed;
   bool event = newly_repulsed || plans_moved(view, m, u.goal.time);
   if (!event) {
-    forecast_.predict(view, i, config_.samples);
-    event = forecast_.separation(u.plan) < view.scenario->r_safe + config_.conflict_margin;
+    m.forecast.predict(view, i, config_.samples);
+    m.forecast_time = view.time;
+    event = !m.forecast.keeps(u.plan, view.scenario->r_safe + config_.conflict_margin);
   }
   events_ += event ? 1 : 0;
   return event;

@@ -125,17 +125,17 @@ double MaqlPlanner::potential(const SimulationView& view, std::size_t i) const {
 
 bool MaqlPlanner::within_limits(const SimulationView& view, std::size_t i,
                                 const ItaugTrajectory& plan) const {
+  // Cheapest and most often failing first: a sensed obstacle on the way, then the speed, then
+  // the acceleration (each of those samples the plan some 50 times).
+  return clear_of_obstacles(view, i, plan) && plan.speed_within(view.scenario->v_max) &&
+         (!view.scenario->a_max || plan.acceleration_max() <= *view.scenario->a_max) &&
+         above_v_min(*view.scenario, plan);
+}
+
+bool MaqlPlanner::clear_of_obstacles(const SimulationView& view, std::size_t i,
+                                     const ItaugTrajectory& plan) const {
   const UavView& uav = view.uavs[i];
   const Scenario& sc = *view.scenario;
-  if (!plan.speed_within(sc.v_max)) return false;
-  if (sc.a_max && plan.acceleration_max() > *sc.a_max) return false;
-  if (sc.v_min) {
-    constexpr int kSpeedSamples = 40;
-    for (int g = 0; g <= kSpeedSamples; ++g) {
-      if (plan.velocity(plan.start_time() + plan.duration() * g / kSpeedSamples).norm() < *sc.v_min)
-        return false;
-    }
-  }
   constexpr int kSamples = 20;  // segments of the plan, checked in continuous time
   const double needed = sc.r_safe + model_.config.shield_margin;
   bool sensed = false;
@@ -151,6 +151,16 @@ bool MaqlPlanner::within_limits(const SimulationView& view, std::size_t i,
         return false;
     }
     previous = p;
+  }
+  return true;
+}
+
+bool MaqlPlanner::above_v_min(const Scenario& sc, const ItaugTrajectory& plan) {
+  if (!sc.v_min) return true;
+  constexpr int kSpeedSamples = 40;
+  for (int g = 0; g <= kSpeedSamples; ++g) {
+    if (plan.velocity(plan.start_time() + plan.duration() * g / kSpeedSamples).norm() < *sc.v_min)
+      return false;
   }
   return true;
 }
@@ -188,11 +198,15 @@ std::vector<MaqlPlanner::Candidate> MaqlPlanner::shield_candidates(std::size_t f
 /// A grid point replaces the policy's wire and is returned as `first`.
 std::size_t MaqlPlanner::shielded_wire(const SimulationView& view, std::size_t i,
                                        std::size_t first) {
-  bool want_clear = false;
+  const NeighbourForecast* forecast = nullptr;
   if (mode_ == MaqlDecisions::kEvent) {
-    forecast_.predict(view, i, model_.config.events.samples);
-    want_clear = !forecast_.empty();
+    forecast = trigger_.forecast_for(view, i);  // the check that asked for this decision made it
+    if (forecast == nullptr) {
+      forecast_.predict(view, i, model_.config.events.samples);
+      forecast = &forecast_;
+    }
   }
+  const bool want_clear = forecast != nullptr && !forecast->empty();
   const double needed = view.scenario->r_safe + model_.config.events.conflict_margin;
   const UavView& uav = view.uavs[i];
   const auto plan_of = [&](const Vec3& u) {
@@ -207,9 +221,9 @@ std::size_t MaqlPlanner::shielded_wire(const SimulationView& view, std::size_t i
   std::optional<Candidate> within;              // the first candidate within the limits
   const auto judge = [&](const Candidate& c) {  // true: fly c
     const ItaugTrajectory plan = plan_of(c.u);
-    if (within) return forecast_.separation(plan) >= needed && within_limits(view, i, plan);
+    if (within) return forecast->keeps(plan, needed) && within_limits(view, i, plan);
     if (!within_limits(view, i, plan)) return false;
-    if (!want_clear || forecast_.separation(plan) >= needed) return true;
+    if (!want_clear || forecast->keeps(plan, needed)) return true;
     within = c;
     return false;
   };

@@ -20,8 +20,11 @@ class NeighbourForecast {
  public:
   void predict(const SimulationView& view, std::size_t uav, int samples);
   /// The closest approach of `plan` to the predicted neighbours at those times, m (+∞ without
-  /// neighbours).
-  [[nodiscard]] double separation(const ItaugTrajectory& plan) const;
+  /// neighbours); the first found below `enough` once one is (it is then no closer).
+  [[nodiscard]] double separation(const ItaugTrajectory& plan, double enough = 0.0) const;
+  /// Whether `plan` stays at least `distance` from every predicted neighbour (stops at the first
+  /// time it does not).
+  [[nodiscard]] bool keeps(const ItaugTrajectory& plan, double distance) const;
   [[nodiscard]] bool empty() const { return neighbours_ == 0; }
 
  private:
@@ -41,6 +44,10 @@ class EventTrigger {
   void decided(const SimulationView& view, std::size_t uav);
   /// Decisions asked for by events so far.
   [[nodiscard]] int events() const { return events_; }
+  /// The forecast `due` made for UAV i at the view's time, if it made one there (else null): the
+  /// decision it asks for plans against the same neighbours' plans.
+  [[nodiscard]] const NeighbourForecast* forecast_for(const SimulationView& view,
+                                                      std::size_t uav) const;
 
  private:
   struct Memory {
@@ -50,6 +57,8 @@ class EventTrigger {
     bool repulsed = false;
     std::vector<std::size_t> neighbours;
     std::vector<ItaugTrajectory> neighbour_plans;
+    NeighbourForecast forecast;  ///< the latest check's, made at forecast_time
+    double forecast_time = -1.0;
   };
   Memory& memory_of(std::size_t uav);
   void snapshot(const SimulationView& view, std::size_t uav, Memory& m) const;
@@ -57,7 +66,6 @@ class EventTrigger {
 
   EventTriggerConfig config_;
   std::vector<Memory> memory_;
-  NeighbourForecast forecast_;
   int events_ = 0;
 };
 

@@ -70,6 +70,9 @@ class MaqlPlanner final : public Planner {
   /// Whether `plan` keeps v_max, a_max, v_min and the sensed obstacles' clearance.
   [[nodiscard]] bool within_limits(const SimulationView& view, std::size_t uav,
                                    const ItaugTrajectory& plan) const;
+  [[nodiscard]] bool clear_of_obstacles(const SimulationView& view, std::size_t uav,
+                                        const ItaugTrajectory& plan) const;
+  [[nodiscard]] static bool above_v_min(const Scenario& scenario, const ItaugTrajectory& plan);
   [[nodiscard]] std::vector<Candidate> shield_candidates(std::size_t first) const;
   [[nodiscard]] std::size_t shielded_wire(const SimulationView& view, std::size_t uav,
                                           std::size_t first);
