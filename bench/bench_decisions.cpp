@@ -6,25 +6,13 @@
 
 #include <chrono>
 
-#include "tau4d/experiments/training.hpp"
+#include "small_model.hpp"  // the tests' small model: 2 paper cases, 10 episodes each
 #include "tau4d/planners/maql_planner.hpp"
 #include "tau4d/world/generator.hpp"
 
 namespace {
 
 using namespace tau4d;
-
-/// A model trained as a short `tau4d train` would: two paper cases, 10 episodes each.
-const MaqlModel& trained_model() {
-  static const MaqlModel model = [] {
-    std::vector<Scenario> cases{*generate_case(GeneratorConfig{}, 11, 0),
-                                *generate_case(GeneratorConfig{}, 11, 1)};
-    TrainOptions options;
-    options.episodes = 10;
-    return train_maql(cases, options).model;
-  }();
-  return model;
-}
 
 /// Forwards to the planner and adds up the time of its decide() calls and the UAVs decided.
 class TimedPolicy final : public DecisionPolicy {
@@ -61,7 +49,7 @@ Scenario bench_case(int which) {
 void BM_MaqlDecisionInFlight(benchmark::State& state) {
   const Scenario sc = bench_case(static_cast<int>(state.range(1)));
   const MaqlDecisions mode = state.range(0) == 0 ? MaqlDecisions::kOneShot : MaqlDecisions::kEvent;
-  const MaqlModel& model = trained_model();
+  const MaqlModel& model = test::small_model();
   double seconds = 0.0, decisions = 0.0;
   for (auto _ : state) {
     MaqlPlanner planner(model, mode);

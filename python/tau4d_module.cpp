@@ -161,9 +161,8 @@ MaqlModel train(const std::vector<Scenario>& cases, int episodes, std::uint64_t 
 std::vector<py::dict> campaign(const std::string& preset, int count, std::uint64_t seed,
                                const std::vector<std::string>& planners, const MaqlModel* model,
                                bool repair, int threads) {
-  if (!is_campaign_preset(preset))
-    throw std::invalid_argument("preset: must be paper, dense, crossing or mixed, not '" + preset +
-                                "'");
+  if (const std::string problem = campaign_preset_problem(preset); !problem.empty())
+    throw std::invalid_argument("preset: " + problem);
   if (count < 1) throw std::invalid_argument("count: must be at least 1");
   for (const std::string& p : planners) {
     if (!is_planner_name(p)) throw std::invalid_argument("planners: unknown planner '" + p + "'");
@@ -333,9 +332,8 @@ PYBIND11_MODULE(_core, m) {
   m.def(
       "campaign_case",
       [](const std::string& preset, std::uint64_t seed, int index) {
-        if (!is_campaign_preset(preset))
-          throw std::invalid_argument("preset: must be paper, dense, crossing or mixed, not '" +
-                                      preset + "'");
+        if (const std::string problem = campaign_preset_problem(preset); !problem.empty())
+          throw std::invalid_argument("preset: " + problem);
         if (index < 0) throw std::invalid_argument("index: must be at least 0");
         return campaign_case(preset, seed, index);
       },

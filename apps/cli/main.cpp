@@ -212,9 +212,8 @@ struct TrainCases {
 std::vector<Scenario> training_cases(const TrainCases& from, int first) {
   std::vector<Scenario> cases;
   if (!from.preset.empty()) {
-    if (!is_campaign_preset(from.preset))
-      throw UsageError("--preset: must be paper, dense, crossing or mixed, not '" + from.preset +
-                       "'");
+    if (const std::string problem = campaign_preset_problem(from.preset); !problem.empty())
+      throw UsageError("--preset: " + problem);
     for (int i = 0; i < first; ++i) cases.push_back(campaign_case(from.preset, from.seed, i).first);
     return cases;
   }
@@ -658,8 +657,8 @@ int cmd_campaign(const CampaignArgs& a) {
     throw UsageError("--out: another campaign is writing " + a.out + " (" + a.out +
                      ".lock is taken)");
   }
-  if (!is_campaign_preset(a.preset))
-    throw UsageError("--preset: must be paper, dense, crossing or mixed, not '" + a.preset + "'");
+  if (const std::string problem = campaign_preset_problem(a.preset); !problem.empty())
+    throw UsageError("--preset: " + problem);
   if (a.count < 0 || a.count > 1000000) throw UsageError("--count: must be in [0, 1000000]");
   CampaignOptions o;
   o.preset = a.preset;

@@ -21,8 +21,15 @@ bool is_campaign_preset(const std::string& p) {
   return p == "paper" || p == "dense" || p == "crossing" || p == "mixed";
 }
 
+std::string campaign_preset_problem(const std::string& preset) {
+  if (is_campaign_preset(preset)) return "";
+  return "must be paper, dense, crossing or mixed, not '" + preset + "'";
+}
+
 std::pair<Scenario, std::string> campaign_case(const std::string& preset, std::uint64_t seed,
                                                int index) {
+  if (const std::string problem = campaign_preset_problem(preset); !problem.empty())
+    throw std::invalid_argument("campaign preset: " + problem);
   Rng rng(mix_seed(mix_seed(seed, 0xca3fa16ULL), static_cast<std::uint64_t>(index)));
   std::string cls = preset;
   if (preset == "mixed") cls = std::array<const char*, 3>{"paper", "dense", "crossing"}[rng() % 3];

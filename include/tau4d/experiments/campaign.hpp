@@ -22,8 +22,11 @@ namespace tau4d {
 /// (antipodal swaps of 4–32 UAVs on a 10 m sphere, half with a central sphere); mixed draws one
 /// of the three per case.
 [[nodiscard]] bool is_campaign_preset(const std::string& preset);
+/// What is wrong with `preset` as a campaign preset ("must be paper, …, not 'x'"), "" when nothing.
+[[nodiscard]] std::string campaign_preset_problem(const std::string& preset);
 
-/// Case `index` of a preset with base seed `seed`, and its class name.
+/// Case `index` of a preset with base seed `seed`, and its class name (std::invalid_argument for a
+/// preset that is not one).
 std::pair<Scenario, std::string> campaign_case(const std::string& preset, std::uint64_t seed,
                                                int index);
 
