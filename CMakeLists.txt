@@ -65,6 +65,7 @@ target_compile_definitions(tau4d_core PRIVATE TAU4D_VERSION="${PROJECT_VERSION}"
 
 tau4d_module(guidance
   SOURCES src/guidance/itaug_axis.cpp src/guidance/itaug_trajectory.cpp src/guidance/feedback_law.cpp
+          src/guidance/terminal_polynomial.cpp
   PUBLIC_DEPS tau4d::core)
 
 tau4d_module(world

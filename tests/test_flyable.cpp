@@ -3,6 +3,8 @@
 // onsets and ends, the jerk limit, the command limits, the presets' limits and the 2 g warning.
 #include <gtest/gtest.h>
 
+#include <algorithm>
+
 #include "tau4d/experiments/training.hpp"
 #include "tau4d/io/model_io.hpp"
 #include "tau4d/planners/drho_planner.hpp"
@@ -184,6 +186,35 @@ TEST(Smooth, TheAccelerationIsContinuousAtAWaypointAndAJerkLimitIsKept) {
   }
   sc.j_max.reset();  // off: the raw law steps its acceleration at the waypoint
   EXPECT_GT(sampled_jerk_max(fly_fixed_k(sc, false)), 1.0);
+}
+
+TEST(Smooth, UavsPushedIntoTheirWaypointsKeepTheJerkAndAccelerationLimits) {
+  // Eight UAVs swap places around a sphere under fixed k: the repulsion pushes them until their
+  // last seconds. Under a jerk limit the terminal polynomial, which sees the vehicle's
+  // acceleration, keeps a_max and j_max; a rate-limited I-tau-G law there swung ever wider and
+  // ended at hundreds of m/s². What the limits cost shows as arrival misses, never hidden.
+  CrossingConfig crossing;
+  crossing.central_obstacle = true;
+  for (int index = 0; index < 2; ++index) {
+    const Scenario sc = crossing_case(crossing, 5, index);
+    ItaugPlanner planner(CouplingCoefficients::Constant(0.3));
+    const PlanOutcome out = plan_scenario(sc, planner);
+    for (const Violation& v : out.verdict.check.violations) {
+      EXPECT_NE(v.kind, ViolationKind::kJMax) << v.uav << " at " << v.time;
+      EXPECT_NE(v.kind, ViolationKind::kAMax) << v.uav << " at " << v.time;
+    }
+    EXPECT_LE(sampled_jerk_max(out.result), *sc.j_max * (1 + 1e-9));
+    EXPECT_LE(out.result.metrics.acceleration_max, *sc.a_max * (1 + 1e-9));
+    for (const UavResult& u : out.result.uavs) {
+      if (u.metrics.arrival_position_error > CheckOptions{}.arrival_tolerance) {
+        const bool reported = std::ranges::any_of(
+            out.verdict.check.violations,
+            [&](const Violation& v) { return v.kind == ViolationKind::kArrival && v.uav == u.id; });
+        EXPECT_TRUE(reported) << u.id;
+        EXPECT_NE(out.verdict.status, PlanStatus::kOk);
+      }
+    }
+  }
 }
 
 TEST(Presets, MultirotorPresetsCarryRealisticLimitsAndThePaperPresetNone) {

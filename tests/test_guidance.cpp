@@ -11,6 +11,7 @@
 #include "tau4d/guidance/feedback_law.hpp"
 #include "tau4d/guidance/itaug_axis.hpp"
 #include "tau4d/guidance/itaug_trajectory.hpp"
+#include "tau4d/guidance/terminal_polynomial.hpp"
 
 namespace tau4d {
 namespace {
@@ -278,6 +279,85 @@ TEST(ItaugTrajectory, ThreeAxesArriveTogether) {
   EXPECT_LE((end.velocity - goal.velocity).norm(), 1e-12);
   EXPECT_LE((traj.evaluate(3.0).position - start.position).norm(), 1e-12);
   EXPECT_EQ(traj.fallback_axes(), 0);
+}
+
+}  // namespace
+}  // namespace tau4d
+
+namespace tau4d {
+namespace {
+
+struct TerminalCase {
+  KinematicState start;
+  Waypoint goal;
+};
+
+TerminalCase random_terminal_case(Rng& rng) {
+  TerminalCase c;
+  c.start.time = uniform(rng, 0.0, 20.0);
+  c.start.position = uniform_vec3(rng, -5.0, 5.0);
+  c.start.velocity = uniform_vec3(rng, -4.0, 4.0);
+  c.start.acceleration = uniform_vec3(rng, -8.0, 8.0);
+  c.goal.time = c.start.time + uniform(rng, 0.05, 3.0);
+  c.goal.position = uniform_vec3(rng, -5.0, 5.0);
+  c.goal.velocity = uniform_vec3(rng, -2.0, 2.0);
+  return c;
+}
+
+TEST(TerminalPolynomial, StartsAtTheVehiclesStateAndLandsWithZeroAccelerationAndJerk) {
+  Rng rng(mix_seed(test::seed(), 40));
+  for (long i = 0; i < test::cases(); ++i) {
+    const TerminalCase c = random_terminal_case(rng);
+    const TerminalPolynomial poly(c.start, c.goal);
+    const double T = c.goal.time - c.start.time;
+    const KinematicState s0 = poly.evaluate(c.start.time), s1 = poly.evaluate(c.goal.time);
+    const double scale = 1.0 / (T * T * T);  // the coefficients grow like 1/T³
+    ASSERT_LE((s0.position - c.start.position).norm(), 1e-12) << i;
+    ASSERT_LE((s0.velocity - c.start.velocity).norm(), 1e-12) << i;
+    ASSERT_LE((s0.acceleration - c.start.acceleration).norm(), 1e-12) << i;
+    ASSERT_LE((s1.position - c.goal.position).norm(), 1e-9 * std::max(1.0, scale)) << i;
+    ASSERT_LE((s1.velocity - c.goal.velocity).norm(), 1e-9 * std::max(1.0, scale)) << i;
+    ASSERT_LE(s1.acceleration.norm(), 1e-9 * std::max(1.0, scale)) << i;
+    ASSERT_LE(poly.jerk(c.goal.time).norm(), 1e-9 * std::max(1.0, scale / T)) << i;
+  }
+}
+
+TEST(TerminalPolynomial, JerkMatchesTheAccelerationsSlopeAndStaysWithinItsBound) {
+  Rng rng(mix_seed(test::seed(), 41));
+  for (long i = 0; i < test::cases(); ++i) {
+    const TerminalCase c = random_terminal_case(rng);
+    const TerminalPolynomial poly(c.start, c.goal);
+    const double T = poly.duration(), h = 1e-6 * T;
+    const double bound = poly.jerk_bound();
+    double grid_max = 0.0;
+    for (int g = 1; g < 200; ++g) {
+      const double t = c.start.time + T * g / 200.0;
+      const Vec3 slope =
+          (poly.evaluate(t + h).acceleration - poly.evaluate(t - h).acceleration) / (2.0 * h);
+      ASSERT_LE((slope - poly.jerk(t)).norm(), 1e-5 * std::max(1.0, poly.jerk(t).norm())) << i;
+      grid_max = std::max(grid_max, poly.jerk(t).norm());
+    }
+    ASSERT_GE(bound, grid_max * (1.0 - 1e-12)) << i;
+    ASSERT_LE(bound, std::sqrt(3.0) * grid_max * 1.05 + 1e-9) << i;  // a bound, not a guess
+  }
+}
+
+TEST(TerminalPolynomial, RemadeFromItsOwnStateItIsTheSameCurve) {
+  Rng rng(mix_seed(test::seed(), 42));
+  for (long i = 0; i < test::cases(); ++i) {
+    const TerminalCase c = random_terminal_case(rng);
+    const TerminalPolynomial poly(c.start, c.goal);
+    const double t_mid = c.start.time + uniform(rng, 0.1, 0.9) * poly.duration();
+    const TerminalPolynomial again(poly.evaluate(t_mid), c.goal);
+    for (int g = 0; g <= 10; ++g) {
+      const double t = t_mid + (c.goal.time - t_mid) * g / 10.0;
+      const double scale = std::max(1.0, poly.jerk_bound());
+      ASSERT_LE((again.evaluate(t).position - poly.evaluate(t).position).norm(), 1e-9 * scale) << i;
+      ASSERT_LE((again.evaluate(t).acceleration - poly.evaluate(t).acceleration).norm(),
+                1e-9 * scale)
+          << i;
+    }
+  }
 }
 
 }  // namespace

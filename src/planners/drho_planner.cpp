@@ -7,6 +7,7 @@
 #include "tau4d/core/parallel.hpp"
 #include "tau4d/core/status.hpp"
 #include "tau4d/guidance/itaug_axis.hpp"
+#include "tau4d/guidance/terminal_polynomial.hpp"
 #include "tau4d/world/comm_graph.hpp"
 #include "tau4d/world/conflicts.hpp"
 #include "tau4d/world/cost.hpp"
@@ -40,25 +41,20 @@ std::vector<std::size_t> sensed_obstacles(const SimulationView& view, std::size_
 }
 
 /// The remaining flight of a candidate k as the simulation flies it (docs/ALGORITHMS.md §1.8):
-/// the closed form, and with smooth onsets the terminal phase's k ≤ terminal_k plan from the
+/// the closed form, and with smooth onsets the terminal phase's polynomial from the
 /// predicted state at its start (or that plan alone when the terminal phase has begun).
 class PredictedFlight {
  public:
   PredictedFlight(const UavView& u, double t0, const Vec3& k, const SimulationConfig& sim,
-                  bool smooth) {
-    const SmoothingConfig& s = sim.smoothing;
-    if (smooth) switch_time_ = u.goal.time - terminal_phase(u.goal.time - u.leg_start_time, s);
-    const Vec3 capped = k.cwiseMin(s.terminal_k);
-    if (smooth && t0 >= switch_time_ - 1e-9) {
-      main_ = ItaugTrajectory(u.state, u.goal, capped, sim.guard);
-      switch_time_ = kInfinity;
-      return;
-    }
-    main_ = ItaugTrajectory(u.state, u.goal, k, sim.guard);
-    if (smooth && k.maxCoeff() > s.terminal_k) {
-      terminal_ = ItaugTrajectory(main_.evaluate(switch_time_), u.goal, capped, sim.guard);
+                  bool smooth)
+      : main_(u.state, u.goal, k, sim.guard) {
+    if (!smooth) return;
+    switch_time_ = u.goal.time - terminal_phase(u.goal.time - u.leg_start_time, sim.smoothing);
+    if (t0 >= switch_time_ - 1e-9) {  // begun: from the vehicle's own acceleration
+      switch_time_ = t0;
+      terminal_ = TerminalPolynomial(u.state, u.goal);
     } else {
-      switch_time_ = kInfinity;
+      terminal_ = TerminalPolynomial(main_.evaluate(switch_time_), u.goal);
     }
   }
 
@@ -66,8 +62,9 @@ class PredictedFlight {
     return t >= switch_time_ ? terminal_.evaluate(t) : main_.evaluate(t);
   }
 
-  /// The largest jerk (§1.7) at `samples` times over the horizon and at five points of the
-  /// terminal plan; the closed form's own end is left out where it is unbounded (k > 1/3).
+  /// The largest jerk (§1.7) at `samples` times over the closed form's part of the horizon, and
+  /// the terminal plan's bound; the closed form's own end is left out where it is unbounded
+  /// (k > 1/3).
   [[nodiscard]] double jerk_max(int samples) const {
     const double t0 = main_.start_time(), t_go = main_.duration();
     const bool end_bounded = main_.k().maxCoeff() <= 1.0 / 3.0;
@@ -77,15 +74,13 @@ class PredictedFlight {
       if (t >= switch_time_) break;
       if (g < samples || end_bounded) best = std::max(best, main_.jerk(t).norm());
     }
-    if (switch_time_ < kInfinity) {
-      for (int g = 0; g <= 4; ++g)
-        best = std::max(best, terminal_.jerk(switch_time_ + terminal_.duration() * g / 4).norm());
-    }
+    if (switch_time_ < kInfinity) best = std::max(best, terminal_.jerk_bound());
     return best;
   }
 
  private:
-  ItaugTrajectory main_, terminal_;
+  ItaugTrajectory main_;
+  TerminalPolynomial terminal_;
   double switch_time_ = kInfinity;
 };
 

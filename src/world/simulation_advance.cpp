@@ -3,6 +3,7 @@
 
 #include "tau4d/core/parallel.hpp"
 #include "tau4d/guidance/feedback_law.hpp"
+#include "tau4d/guidance/terminal_polynomial.hpp"
 #include "tau4d/world/command_limit.hpp"
 #include "tau4d/world/simulation_stages.hpp"
 
@@ -12,6 +13,21 @@ namespace {
 
 constexpr std::size_t kGrain = 64;
 
+/// Whether the terminal plan from UAV i's state (§1.8) keeps the vehicle's limits to the waypoint
+/// at the sample steps of h s: then the hold flies it and lands exactly; otherwise the UAV goes on
+/// flying the law within its limits, and the arrival misses by what the limits cost.
+bool lands_within_limits(const SimulationState& st, std::size_t i, double h) {
+  const Scenario& sc = st.scenario;
+  const UavView& u = st.views[i];
+  const TerminalPolynomial landing(u.state, u.goal);
+  if (sc.j_max && landing.jerk_bound() > *sc.j_max) return false;
+  if (!sc.a_max) return true;
+  for (double t = u.state.time + h; t < u.goal.time + h; t += h) {
+    if (landing.evaluate(t).acceleration.norm() > *sc.a_max) return false;
+  }
+  return true;
+}
+
 /// Whether UAV i flies its closed form over the step: near its waypoint (held open-loop), with
 /// the repulsion off, or with nothing (UAV, obstacle, geofence wall) close enough to push it.
 bool flies_free(const SimulationState& st, std::size_t i, double t, double h) {
@@ -19,8 +35,9 @@ bool flies_free(const SimulationState& st, std::size_t i, double t, double h) {
   const UavView& u = st.views[i];
   const UavRuntime& rt = st.runtime[i];
   const double leg = u.goal.time - u.leg_start_time;
-  if (rt.onset.active(t + kInstantTolerance)) return false;  // catching up with the law (§1.8)
   const bool hold = u.goal.time - t <= hold_window(leg, cfg) + kInstantTolerance;
+  if (rt.terminal && hold) return rt.plan_fresh || lands_within_limits(st, i, h);
+  if (rt.onset.active(t + kInstantTolerance)) return false;  // catching up with the law (§1.8)
   if (cfg.repulsion != RepulsionMode::kAcceleration || hold) return true;
   const Scenario& sc = st.scenario;
   const double vi = u.state.velocity.norm();
@@ -66,7 +83,9 @@ Vec3 predicted_position(const KinematicState& s, double tau) {
 }
 
 /// The RK4 rule over [t, t1] for UAV i alone: the feedback law (Eq. 6) plus the governed
-/// repulsion of its step's candidates, predicted from their states at t.
+/// repulsion of its step's candidates, predicted from their states at t. In the terminal phase the
+/// law is the terminal polynomial from the state at t with the repulsion's share taken out of its
+/// acceleration (§1.8): the law flies what the vehicle does, the repulsion comes on top.
 class Rk4Step {
  public:
   Rk4Step(const SimulationState& st, std::size_t i, double t)
@@ -75,6 +94,11 @@ class Rk4Step {
       if (st.views[j].active) neighbours_.push_back(j);
     }
     others_.resize(neighbours_.size());
+    if (rt_.terminal) {
+      KinematicState start = u_.state;
+      start.acceleration -= push(t, {start.position, start.velocity});
+      terminal_law_ = TerminalPolynomial(start, u_.goal);
+    }
   }
 
   Stage run(double h) {
@@ -99,27 +123,35 @@ class Rk4Step {
   /// The commanded acceleration at ts in state s: the law plus the governed repulsion, limited.
   Vec3 command(double ts, const Stage& s) {
     const Scenario& sc = st_.scenario;
-    const SimulationConfig& cfg = st_.config;
-    for (std::size_t a = 0; a < neighbours_.size(); ++a)
-      others_[a] = predicted_position(st_.views[neighbours_[a]].state, ts - t_);
-    const Vec3 push = repulsion_share(st_, i_, ts) *
-                      governed_repulsion(repulsion_from(st_, s.p, others_, rt_.nearby_obstacles),
-                                         s.v, sc.v_max, cfg.apf);
-    const double tgo = u_.goal.time - ts;
-    const Vec3 law = tgo > kInstantTolerance
-                         ? feedback_acceleration(s.p, s.v, u_.goal, tgo, u_.k, cfg.guard)
-                         : Vec3::Zero().eval();
     // In an onset window the command catches up at the onset's jerk (j_max, or onset_jerk).
     const std::optional<double> jerk =
         rt_.onset.active(ts) ? std::optional<double>(st_.onset_jerk) : sc.j_max;
     const std::optional<double> v_max =
         sc.a_max || sc.j_max ? std::optional<double>(sc.v_max) : std::nullopt;
-    return limit_command(law + push, s.v, rt_.previous.acceleration, ts - rt_.previous.time,
-                         {v_max, sc.a_max, jerk});
+    return limit_command(law(ts, s) + push(ts, s), s.v, rt_.previous.acceleration,
+                         ts - rt_.previous.time, {v_max, sc.a_max, jerk});
   }
 
  private:
   Stage derivative(double ts, const Stage& s) { return {s.v, command(ts, s)}; }
+
+  /// The governed repulsion at ts in state s, at the share the UAV flies then.
+  Vec3 push(double ts, const Stage& s) {
+    for (std::size_t a = 0; a < neighbours_.size(); ++a)
+      others_[a] = predicted_position(st_.views[neighbours_[a]].state, ts - t_);
+    return repulsion_share(st_, i_, ts) *
+           governed_repulsion(repulsion_from(st_, s.p, others_, rt_.nearby_obstacles), s.v,
+                              st_.scenario.v_max, st_.config.apf);
+  }
+
+  /// The law's acceleration at ts in state s: I-tau-G in feedback form (Eq. 6), or the terminal
+  /// phase's polynomial made at the step's start.
+  [[nodiscard]] Vec3 law(double ts, const Stage& s) const {
+    if (rt_.terminal) return terminal_law_.evaluate(ts).acceleration;
+    const double tgo = u_.goal.time - ts;
+    if (tgo <= kInstantTolerance) return Vec3::Zero();
+    return feedback_acceleration(s.p, s.v, u_.goal, tgo, u_.k, st_.config.guard);
+  }
 
   const SimulationState& st_;
   std::size_t i_;
@@ -128,6 +160,7 @@ class Rk4Step {
   const UavRuntime& rt_;
   std::vector<std::size_t> neighbours_;
   std::vector<Vec3> others_;
+  TerminalPolynomial terminal_law_;
 };
 
 }  // namespace
@@ -165,7 +198,7 @@ void advance(SimulationState& st, double t, double t1) {
       u.state = integrated_end[next++];
       rt.plan_fresh = false;
     } else {
-      u.state = u.plan.evaluate(t1);
+      u.state = rt.terminal ? rt.terminal_plan.evaluate(t1) : u.plan.evaluate(t1);
     }
   }
 }

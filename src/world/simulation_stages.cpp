@@ -108,8 +108,10 @@ void index_fleet(SimulationState& st, double h) {
 
 void replan(SimulationState& st, std::size_t i, const CouplingCoefficients& k) {
   UavView& u = st.views[i];
+  UavRuntime& rt = st.runtime[i];
   u.plan = ItaugTrajectory(u.state, u.goal, k, st.config.guard);
-  st.runtime[i].plan_inputs = {u.state, u.goal, k};
+  rt.plan_inputs = {u.state, u.goal, k};
+  if (rt.terminal) rt.terminal_plan = TerminalPolynomial(u.state, u.goal);
 }
 
 int freeze_weights(SimulationState& st, std::size_t i) {
@@ -130,14 +132,14 @@ int freeze_weights(SimulationState& st, std::size_t i) {
 namespace {
 
 /// UAV i flies coefficients `k` from now on: a new plan from its state, entered through an onset
-/// window when onsets are smoothed.
+/// window when onsets are smoothed (in the terminal phase k changes only the broadcast plan).
 void change_law(SimulationState& st, std::size_t i, const CouplingCoefficients& k) {
   UavView& u = st.views[i];
   UavRuntime& rt = st.runtime[i];
   replan(st, i, k);
   u.k = u.plan.k();
   rt.requested_k = k;
-  if (st.smooth) {
+  if (st.smooth && !rt.terminal) {
     const double t = st.view.time;
     Vec3 target = u.plan.evaluate(t).acceleration;  // the new command at t
     if (st.config.repulsion == RepulsionMode::kAcceleration)
@@ -178,13 +180,18 @@ void enter_terminal_phases(SimulationState& st) {
   if (!st.smooth) return;
   const SmoothingConfig& cfg = st.config.smoothing;
   for (const std::size_t i : st.flown) {
-    const UavView& u = st.views[i];
+    UavView& u = st.views[i];
     UavRuntime& rt = st.runtime[i];
     if (!u.active || rt.terminal || rt.needs_decision) continue;
     const double t_go = u.goal.time - st.view.time;
     if (t_go > terminal_phase(u.goal.time - u.leg_start_time, cfg) + kInstantTolerance) continue;
+    // The terminal polynomial starts at the vehicle's acceleration: no onset is needed.
     rt.terminal = true;
-    if (u.k.maxCoeff() > cfg.terminal_k) change_law(st, i, u.k.cwiseMin(cfg.terminal_k));
+    rt.onset = OnsetWindow();
+    rt.requested_k = u.k.cwiseMin(cfg.terminal_k);
+    replan(st, i, rt.requested_k);
+    u.k = u.plan.k();
+    rt.plan_fresh = true;
   }
 }
 

@@ -11,10 +11,9 @@
 /// up (a blend that held a0 for a while flew it open loop: a UAV pushed hard by the repulsion kept
 /// that push after a new decision and ran away).
 ///
-/// The law's own jerk grows without bound at the waypoint when k > 1/3 (it goes like σ^{1/k − 3}),
-/// so in the terminal phase of a leg (the last max(terminal_time, terminal_fraction·leg) s) every
-/// axis flies k ≤ terminal_k (0.25: its jerk falls to 0 at the waypoint), entered through an
-/// onset like any other change of k.
+/// The terminal phase of a leg (the last max(terminal_time, terminal_fraction·leg) s) is flown on
+/// the terminal polynomial (guidance/terminal_polynomial.hpp), which starts at the vehicle's
+/// acceleration and needs no onset; the plan a UAV broadcasts there has k ≤ terminal_k.
 #include <algorithm>
 
 #include "tau4d/core/types.hpp"
@@ -30,7 +29,7 @@ struct SmoothingConfig {
   double max_fraction = 0.25;  ///< the longest window, as a fraction of the time to go
   double terminal_time = 1.0;  ///< s, the shortest terminal phase
   double terminal_fraction = 0.05;  ///< the terminal phase as a fraction of the leg, if longer
-  double terminal_k = 0.25;         ///< the largest k of the terminal phase (≤ 1/3)
+  double terminal_k = 0.25;         ///< the largest k of the terminal phase's broadcast plan
 };
 
 /// The length (s) of the terminal phase of a leg of `leg` s.

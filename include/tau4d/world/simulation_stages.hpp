@@ -10,6 +10,7 @@
 #include <utility>
 #include <vector>
 
+#include "tau4d/guidance/terminal_polynomial.hpp"
 #include "tau4d/world/cost.hpp"
 #include "tau4d/world/onset_window.hpp"
 #include "tau4d/world/simulation.hpp"
@@ -58,6 +59,7 @@ struct UavRuntime {
   KinematicState previous;                       ///< the state at the step's start
   OnsetWindow onset;                             ///< the onset of the latest law (§1.8)
   bool terminal = false;                         ///< in the terminal phase of a smoothed leg
+  TerminalPolynomial terminal_plan;              ///< what the terminal phase flies (§1.8)
   PlanInputs plan_inputs;                        ///< what the view's plan was made from
 };
 
@@ -94,8 +96,9 @@ void take_off(SimulationState& state, double t);
 /// and, for a step of h s, its `nearby` UAVs and obstacles.
 void index_fleet(SimulationState& state, double h);
 
-/// Stage 3a: with smooth onsets, the UAVs that enter the terminal phase of their leg fly
-/// k ≤ terminal_k from now on (§1.8).
+/// Stage 3a: with smooth onsets, the UAVs that enter the terminal phase of their leg fly the
+/// terminal polynomial from their state from now on, and broadcast the plan of k ≤ terminal_k
+/// (§1.8).
 void enter_terminal_phases(SimulationState& state);
 
 /// Stage 3: every UAV with a pending decision, at a decision instant or asking for one decides
@@ -109,7 +112,8 @@ std::vector<std::size_t> deciding_uavs(const SimulationState& state, DecisionPol
 void decide_for(SimulationState& state, DecisionPolicy& policy,
                 const std::vector<std::size_t>& deciding);
 
-/// UAV i's plan becomes I-tau-G from its state to its goal with `k` (the inputs are kept).
+/// UAV i's plan becomes I-tau-G from its state to its goal with `k` (the inputs are kept); in the
+/// terminal phase its flight is also remade: the terminal polynomial from its state (§1.8).
 void replan(SimulationState& state, std::size_t i, const CouplingCoefficients& k);
 
 /// Freezes UAV i's communication weights l_ij (Eq. 2) to its neighbours within R_c at their
