@@ -165,6 +165,11 @@ TEST(ItaugTrajectory, SpeedMaximumMatchesADenseGrid) {
     ASSERT_GE(traj.speed_bound(), exact * (1 - 1e-12));
     EXPECT_EQ(traj.speed_within(exact * 1.001), true);
     EXPECT_EQ(traj.speed_within(exact * 0.999), false);
+    // The acceleration's fast check answers as its search does.
+    const double a_max = traj.acceleration_max();
+    ASSERT_GE(traj.acceleration_bound(), a_max * (1 - 1e-12));
+    EXPECT_EQ(traj.acceleration_within(a_max * 1.001), true);
+    EXPECT_EQ(traj.acceleration_within(a_max * 0.999), false);
   }
 }
 

@@ -44,16 +44,29 @@ Vec3 ItaugTrajectory::jerk(double t) const {
 }
 
 double ItaugTrajectory::speed_bound() const {
-  double sum = 0.0;
-  for (const auto& axis : axes_) {
-    const double m = axis.max_abs_velocity();
-    sum += m * m;
-  }
-  return std::sqrt(sum);
+  return per_axis_bound([](const ItaugAxis& axis) { return axis.max_abs_velocity(); });
 }
 
 bool ItaugTrajectory::speed_within(double v_max) const {
   return speed_bound() <= v_max || speed_max() <= v_max;
+}
+
+double ItaugTrajectory::acceleration_bound() const {
+  return per_axis_bound([](const ItaugAxis& axis) { return axis.max_abs_acceleration(); });
+}
+
+bool ItaugTrajectory::acceleration_within(double a_max) const {
+  return acceleration_bound() <= a_max || acceleration_max() <= a_max;
+}
+
+template <typename MaxAbs>
+double ItaugTrajectory::per_axis_bound(MaxAbs max_abs) const {
+  double sum = 0.0;
+  for (const auto& axis : axes_) {
+    const double m = max_abs(axis);
+    sum += m * m;
+  }
+  return std::sqrt(sum);
 }
 
 template <typename Norm2>

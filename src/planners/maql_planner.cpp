@@ -128,7 +128,7 @@ bool MaqlPlanner::within_limits(const SimulationView& view, std::size_t i,
   // Cheapest and most often failing first: a sensed obstacle on the way, then the speed, then
   // the acceleration (each of those samples the plan some 50 times).
   return clear_of_obstacles(view, i, plan) && plan.speed_within(view.scenario->v_max) &&
-         (!view.scenario->a_max || plan.acceleration_max() <= *view.scenario->a_max) &&
+         (!view.scenario->a_max || plan.acceleration_within(*view.scenario->a_max)) &&
          above_v_min(*view.scenario, plan);
 }
 

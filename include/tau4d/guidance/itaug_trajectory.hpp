@@ -33,6 +33,11 @@ class ItaugTrajectory {
   [[nodiscard]] double speed_max() const;
   /// max over the trajectory of ‖a‖, found the same way.
   [[nodiscard]] double acceleration_max() const;
+  /// Fast conservative acceleration check, as speed_within: true when max‖a‖ ≤ a_max, by the
+  /// per-axis bound √(Σ max|a_i|²) first and the search of acceleration_max() only above it.
+  [[nodiscard]] bool acceleration_within(double a_max) const;
+  /// Upper bound √(Σ max|a_i|²) on ‖a‖ (exact per-axis extrema, §1.4).
+  [[nodiscard]] double acceleration_bound() const;
 
   [[nodiscard]] const ItaugAxis& axis(int i) const { return axes_[static_cast<std::size_t>(i)]; }
   [[nodiscard]] CouplingCoefficients k() const;
@@ -45,6 +50,8 @@ class ItaugTrajectory {
  private:
   template <typename Norm2>
   double norm_max(Norm2 norm2, bool velocity_candidates) const;
+  template <typename MaxAbs>
+  double per_axis_bound(MaxAbs max_abs) const;
 
   std::array<ItaugAxis, 3> axes_{};
   double start_time_ = 0.0;
