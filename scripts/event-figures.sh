@@ -7,11 +7,11 @@
 #   bash scripts/event-figures.sh      # prints the table rows (expects build/tau4d)
 set -euo pipefail
 cd "$(dirname "$0")/.."
-bin=$PWD/build/tau4d
+root=$PWD
+bin=$root/build/tau4d
 work=build/event-figures
 rm -rf "$work" && mkdir -p "$work" && cd "$work"
-"$bin" generate --count 100 --seed 1 --out paper >/dev/null
-"$bin" train --cases paper --first 5 --episodes 200 --seed 1 --quiet --out model.json
+bash "$root/scripts/paper-model.sh" "$bin" .
 for n in 4 8 16; do
   for o in 0 1; do
     "$bin" generate --preset crossing --uavs $n --obstacles $o --count 5 --seed 11 \

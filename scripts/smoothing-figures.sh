@@ -5,11 +5,11 @@
 #   bash scripts/smoothing-figures.sh     # prints the figures (expects build/tau4d)
 set -euo pipefail
 cd "$(dirname "$0")/.."
-bin=$PWD/build/tau4d
+root=$PWD
+bin=$root/build/tau4d
 work=build/smoothing-figures
 rm -rf "$work" && mkdir -p "$work" && cd "$work"
-"$bin" generate --count 100 --seed 1 --out paper >/dev/null
-"$bin" train --cases paper --first 5 --episodes 200 --seed 1 --quiet --out model.json
+bash "$root/scripts/paper-model.sh" "$bin" .
 echo '{"format": "tau4d.config/1"}' > raw.json
 echo '{"format": "tau4d.config/1", "smoothing": true}' > smooth.json
 for mode in raw smooth; do
