@@ -4,6 +4,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "property.hpp"
 #include "small_model.hpp"
 #include "tau4d/experiments/training.hpp"
 #include "tau4d/io/errors.hpp"
@@ -162,6 +163,45 @@ TEST(MaqlEvents, TheForecastFindsTheClosestApproachBetweenSamples) {
   forecast.predict(view, 0, 3);  // samples at 0, 6.7, 13.3 and 20 s; they pass at 10 s
   ASSERT_FALSE(forecast.empty());
   EXPECT_LT(forecast.separation(views[0].plan), 1e-6);
+}
+
+TEST(MaqlEvents, TheBoundedNeighbourCheckAnswersAsTheExactSeparation) {
+  // keeps() skips a neighbour while the displacements since its last measured distance cannot
+  // bring it within the distance: its verdict must be that of the exact closest approach, and
+  // the shield's shared samples must give the plan's own positions.
+  Rng rng(test::seed() + 57);
+  Scenario sc = head_on();
+  sc.r_comm = 1e9;
+  SimulationConfig sim;
+  int kept = 0, broken = 0;
+  for (long c = 0; c < test::cases() / 10; ++c) {
+    std::vector<UavView> views(2 + uniform_index(rng, 7));
+    for (UavView& v : views) {
+      v.active = true;
+      v.state = {0.0, uniform_vec3(rng, -15.0, 15.0), uniform_vec3(rng, -2.0, 2.0), Vec3::Zero()};
+      v.goal = {uniform(rng, 5.0, 30.0), uniform_vec3(rng, -3.0, 3.0),
+                uniform_vec3(rng, -1.0, 1.0)};
+      v.plan = ItaugTrajectory(v.state, v.goal, uniform_vec3(rng, 0.05, 0.45), sim.guard);
+    }
+    const SimulationView view{&sc, &sim, 0.0, views};
+    NeighbourForecast forecast;
+    forecast.predict(view, 0, 20);
+    const ItaugTrajectory& plan = views[0].plan;
+    PlanSamples samples;
+    samples.reset(plan, 20);
+    const double distance = uniform(rng, 0.0, 12.0);
+    const bool exact = forecast.separation(plan) >= distance;
+    ASSERT_EQ(forecast.keeps(plan, distance), exact) << "case " << c;
+    ASSERT_EQ(forecast.keeps(samples, distance), exact) << "case " << c;
+    for (int g = 0; g <= 20; g += 5) {
+      const double t = samples.time(g);
+      ASSERT_EQ(samples.position(g), plan.position(t));
+      ASSERT_EQ(plan.position(t)[1], plan.axis(1).evaluate(t).position);
+    }
+    (exact ? kept : broken) += 1;
+  }
+  EXPECT_GT(kept, test::cases() / 100);  // both verdicts are exercised
+  EXPECT_GT(broken, test::cases() / 100);
 }
 
 TEST(Maql, CorruptModelsAreRejectedWithAPath) {

@@ -86,6 +86,16 @@ AxisSample ItaugAxis::evaluate(double tau) const {
           -acc_gain_ * p * (c_ * dsigma * dsigma - 2.0 * one_plus_a_ * sigma)};
 }
 
+double ItaugAxis::position(double tau) const {
+  if (mode_ != AxisMode::kItaug) return evaluate(tau).position;
+  tau = std::clamp(tau, 0.0, duration_);
+  const double moving_target = x_goal_ + v_goal_ * (tau - duration_);
+  const double s = tau / duration_;
+  const double sigma = std::max(0.0, (1.0 - s) * (1.0 + one_plus_a_ * s));
+  const double p1 = std::pow(sigma, n_minus_2_) * sigma;  // σ^{n−1}, as evaluate() forms it
+  return moving_target - rho_ * p1 * sigma;
+}
+
 double ItaugAxis::velocity(double tau) const {
   if (mode_ != AxisMode::kItaug) return evaluate(tau).velocity;
   const double s = std::clamp(tau, 0.0, duration_) / duration_;

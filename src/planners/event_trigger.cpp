@@ -19,31 +19,81 @@ void NeighbourForecast::predict(const SimulationView& view, std::size_t i, int s
     return;
   }
   const int n = std::max(2, samples);
+  steps_.clear();
   for (int g = 0; g <= n; ++g) {
     times_.push_back(from + (until - from) * g / n);
     for (const std::size_t j : ids_) points_.push_back(view.uavs[j].plan.position(times_.back()));
   }
+  for (std::size_t e = 0; e < points_.size(); ++e) {
+    steps_.push_back(e < neighbours_ ? 0.0 : (points_[e] - points_[e - neighbours_]).norm());
+  }
 }
 
-double NeighbourForecast::separation(const ItaugTrajectory& plan, double enough) const {
-  double closest = std::numeric_limits<double>::infinity();
+template <typename PositionAt>
+double NeighbourForecast::closest(PositionAt position_at, double enough) const {
+  double nearest = std::numeric_limits<double>::infinity();
   Vec3 previous = Vec3::Zero();
   for (std::size_t g = 0; g < times_.size(); ++g) {
-    const Vec3 p = plan.position(times_[g]);
+    const Vec3 p = position_at(static_cast<int>(g));
     for (std::size_t j = 0; j < neighbours_; ++j) {
       const Vec3& q = points_[g * neighbours_ + j];
-      closest = std::min(closest, g == 0 ? (q - p).norm()
+      nearest = std::min(nearest, g == 0 ? (q - p).norm()
                                          : min_distance_moving_points(
                                                previous, p, points_[(g - 1) * neighbours_ + j], q));
     }
-    if (closest < enough) return closest;
+    if (nearest < enough) return nearest;
     previous = p;
   }
-  return closest;
+  return nearest;
+}
+
+/// Between two samples the distance to a neighbour falls by at most the two displacements
+/// (‖Δp‖ + ‖Δq‖): a neighbour known to be far enough at one sample is skipped until that bound
+/// comes within `distance`, and measured only then.
+template <typename PositionAt>
+bool NeighbourForecast::stays_apart(PositionAt position_at, double distance) const {
+  bound_.assign(neighbours_, 0.0);  // a lower bound of the distance at the previous sample
+  Vec3 previous = Vec3::Zero();
+  for (std::size_t g = 0; g < times_.size(); ++g) {
+    const Vec3 p = position_at(static_cast<int>(g));
+    const double moved = g == 0 ? 0.0 : (p - previous).norm();
+    for (std::size_t j = 0; j < neighbours_; ++j) {
+      const Vec3& q = points_[g * neighbours_ + j];
+      if (g > 0) {
+        const double bound = bound_[j] - moved - steps_[g * neighbours_ + j];
+        if (bound >= distance) {
+          bound_[j] = bound;
+          continue;
+        }
+        if (min_distance_moving_points(previous, p, points_[(g - 1) * neighbours_ + j], q) <
+            distance)
+          return false;
+      }
+      bound_[j] = (q - p).norm();
+      if (bound_[j] < distance) return false;
+    }
+    previous = p;
+  }
+  return true;
+}
+
+double NeighbourForecast::separation(const ItaugTrajectory& plan, double enough) const {
+  return closest([&](int g) { return plan.position(times_[static_cast<std::size_t>(g)]); }, enough);
 }
 
 bool NeighbourForecast::keeps(const ItaugTrajectory& plan, double distance) const {
-  return separation(plan, distance) >= distance;
+  return stays_apart([&](int g) { return plan.position(times_[static_cast<std::size_t>(g)]); },
+                     distance);
+}
+
+bool NeighbourForecast::keeps(PlanSamples& samples, double distance) const {
+  if (neighbours_ == 0) return true;
+  const int n = samples.intervals();
+  if (static_cast<std::size_t>(n) + 1 != times_.size() || samples.time(0) != times_.front() ||
+      samples.time(n) != times_.back()) {
+    return keeps(samples.plan(), distance);
+  }
+  return stays_apart([&](int g) { return samples.position(g); }, distance);
 }
 
 const NeighbourForecast* EventTrigger::forecast_for(const SimulationView& view,
@@ -96,15 +146,15 @@ bool EventTrigger::due(const SimulationView& view, std::size_t i) {
   }
   if (view.time - m.last_check < config_.check_interval - 1e-9) return false;
   m.last_check = view.time;
+  // The forecast first: the conflict check needs it and the decision an event asks for plans
+  // against it, whichever event it is.
+  m.forecast.predict(view, i, config_.samples);
+  m.forecast_time = view.time;
   const bool repulsed = u.repulsion.squaredNorm() > 0.0;
   const bool newly_repulsed = repulsed && !m.repulsed;
   m.repulsed = repulsed;
-  bool event = newly_repulsed || plans_moved(view, m, u.goal.time);
-  if (!event) {
-    m.forecast.predict(view, i, config_.samples);
-    m.forecast_time = view.time;
-    event = !m.forecast.keeps(u.plan, view.scenario->r_safe + config_.conflict_margin);
-  }
+  const bool event = newly_repulsed || plans_moved(view, m, u.goal.time) ||
+                     !m.forecast.keeps(u.plan, view.scenario->r_safe + config_.conflict_margin);
   events_ += event ? 1 : 0;
   return event;
 }

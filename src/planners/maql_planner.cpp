@@ -47,6 +47,8 @@ constexpr double kRangeSlack = 0.5;
 /// The narrowest width a trained range counts with (the inputs are scaled to order 1): an input
 /// trained at one value (T_go/T is 1 at every one-shot decision) is not "10⁶ widths beyond".
 constexpr double kNarrowestRange = 0.1;
+/// Segments of a candidate plan in the shield's obstacle check (checked in continuous time).
+constexpr int kObstacleIntervals = 20;
 }  // namespace
 
 void MaqlPlanner::note_range(const Eigen::VectorXd& s) {
@@ -124,27 +126,27 @@ double MaqlPlanner::potential(const SimulationView& view, std::size_t i) const {
 }
 
 bool MaqlPlanner::within_limits(const SimulationView& view, std::size_t i,
-                                const ItaugTrajectory& plan) const {
+                                PlanSamples& samples) const {
   // Cheapest and most often failing first: a sensed obstacle on the way, then the speed, then
   // the acceleration (each of those samples the plan some 50 times).
-  return clear_of_obstacles(view, i, plan) && plan.speed_within(view.scenario->v_max) &&
+  const ItaugTrajectory& plan = samples.plan();
+  return clear_of_obstacles(view, i, samples) && plan.speed_within(view.scenario->v_max) &&
          (!view.scenario->a_max || plan.acceleration_within(*view.scenario->a_max)) &&
          above_v_min(*view.scenario, plan);
 }
 
 bool MaqlPlanner::clear_of_obstacles(const SimulationView& view, std::size_t i,
-                                     const ItaugTrajectory& plan) const {
+                                     PlanSamples& samples) const {
   const UavView& uav = view.uavs[i];
   const Scenario& sc = *view.scenario;
-  constexpr int kSamples = 20;  // segments of the plan, checked in continuous time
   const double needed = sc.r_safe + model_.config.shield_margin;
   bool sensed = false;
   for (const Sphere& o : sc.obstacles)
     sensed = sensed || clearance(uav.state.position, o) <= sc.r_avoid;
   if (!sensed) return true;
   Vec3 previous = uav.state.position;
-  for (int g = 1; g <= kSamples; ++g) {
-    const Vec3 p = plan.position(plan.start_time() + plan.duration() * g / kSamples);
+  for (int g = 1; g <= samples.intervals(); ++g) {  // segments, checked in continuous time
+    const Vec3 p = samples.position(g);
     for (const Sphere& o : sc.obstacles) {
       if (clearance(uav.state.position, o) <= sc.r_avoid &&
           min_clearance_segment(previous, p, o) < needed)
@@ -221,9 +223,10 @@ std::size_t MaqlPlanner::shielded_wire(const SimulationView& view, std::size_t i
   std::optional<Candidate> within;              // the first candidate within the limits
   const auto judge = [&](const Candidate& c) {  // true: fly c
     const ItaugTrajectory plan = plan_of(c.u);
-    if (within) return forecast->keeps(plan, needed) && within_limits(view, i, plan);
-    if (!within_limits(view, i, plan)) return false;
-    if (!want_clear || forecast->keeps(plan, needed)) return true;
+    path_.reset(plan, kObstacleIntervals);  // both checks sample the same times: they share them
+    if (within) return forecast->keeps(path_, needed) && within_limits(view, i, path_);
+    if (!within_limits(view, i, path_)) return false;
+    if (!want_clear || forecast->keeps(path_, needed)) return true;
     within = c;
     return false;
   };

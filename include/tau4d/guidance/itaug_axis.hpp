@@ -64,7 +64,8 @@ class ItaugAxis {
 
   /// State at τ ∈ [0, duration] since the plan start (clamped to that range).
   [[nodiscard]] AxisSample evaluate(double tau) const;
-  [[nodiscard]] double position(double tau) const { return evaluate(tau).position; }
+  /// evaluate(tau).position, without the velocity and acceleration.
+  [[nodiscard]] double position(double tau) const;
   [[nodiscard]] double velocity(double tau) const;
   [[nodiscard]] double acceleration(double tau) const { return evaluate(tau).acceleration; }
   /// Jerk x⃛ at τ (docs/ALGORITHMS.md §1.7): −ρ·n(n−1)/T³·σⁿ⁻³·σ'·[(n − 2)σ'² + 3σσ''] for

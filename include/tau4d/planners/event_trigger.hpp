@@ -10,6 +10,7 @@
 
 #include "tau4d/guidance/itaug_trajectory.hpp"
 #include "tau4d/learning/maql_model.hpp"
+#include "tau4d/planners/plan_samples.hpp"
 #include "tau4d/world/simulation.hpp"
 
 namespace tau4d {
@@ -25,12 +26,24 @@ class NeighbourForecast {
   /// Whether `plan` stays at least `distance` from every predicted neighbour (stops at the first
   /// time it does not).
   [[nodiscard]] bool keeps(const ItaugTrajectory& plan, double distance) const;
+  /// The same for the plan `samples` sample, taking its positions from them when they were taken
+  /// at this forecast's times (the shield's obstacle check then shares them).
+  [[nodiscard]] bool keeps(PlanSamples& samples, double distance) const;
   [[nodiscard]] bool empty() const { return neighbours_ == 0; }
 
  private:
+  /// separation() with the plan's position at the g-th time given by `position_at(g)`.
+  template <typename PositionAt>
+  [[nodiscard]] double closest(PositionAt position_at, double enough) const;
+  /// keeps() with the plan's position at the g-th time given by `position_at(g)`.
+  template <typename PositionAt>
+  [[nodiscard]] bool stays_apart(PositionAt position_at, double distance) const;
+
   std::vector<std::size_t> ids_;
   std::vector<double> times_;
   std::vector<Vec3> points_;  ///< time-major: points_[g · neighbours + j]
+  std::vector<double> steps_;  ///< ‖points_[g · neighbours + j] − the same at g − 1‖ (0 at g = 0)
+  mutable std::vector<double> bound_;  ///< stays_apart's scratch, one per neighbour
   std::size_t neighbours_ = 0;
 };
 
