@@ -176,19 +176,24 @@ TEST(MaqlEvents, TheBoundedNeighbourCheckAnswersAsTheExactSeparation) {
   int kept = 0, broken = 0;
   for (long c = 0; c < test::cases() / 10; ++c) {
     std::vector<UavView> views(2 + uniform_index(rng, 7));
+    std::vector<Vec3> ks;
     for (UavView& v : views) {
       v.active = true;
       v.state = {0.0, uniform_vec3(rng, -15.0, 15.0), uniform_vec3(rng, -2.0, 2.0), Vec3::Zero()};
       v.goal = {uniform(rng, 5.0, 30.0), uniform_vec3(rng, -3.0, 3.0),
                 uniform_vec3(rng, -1.0, 1.0)};
-      v.plan = ItaugTrajectory(v.state, v.goal, uniform_vec3(rng, 0.05, 0.45), sim.guard);
+      ks.push_back(uniform_vec3(rng, 0.05, 0.45));
+      v.plan = ItaugTrajectory(v.state, v.goal, ks.back(), sim.guard);
     }
     const SimulationView view{&sc, &sim, 0.0, views};
     NeighbourForecast forecast;
     forecast.predict(view, 0, 20);
     const ItaugTrajectory& plan = views[0].plan;
-    PlanSamples samples;
-    samples.reset(plan, 20);
+    CandidatePlans samples;
+    samples.reset(views[0].state, views[0].goal, sim.guard, 20);
+    samples.select(uniform_vec3(rng, 0.05, 0.45));  // another candidate first: it is forgotten
+    (void)samples.position(20);
+    samples.select(ks[0]);
     const double distance = uniform(rng, 0.0, 12.0);
     const bool exact = forecast.separation(plan) >= distance;
     ASSERT_EQ(forecast.keeps(plan, distance), exact) << "case " << c;

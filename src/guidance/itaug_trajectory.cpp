@@ -8,11 +8,23 @@ namespace tau4d {
 ItaugTrajectory::ItaugTrajectory(const KinematicState& start, const Waypoint& goal,
                                  const CouplingCoefficients& k, const DegeneracyGuard& guard)
     : start_time_(start.time), duration_(goal.time - start.time) {
-  for (int i = 0; i < 3; ++i) {
-    axes_[static_cast<std::size_t>(i)] =
-        ItaugAxis(start.position[i], start.velocity[i], goal.position[i], goal.velocity[i],
-                  duration_, k[i], guard);
-  }
+  for (int i = 0; i < 3; ++i)
+    axes_[static_cast<std::size_t>(i)] = plan_axis(start, goal, i, k[i], guard);
+}
+
+ItaugTrajectory::ItaugTrajectory(double start_time, double duration,
+                                 const std::array<ItaugAxis, 3>& axes)
+    : axes_(axes), start_time_(start_time), duration_(duration) {}
+
+ItaugAxis ItaugTrajectory::plan_axis(const KinematicState& start, const Waypoint& goal, int axis,
+                                     double k, const DegeneracyGuard& guard) {
+  return {start.position[axis],
+          start.velocity[axis],
+          goal.position[axis],
+          goal.velocity[axis],
+          goal.time - start.time,
+          k,
+          guard};
 }
 
 KinematicState ItaugTrajectory::evaluate(double t) const {

@@ -86,7 +86,7 @@ bool NeighbourForecast::keeps(const ItaugTrajectory& plan, double distance) cons
                      distance);
 }
 
-bool NeighbourForecast::keeps(PlanSamples& samples, double distance) const {
+bool NeighbourForecast::keeps(CandidatePlans& samples, double distance) const {
   if (neighbours_ == 0) return true;
   const int n = samples.intervals();
   if (static_cast<std::size_t>(n) + 1 != times_.size() || samples.time(0) != times_.front() ||

@@ -126,7 +126,7 @@ double MaqlPlanner::potential(const SimulationView& view, std::size_t i) const {
 }
 
 bool MaqlPlanner::within_limits(const SimulationView& view, std::size_t i,
-                                PlanSamples& samples) const {
+                                CandidatePlans& samples) const {
   // Cheapest and most often failing first: a sensed obstacle on the way, then the speed, then
   // the acceleration (each of those samples the plan some 50 times).
   const ItaugTrajectory& plan = samples.plan();
@@ -136,7 +136,7 @@ bool MaqlPlanner::within_limits(const SimulationView& view, std::size_t i,
 }
 
 bool MaqlPlanner::clear_of_obstacles(const SimulationView& view, std::size_t i,
-                                     PlanSamples& samples) const {
+                                     CandidatePlans& samples) const {
   const UavView& uav = view.uavs[i];
   const Scenario& sc = *view.scenario;
   const double needed = sc.r_safe + model_.config.shield_margin;
@@ -155,6 +155,15 @@ bool MaqlPlanner::clear_of_obstacles(const SimulationView& view, std::size_t i,
     previous = p;
   }
   return true;
+}
+
+bool MaqlPlanner::inside_obstacle_margin(const SimulationView& view, std::size_t i) const {
+  const Scenario& sc = *view.scenario;
+  const Vec3& here = view.uavs[i].state.position;
+  return std::any_of(sc.obstacles.begin(), sc.obstacles.end(), [&](const Sphere& o) {
+    const double c = clearance(here, o);
+    return c <= sc.r_avoid && c < sc.r_safe + model_.config.shield_margin;
+  });
 }
 
 bool MaqlPlanner::above_v_min(const Scenario& sc, const ItaugTrajectory& plan) {
@@ -200,6 +209,8 @@ std::vector<MaqlPlanner::Candidate> MaqlPlanner::shield_candidates(std::size_t f
 /// A grid point replaces the policy's wire and is returned as `first`.
 std::size_t MaqlPlanner::shielded_wire(const SimulationView& view, std::size_t i,
                                        std::size_t first) {
+  // Every candidate's first segment starts there: none can keep the clearance.
+  if (inside_obstacle_margin(view, i)) return first;
   const NeighbourForecast* forecast = nullptr;
   if (mode_ == MaqlDecisions::kEvent) {
     forecast = trigger_.forecast_for(view, i);  // the check that asked for this decision made it
@@ -211,10 +222,9 @@ std::size_t MaqlPlanner::shielded_wire(const SimulationView& view, std::size_t i
   const bool want_clear = forecast != nullptr && !forecast->empty();
   const double needed = view.scenario->r_safe + model_.config.events.conflict_margin;
   const UavView& uav = view.uavs[i];
-  const auto plan_of = [&](const Vec3& u) {
-    return ItaugTrajectory(uav.state, uav.goal, Vec3(to_k(u[0]), to_k(u[1]), to_k(u[2])),
-                           view.config->guard);
-  };
+  // The candidates differ only in k: their axes and samples are planned once per k and axis, and
+  // the obstacle and neighbour checks share the samples.
+  path_.reset(uav.state, uav.goal, view.config->guard, kObstacleIntervals);
   const auto take = [&](const Candidate& c) {
     if (c.wire != kGridPoint) return c.wire;
     wires_.u[first] = c.u;
@@ -222,8 +232,7 @@ std::size_t MaqlPlanner::shielded_wire(const SimulationView& view, std::size_t i
   };
   std::optional<Candidate> within;              // the first candidate within the limits
   const auto judge = [&](const Candidate& c) {  // true: fly c
-    const ItaugTrajectory plan = plan_of(c.u);
-    path_.reset(plan, kObstacleIntervals);  // both checks sample the same times: they share them
+    path_.select(Vec3(to_k(c.u[0]), to_k(c.u[1]), to_k(c.u[2])));
     if (within) return forecast->keeps(path_, needed) && within_limits(view, i, path_);
     if (!within_limits(view, i, path_)) return false;
     if (!want_clear || forecast->keeps(path_, needed)) return true;

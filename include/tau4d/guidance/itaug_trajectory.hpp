@@ -15,6 +15,11 @@ class ItaugTrajectory {
   /// Each k is projected onto its axis's feasible set; `k()` returns what is executed.
   ItaugTrajectory(const KinematicState& start, const Waypoint& goal, const CouplingCoefficients& k,
                   const DegeneracyGuard& guard = {});
+  /// The trajectory of three axes planned over [start_time, start_time + duration].
+  ItaugTrajectory(double start_time, double duration, const std::array<ItaugAxis, 3>& axes);
+  /// Axis `axis` of ItaugTrajectory(start, goal, k, guard) for that axis's k.
+  [[nodiscard]] static ItaugAxis plan_axis(const KinematicState& start, const Waypoint& goal,
+                                           int axis, double k, const DegeneracyGuard& guard);
 
   /// State at absolute time t (clamped to [start_time, goal_time]).
   [[nodiscard]] KinematicState evaluate(double t) const;

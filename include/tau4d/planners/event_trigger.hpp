@@ -10,7 +10,7 @@
 
 #include "tau4d/guidance/itaug_trajectory.hpp"
 #include "tau4d/learning/maql_model.hpp"
-#include "tau4d/planners/plan_samples.hpp"
+#include "tau4d/planners/candidate_plans.hpp"
 #include "tau4d/world/simulation.hpp"
 
 namespace tau4d {
@@ -28,7 +28,7 @@ class NeighbourForecast {
   [[nodiscard]] bool keeps(const ItaugTrajectory& plan, double distance) const;
   /// The same for the plan `samples` sample, taking its positions from them when they were taken
   /// at this forecast's times (the shield's obstacle check then shares them).
-  [[nodiscard]] bool keeps(PlanSamples& samples, double distance) const;
+  [[nodiscard]] bool keeps(CandidatePlans& samples, double distance) const;
   [[nodiscard]] bool empty() const { return neighbours_ == 0; }
 
  private:

@@ -10,8 +10,8 @@
 #include "tau4d/core/random.hpp"
 #include "tau4d/learning/maql_model.hpp"
 #include "tau4d/learning/wfnnq_agent.hpp"
+#include "tau4d/planners/candidate_plans.hpp"
 #include "tau4d/planners/event_trigger.hpp"
-#include "tau4d/planners/plan_samples.hpp"
 #include "tau4d/planners/planner.hpp"
 
 namespace tau4d {
@@ -70,9 +70,11 @@ class MaqlPlanner final : public Planner {
   static constexpr std::size_t kGridPoint = static_cast<std::size_t>(-1);
   /// Whether the sampled plan keeps v_max, a_max, v_min and the sensed obstacles' clearance.
   [[nodiscard]] bool within_limits(const SimulationView& view, std::size_t uav,
-                                   PlanSamples& samples) const;
+                                   CandidatePlans& samples) const;
   [[nodiscard]] bool clear_of_obstacles(const SimulationView& view, std::size_t uav,
-                                        PlanSamples& samples) const;
+                                        CandidatePlans& samples) const;
+  /// Whether UAV i is already nearer a sensed obstacle than the shield's clearance.
+  [[nodiscard]] bool inside_obstacle_margin(const SimulationView& view, std::size_t uav) const;
   [[nodiscard]] static bool above_v_min(const Scenario& scenario, const ItaugTrajectory& plan);
   [[nodiscard]] std::vector<Candidate> shield_candidates(std::size_t first) const;
   [[nodiscard]] std::size_t shielded_wire(const SimulationView& view, std::size_t uav,
@@ -84,7 +86,7 @@ class MaqlPlanner final : public Planner {
   MaqlDecisions mode_ = MaqlDecisions::kOneShot;
   EventTrigger trigger_;
   NeighbourForecast forecast_;              ///< event mode's shield: the deciding UAV's neighbours
-  PlanSamples path_;                        ///< the shield's candidate plan, sampled
+  CandidatePlans path_;                     ///< the shield's candidate plans, sampled
   std::vector<Mlp::Workspace> workspaces_;  ///< one per network, made on first use
   double explore_ = 0.0, noise_ = 0.0;
   std::vector<Pending> pending_;

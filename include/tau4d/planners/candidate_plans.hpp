@@ -1,0 +1,48 @@
+#pragma once
+/// The shield's candidate plans of one decision: one start state and one waypoint, plans that
+/// differ only in their k per axis, sampled at evenly spaced times. An axis planned with one k is
+/// planned once and sampled once (on first use, in time order) for every candidate that has that
+/// k on that axis, and the shield's obstacle and neighbour checks share the samples.
+#include <array>
+#include <vector>
+
+#include "tau4d/core/types.hpp"
+#include "tau4d/guidance/itaug_trajectory.hpp"
+
+namespace tau4d {
+
+class CandidatePlans {
+ public:
+  /// Starts a decision: candidates from `start` to `goal`, sampled at `intervals` + 1 times from
+  /// the start to the waypoint time. Keeps the storage of the previous decision's.
+  void reset(const KinematicState& start, const Waypoint& goal, const DegeneracyGuard& guard,
+             int intervals);
+  /// Makes the candidate with coefficients `k` the current one; its plan is the
+  /// ItaugTrajectory(start, goal, k, guard) of this decision.
+  const ItaugTrajectory& select(const CouplingCoefficients& k);
+  [[nodiscard]] const ItaugTrajectory& plan() const { return plan_; }
+  [[nodiscard]] int intervals() const { return intervals_; }
+  /// The g-th time, s (g = 0 … intervals).
+  [[nodiscard]] double time(int g) const;
+  /// The current candidate's position at time(g), as plan().position(time(g)).
+  [[nodiscard]] Vec3 position(int g);
+
+ private:
+  struct Axis {
+    double k = 0.0;                ///< as requested
+    ItaugAxis law;                 ///< planned with it
+    std::vector<double> position;  ///< its samples so far, from g = 0
+  };
+  [[nodiscard]] double sample(Axis& axis, int g) const;
+
+  KinematicState start_;
+  Waypoint goal_;
+  DegeneracyGuard guard_;
+  int intervals_ = 1;
+  std::array<std::vector<Axis>, 3> axes_;  ///< per axis, the ks planned so far
+  std::array<std::size_t, 3> used_{};      ///< entries of axes_ in use this decision
+  std::array<std::size_t, 3> current_{};   ///< the current candidate's entry per axis
+  ItaugTrajectory plan_;
+};
+
+}  // namespace tau4d
