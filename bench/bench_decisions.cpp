@@ -1,7 +1,8 @@
-// tau-MAQL decisions in flight: the time of one UAV decision (state, network, shield, and in
-// event mode the neighbours' forecast and the trigger's snapshot) over whole missions, one-shot
-// against event decisions, on a paper case and on crossings. A policy wrapper times the planner's
-// decide() alone; the mission around it is not counted.
+// tau-MAQL decisions in flight: the time of one UAV decision (state, network, shield; in event
+// mode the shield plans against the neighbours' forecast that the event check made) over whole
+// missions, one-shot against event decisions, on a paper case and on crossings. A policy wrapper
+// times the planner's decide() and, apart, its event checks (wants_replan, forecasts included,
+// per decision made); the mission around them is not counted.
 #include <benchmark/benchmark.h>
 
 #include <chrono>
@@ -29,9 +30,14 @@ class TimedPolicy final : public DecisionPolicy {
     planner_.observe(uav, cost, leg_done);
   }
   bool wants_replan(const SimulationView& view, std::size_t i) override {
-    return planner_.wants_replan(view, i);
+    const auto start = std::chrono::steady_clock::now();
+    const bool due = planner_.wants_replan(view, i);
+    check_seconds +=
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    return due;
   }
   double seconds = 0.0, decisions = 0.0;
+  double check_seconds = 0.0;  ///< in the event checks (wants_replan), which make the forecasts
 
  private:
   MaqlPlanner& planner_;
@@ -50,7 +56,7 @@ void BM_MaqlDecisionInFlight(benchmark::State& state) {
   const Scenario sc = bench_case(static_cast<int>(state.range(1)));
   const MaqlDecisions mode = state.range(0) == 0 ? MaqlDecisions::kOneShot : MaqlDecisions::kEvent;
   const MaqlModel& model = test::small_model();
-  double seconds = 0.0, decisions = 0.0;
+  double seconds = 0.0, decisions = 0.0, check_seconds = 0.0;
   for (auto _ : state) {
     MaqlPlanner planner(model, mode);
     TimedPolicy timed(planner);
@@ -59,8 +65,13 @@ void BM_MaqlDecisionInFlight(benchmark::State& state) {
     benchmark::DoNotOptimize(r.metrics.cost_mean);
     seconds += timed.seconds;
     decisions += timed.decisions;
+    check_seconds += timed.check_seconds;
   }
   state.counters["us_per_decision"] = decisions > 0.0 ? 1e6 * seconds / decisions : 0.0;
+  // The event checks' time per mission (each of its polls, one per UAV and sample step, with two
+  // clock reads of some 20 ns each): the forecast a decision plans against is made there.
+  state.counters["check_us_per_mission"] =
+      benchmark::Counter(1e6 * check_seconds, benchmark::Counter::kAvgIterations);
   state.counters["decisions"] = benchmark::Counter(decisions, benchmark::Counter::kAvgIterations);
 }
 BENCHMARK(BM_MaqlDecisionInFlight)

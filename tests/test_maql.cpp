@@ -201,6 +201,7 @@ TEST(MaqlEvents, TheBoundedNeighbourCheckAnswersAsTheExactSeparation) {
     for (int g = 0; g <= 20; g += 5) {
       const double t = samples.time(g);
       ASSERT_EQ(samples.position(g), plan.position(t));
+      ASSERT_EQ(samples.plan().velocity(t), plan.velocity(t));
       ASSERT_EQ(plan.position(t)[1], plan.axis(1).evaluate(t).position);
     }
     (exact ? kept : broken) += 1;

@@ -11,37 +11,48 @@ void CandidatePlans::reset(const KinematicState& start, const Waypoint& goal,
   guard_ = guard;
   intervals_ = std::max(1, intervals);
   used_.fill(0);
+  plan_made_ = false;
+  const double duration = goal.time - start.time;
+  times_.resize(static_cast<std::size_t>(intervals_) + 1);
+  taus_.resize(times_.size());
+  for (int g = 0; g <= intervals_; ++g) {
+    const auto at = static_cast<std::size_t>(g);
+    times_[at] = start.time + duration * g / intervals_;  // as ItaugTrajectory's times
+    taus_[at] = times_[at] - start.time;
+  }
 }
 
-const ItaugTrajectory& CandidatePlans::select(const CouplingCoefficients& k) {
-  std::array<ItaugAxis, 3> laws;
+void CandidatePlans::select(const CouplingCoefficients& k) {
   for (std::size_t a = 0; a < 3; ++a) {
     std::vector<Axis>& known = axes_[a];
+    const double k_axis = k[static_cast<int>(a)];
     std::size_t e = 0;
-    while (e < used_[a] && known[e].k != k[static_cast<int>(a)]) ++e;
+    while (e < used_[a] && known[e].k != k_axis) ++e;
     if (e == used_[a]) {
-      if (known.size() == e) known.emplace_back();
-      known[e].k = k[static_cast<int>(a)];
-      known[e].law =
-          ItaugTrajectory::plan_axis(start_, goal_, static_cast<int>(a), known[e].k, guard_);
+      if (known.size() == e) known.emplace_back().position.reserve(times_.size());
+      known[e].k = k_axis;
+      known[e].law = ItaugTrajectory::plan_axis(start_, goal_, static_cast<int>(a), k_axis, guard_);
       known[e].position.clear();
       ++used_[a];
     }
     current_[a] = e;
-    laws[a] = known[e].law;
   }
-  plan_ = ItaugTrajectory(start_.time, goal_.time - start_.time, laws);
+  plan_made_ = false;
+}
+
+const ItaugTrajectory& CandidatePlans::plan() {
+  if (!plan_made_) {
+    plan_ = ItaugTrajectory(
+        start_.time, goal_.time - start_.time,
+        {axes_[0][current_[0]].law, axes_[1][current_[1]].law, axes_[2][current_[2]].law});
+    plan_made_ = true;
+  }
   return plan_;
 }
 
-double CandidatePlans::time(int g) const {
-  return plan_.start_time() + plan_.duration() * g / intervals_;
-}
-
 double CandidatePlans::sample(Axis& axis, int g) const {
-  while (static_cast<int>(axis.position.size()) <= g) {
-    const int next = static_cast<int>(axis.position.size());
-    axis.position.push_back(axis.law.position(time(next) - plan_.start_time()));
+  for (auto next = axis.position.size(); next <= static_cast<std::size_t>(g); ++next) {
+    axis.position.push_back(axis.law.position(taus_[next]));
   }
   return axis.position[static_cast<std::size_t>(g)];
 }

@@ -17,13 +17,13 @@ class CandidatePlans {
   /// the start to the waypoint time. Keeps the storage of the previous decision's.
   void reset(const KinematicState& start, const Waypoint& goal, const DegeneracyGuard& guard,
              int intervals);
-  /// Makes the candidate with coefficients `k` the current one; its plan is the
-  /// ItaugTrajectory(start, goal, k, guard) of this decision.
-  const ItaugTrajectory& select(const CouplingCoefficients& k);
-  [[nodiscard]] const ItaugTrajectory& plan() const { return plan_; }
+  /// Makes the candidate with coefficients `k` the current one.
+  void select(const CouplingCoefficients& k);
+  /// The current candidate's plan: ItaugTrajectory(start, goal, k, guard) (made on first use).
+  [[nodiscard]] const ItaugTrajectory& plan();
   [[nodiscard]] int intervals() const { return intervals_; }
   /// The g-th time, s (g = 0 … intervals).
-  [[nodiscard]] double time(int g) const;
+  [[nodiscard]] double time(int g) const { return times_[static_cast<std::size_t>(g)]; }
   /// The current candidate's position at time(g), as plan().position(time(g)).
   [[nodiscard]] Vec3 position(int g);
 
@@ -39,10 +39,13 @@ class CandidatePlans {
   Waypoint goal_;
   DegeneracyGuard guard_;
   int intervals_ = 1;
+  std::vector<double> times_;              ///< time(g)
+  std::vector<double> taus_;               ///< time(g) − the start time, as the plan takes it
   std::array<std::vector<Axis>, 3> axes_;  ///< per axis, the ks planned so far
   std::array<std::size_t, 3> used_{};      ///< entries of axes_ in use this decision
   std::array<std::size_t, 3> current_{};   ///< the current candidate's entry per axis
   ItaugTrajectory plan_;
+  bool plan_made_ = false;
 };
 
 }  // namespace tau4d
