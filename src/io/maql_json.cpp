@@ -22,6 +22,7 @@ Json maql_config_json(const MaqlConfig& c) {
           {"decisions", to_string(c.decisions)},
           {"event_check_interval", c.events.check_interval},
           {"event_conflict_margin", c.events.conflict_margin},
+          {"event_give_way_by_index", c.events.give_way_by_index},
           {"event_quiet_time", c.events.quiet_time},
           {"event_plan_change", c.events.plan_change},
           {"event_samples", c.events.samples},
@@ -93,6 +94,7 @@ void read_maql_config(const Node& node, MaqlConfig& c) {
                       "decisions",
                       "event_check_interval",
                       "event_conflict_margin",
+                      "event_give_way_by_index",
                       "event_quiet_time",
                       "event_plan_change",
                       "event_samples",
@@ -135,6 +137,7 @@ void read_maql_config(const Node& node, MaqlConfig& c) {
   }
   number_in(node, "event_check_interval", c.events.check_interval, 1e-3, 1e6);
   number_in(node, "event_conflict_margin", c.events.conflict_margin, 0.0, 1e6);
+  boolean(node, "event_give_way_by_index", c.events.give_way_by_index);
   number_in(node, "event_quiet_time", c.events.quiet_time, 0.0, 1e6);
   number_in(node, "event_plan_change", c.events.plan_change, 0.0, 1e6, true);
   integer_in(node, "event_samples", c.events.samples, 2, 1000);

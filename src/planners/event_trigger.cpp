@@ -7,9 +7,11 @@
 
 namespace tau4d {
 
-void NeighbourForecast::predict(const SimulationView& view, std::size_t i, int samples) {
+void NeighbourForecast::predict(const SimulationView& view, std::size_t i, int samples,
+                                bool give_way_by_index) {
   ids_.clear();
   view.neighbours(i, view.scenario->r_comm, ids_);
+  if (give_way_by_index) std::erase_if(ids_, [i](std::size_t j) { return j > i; });
   neighbours_ = ids_.size();
   times_.clear();
   points_.clear();
@@ -148,7 +150,7 @@ bool EventTrigger::due(const SimulationView& view, std::size_t i) {
   m.last_check = view.time;
   // The forecast first: the conflict check needs it and the decision an event asks for plans
   // against it, whichever event it is.
-  m.forecast.predict(view, i, config_.samples);
+  m.forecast.predict(view, i, config_.samples, config_.give_way_by_index);
   m.forecast_time = view.time;
   const bool repulsed = u.repulsion.squaredNorm() > 0.0;
   const bool newly_repulsed = repulsed && !m.repulsed;

@@ -135,22 +135,23 @@ bool MaqlPlanner::within_limits(const SimulationView& view, std::size_t i,
          above_v_min(*view.scenario, plan);
 }
 
+void MaqlPlanner::sense_obstacles(const SimulationView& view, std::size_t i) {
+  const Scenario& sc = *view.scenario;
+  sensed_.clear();
+  for (const Sphere& o : sc.obstacles) {
+    if (clearance(view.uavs[i].state.position, o) <= sc.r_avoid) sensed_.push_back(o);
+  }
+}
+
 bool MaqlPlanner::clear_of_obstacles(const SimulationView& view, std::size_t i,
                                      CandidatePlans& samples) const {
-  const UavView& uav = view.uavs[i];
-  const Scenario& sc = *view.scenario;
-  const double needed = sc.r_safe + model_.config.shield_margin;
-  bool sensed = false;
-  for (const Sphere& o : sc.obstacles)
-    sensed = sensed || clearance(uav.state.position, o) <= sc.r_avoid;
-  if (!sensed) return true;
-  Vec3 previous = uav.state.position;
+  if (sensed_.empty()) return true;
+  const double needed = view.scenario->r_safe + model_.config.shield_margin;
+  Vec3 previous = view.uavs[i].state.position;
   for (int g = 1; g <= samples.intervals(); ++g) {  // segments, checked in continuous time
     const Vec3 p = samples.position(g);
-    for (const Sphere& o : sc.obstacles) {
-      if (clearance(uav.state.position, o) <= sc.r_avoid &&
-          min_clearance_segment(previous, p, o) < needed)
-        return false;
+    for (const Sphere& o : sensed_) {
+      if (min_clearance_segment(previous, p, o) < needed) return false;
     }
     previous = p;
   }
@@ -158,12 +159,10 @@ bool MaqlPlanner::clear_of_obstacles(const SimulationView& view, std::size_t i,
 }
 
 bool MaqlPlanner::inside_obstacle_margin(const SimulationView& view, std::size_t i) const {
-  const Scenario& sc = *view.scenario;
   const Vec3& here = view.uavs[i].state.position;
-  return std::any_of(sc.obstacles.begin(), sc.obstacles.end(), [&](const Sphere& o) {
-    const double c = clearance(here, o);
-    return c <= sc.r_avoid && c < sc.r_safe + model_.config.shield_margin;
-  });
+  const double needed = view.scenario->r_safe + model_.config.shield_margin;
+  return std::any_of(sensed_.begin(), sensed_.end(),
+                     [&](const Sphere& o) { return clearance(here, o) < needed; });
 }
 
 bool MaqlPlanner::above_v_min(const Scenario& sc, const ItaugTrajectory& plan) {
@@ -177,15 +176,19 @@ bool MaqlPlanner::above_v_min(const Scenario& sc, const ItaugTrajectory& plan) {
 }
 
 /// The shield's candidates in order: the policy's wire, the other wires by π (then by value),
-/// then the points of a 3×3×3 grid of the action box nearest to the policy's choice.
-std::vector<MaqlPlanner::Candidate> MaqlPlanner::shield_candidates(std::size_t first) const {
-  std::vector<std::size_t> order(wires_.pi.size());
-  for (std::size_t w = 0; w < order.size(); ++w) order[w] = w;
-  std::sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) {
+/// then the points of a 3×3×3 grid of the action box nearest to the policy's choice. At a
+/// re-decision (`current`: the action flown) all but the policy's wire come nearest to the
+/// current action first: the smallest change that clears the neighbours.
+const std::vector<MaqlPlanner::Candidate>& MaqlPlanner::shield_candidates(std::size_t first,
+                                                                          const Vec3* current) {
+  order_.resize(wires_.pi.size());
+  for (std::size_t w = 0; w < order_.size(); ++w) order_[w] = w;
+  std::sort(order_.begin(), order_.end(), [&](std::size_t a, std::size_t b) {
     return wires_.pi[a] != wires_.pi[b] ? wires_.pi[a] > wires_.pi[b] : wires_.f[a] > wires_.f[b];
   });
-  std::vector<Candidate> out{{wires_.u[first], first}};
-  for (const std::size_t w : order) {
+  std::vector<Candidate>& out = candidates_;
+  out.assign(1, {wires_.u[first], first});
+  for (const std::size_t w : order_) {
     if (w != first) out.push_back({wires_.u[w], w});
   }
   const std::size_t grid_from = out.size();
@@ -194,12 +197,25 @@ std::vector<MaqlPlanner::Candidate> MaqlPlanner::shield_candidates(std::size_t f
       for (int c = -1; c <= 1; ++c) out.push_back({Vec3(a, b, c), kGridPoint});
     }
   }
-  const Vec3 chosen = wires_.u[first];
-  std::stable_sort(out.begin() + static_cast<std::ptrdiff_t>(grid_from), out.end(),
-                   [&](const Candidate& p, const Candidate& q) {
-                     return (p.u - chosen).squaredNorm() < (q.u - chosen).squaredNorm();
-                   });
+  nearest_first(out, grid_from, wires_.u[first]);
+  // Ties (the grid is symmetric) keep the order above.
+  if (current != nullptr) nearest_first(out, 1, *current);
   return out;
+}
+
+/// Stably sorts candidates [from, end) by their distance to `anchor` (an insertion sort: a few
+/// dozen candidates, no allocation).
+void MaqlPlanner::nearest_first(std::vector<Candidate>& candidates, std::size_t from,
+                                const Vec3& anchor) {
+  for (std::size_t a = from + 1; a < candidates.size(); ++a) {
+    const Candidate moving = candidates[a];
+    const double d = (moving.u - anchor).squaredNorm();
+    std::size_t b = a;
+    for (; b > from && (candidates[b - 1].u - anchor).squaredNorm() > d; --b) {
+      candidates[b] = candidates[b - 1];
+    }
+    candidates[b] = moving;
+  }
 }
 
 /// The wire the shield flies: the first candidate whose plan meets the limits, and in event mode
@@ -209,13 +225,15 @@ std::vector<MaqlPlanner::Candidate> MaqlPlanner::shield_candidates(std::size_t f
 /// A grid point replaces the policy's wire and is returned as `first`.
 std::size_t MaqlPlanner::shielded_wire(const SimulationView& view, std::size_t i,
                                        std::size_t first) {
+  sense_obstacles(view, i);
   // Every candidate's first segment starts there: none can keep the clearance.
   if (inside_obstacle_margin(view, i)) return first;
   const NeighbourForecast* forecast = nullptr;
   if (mode_ == MaqlDecisions::kEvent) {
     forecast = trigger_.forecast_for(view, i);  // the check that asked for this decision made it
     if (forecast == nullptr) {
-      forecast_.predict(view, i, model_.config.events.samples);
+      forecast_.predict(view, i, model_.config.events.samples,
+                        model_.config.events.give_way_by_index);
       forecast = &forecast_;
     }
   }
@@ -240,7 +258,10 @@ std::size_t MaqlPlanner::shielded_wire(const SimulationView& view, std::size_t i
     return false;
   };
   if (judge({wires_.u[first], first})) return first;  // before any list of candidates is built
-  const std::vector<Candidate> candidates = shield_candidates(first);
+  const Vec3 current(to_u(uav.k[0]), to_u(uav.k[1]), to_u(uav.k[2]));  // the action flown
+  const bool redeciding = mode_ == MaqlDecisions::kEvent && view.time > uav.leg_start_time;
+  const std::vector<Candidate>& candidates =
+      shield_candidates(first, redeciding ? &current : nullptr);
   for (auto c = candidates.begin() + 1; c != candidates.end(); ++c) {
     if (judge(*c)) return take(*c);
   }

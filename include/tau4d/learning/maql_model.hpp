@@ -23,10 +23,13 @@ std::optional<MaqlDecisions> decisions_from_string(std::string_view text);
 /// The settings of the event trigger (planners/event_trigger.hpp).
 struct EventTriggerConfig {
   double check_interval = 0.5;   ///< s between two checks of one UAV
-  double conflict_margin = 1.0;  ///< m above R_safe: a predicted approach this close is an event
-  double quiet_time = 2.0;       ///< s before the waypoint time without events
-  double plan_change = 1.0;      ///< m: a neighbour's plan moved this far at some sample
-  int samples = 20;              ///< samples of the remaining leg in a prediction
+  double conflict_margin = 0.5;  ///< m above R_safe: a predicted approach this close is an event
+  /// Conflicts count only with neighbours of a lower index, which give way to none of theirs
+  /// with a higher one (prioritised give-way); false: with every neighbour.
+  bool give_way_by_index = true;
+  double quiet_time = 2.0;   ///< s before the waypoint time without events
+  double plan_change = 1.0;  ///< m: a neighbour's plan moved this far at some sample
+  int samples = 20;          ///< samples of the remaining leg in a prediction
 };
 
 struct MaqlConfig {

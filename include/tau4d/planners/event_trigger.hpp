@@ -16,10 +16,12 @@
 namespace tau4d {
 
 /// The neighbours' broadcast plans sampled at `samples` + 1 times from now to UAV i's waypoint
-/// time: what one UAV predicts of the UAVs within R_c.
+/// time: what one UAV predicts of the UAVs within R_c (with `give_way_by_index`, of those with a
+/// lower index only: the ones it gives way to).
 class NeighbourForecast {
  public:
-  void predict(const SimulationView& view, std::size_t uav, int samples);
+  void predict(const SimulationView& view, std::size_t uav, int samples,
+               bool give_way_by_index = false);
   /// The closest approach of `plan` to the predicted neighbours at those times, m (+∞ without
   /// neighbours); the first found below `enough` once one is (it is then no closer).
   [[nodiscard]] double separation(const ItaugTrajectory& plan, double enough = 0.0) const;

@@ -73,10 +73,15 @@ class MaqlPlanner final : public Planner {
                                    CandidatePlans& samples) const;
   [[nodiscard]] bool clear_of_obstacles(const SimulationView& view, std::size_t uav,
                                         CandidatePlans& samples) const;
-  /// Whether UAV i is already nearer a sensed obstacle than the shield's clearance.
+  /// Whether UAV i is already nearer a sensed obstacle (sense_obstacles) than the shield's
+  /// clearance.
   [[nodiscard]] bool inside_obstacle_margin(const SimulationView& view, std::size_t uav) const;
   [[nodiscard]] static bool above_v_min(const Scenario& scenario, const ItaugTrajectory& plan);
-  [[nodiscard]] std::vector<Candidate> shield_candidates(std::size_t first) const;
+  const std::vector<Candidate>& shield_candidates(std::size_t first, const Vec3* current);
+  static void nearest_first(std::vector<Candidate>& candidates, std::size_t from,
+                            const Vec3& anchor);
+  /// The obstacles UAV i senses now (within R_avoid): the shield keeps its clearance of those.
+  void sense_obstacles(const SimulationView& view, std::size_t uav);
   [[nodiscard]] std::size_t shielded_wire(const SimulationView& view, std::size_t uav,
                                           std::size_t first);
 
@@ -86,6 +91,9 @@ class MaqlPlanner final : public Planner {
   MaqlDecisions mode_ = MaqlDecisions::kOneShot;
   EventTrigger trigger_;
   NeighbourForecast forecast_;              ///< event mode's shield: the deciding UAV's neighbours
+  std::vector<Sphere> sensed_;              ///< the deciding UAV's sensed obstacles
+  std::vector<Candidate> candidates_;       ///< the shield's, in order
+  std::vector<std::size_t> order_;          ///< wires by π
   CandidatePlans path_;                     ///< the shield's candidate plans, sampled
   std::vector<Mlp::Workspace> workspaces_;  ///< one per network, made on first use
   double explore_ = 0.0, noise_ = 0.0;
