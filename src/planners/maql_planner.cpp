@@ -204,17 +204,22 @@ const std::vector<MaqlPlanner::Candidate>& MaqlPlanner::shield_candidates(std::s
 }
 
 /// Stably sorts candidates [from, end) by their distance to `anchor` (an insertion sort: a few
-/// dozen candidates, no allocation).
+/// dozen candidates, no allocation once the buffers have grown).
 void MaqlPlanner::nearest_first(std::vector<Candidate>& candidates, std::size_t from,
                                 const Vec3& anchor) {
+  distances_.resize(candidates.size());
+  for (std::size_t a = from; a < candidates.size(); ++a)
+    distances_[a] = (candidates[a].u - anchor).squaredNorm();
   for (std::size_t a = from + 1; a < candidates.size(); ++a) {
     const Candidate moving = candidates[a];
-    const double d = (moving.u - anchor).squaredNorm();
+    const double d = distances_[a];
     std::size_t b = a;
-    for (; b > from && (candidates[b - 1].u - anchor).squaredNorm() > d; --b) {
+    for (; b > from && distances_[b - 1] > d; --b) {
       candidates[b] = candidates[b - 1];
+      distances_[b] = distances_[b - 1];
     }
     candidates[b] = moving;
+    distances_[b] = d;
   }
 }
 

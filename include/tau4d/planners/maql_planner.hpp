@@ -78,8 +78,7 @@ class MaqlPlanner final : public Planner {
   [[nodiscard]] bool inside_obstacle_margin(const SimulationView& view, std::size_t uav) const;
   [[nodiscard]] static bool above_v_min(const Scenario& scenario, const ItaugTrajectory& plan);
   const std::vector<Candidate>& shield_candidates(std::size_t first, const Vec3* current);
-  static void nearest_first(std::vector<Candidate>& candidates, std::size_t from,
-                            const Vec3& anchor);
+  void nearest_first(std::vector<Candidate>& candidates, std::size_t from, const Vec3& anchor);
   /// The obstacles UAV i senses now (within R_avoid): the shield keeps its clearance of those.
   void sense_obstacles(const SimulationView& view, std::size_t uav);
   [[nodiscard]] std::size_t shielded_wire(const SimulationView& view, std::size_t uav,
@@ -94,6 +93,7 @@ class MaqlPlanner final : public Planner {
   std::vector<Sphere> sensed_;              ///< the deciding UAV's sensed obstacles
   std::vector<Candidate> candidates_;       ///< the shield's, in order
   std::vector<std::size_t> order_;          ///< wires by π
+  std::vector<double> distances_;           ///< nearest_first's keys
   CandidatePlans path_;                     ///< the shield's candidate plans, sampled
   std::vector<Mlp::Workspace> workspaces_;  ///< one per network, made on first use
   double explore_ = 0.0, noise_ = 0.0;
