@@ -165,6 +165,30 @@ TEST(MaqlEvents, TheForecastFindsTheClosestApproachBetweenSamples) {
   EXPECT_LT(forecast.separation(views[0].plan), 1e-6);
 }
 
+TEST(MaqlEvents, AUavGivesWayOnlyToNeighboursOfALowerIndex) {
+  // Two plans that meet head-on: with give-way by index UAV 0 sees no conflict with the
+  // neighbours it gives way to (none), UAV 1 does; both see it against every neighbour.
+  Scenario sc = head_on();
+  SimulationConfig sim;
+  std::vector<UavView> views(2);
+  for (std::size_t i = 0; i < 2; ++i) {
+    views[i].active = true;
+    views[i].state = {0.0, sc.uavs[i].start.position, Vec3::Zero(), Vec3::Zero()};
+    views[i].goal = sc.uavs[i].waypoints[0];
+    views[i].plan = ItaugTrajectory(views[i].state, views[i].goal, Vec3::Constant(0.3), sim.guard);
+  }
+  const SimulationView view{&sc, &sim, 0.0, views};
+  for (std::size_t i = 0; i < 2; ++i) {
+    NeighbourForecast by_index, every;
+    by_index.predict(view, i, 20, true);
+    every.predict(view, i, 20, false);
+    EXPECT_EQ(by_index.keeps(views[i].plan, sc.r_safe, ForecastScope::kGivenWayTo), i == 0);
+    EXPECT_FALSE(by_index.keeps(views[i].plan, sc.r_safe, ForecastScope::kEveryNeighbour));
+    EXPECT_FALSE(every.keeps(views[i].plan, sc.r_safe, ForecastScope::kGivenWayTo));
+    EXPECT_EQ(by_index.gives_way_to_every_neighbour(), i == 1);
+  }
+}
+
 TEST(MaqlEvents, TheBoundedNeighbourCheckAnswersAsTheExactSeparation) {
   // keeps() skips a neighbour while the displacements since its last measured distance cannot
   // bring it within the distance: its verdict must be that of the exact closest approach, and

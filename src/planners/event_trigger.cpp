@@ -11,8 +11,11 @@ void NeighbourForecast::predict(const SimulationView& view, std::size_t i, int s
                                 bool give_way_by_index) {
   ids_.clear();
   view.neighbours(i, view.scenario->r_comm, ids_);
-  if (give_way_by_index) std::erase_if(ids_, [i](std::size_t j) { return j > i; });
-  neighbours_ = ids_.size();
+  neighbours_ = ids_.size();  // ascending: those of a lower index first
+  given_way_ = give_way_by_index
+                   ? static_cast<std::size_t>(std::count_if(ids_.begin(), ids_.end(),
+                                                            [i](std::size_t j) { return j < i; }))
+                   : neighbours_;
   times_.clear();
   points_.clear();
   const double from = view.time, until = view.uavs[i].goal.time;
@@ -53,13 +56,14 @@ double NeighbourForecast::closest(PositionAt position_at, double enough) const {
 /// (‖Δp‖ + ‖Δq‖): a neighbour known to be far enough at one sample is skipped until that bound
 /// comes within `distance`, and measured only then.
 template <typename PositionAt>
-bool NeighbourForecast::stays_apart(PositionAt position_at, double distance) const {
+bool NeighbourForecast::stays_apart(PositionAt position_at, double distance,
+                                    std::size_t count) const {
   bound_.assign(neighbours_, 0.0);  // a lower bound of the distance at the previous sample
   Vec3 previous = Vec3::Zero();
   for (std::size_t g = 0; g < times_.size(); ++g) {
     const Vec3 p = position_at(static_cast<int>(g));
     const double moved = g == 0 ? 0.0 : (p - previous).norm();
-    for (std::size_t j = 0; j < neighbours_; ++j) {
+    for (std::size_t j = 0; j < count; ++j) {
       const Vec3& q = points_[g * neighbours_ + j];
       if (g > 0) {
         const double bound = bound_[j] - moved - steps_[g * neighbours_ + j];
@@ -83,19 +87,20 @@ double NeighbourForecast::separation(const ItaugTrajectory& plan, double enough)
   return closest([&](int g) { return plan.position(times_[static_cast<std::size_t>(g)]); }, enough);
 }
 
-bool NeighbourForecast::keeps(const ItaugTrajectory& plan, double distance) const {
+bool NeighbourForecast::keeps(const ItaugTrajectory& plan, double distance,
+                              ForecastScope scope) const {
   return stays_apart([&](int g) { return plan.position(times_[static_cast<std::size_t>(g)]); },
-                     distance);
+                     distance, count(scope));
 }
 
-bool NeighbourForecast::keeps(CandidatePlans& samples, double distance) const {
+bool NeighbourForecast::keeps(CandidatePlans& samples, double distance, ForecastScope scope) const {
   if (neighbours_ == 0) return true;
   const int n = samples.intervals();
   if (static_cast<std::size_t>(n) + 1 != times_.size() || samples.time(0) != times_.front() ||
       samples.time(n) != times_.back()) {
-    return keeps(samples.plan(), distance);
+    return keeps(samples.plan(), distance, scope);
   }
-  return stays_apart([&](int g) { return samples.position(g); }, distance);
+  return stays_apart([&](int g) { return samples.position(g); }, distance, count(scope));
 }
 
 const NeighbourForecast* EventTrigger::forecast_for(const SimulationView& view,
@@ -156,7 +161,8 @@ bool EventTrigger::due(const SimulationView& view, std::size_t i) {
   const bool newly_repulsed = repulsed && !m.repulsed;
   m.repulsed = repulsed;
   const bool event = newly_repulsed || plans_moved(view, m, u.goal.time) ||
-                     !m.forecast.keeps(u.plan, view.scenario->r_safe + config_.conflict_margin);
+                     !m.forecast.keeps(u.plan, view.scenario->r_safe + config_.conflict_margin,
+                                       ForecastScope::kGivenWayTo);
   events_ += event ? 1 : 0;
   return event;
 }

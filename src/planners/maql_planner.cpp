@@ -224,10 +224,11 @@ void MaqlPlanner::nearest_first(std::vector<Candidate>& candidates, std::size_t 
 }
 
 /// The wire the shield flies: the first candidate whose plan meets the limits, and in event mode
-/// with neighbours the first that is also clear of their broadcast plans (by R_safe plus the
-/// event margin), if any; the policy's wire when none meets the limits. One pass: the neighbour
-/// check (in traffic the one that fails most) comes first once a plan within the limits is known.
-/// A grid point replaces the policy's wire and is returned as `first`.
+/// with neighbours the first that is also clear of every neighbour's broadcast plan (by R_safe
+/// plus the event margin), else the first clear of those it gives way to, else the first within
+/// the limits; the policy's wire when none meets the limits. One pass: the neighbour checks (in
+/// traffic the ones that fail most) come first once a plan within the limits is known. A grid
+/// point replaces the policy's wire and is returned as `first`.
 std::size_t MaqlPlanner::shielded_wire(const SimulationView& view, std::size_t i,
                                        std::size_t first) {
   sense_obstacles(view, i);
@@ -253,13 +254,33 @@ std::size_t MaqlPlanner::shielded_wire(const SimulationView& view, std::size_t i
     wires_.u[first] = c.u;
     return first;
   };
-  std::optional<Candidate> within;              // the first candidate within the limits
+  // Levels of a candidate: 0 within the limits, 1 also clear of the neighbours it gives way to,
+  // 2 clear of every neighbour (or there are none). A level-2 candidate is flown at once; else the
+  // first of the best level found; only levels above it are looked for.
+  const auto clear_of = [&](ForecastScope scope) { return forecast->keeps(path_, needed, scope); };
+  int found = -1;
+  std::optional<Candidate> best;
   const auto judge = [&](const Candidate& c) {  // true: fly c
     path_.select(Vec3(to_k(c.u[0]), to_k(c.u[1]), to_k(c.u[2])));
-    if (within) return forecast->keeps(path_, needed) && within_limits(view, i, path_);
-    if (!within_limits(view, i, path_)) return false;
-    if (!want_clear || forecast->keeps(path_, needed)) return true;
-    within = c;
+    int level = 2;
+    if (found < 0) {  // the limits first: nothing within them is known yet
+      if (!within_limits(view, i, path_)) return false;
+      if (want_clear && !clear_of(ForecastScope::kGivenWayTo)) level = 0;
+    } else if (found == 0 &&
+               (!clear_of(ForecastScope::kGivenWayTo) || !within_limits(view, i, path_))) {
+      return false;
+    } else if (found == 1) {
+      if (!clear_of(ForecastScope::kEveryNeighbour) || !within_limits(view, i, path_)) return false;
+      return true;
+    }
+    if (level == 2 && want_clear && !forecast->gives_way_to_every_neighbour() &&
+        !clear_of(ForecastScope::kEveryNeighbour))
+      level = 1;
+    if (level == 2) return true;
+    if (level > found) {
+      found = level;
+      best = c;
+    }
     return false;
   };
   if (judge({wires_.u[first], first})) return first;  // before any list of candidates is built
@@ -270,7 +291,7 @@ std::size_t MaqlPlanner::shielded_wire(const SimulationView& view, std::size_t i
   for (auto c = candidates.begin() + 1; c != candidates.end(); ++c) {
     if (judge(*c)) return take(*c);
   }
-  return within ? take(*within) : first;
+  return best ? take(*best) : first;
 }
 
 void MaqlPlanner::decide(const SimulationView& view, std::span<const std::size_t> deciding,

@@ -15,11 +15,18 @@
 
 namespace tau4d {
 
+/// Which of the predicted neighbours a check is against.
+enum class ForecastScope {
+  kEveryNeighbour,
+  kGivenWayTo,  ///< those the UAV gives way to (with give-way by index: the lower indices)
+};
+
 /// The neighbours' broadcast plans sampled at `samples` + 1 times from now to UAV i's waypoint
-/// time: what one UAV predicts of the UAVs within R_c (with `give_way_by_index`, of those with a
-/// lower index only: the ones it gives way to).
+/// time: what one UAV predicts of the UAVs within R_c.
 class NeighbourForecast {
  public:
+  /// With `give_way_by_index` UAV i gives way only to the neighbours of a lower index, else to
+  /// every neighbour.
   void predict(const SimulationView& view, std::size_t uav, int samples,
                bool give_way_by_index = false);
   /// The closest approach of `plan` to the predicted neighbours at those times, m (+∞ without
@@ -27,19 +34,26 @@ class NeighbourForecast {
   [[nodiscard]] double separation(const ItaugTrajectory& plan, double enough = 0.0) const;
   /// Whether `plan` stays at least `distance` from every predicted neighbour (stops at the first
   /// time it does not).
-  [[nodiscard]] bool keeps(const ItaugTrajectory& plan, double distance) const;
+  [[nodiscard]] bool keeps(const ItaugTrajectory& plan, double distance,
+                           ForecastScope scope = ForecastScope::kEveryNeighbour) const;
   /// The same for the plan `samples` sample, taking its positions from them when they were taken
   /// at this forecast's times (the shield's obstacle check then shares them).
-  [[nodiscard]] bool keeps(CandidatePlans& samples, double distance) const;
+  [[nodiscard]] bool keeps(CandidatePlans& samples, double distance,
+                           ForecastScope scope = ForecastScope::kEveryNeighbour) const;
   [[nodiscard]] bool empty() const { return neighbours_ == 0; }
+  [[nodiscard]] bool gives_way_to_every_neighbour() const { return given_way_ == neighbours_; }
 
  private:
   /// separation() with the plan's position at the g-th time given by `position_at(g)`.
   template <typename PositionAt>
   [[nodiscard]] double closest(PositionAt position_at, double enough) const;
-  /// keeps() with the plan's position at the g-th time given by `position_at(g)`.
+  /// keeps() with the plan's position at the g-th time given by `position_at(g)`, against the
+  /// first `count` neighbours.
   template <typename PositionAt>
-  [[nodiscard]] bool stays_apart(PositionAt position_at, double distance) const;
+  [[nodiscard]] bool stays_apart(PositionAt position_at, double distance, std::size_t count) const;
+  [[nodiscard]] std::size_t count(ForecastScope scope) const {
+    return scope == ForecastScope::kEveryNeighbour ? neighbours_ : given_way_;
+  }
 
   std::vector<std::size_t> ids_;
   std::vector<double> times_;
@@ -47,6 +61,7 @@ class NeighbourForecast {
   std::vector<double> steps_;  ///< ‖points_[g · neighbours + j] − the same at g − 1‖ (0 at g = 0)
   mutable std::vector<double> bound_;  ///< stays_apart's scratch, one per neighbour
   std::size_t neighbours_ = 0;
+  std::size_t given_way_ = 0;  ///< the first this many of ids_ (ascending) are given way to
 };
 
 class EventTrigger {
