@@ -54,33 +54,43 @@ double NeighbourForecast::closest(PositionAt position_at, double enough) const {
 
 /// Between two samples the distance to a neighbour falls by at most the two displacements
 /// (‖Δp‖ + ‖Δq‖): a neighbour known to be far enough at one sample is skipped until that bound
-/// comes within `distance`, and measured only then.
+/// comes within `distance`, and measured only then. Neighbours [0, must) must be kept clear of
+/// (kNone at the first that is not); those in [must, count) are dropped at the first that is not
+/// (then the answer is at best kGivenWayTo).
 template <typename PositionAt>
-bool NeighbourForecast::stays_apart(PositionAt position_at, double distance,
-                                    std::size_t count) const {
+Clearance NeighbourForecast::clearance_of(PositionAt position_at, double distance, std::size_t must,
+                                          std::size_t count) const {
   bound_.assign(neighbours_, 0.0);  // a lower bound of the distance at the previous sample
+  bool dropped = false;
   Vec3 previous = Vec3::Zero();
   for (std::size_t g = 0; g < times_.size(); ++g) {
     const Vec3 p = position_at(static_cast<int>(g));
     const double moved = g == 0 ? 0.0 : (p - previous).norm();
     for (std::size_t j = 0; j < count; ++j) {
       const Vec3& q = points_[g * neighbours_ + j];
+      bool close = false;
       if (g > 0) {
         const double bound = bound_[j] - moved - steps_[g * neighbours_ + j];
         if (bound >= distance) {
           bound_[j] = bound;
           continue;
         }
-        if (min_distance_moving_points(previous, p, points_[(g - 1) * neighbours_ + j], q) <
-            distance)
-          return false;
+        close = min_distance_moving_points(previous, p, points_[(g - 1) * neighbours_ + j], q) <
+                distance;
       }
-      bound_[j] = (q - p).norm();
-      if (bound_[j] < distance) return false;
+      if (!close) {
+        bound_[j] = (q - p).norm();
+        close = bound_[j] < distance;
+      }
+      if (!close) continue;
+      if (j < must) return Clearance::kNone;
+      dropped = true;
+      count = must;
+      if (must == 0) return Clearance::kGivenWayTo;
     }
     previous = p;
   }
-  return true;
+  return dropped ? Clearance::kGivenWayTo : Clearance::kEveryNeighbour;
 }
 
 double NeighbourForecast::separation(const ItaugTrajectory& plan, double enough) const {
@@ -89,18 +99,31 @@ double NeighbourForecast::separation(const ItaugTrajectory& plan, double enough)
 
 bool NeighbourForecast::keeps(const ItaugTrajectory& plan, double distance,
                               ForecastScope scope) const {
-  return stays_apart([&](int g) { return plan.position(times_[static_cast<std::size_t>(g)]); },
-                     distance, count(scope));
+  const std::size_t n = count(scope);
+  return clearance_of([&](int g) { return plan.position(times_[static_cast<std::size_t>(g)]); },
+                      distance, n, n) != Clearance::kNone;
 }
 
 bool NeighbourForecast::keeps(CandidatePlans& samples, double distance, ForecastScope scope) const {
-  if (neighbours_ == 0) return true;
+  const std::size_t n = count(scope);
+  return clearance(samples, distance, n, n) != Clearance::kNone;
+}
+
+Clearance NeighbourForecast::clearance(CandidatePlans& samples, double distance) const {
+  return clearance(samples, distance, given_way_, neighbours_);
+}
+
+Clearance NeighbourForecast::clearance(CandidatePlans& samples, double distance, std::size_t must,
+                                       std::size_t count) const {
+  if (neighbours_ == 0) return Clearance::kEveryNeighbour;
   const int n = samples.intervals();
   if (static_cast<std::size_t>(n) + 1 != times_.size() || samples.time(0) != times_.front() ||
       samples.time(n) != times_.back()) {
-    return keeps(samples.plan(), distance, scope);
+    const ItaugTrajectory& plan = samples.plan();
+    return clearance_of([&](int g) { return plan.position(times_[static_cast<std::size_t>(g)]); },
+                        distance, must, count);
   }
-  return stays_apart([&](int g) { return samples.position(g); }, distance, count(scope));
+  return clearance_of([&](int g) { return samples.position(g); }, distance, must, count);
 }
 
 const NeighbourForecast* EventTrigger::forecast_for(const SimulationView& view,

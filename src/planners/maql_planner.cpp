@@ -257,7 +257,9 @@ std::size_t MaqlPlanner::shielded_wire(const SimulationView& view, std::size_t i
   // Levels of a candidate: 0 within the limits, 1 also clear of the neighbours it gives way to,
   // 2 clear of every neighbour (or there are none). A level-2 candidate is flown at once; else the
   // first of the best level found; only levels above it are looked for.
-  const auto clear_of = [&](ForecastScope scope) { return forecast->keeps(path_, needed, scope); };
+  const auto level_of = [](Clearance c) {
+    return c == Clearance::kEveryNeighbour ? 2 : c == Clearance::kGivenWayTo ? 1 : 0;
+  };
   int found = -1;
   std::optional<Candidate> best;
   const auto judge = [&](const Candidate& c) {  // true: fly c
@@ -265,17 +267,13 @@ std::size_t MaqlPlanner::shielded_wire(const SimulationView& view, std::size_t i
     int level = 2;
     if (found < 0) {  // the limits first: nothing within them is known yet
       if (!within_limits(view, i, path_)) return false;
-      if (want_clear && !clear_of(ForecastScope::kGivenWayTo)) level = 0;
-    } else if (found == 0 &&
-               (!clear_of(ForecastScope::kGivenWayTo) || !within_limits(view, i, path_))) {
-      return false;
-    } else if (found == 1) {
-      if (!clear_of(ForecastScope::kEveryNeighbour) || !within_limits(view, i, path_)) return false;
-      return true;
+      if (want_clear) level = level_of(forecast->clearance(path_, needed));
+    } else if (found == 0) {
+      level = level_of(forecast->clearance(path_, needed));
+      if (level == 0 || !within_limits(view, i, path_)) return false;
+    } else {
+      return forecast->keeps(path_, needed) && within_limits(view, i, path_);
     }
-    if (level == 2 && want_clear && !forecast->gives_way_to_every_neighbour() &&
-        !clear_of(ForecastScope::kEveryNeighbour))
-      level = 1;
     if (level == 2) return true;
     if (level > found) {
       found = level;

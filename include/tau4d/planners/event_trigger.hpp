@@ -21,6 +21,13 @@ enum class ForecastScope {
   kGivenWayTo,  ///< those the UAV gives way to (with give-way by index: the lower indices)
 };
 
+/// How far a plan keeps clear of the predicted neighbours.
+enum class Clearance {
+  kNone,           ///< it comes too close to one it gives way to
+  kGivenWayTo,     ///< clear of those it gives way to, not of every neighbour
+  kEveryNeighbour  ///< clear of them all
+};
+
 /// The neighbours' broadcast plans sampled at `samples` + 1 times from now to UAV i's waypoint
 /// time: what one UAV predicts of the UAVs within R_c.
 class NeighbourForecast {
@@ -40,6 +47,8 @@ class NeighbourForecast {
   /// at this forecast's times (the shield's obstacle check then shares them).
   [[nodiscard]] bool keeps(CandidatePlans& samples, double distance,
                            ForecastScope scope = ForecastScope::kEveryNeighbour) const;
+  /// The widest scope whose neighbours the sampled plan keeps `distance` from, in one pass.
+  [[nodiscard]] Clearance clearance(CandidatePlans& samples, double distance) const;
   [[nodiscard]] bool empty() const { return neighbours_ == 0; }
   [[nodiscard]] bool gives_way_to_every_neighbour() const { return given_way_ == neighbours_; }
 
@@ -47,10 +56,13 @@ class NeighbourForecast {
   /// separation() with the plan's position at the g-th time given by `position_at(g)`.
   template <typename PositionAt>
   [[nodiscard]] double closest(PositionAt position_at, double enough) const;
-  /// keeps() with the plan's position at the g-th time given by `position_at(g)`, against the
-  /// first `count` neighbours.
+  /// The clearance with the plan's position at the g-th time given by `position_at(g)`: clear of
+  /// the first `must` neighbours or kNone, and of the first `count` or kGivenWayTo.
   template <typename PositionAt>
-  [[nodiscard]] bool stays_apart(PositionAt position_at, double distance, std::size_t count) const;
+  [[nodiscard]] Clearance clearance_of(PositionAt position_at, double distance, std::size_t must,
+                                       std::size_t count) const;
+  [[nodiscard]] Clearance clearance(CandidatePlans& samples, double distance, std::size_t must,
+                                    std::size_t count) const;
   [[nodiscard]] std::size_t count(ForecastScope scope) const {
     return scope == ForecastScope::kEveryNeighbour ? neighbours_ : given_way_;
   }
@@ -59,7 +71,7 @@ class NeighbourForecast {
   std::vector<double> times_;
   std::vector<Vec3> points_;  ///< time-major: points_[g · neighbours + j]
   std::vector<double> steps_;  ///< ‖points_[g · neighbours + j] − the same at g − 1‖ (0 at g = 0)
-  mutable std::vector<double> bound_;  ///< stays_apart's scratch, one per neighbour
+  mutable std::vector<double> bound_;  ///< clearance_of's scratch, one per neighbour
   std::size_t neighbours_ = 0;
   std::size_t given_way_ = 0;  ///< the first this many of ids_ (ascending) are given way to
 };
