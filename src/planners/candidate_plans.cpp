@@ -29,10 +29,11 @@ void CandidatePlans::select(const CouplingCoefficients& k) {
     std::size_t e = 0;
     while (e < used_[a] && known[e].k != k_axis) ++e;
     if (e == used_[a]) {
-      if (known.size() == e) known.emplace_back().position.reserve(times_.size());
+      if (known.size() == e) known.emplace_back();
       known[e].k = k_axis;
       known[e].law = ItaugTrajectory::plan_axis(start_, goal_, static_cast<int>(a), k_axis, guard_);
-      known[e].position.clear();
+      known[e].position.resize(times_.size());
+      known[e].computed = 0;
       ++used_[a];
     }
     current_[a] = e;
@@ -51,10 +52,11 @@ const ItaugTrajectory& CandidatePlans::plan() {
 }
 
 double CandidatePlans::sample(Axis& axis, int g) const {
-  for (auto next = axis.position.size(); next <= static_cast<std::size_t>(g); ++next) {
-    axis.position.push_back(axis.law.position(taus_[next]));
+  const auto at = static_cast<std::size_t>(g);
+  for (; axis.computed <= at; ++axis.computed) {
+    axis.position[axis.computed] = axis.law.position(taus_[axis.computed]);
   }
-  return axis.position[static_cast<std::size_t>(g)];
+  return axis.position[at];
 }
 
 Vec3 CandidatePlans::position(int g) {

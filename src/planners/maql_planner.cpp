@@ -203,24 +203,17 @@ const std::vector<MaqlPlanner::Candidate>& MaqlPlanner::shield_candidates(std::s
   return out;
 }
 
-/// Stably sorts candidates [from, end) by their distance to `anchor` (an insertion sort: a few
-/// dozen candidates, no allocation once the buffers have grown).
+/// Stably sorts candidates [from, end) by their distance to `anchor` (ties keep their order): a
+/// sort of (distance, position) keys, then the candidates moved once.
 void MaqlPlanner::nearest_first(std::vector<Candidate>& candidates, std::size_t from,
                                 const Vec3& anchor) {
-  distances_.resize(candidates.size());
+  keys_.clear();
   for (std::size_t a = from; a < candidates.size(); ++a)
-    distances_[a] = (candidates[a].u - anchor).squaredNorm();
-  for (std::size_t a = from + 1; a < candidates.size(); ++a) {
-    const Candidate moving = candidates[a];
-    const double d = distances_[a];
-    std::size_t b = a;
-    for (; b > from && distances_[b - 1] > d; --b) {
-      candidates[b] = candidates[b - 1];
-      distances_[b] = distances_[b - 1];
-    }
-    candidates[b] = moving;
-    distances_[b] = d;
-  }
+    keys_.emplace_back((candidates[a].u - anchor).squaredNorm(), a);
+  std::sort(keys_.begin(), keys_.end());
+  sorted_.assign(candidates.begin(), candidates.begin() + static_cast<std::ptrdiff_t>(from));
+  for (const auto& key : keys_) sorted_.push_back(candidates[key.second]);
+  candidates.swap(sorted_);
 }
 
 /// The wire the shield flies: the first candidate whose plan meets the limits, and in event mode

@@ -31,7 +31,8 @@ class CandidatePlans {
   struct Axis {
     double k = 0.0;                ///< as requested
     ItaugAxis law;                 ///< planned with it
-    std::vector<double> position;  ///< its samples so far, from g = 0
+    std::vector<double> position;  ///< its samples at time(g), g < computed
+    std::size_t computed = 0;
   };
   [[nodiscard]] double sample(Axis& axis, int g) const;
 

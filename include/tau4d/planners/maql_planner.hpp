@@ -5,6 +5,7 @@
 /// mode it only decides (and times each decision alone).
 #include <memory>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "tau4d/core/random.hpp"
@@ -89,13 +90,14 @@ class MaqlPlanner final : public Planner {
   Rng* rng_ = nullptr;
   MaqlDecisions mode_ = MaqlDecisions::kOneShot;
   EventTrigger trigger_;
-  NeighbourForecast forecast_;              ///< event mode's shield: the deciding UAV's neighbours
-  std::vector<Sphere> sensed_;              ///< the deciding UAV's sensed obstacles
-  std::vector<Candidate> candidates_;       ///< the shield's, in order
-  std::vector<std::size_t> order_;          ///< wires by π
-  std::vector<double> distances_;           ///< nearest_first's keys
-  CandidatePlans path_;                     ///< the shield's candidate plans, sampled
-  std::vector<Mlp::Workspace> workspaces_;  ///< one per network, made on first use
+  NeighbourForecast forecast_;         ///< event mode's shield: the deciding UAV's neighbours
+  std::vector<Sphere> sensed_;         ///< the deciding UAV's sensed obstacles
+  std::vector<Candidate> candidates_;  ///< the shield's, in order
+  std::vector<std::size_t> order_;     ///< wires by π
+  std::vector<std::pair<double, std::size_t>> keys_;  ///< nearest_first's (distance, position)
+  std::vector<Candidate> sorted_;                     ///< nearest_first's output
+  CandidatePlans path_;                               ///< the shield's candidate plans, sampled
+  std::vector<Mlp::Workspace> workspaces_;            ///< one per network, made on first use
   double explore_ = 0.0, noise_ = 0.0;
   std::vector<Pending> pending_;
   WireSet wires_;
