@@ -147,17 +147,23 @@ TEST(MaqlEvents, EventDecisionsWidenTheClosestApproachesOfCrossings) {
   EXPECT_EQ(simulate(crossing_case(c, 11, 0), again, sim).metrics.cost_mean, event_cost);
 }
 
-TEST(MaqlEvents, TheForecastFindsTheClosestApproachBetweenSamples) {
-  // Two plans that cross between two prediction samples: the continuous check sees the crossing.
-  Scenario sc = head_on();
-  SimulationConfig sim;
-  std::vector<UavView> views(2);
-  for (std::size_t i = 0; i < 2; ++i) {
+/// The scenario's UAVs at their starts, each with its I-tau-G plan at k = 0.3 broadcast.
+std::vector<UavView> flying_at_start(const Scenario& sc, const SimulationConfig& sim) {
+  std::vector<UavView> views(sc.uavs.size());
+  for (std::size_t i = 0; i < views.size(); ++i) {
     views[i].active = true;
     views[i].state = {0.0, sc.uavs[i].start.position, Vec3::Zero(), Vec3::Zero()};
     views[i].goal = sc.uavs[i].waypoints[0];
     views[i].plan = ItaugTrajectory(views[i].state, views[i].goal, Vec3::Constant(0.3), sim.guard);
   }
+  return views;
+}
+
+TEST(MaqlEvents, TheForecastFindsTheClosestApproachBetweenSamples) {
+  // Two plans that cross between two prediction samples: the continuous check sees the crossing.
+  Scenario sc = head_on();
+  SimulationConfig sim;
+  const std::vector<UavView> views = flying_at_start(sc, sim);
   SimulationView view{&sc, &sim, 0.0, views};
   NeighbourForecast forecast;
   forecast.predict(view, 0, 3);  // samples at 0, 6.7, 13.3 and 20 s; they pass at 10 s
@@ -170,13 +176,7 @@ TEST(MaqlEvents, AUavGivesWayOnlyToNeighboursOfALowerIndex) {
   // neighbours it gives way to (none), UAV 1 does; both see it against every neighbour.
   Scenario sc = head_on();
   SimulationConfig sim;
-  std::vector<UavView> views(2);
-  for (std::size_t i = 0; i < 2; ++i) {
-    views[i].active = true;
-    views[i].state = {0.0, sc.uavs[i].start.position, Vec3::Zero(), Vec3::Zero()};
-    views[i].goal = sc.uavs[i].waypoints[0];
-    views[i].plan = ItaugTrajectory(views[i].state, views[i].goal, Vec3::Constant(0.3), sim.guard);
-  }
+  const std::vector<UavView> views = flying_at_start(sc, sim);
   const SimulationView view{&sc, &sim, 0.0, views};
   for (std::size_t i = 0; i < 2; ++i) {
     NeighbourForecast by_index, every;

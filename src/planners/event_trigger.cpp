@@ -94,14 +94,13 @@ Clearance NeighbourForecast::clearance_of(PositionAt position_at, double distanc
 }
 
 double NeighbourForecast::separation(const ItaugTrajectory& plan, double enough) const {
-  return closest([&](int g) { return plan.position(times_[static_cast<std::size_t>(g)]); }, enough);
+  return closest(at_times(plan), enough);
 }
 
 bool NeighbourForecast::keeps(const ItaugTrajectory& plan, double distance,
                               ForecastScope scope) const {
   const std::size_t n = count(scope);
-  return clearance_of([&](int g) { return plan.position(times_[static_cast<std::size_t>(g)]); },
-                      distance, n, n) != Clearance::kNone;
+  return clearance_of(at_times(plan), distance, n, n) != Clearance::kNone;
 }
 
 bool NeighbourForecast::keeps(CandidatePlans& samples, double distance, ForecastScope scope) const {
@@ -120,8 +119,7 @@ Clearance NeighbourForecast::clearance(CandidatePlans& samples, double distance,
   if (static_cast<std::size_t>(n) + 1 != times_.size() || samples.time(0) != times_.front() ||
       samples.time(n) != times_.back()) {
     const ItaugTrajectory& plan = samples.plan();
-    return clearance_of([&](int g) { return plan.position(times_[static_cast<std::size_t>(g)]); },
-                        distance, must, count);
+    return clearance_of(at_times(plan), distance, must, count);
   }
   return clearance_of([&](int g) { return samples.position(g); }, distance, must, count);
 }

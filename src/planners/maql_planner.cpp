@@ -129,8 +129,9 @@ bool MaqlPlanner::within_limits(const SimulationView& view, std::size_t i,
                                 CandidatePlans& samples) const {
   // Cheapest and most often failing first: a sensed obstacle on the way, then the speed, then
   // the acceleration (each of those samples the plan some 50 times).
+  if (!clear_of_obstacles(view, i, samples)) return false;  // from the samples: no plan made
   const ItaugTrajectory& plan = samples.plan();
-  return clear_of_obstacles(view, i, samples) && plan.speed_within(view.scenario->v_max) &&
+  return plan.speed_within(view.scenario->v_max) &&
          (!view.scenario->a_max || plan.acceleration_within(*view.scenario->a_max)) &&
          above_v_min(*view.scenario, plan);
 }

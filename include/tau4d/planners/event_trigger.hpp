@@ -63,6 +63,10 @@ class NeighbourForecast {
                                        std::size_t count) const;
   [[nodiscard]] Clearance clearance(CandidatePlans& samples, double distance, std::size_t must,
                                     std::size_t count) const;
+  /// `plan`'s position at the g-th time of this forecast, as a function of g.
+  [[nodiscard]] auto at_times(const ItaugTrajectory& plan) const {
+    return [this, &plan](int g) { return plan.position(times_[static_cast<std::size_t>(g)]); };
+  }
   [[nodiscard]] std::size_t count(ForecastScope scope) const {
     return scope == ForecastScope::kEveryNeighbour ? neighbours_ : given_way_;
   }
