@@ -2,8 +2,9 @@
 # The README's event-decision figures: the paper-trained tau-MAQL model (the paper's 100 cases of
 # seed 1, trained on the first 5 as `tau4d paper` does) one-shot and with event decisions, and
 # DRHO, on the paper's 95 test cases and on 30 held-out antipodal crossings (4, 8 and 16 UAVs,
-# with and without a central sphere, seed 11), each without and with `--repair`. Costs are
-# deterministic; decision times are not.
+# with and without a central sphere, seed 11), each without and with `--repair`; then the model
+# trained on the campaign's mix with configs/train-mixed.json (the traffic input and the shield in
+# training), with events. Costs are deterministic; decision times are not.
 #   bash scripts/event-figures.sh      # prints the table rows (expects build/tau4d)
 set -euo pipefail
 cd "$(dirname "$0")/.."
@@ -12,6 +13,8 @@ bin=$root/build/tau4d
 work=build/event-figures
 rm -rf "$work" && mkdir -p "$work" && cd "$work"
 bash "$root/scripts/paper-model.sh" "$bin" .
+"$bin" train --preset mixed --case-seed 7 --first 9 --episodes 40 --quiet \
+  --config "$root/configs/train-mixed.json" --out mixed.json
 for n in 4 8 16; do
   for o in 0 1; do
     "$bin" generate --preset crossing --uavs $n --obstacles $o --count 5 --seed 11 \
@@ -24,11 +27,12 @@ from concurrent.futures import ThreadPoolExecutor
 tau4d = sys.argv[1]
 runs = {"one-shot": ["--planner", "maql", "--model", "model.json", "--decisions", "one-shot"],
         "event": ["--planner", "maql", "--model", "model.json", "--decisions", "event"],
-        "drho": ["--planner", "drho"]}
+        "drho": ["--planner", "drho"],
+        "event, mix-trained": ["--planner", "maql", "--model", "mixed.json", "--decisions", "event"]}
 runs.update({name + " + repair": args + ["--repair"] for name, args in list(runs.items())})
 def plan(job):
     case, name = job
-    out = f"{case}.{name.replace(' + ', '-')}.plan.json"
+    out = f"{case}.{name.replace(' + ', '-').replace(', ', '-')}.plan.json"
     subprocess.run([tau4d, "plan", "--scenario", case, "--out", out, "--threads", "1"] + runs[name],
                    capture_output=True)  # exit 3 (a limit broken) is counted below
     m = json.load(open(out))

@@ -255,6 +255,17 @@ TEST_F(Cli, TrainOnAPresetTakesTheCampaignsCases) {
     EXPECT_TRUE(r.err.find("--preset") != std::string::npos) << wrong << ": " << r.err;
   }
   EXPECT_FALSE(fs::exists(path("x.json")));
+  // The mix's training configuration the README names: its inputs and shield reach the model.
+  const std::string mixed = path("mixed.json").string();
+  ASSERT_EQ(
+      run("train --preset mixed --case-seed 7 --out " + mixed +
+          " --first 1 --episodes 2 --quiet --config " TAU4D_SOURCE_DIR "/configs/train-mixed.json")
+          .code,
+      0);
+  const Json model = Json::parse(slurp(mixed));
+  EXPECT_EQ(model["state_dim"], 14);
+  EXPECT_EQ(model["config"]["traffic_input"], true);
+  EXPECT_EQ(model["config"]["shield_in_training"], true);
 }
 
 TEST_F(Cli, EvaluateWritesTheTablesAndPaperRunsTheWholePipeline) {

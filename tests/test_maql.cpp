@@ -234,6 +234,66 @@ TEST(MaqlEvents, TheBoundedNeighbourCheckAnswersAsTheExactSeparation) {
   EXPECT_GT(broken, test::cases() / 100);
 }
 
+TEST(MaqlEvents, TheTrafficInputIsTheClosestApproachToTheNeighboursGivenWayTo) {
+  // Head on, UAV 1 gives way to UAV 0, whose plan its own meets (input near 0); UAV 0 gives way to
+  // nobody (input 1). The inputs a training planner meets are recorded in the model's range.
+  MaqlConfig config;
+  config.traffic_input = true;
+  MaqlModel model = MaqlModel::create(config, 3);
+  ASSERT_EQ(model.state_dim(), 14);
+  EXPECT_EQ(maql_input_name(model.config, 13), "traffic");
+  EXPECT_EQ(maql_input_name(MaqlConfig{}, 13), "?");
+  Rng rng(5);
+  MaqlPlanner learner(model, rng, 0.0);
+  (void)simulate(head_on(), learner, maql_simulation_config(SimulationConfig{}, config));
+  ASSERT_EQ(model.trained_inputs.lo.size(), 14);
+  EXPECT_LT(model.trained_inputs.lo[13], 0.05);
+  EXPECT_EQ(model.trained_inputs.hi[13], 1.0);
+  const MaqlModel back = parse_model(model_to_json(model), "m.json");
+  EXPECT_TRUE(back.config.traffic_input);
+  EXPECT_EQ(back.state_dim(), 14);
+}
+
+TEST(Maql, TheShieldInTrainingReplacesExploredActionsThatBreakTheLimits) {
+  // The same exploration (the shield draws no random number) with and without the shield: at the
+  // leg's start an explored k whose I-tau-G plan breaks v_max or a_max is replaced by one whose
+  // plan keeps them; one that keeps them is flown as it is.
+  CrossingConfig c;
+  c.uavs = 8;
+  c.v_max = 2.5;
+  int replaced = 0, kept = 0;
+  for (int index = 0; index < 6; ++index) {
+    const Scenario sc = crossing_case(c, 21, index);
+    std::vector<UavResult> runs[2];
+    for (const bool shield : {false, true}) {
+      MaqlConfig config;
+      config.shield_in_training = shield;
+      MaqlModel model = MaqlModel::create(config, 4);
+      Rng rng(6 + index);
+      MaqlPlanner learner(model, rng, 0.0);
+      runs[shield ? 1 : 0] =
+          simulate(sc, learner, maql_simulation_config(SimulationConfig{}, config)).uavs;
+    }
+    for (std::size_t i = 0; i < sc.uavs.size(); ++i) {
+      const KinematicState start{0.0, sc.uavs[i].start.position, Vec3::Zero(), Vec3::Zero()};
+      const auto within = [&](const Vec3& k) {
+        const ItaugTrajectory plan(start, sc.uavs[i].waypoints[0], k, SimulationConfig{}.guard);
+        return plan.speed_within(sc.v_max) && plan.acceleration_within(*sc.a_max);
+      };
+      const Vec3 explored = runs[0][i].decisions.at(0).k, flown = runs[1][i].decisions.at(0).k;
+      if (within(explored)) {
+        EXPECT_EQ(flown, explored) << sc.name << " UAV " << i;
+        ++kept;
+      } else {
+        EXPECT_TRUE(within(flown)) << sc.name << " UAV " << i;
+        ++replaced;
+      }
+    }
+  }
+  EXPECT_GT(replaced, 0);  // both branches are exercised
+  EXPECT_GT(kept, 0);
+}
+
 TEST(Maql, CorruptModelsAreRejectedWithAPath) {
   TrainOptions options;
   options.episodes = 1;

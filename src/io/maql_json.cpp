@@ -10,6 +10,7 @@ Json maql_config_json(const MaqlConfig& c) {
           {"shared_network", c.shared_network},
           {"networks", c.networks},
           {"time_to_go_input", c.time_to_go_input},
+          {"traffic_input", c.traffic_input},
           {"reward_scale", c.reward_scale},
           {"explore_start", c.explore_start},
           {"explore_end", c.explore_end},
@@ -19,6 +20,7 @@ Json maql_config_json(const MaqlConfig& c) {
           {"distance_shaping", c.distance_shaping},
           {"shield", c.shield},
           {"shield_margin", c.shield_margin},
+          {"shield_in_training", c.shield_in_training},
           {"decisions", to_string(c.decisions)},
           {"event_check_interval", c.events.check_interval},
           {"event_conflict_margin", c.events.conflict_margin},
@@ -82,6 +84,7 @@ void read_maql_config(const Node& node, MaqlConfig& c) {
                       "shared_network",
                       "networks",
                       "time_to_go_input",
+                      "traffic_input",
                       "reward_scale",
                       "explore_start",
                       "explore_end",
@@ -91,6 +94,7 @@ void read_maql_config(const Node& node, MaqlConfig& c) {
                       "distance_shaping",
                       "shield",
                       "shield_margin",
+                      "shield_in_training",
                       "decisions",
                       "event_check_interval",
                       "event_conflict_margin",
@@ -126,9 +130,11 @@ void read_maql_config(const Node& node, MaqlConfig& c) {
   boolean(node, "shared_network", c.shared_network);
   integer_in(node, "networks", c.networks, 1, 1000);
   boolean(node, "time_to_go_input", c.time_to_go_input);
+  boolean(node, "traffic_input", c.traffic_input);
   boolean(node, "distance_shaping", c.distance_shaping);
   boolean(node, "shield", c.shield);
   number_in(node, "shield_margin", c.shield_margin, 0.0, 1e6);
+  boolean(node, "shield_in_training", c.shield_in_training);
   if (node.has("decisions")) {
     const Node d = node.child("decisions");
     const auto mode = decisions_from_string(d.string());

@@ -91,7 +91,7 @@ MaqlModel parse_model(std::string_view text, const std::string& file) {
   if (!seed.value().is_number_unsigned()) seed.fail("must be a non-negative integer");
   model.seed = seed.value().get<std::uint64_t>();
   io::read_maql_config(root.child("config"), model.config);
-  model.config.learner.state_dim = model.config.time_to_go_input ? 13 : 12;
+  model.config.learner.state_dim = model.state_dim();
   if (root.child("state_dim").integer() != model.state_dim()) {
     root.child("state_dim")
         .fail("does not match config (expected " + std::to_string(model.state_dim()) + ")");

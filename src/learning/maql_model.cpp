@@ -9,7 +9,7 @@ namespace tau4d {
 MaqlModel MaqlModel::create(const MaqlConfig& config, std::uint64_t seed) {
   MaqlModel model;
   model.config = config;
-  model.config.learner.state_dim = config.time_to_go_input ? 13 : 12;
+  model.config.learner.state_dim = model.state_dim();
   model.seed = seed;
   const int count = config.shared_network ? 1 : std::max(1, config.networks);
   for (int i = 0; i < count; ++i) {
@@ -38,11 +38,14 @@ std::optional<MaqlDecisions> decisions_from_string(std::string_view text) {
   return std::nullopt;
 }
 
-std::string_view maql_input_name(int input) {
-  static constexpr std::string_view kNames[] = {"chi_x",  "chi_y",  "chi_z", "dv_x", "dv_y",
-                                                "dv_z",   "vT_x",   "vT_y",  "vT_z", "frep_x",
-                                                "frep_y", "frep_z", "tgo"};
-  return input >= 0 && input < 13 ? kNames[input] : "?";
+std::string_view maql_input_name(const MaqlConfig& config, int input) {
+  static constexpr std::string_view kNames[] = {"chi_x", "chi_y",  "chi_z",  "dv_x",
+                                                "dv_y",  "dv_z",   "vT_x",   "vT_y",
+                                                "vT_z",  "frep_x", "frep_y", "frep_z"};
+  if (input >= 0 && input < 12) return kNames[input];
+  if (input == 12 && config.time_to_go_input) return "tgo";
+  const int traffic = config.time_to_go_input ? 13 : 12;
+  return input == traffic && config.traffic_input ? "traffic" : "?";
 }
 
 }  // namespace tau4d

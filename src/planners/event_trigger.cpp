@@ -35,12 +35,12 @@ void NeighbourForecast::predict(const SimulationView& view, std::size_t i, int s
 }
 
 template <typename PositionAt>
-double NeighbourForecast::closest(PositionAt position_at, double enough) const {
+double NeighbourForecast::closest(PositionAt position_at, double enough, std::size_t count) const {
   double nearest = std::numeric_limits<double>::infinity();
   Vec3 previous = Vec3::Zero();
   for (std::size_t g = 0; g < times_.size(); ++g) {
     const Vec3 p = position_at(static_cast<int>(g));
-    for (std::size_t j = 0; j < neighbours_; ++j) {
+    for (std::size_t j = 0; j < count; ++j) {
       const Vec3& q = points_[g * neighbours_ + j];
       nearest = std::min(nearest, g == 0 ? (q - p).norm()
                                          : min_distance_moving_points(
@@ -93,8 +93,9 @@ Clearance NeighbourForecast::clearance_of(PositionAt position_at, double distanc
   return dropped ? Clearance::kGivenWayTo : Clearance::kEveryNeighbour;
 }
 
-double NeighbourForecast::separation(const ItaugTrajectory& plan, double enough) const {
-  return closest(at_times(plan), enough);
+double NeighbourForecast::separation(const ItaugTrajectory& plan, double enough,
+                                     ForecastScope scope) const {
+  return closest(at_times(plan), enough, count(scope));
 }
 
 bool NeighbourForecast::keeps(const ItaugTrajectory& plan, double distance,

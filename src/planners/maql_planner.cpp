@@ -18,12 +18,13 @@ SimulationConfig maql_simulation_config(const SimulationConfig& base, const Maql
   return out;
 }
 
-Eigen::VectorXd maql_state(const SimulationView& view, std::size_t i, const MaqlConfig& config) {
+Eigen::VectorXd maql_state(const SimulationView& view, std::size_t i, const MaqlConfig& config,
+                           double traffic) {
   const UavView& u = view.uavs[i];
   const double v_max = view.scenario->v_max;
   const double t_go = u.goal.time - view.time;
   const double leg = u.goal.time - u.leg_start_time;
-  Eigen::VectorXd s(config.time_to_go_input ? 13 : 12);
+  Eigen::VectorXd s(12 + (config.time_to_go_input ? 1 : 0) + (config.traffic_input ? 1 : 0));
   for (int a = 0; a < 3; ++a) {
     s(a) = (u.goal.position[a] - u.state.position[a]) / config.position_scale;  // χ
     s(3 + a) = (u.goal.velocity[a] - u.state.velocity[a]) / v_max;              // Δẋ
@@ -32,6 +33,7 @@ Eigen::VectorXd maql_state(const SimulationView& view, std::size_t i, const Maql
     s(9 + a) = std::copysign(std::log1p(std::abs(f)), f);  // F_rep
   }
   if (config.time_to_go_input) s(12) = leg > 0.0 ? t_go / leg : 0.0;
+  if (config.traffic_input) s(s.size() - 1) = std::clamp(traffic, 0.0, 1.0);
   return s;
 }
 
@@ -83,7 +85,8 @@ std::vector<std::string> MaqlPlanner::warnings() const {
     if (outside_by_[a] <= 0.0) continue;
     char part[64];
     std::snprintf(part, sizeof part, "%s%s up to %.2g range widths beyond", first ? "" : ", ",
-                  std::string(maql_input_name(static_cast<int>(a))).c_str(), outside_by_[a]);
+                  std::string(maql_input_name(model_.config, static_cast<int>(a))).c_str(),
+                  outside_by_[a]);
     text += part;
     first = false;
   }
@@ -228,15 +231,8 @@ std::size_t MaqlPlanner::shielded_wire(const SimulationView& view, std::size_t i
   sense_obstacles(view, i);
   // Every candidate's first segment starts there: none can keep the clearance.
   if (inside_obstacle_margin(view, i)) return first;
-  const NeighbourForecast* forecast = nullptr;
-  if (mode_ == MaqlDecisions::kEvent) {
-    forecast = trigger_.forecast_for(view, i);  // the check that asked for this decision made it
-    if (forecast == nullptr) {
-      forecast_.predict(view, i, model_.config.events.samples,
-                        model_.config.events.give_way_by_index);
-      forecast = &forecast_;
-    }
-  }
+  const NeighbourForecast* forecast =
+      mode_ == MaqlDecisions::kEvent ? &forecast_of(view, i) : nullptr;
   const bool want_clear = forecast != nullptr && !forecast->empty();
   const double needed = view.scenario->r_safe + model_.config.events.conflict_margin;
   const UavView& uav = view.uavs[i];
@@ -286,22 +282,43 @@ std::size_t MaqlPlanner::shielded_wire(const SimulationView& view, std::size_t i
   return best ? take(*best) : first;
 }
 
+const NeighbourForecast& MaqlPlanner::forecast_of(const SimulationView& view, std::size_t i) {
+  // The check that asked for this decision made it.
+  if (const NeighbourForecast* made = trigger_.forecast_for(view, i)) return *made;
+  if (forecast_uav_ != i || forecast_time_ != view.time) {
+    forecast_.predict(view, i, model_.config.events.samples,
+                      model_.config.events.give_way_by_index);
+    forecast_uav_ = i;
+    forecast_time_ = view.time;
+  }
+  return forecast_;
+}
+
+double MaqlPlanner::traffic(const SimulationView& view, std::size_t i) {
+  if (!model_.config.traffic_input) return 1.0;
+  const double r_c = view.scenario->r_comm;
+  const double nearest =
+      forecast_of(view, i).separation(view.uavs[i].plan, 0.0, ForecastScope::kGivenWayTo);
+  return std::min(nearest, r_c) / r_c;
+}
+
 void MaqlPlanner::decide(const SimulationView& view, std::span<const std::size_t> deciding,
                          std::span<Decision> out) {
   if (pending_.size() < view.uavs.size()) pending_.resize(view.uavs.size());
   for (std::size_t d = 0; d < deciding.size(); ++d) {
     const std::size_t i = deciding[d];
+    forecast_time_ = -1.0;  // forecast_of's forecast lasts one decision
     const WfnnqAgent& agent = agent_for(i);
     Pending& p = pending_[i];
+    const auto start = std::chrono::steady_clock::now();
+    Eigen::VectorXd s = maql_state(view, i, model_.config, traffic(view, i));
     if (rng_ != nullptr && p.open && p.rewarded) {
-      const Eigen::VectorXd next = maql_state(view, i, model_.config);
+      const Eigen::VectorXd& next = s;
       // r' = r + γΦ(s') − Φ(s) with Φ = −(distance to go): the potentials enter with that sign.
       const double shaped =
           p.reward - model_.config.learner.discount * potential(view, i) + p.potential;
       learner_->agents[network_of(i)].learn(p.state, p.action, shaped, &next);
     }
-    const auto start = std::chrono::steady_clock::now();
-    Eigen::VectorXd s = maql_state(view, i, model_.config);
     note_range(s);
     if (workspaces_.size() < model_.agents.size()) {
       for (const WfnnqAgent& a : model_.agents) workspaces_.push_back(a.network().make_workspace());
@@ -327,6 +344,10 @@ void MaqlPlanner::decide(const SimulationView& view, std::span<const std::size_t
       }
       u = wires_.u[m];
       for (int a = 0; a < 3; ++a) u[a] = std::clamp(u[a] + noise_ * normal01(*rng_), -1.0, 1.0);
+      if (model_.config.shield && model_.config.shield_in_training) {
+        wires_.u[m] = u;  // the explored action is the shield's first candidate
+        u = wires_.u[shielded_wire(view, i, m)];
+      }
     }
     Vec3 k(to_k(u[0]), to_k(u[1]), to_k(u[2]));
     out[d].k = k;

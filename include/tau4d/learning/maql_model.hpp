@@ -48,8 +48,13 @@ struct MaqlConfig {
   bool shared_network = false;   ///< one network for all UAVs instead of one per UAV
   int networks = 5;              ///< networks when not shared (UAV i uses network i mod networks)
   bool time_to_go_input = true;  ///< the 13th input T_go/T_leg (false: the paper's 12 inputs)
-  double reward_scale = 1.0;     ///< κ: reward = −(step cost)/κ
-  double explore_start = 0.2;    ///< ε-uniform over wires, decays geometrically to explore_end
+  /// The last input, the traffic on the UAV's way: the closest approach of its current plan to the
+  /// broadcast plans of the neighbours it gives way to, over R_c (1 when none comes within R_c).
+  /// The paper's inputs see a neighbour only once the repulsion acts, so at a leg's start a paper
+  /// case and a crossing look alike to the network (docs/ALGORITHMS.md §5.4).
+  bool traffic_input = false;
+  double reward_scale = 1.0;   ///< κ: reward = −(step cost)/κ
+  double explore_start = 0.2;  ///< ε-uniform over wires, decays geometrically to explore_end
   double explore_end = 0.02;
   double noise_start = 0.1;  ///< Gaussian noise on ũ, decays geometrically to noise_end
   double noise_end = 0.02;
@@ -64,6 +69,10 @@ struct MaqlConfig {
   /// π is tried, then a 3×3×3 grid of the action box, nearest first.
   bool shield = true;
   double shield_margin = 0.5;  ///< m
+  /// The shield also in training (Alshiekh et al. 2018's post-posed shield): the explored action
+  /// is replaced as at test time and the learner learns from the action flown, so that it learns
+  /// the value of what the shield lets through instead of conflicts the shield would prevent.
+  bool shield_in_training = false;
   MaqlDecisions decisions = MaqlDecisions::kOneShot;
   /// The trigger of event decisions; in event mode the shield also keeps the plan R_safe +
   /// conflict_margin from the neighbours' broadcast plans where some wire can.
@@ -77,8 +86,9 @@ struct InputRange {
   void widen(const Eigen::VectorXd& state);
 };
 
-/// The names of the state inputs (docs/ALGORITHMS.md §5.4), in order: chi_x … tgo.
-std::string_view maql_input_name(int input);
+/// The names of the state inputs of `config` (docs/ALGORITHMS.md §5.4), in order: chi_x … tgo,
+/// traffic.
+std::string_view maql_input_name(const MaqlConfig& config, int input);
 
 /// The trained (or training) policy: configuration, seed, networks and the inputs it met.
 struct MaqlModel {
@@ -88,7 +98,9 @@ struct MaqlModel {
   InputRange trained_inputs;  ///< widened by every state a training planner decides on
   /// Fresh networks for `config`, initialised from `seed`.
   static MaqlModel create(const MaqlConfig& config, std::uint64_t seed);
-  [[nodiscard]] int state_dim() const { return config.time_to_go_input ? 13 : 12; }
+  [[nodiscard]] int state_dim() const {
+    return 12 + (config.time_to_go_input ? 1 : 0) + (config.traffic_input ? 1 : 0);
+  }
 };
 
 }  // namespace tau4d

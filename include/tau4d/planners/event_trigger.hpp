@@ -38,7 +38,8 @@ class NeighbourForecast {
                bool give_way_by_index = false);
   /// The closest approach of `plan` to the predicted neighbours at those times, m (+∞ without
   /// neighbours); the first found below `enough` once one is (it is then no closer).
-  [[nodiscard]] double separation(const ItaugTrajectory& plan, double enough = 0.0) const;
+  [[nodiscard]] double separation(const ItaugTrajectory& plan, double enough = 0.0,
+                                  ForecastScope scope = ForecastScope::kEveryNeighbour) const;
   /// Whether `plan` stays at least `distance` from every predicted neighbour (stops at the first
   /// time it does not).
   [[nodiscard]] bool keeps(const ItaugTrajectory& plan, double distance,
@@ -55,7 +56,7 @@ class NeighbourForecast {
  private:
   /// separation() with the plan's position at the g-th time given by `position_at(g)`.
   template <typename PositionAt>
-  [[nodiscard]] double closest(PositionAt position_at, double enough) const;
+  [[nodiscard]] double closest(PositionAt position_at, double enough, std::size_t count) const;
   /// The clearance with the plan's position at the g-th time given by `position_at(g)`: clear of
   /// the first `must` neighbours or kNone, and of the first `count` or kGivenWayTo.
   template <typename PositionAt>

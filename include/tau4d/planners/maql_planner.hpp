@@ -21,8 +21,9 @@ namespace tau4d {
 SimulationConfig maql_simulation_config(const SimulationConfig& base, const MaqlConfig& config);
 
 /// The state of docs/ALGORITHMS.md §5.4 for UAV i: χ/L, Δv/v_max, v_T/v_max, sign·log1p|F_rep|,
-/// T_go/T.
-Eigen::VectorXd maql_state(const SimulationView& view, std::size_t uav, const MaqlConfig& config);
+/// T_go/T and, with `config.traffic_input`, `traffic` (the closest predicted approach over R_c).
+Eigen::VectorXd maql_state(const SimulationView& view, std::size_t uav, const MaqlConfig& config,
+                           double traffic = 1.0);
 
 class MaqlPlanner final : public Planner {
  public:
@@ -84,16 +85,23 @@ class MaqlPlanner final : public Planner {
   void sense_obstacles(const SimulationView& view, std::size_t uav);
   [[nodiscard]] std::size_t shielded_wire(const SimulationView& view, std::size_t uav,
                                           std::size_t first);
+  /// UAV i's forecast of its neighbours now: the event check's when it made one, else made here
+  /// once per UAV and time.
+  const NeighbourForecast& forecast_of(const SimulationView& view, std::size_t uav);
+  /// The traffic input of docs/ALGORITHMS.md §5.4 (1 when the model has none).
+  double traffic(const SimulationView& view, std::size_t uav);
 
   const MaqlModel& model_;
   MaqlModel* learner_ = nullptr;  ///< the model being trained (training planner only)
   Rng* rng_ = nullptr;
   MaqlDecisions mode_ = MaqlDecisions::kOneShot;
   EventTrigger trigger_;
-  NeighbourForecast forecast_;         ///< event mode's shield: the deciding UAV's neighbours
-  std::vector<Sphere> sensed_;         ///< the deciding UAV's sensed obstacles
-  std::vector<Candidate> candidates_;  ///< the shield's, in order
-  std::vector<std::size_t> order_;     ///< wires by π
+  NeighbourForecast forecast_;  ///< forecast_of's, made for forecast_uav_ at forecast_time_
+  std::size_t forecast_uav_ = 0;
+  double forecast_time_ = -1.0;
+  std::vector<Sphere> sensed_;                        ///< the deciding UAV's sensed obstacles
+  std::vector<Candidate> candidates_;                 ///< the shield's, in order
+  std::vector<std::size_t> order_;                    ///< wires by π
   std::vector<std::pair<double, std::size_t>> keys_;  ///< nearest_first's (distance, position)
   std::vector<Candidate> sorted_;                     ///< nearest_first's output
   CandidatePlans path_;                               ///< the shield's candidate plans, sampled
