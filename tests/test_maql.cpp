@@ -222,6 +222,26 @@ TEST(MaqlEvents, TheBoundedNeighbourCheckAnswersAsTheExactSeparation) {
     const bool exact = forecast.separation(plan) >= distance;
     ASSERT_EQ(forecast.keeps(plan, distance), exact) << "case " << c;
     ASSERT_EQ(forecast.keeps(samples, distance), exact) << "case " << c;
+    // Another candidate against the same forecast, after it learnt where the first came close.
+    const ItaugTrajectory another(views[0].state, views[0].goal, uniform_vec3(rng, 0.05, 0.45),
+                                  sim.guard);
+    ASSERT_EQ(forecast.keeps(another, distance), forecast.separation(another) >= distance)
+        << "case " << c;
+    // The clearance tiers of a UAV that gives way to the lower indices, two candidates in turn.
+    const std::size_t middle = views.size() / 2;
+    NeighbourForecast by_index;
+    by_index.predict(view, middle, 20, true);
+    CandidatePlans candidates;
+    candidates.reset(views[middle].state, views[middle].goal, sim.guard, 20);
+    for (int candidate = 0; candidate < 2; ++candidate) {
+      candidates.select(uniform_vec3(rng, 0.05, 0.45));
+      const ItaugTrajectory& p = candidates.plan();
+      const Clearance expected = by_index.separation(p, 0.0, ForecastScope::kGivenWayTo) < distance
+                                     ? Clearance::kNone
+                                 : by_index.separation(p) < distance ? Clearance::kGivenWayTo
+                                                                     : Clearance::kEveryNeighbour;
+      ASSERT_EQ(by_index.clearance(candidates, distance), expected) << "case " << c;
+    }
     for (int g = 0; g <= 20; g += 5) {
       const double t = samples.time(g);
       ASSERT_EQ(samples.position(g), plan.position(t));
@@ -232,6 +252,36 @@ TEST(MaqlEvents, TheBoundedNeighbourCheckAnswersAsTheExactSeparation) {
   }
   EXPECT_GT(kept, test::cases() / 100);  // both verdicts are exercised
   EXPECT_GT(broken, test::cases() / 100);
+}
+
+TEST(MaqlEvents, SharedBroadcastSamplesAreThoseOfThePlanAskedFor) {
+  // The samples one instant shares are the plan's own, for the plan and times asked for: another
+  // plan of the same UAV, other times or another instant are sampled afresh.
+  SimulationConfig sim;
+  const Scenario sc = head_on();
+  const std::vector<UavView> views = flying_at_start(sc, sim);
+  const ItaugTrajectory& plan = views[0].plan;
+  const ItaugTrajectory other(views[0].state, views[0].goal, Vec3::Constant(0.2), sim.guard);
+  const std::vector<double> times{0.0, 5.0, 10.0}, later{1.0, 5.0, 10.0};
+  BroadcastSamples shared;
+  const auto expect_samples = [&](const ItaugTrajectory& p, const std::vector<double>& t,
+                                  double now) {
+    const std::span<const Vec3> got = shared.of(0, p, t, now);
+    ASSERT_EQ(got.size(), t.size());
+    for (std::size_t g = 0; g < t.size(); ++g) EXPECT_EQ(got[g], p.position(t[g]));
+  };
+  expect_samples(plan, times, 0.0);
+  expect_samples(other, times, 0.0);
+  expect_samples(plan, later, 0.0);
+  expect_samples(plan, times, 0.0);  // found again
+  expect_samples(other, times, 0.5);
+  EXPECT_NE(plan.position(5.0), other.position(5.0));  // the plans differ where it is checked
+  // A forecast made with shared samples is the forecast made without them.
+  const SimulationView view{&sc, &sim, 0.0, views};
+  NeighbourForecast alone, with_shared;
+  alone.predict(view, 1, 20);
+  with_shared.predict(view, 1, 20, false, &shared);
+  EXPECT_EQ(alone.separation(views[1].plan), with_shared.separation(views[1].plan));
 }
 
 TEST(MaqlEvents, TheTrafficInputIsTheClosestApproachToTheNeighboursGivenWayTo) {

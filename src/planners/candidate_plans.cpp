@@ -1,6 +1,8 @@
 #include "tau4d/planners/candidate_plans.hpp"
 
 #include <algorithm>
+#include <cmath>
+#include <limits>
 
 namespace tau4d {
 
@@ -32,8 +34,7 @@ void CandidatePlans::select(const CouplingCoefficients& k) {
       if (known.size() == e) known.emplace_back();
       known[e].k = k_axis;
       known[e].law = ItaugTrajectory::plan_axis(start_, goal_, static_cast<int>(a), k_axis, guard_);
-      known[e].position.resize(times_.size());
-      known[e].computed = 0;
+      known[e].position.assign(times_.size(), std::numeric_limits<double>::quiet_NaN());
       ++used_[a];
     }
     current_[a] = e;
@@ -52,11 +53,9 @@ const ItaugTrajectory& CandidatePlans::plan() {
 }
 
 double CandidatePlans::sample(Axis& axis, int g) const {
-  const auto at = static_cast<std::size_t>(g);
-  for (; axis.computed <= at; ++axis.computed) {
-    axis.position[axis.computed] = axis.law.position(taus_[axis.computed]);
-  }
-  return axis.position[at];
+  double& position = axis.position[static_cast<std::size_t>(g)];
+  if (std::isnan(position)) position = axis.law.position(taus_[static_cast<std::size_t>(g)]);
+  return position;
 }
 
 Vec3 CandidatePlans::position(int g) {

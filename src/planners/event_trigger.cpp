@@ -7,8 +7,35 @@
 
 namespace tau4d {
 
+std::span<const Vec3> BroadcastSamples::of(std::size_t uav, const ItaugTrajectory& plan,
+                                           std::span<const double> times, double now) {
+  if (now != now_) {
+    now_ = now;
+    ++stamp_;
+  }
+  if (slots_.size() <= uav) slots_.resize(uav + 1);
+  Slot& slot = slots_[uav];
+  if (slot.stamp != stamp_) {
+    slot.stamp = stamp_;
+    slot.used = 0;
+  }
+  for (std::size_t e = 0; e < slot.used; ++e) {
+    const Entry& entry = slot.entries[e];
+    if (entry.plan == plan &&
+        std::equal(times.begin(), times.end(), entry.times.begin(), entry.times.end()))
+      return entry.points;
+  }
+  if (slot.entries.size() == slot.used) slot.entries.emplace_back();
+  Entry& entry = slot.entries[slot.used++];
+  entry.plan = plan;
+  entry.times.assign(times.begin(), times.end());
+  entry.points.clear();
+  for (const double t : times) entry.points.push_back(plan.position(t));
+  return entry.points;
+}
+
 void NeighbourForecast::predict(const SimulationView& view, std::size_t i, int samples,
-                                bool give_way_by_index) {
+                                bool give_way_by_index, BroadcastSamples* shared) {
   ids_.clear();
   view.neighbours(i, view.scenario->r_comm, ids_);
   neighbours_ = ids_.size();  // ascending: those of a lower index first
@@ -18,17 +45,26 @@ void NeighbourForecast::predict(const SimulationView& view, std::size_t i, int s
                    : neighbours_;
   times_.clear();
   points_.clear();
+  hint_sample_ = 0;
   const double from = view.time, until = view.uavs[i].goal.time;
   if (neighbours_ == 0 || until <= from) {
     neighbours_ = 0;
     return;
   }
   const int n = std::max(2, samples);
-  steps_.clear();
-  for (int g = 0; g <= n; ++g) {
-    times_.push_back(from + (until - from) * g / n);
-    for (const std::size_t j : ids_) points_.push_back(view.uavs[j].plan.position(times_.back()));
+  for (int g = 0; g <= n; ++g) times_.push_back(from + (until - from) * g / n);
+  points_.resize(times_.size() * neighbours_);
+  for (std::size_t c = 0; c < neighbours_; ++c) {
+    const ItaugTrajectory& plan = view.uavs[ids_[c]].plan;
+    if (shared != nullptr) {
+      const std::span<const Vec3> at = shared->of(ids_[c], plan, times_, view.time);
+      for (std::size_t g = 0; g < times_.size(); ++g) points_[g * neighbours_ + c] = at[g];
+    } else {
+      for (std::size_t g = 0; g < times_.size(); ++g)
+        points_[g * neighbours_ + c] = plan.position(times_[g]);
+    }
   }
+  steps_.clear();
   for (std::size_t e = 0; e < points_.size(); ++e) {
     steps_.push_back(e < neighbours_ ? 0.0 : (points_[e] - points_[e - neighbours_]).norm());
   }
@@ -60,8 +96,21 @@ double NeighbourForecast::closest(PositionAt position_at, double enough, std::si
 template <typename PositionAt>
 Clearance NeighbourForecast::clearance_of(PositionAt position_at, double distance, std::size_t must,
                                           std::size_t count) const {
-  bound_.assign(neighbours_, 0.0);  // a lower bound of the distance at the previous sample
   bool dropped = false;
+  // Where the last plan checked came too close first: the plans checked against one forecast are
+  // mostly the shield's candidates, which differ only in k (the same verdict, found sooner).
+  if (hint_sample_ > 0 && hint_neighbour_ < count) {
+    const std::size_t g = hint_sample_, j = hint_neighbour_;
+    if (min_distance_moving_points(
+            position_at(static_cast<int>(g - 1)), position_at(static_cast<int>(g)),
+            points_[(g - 1) * neighbours_ + j], points_[g * neighbours_ + j]) < distance) {
+      if (j < must) return Clearance::kNone;
+      if (must == 0) return Clearance::kGivenWayTo;
+      dropped = true;
+      count = must;
+    }
+  }
+  bound_.assign(neighbours_, 0.0);  // a lower bound of the distance at the previous sample
   Vec3 previous = Vec3::Zero();
   for (std::size_t g = 0; g < times_.size(); ++g) {
     const Vec3 p = position_at(static_cast<int>(g));
@@ -83,6 +132,10 @@ Clearance NeighbourForecast::clearance_of(PositionAt position_at, double distanc
         close = bound_[j] < distance;
       }
       if (!close) continue;
+      if (g > 0) {
+        hint_sample_ = g;
+        hint_neighbour_ = j;
+      }
       if (j < must) return Clearance::kNone;
       dropped = true;
       count = must;
@@ -177,7 +230,7 @@ bool EventTrigger::due(const SimulationView& view, std::size_t i) {
   m.last_check = view.time;
   // The forecast first: the conflict check needs it and the decision an event asks for plans
   // against it, whichever event it is.
-  m.forecast.predict(view, i, config_.samples, config_.give_way_by_index);
+  m.forecast.predict(view, i, config_.samples, config_.give_way_by_index, &shared_);
   m.forecast_time = view.time;
   const bool repulsed = u.repulsion.squaredNorm() > 0.0;
   const bool newly_repulsed = repulsed && !m.repulsed;

@@ -129,7 +129,7 @@ double MaqlPlanner::potential(const SimulationView& view, std::size_t i) const {
 }
 
 bool MaqlPlanner::within_limits(const SimulationView& view, std::size_t i,
-                                CandidatePlans& samples) const {
+                                CandidatePlans& samples) {
   // Cheapest and most often failing first: a sensed obstacle on the way, then the speed, then
   // the acceleration (each of those samples the plan some 50 times).
   if (!clear_of_obstacles(view, i, samples)) return false;  // from the samples: no plan made
@@ -148,16 +148,24 @@ void MaqlPlanner::sense_obstacles(const SimulationView& view, std::size_t i) {
 }
 
 bool MaqlPlanner::clear_of_obstacles(const SimulationView& view, std::size_t i,
-                                     CandidatePlans& samples) const {
+                                     CandidatePlans& samples) {
   if (sensed_.empty()) return true;
   const double needed = view.scenario->r_safe + model_.config.shield_margin;
-  Vec3 previous = view.uavs[i].state.position;
-  for (int g = 1; g <= samples.intervals(); ++g) {  // segments, checked in continuous time
-    const Vec3 p = samples.position(g);
-    for (const Sphere& o : sensed_) {
-      if (min_clearance_segment(previous, p, o) < needed) return false;
+  const auto segment_clear = [&](int g) {  // checked in continuous time
+    const Vec3 from = g == 1 ? view.uavs[i].state.position : samples.position(g - 1);
+    const Vec3 to = samples.position(g);
+    return std::all_of(sensed_.begin(), sensed_.end(), [&](const Sphere& o) {
+      return min_clearance_segment(from, to, o) >= needed;
+    });
+  };
+  // The segment where the decision's last failing candidate met a sphere first: the candidates
+  // differ only in k, and those that fail mostly fail there (the same verdict, found sooner).
+  if (obstacle_hint_ > 0 && !segment_clear(obstacle_hint_)) return false;
+  for (int g = 1; g <= samples.intervals(); ++g) {
+    if (g != obstacle_hint_ && !segment_clear(g)) {
+      obstacle_hint_ = g;
+      return false;
     }
-    previous = p;
   }
   return true;
 }
@@ -239,6 +247,7 @@ std::size_t MaqlPlanner::shielded_wire(const SimulationView& view, std::size_t i
   // The candidates differ only in k: their axes and samples are planned once per k and axis, and
   // the obstacle and neighbour checks share the samples.
   path_.reset(uav.state, uav.goal, view.config->guard, kObstacleIntervals);
+  obstacle_hint_ = 0;
   const auto take = [&](const Candidate& c) {
     if (c.wire != kGridPoint) return c.wire;
     wires_.u[first] = c.u;
@@ -286,8 +295,8 @@ const NeighbourForecast& MaqlPlanner::forecast_of(const SimulationView& view, st
   // The check that asked for this decision made it.
   if (const NeighbourForecast* made = trigger_.forecast_for(view, i)) return *made;
   if (forecast_uav_ != i || forecast_time_ != view.time) {
-    forecast_.predict(view, i, model_.config.events.samples,
-                      model_.config.events.give_way_by_index);
+    forecast_.predict(view, i, model_.config.events.samples, model_.config.events.give_way_by_index,
+                      &trigger_.shared_samples());
     forecast_uav_ = i;
     forecast_time_ = view.time;
   }

@@ -91,6 +91,9 @@ class ItaugAxis {
   /// Whether the requested k was lowered by the feasibility projection.
   [[nodiscard]] bool k_was_capped() const { return capped_; }
 
+  /// Two axes planned from the same inputs are equal.
+  bool operator==(const ItaugAxis&) const = default;
+
  private:
   AxisMode mode_ = AxisMode::kTrivial;
   double x_goal_ = 0.0, v_goal_ = 0.0, duration_ = 1.0, k_ = 0.3;

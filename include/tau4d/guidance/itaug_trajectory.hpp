@@ -52,6 +52,9 @@ class ItaugTrajectory {
   /// Number of axes that fell back to the cubic Hermite polynomial.
   [[nodiscard]] int fallback_axes() const;
 
+  /// Two plans made from the same inputs are equal.
+  bool operator==(const ItaugTrajectory&) const = default;
+
  private:
   template <typename Norm2>
   double norm_max(Norm2 norm2, bool velocity_candidates) const;

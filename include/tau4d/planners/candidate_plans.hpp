@@ -1,7 +1,7 @@
 #pragma once
 /// The shield's candidate plans of one decision: one start state and one waypoint, plans that
 /// differ only in their k per axis, sampled at evenly spaced times. An axis planned with one k is
-/// planned once and sampled once (on first use, in time order) for every candidate that has that
+/// planned once and sampled once (on first use, at any time) for every candidate that has that
 /// k on that axis, and the shield's obstacle and neighbour checks share the samples.
 #include <array>
 #include <vector>
@@ -31,8 +31,7 @@ class CandidatePlans {
   struct Axis {
     double k = 0.0;                ///< as requested
     ItaugAxis law;                 ///< planned with it
-    std::vector<double> position;  ///< its samples at time(g), g < computed
-    std::size_t computed = 0;
+    std::vector<double> position;  ///< its samples at time(g), NaN until computed
   };
   [[nodiscard]] double sample(Axis& axis, int g) const;
 

@@ -5,6 +5,7 @@
 /// neighbour's plan moved beyond a threshold. Checked every `check_interval`, never in the last
 /// `quiet_time` of a leg (the terminal phase flies what was decided).
 #include <cstddef>
+#include <cstdint>
 #include <span>
 #include <vector>
 
@@ -28,14 +29,40 @@ enum class Clearance {
   kEveryNeighbour  ///< clear of them all
 };
 
+/// Broadcast plans of one instant sampled at the times a forecast asks for, kept for the other
+/// UAVs that ask for the same plan at the same times: at an instant the UAVs that check or decide
+/// share neighbours and, mostly, waypoint times. What another instant asked for is dropped.
+class BroadcastSamples {
+ public:
+  /// UAV j's `plan` at `times` at the instant `now`: sampled here, or as an earlier request of
+  /// this instant for the same plan and times sampled it (the same values).
+  std::span<const Vec3> of(std::size_t uav, const ItaugTrajectory& plan,
+                           std::span<const double> times, double now);
+
+ private:
+  struct Entry {
+    ItaugTrajectory plan;
+    std::vector<double> times;
+    std::vector<Vec3> points;
+  };
+  struct Slot {  ///< one UAV's entries of the instant stamped
+    std::uint64_t stamp = 0;
+    std::size_t used = 0;
+    std::vector<Entry> entries;
+  };
+  std::vector<Slot> slots_;
+  double now_ = -1.0;
+  std::uint64_t stamp_ = 0;
+};
+
 /// The neighbours' broadcast plans sampled at `samples` + 1 times from now to UAV i's waypoint
 /// time: what one UAV predicts of the UAVs within R_c.
 class NeighbourForecast {
  public:
   /// With `give_way_by_index` UAV i gives way only to the neighbours of a lower index, else to
-  /// every neighbour.
+  /// every neighbour. With `shared` the plans' samples come from (and go to) it.
   void predict(const SimulationView& view, std::size_t uav, int samples,
-               bool give_way_by_index = false);
+               bool give_way_by_index = false, BroadcastSamples* shared = nullptr);
   /// The closest approach of `plan` to the predicted neighbours at those times, m (+∞ without
   /// neighbours); the first found below `enough` once one is (it is then no closer).
   [[nodiscard]] double separation(const ItaugTrajectory& plan, double enough = 0.0,
@@ -77,6 +104,8 @@ class NeighbourForecast {
   std::vector<Vec3> points_;  ///< time-major: points_[g · neighbours + j]
   std::vector<double> steps_;  ///< ‖points_[g · neighbours + j] − the same at g − 1‖ (0 at g = 0)
   mutable std::vector<double> bound_;  ///< clearance_of's scratch, one per neighbour
+  /// The sample (from 1) and neighbour at which clearance_of last found a plan too close.
+  mutable std::size_t hint_sample_ = 0, hint_neighbour_ = 0;
   std::size_t neighbours_ = 0;
   std::size_t given_way_ = 0;  ///< the first this many of ids_ (ascending) are given way to
 };
@@ -91,6 +120,8 @@ class EventTrigger {
   void decided(const SimulationView& view, std::size_t uav);
   /// Decisions asked for by events so far.
   [[nodiscard]] int events() const { return events_; }
+  /// The broadcast plans' samples of the current instant, shared by its checks and decisions.
+  [[nodiscard]] BroadcastSamples& shared_samples() { return shared_; }
   /// The forecast `due` made for UAV i at the view's time, if it made one there (else null): the
   /// decision it asks for plans against the same neighbours' plans.
   [[nodiscard]] const NeighbourForecast* forecast_for(const SimulationView& view,
@@ -113,6 +144,7 @@ class EventTrigger {
 
   EventTriggerConfig config_;
   std::vector<Memory> memory_;
+  BroadcastSamples shared_;
   int events_ = 0;
 };
 

@@ -72,9 +72,9 @@ class MaqlPlanner final : public Planner {
   static constexpr std::size_t kGridPoint = static_cast<std::size_t>(-1);
   /// Whether the sampled plan keeps v_max, a_max, v_min and the sensed obstacles' clearance.
   [[nodiscard]] bool within_limits(const SimulationView& view, std::size_t uav,
-                                   CandidatePlans& samples) const;
+                                   CandidatePlans& samples);
   [[nodiscard]] bool clear_of_obstacles(const SimulationView& view, std::size_t uav,
-                                        CandidatePlans& samples) const;
+                                        CandidatePlans& samples);
   /// Whether UAV i is already nearer a sensed obstacle (sense_obstacles) than the shield's
   /// clearance.
   [[nodiscard]] bool inside_obstacle_margin(const SimulationView& view, std::size_t uav) const;
@@ -105,7 +105,8 @@ class MaqlPlanner final : public Planner {
   std::vector<std::pair<double, std::size_t>> keys_;  ///< nearest_first's (distance, position)
   std::vector<Candidate> sorted_;                     ///< nearest_first's output
   CandidatePlans path_;                               ///< the shield's candidate plans, sampled
-  std::vector<Mlp::Workspace> workspaces_;            ///< one per network, made on first use
+  int obstacle_hint_ = 0;  ///< the segment where this decision's last candidate met a sphere
+  std::vector<Mlp::Workspace> workspaces_;  ///< one per network, made on first use
   double explore_ = 0.0, noise_ = 0.0;
   std::vector<Pending> pending_;
   WireSet wires_;
