@@ -8,6 +8,7 @@
 #include <chrono>
 
 #include "small_model.hpp"  // the tests' small model: 2 paper cases, 10 episodes each
+#include "tau4d/experiments/training.hpp"
 #include "tau4d/planners/maql_planner.hpp"
 #include "tau4d/world/generator.hpp"
 
@@ -51,11 +52,24 @@ Scenario bench_case(int which) {
   return crossing_case(c, 11, 0);
 }
 
-/// Arg 0: mode (0 one-shot, 1 event); arg 1: case (0 paper, N a crossing of N UAVs).
+/// The model the README's figures use: trained as `tau4d paper` trains it, on the first 5 paper
+/// cases of seed 1, 200 episodes each (made on first use, some seconds).
+const MaqlModel& paper_model() {
+  static const MaqlModel model = [] {
+    std::vector<Scenario> cases;
+    for (int c = 0; c < 5; ++c) cases.push_back(*generate_case(GeneratorConfig{}, 1, c));
+    return train_maql(cases, TrainOptions{}).model;
+  }();
+  return model;
+}
+
+/// Arg 0: mode (0 one-shot, 1 event); arg 1: case (0 paper, N a crossing of N UAVs); arg 2:
+/// model (0 the tests' small one, whose untrained choices send the shield far down its list; 1
+/// the paper-trained one).
 void BM_MaqlDecisionInFlight(benchmark::State& state) {
   const Scenario sc = bench_case(static_cast<int>(state.range(1)));
   const MaqlDecisions mode = state.range(0) == 0 ? MaqlDecisions::kOneShot : MaqlDecisions::kEvent;
-  const MaqlModel& model = test::small_model();
+  const MaqlModel& model = state.range(2) == 0 ? test::small_model() : paper_model();
   double seconds = 0.0, decisions = 0.0, check_seconds = 0.0;
   for (auto _ : state) {
     MaqlPlanner planner(model, mode);
@@ -75,8 +89,8 @@ void BM_MaqlDecisionInFlight(benchmark::State& state) {
   state.counters["decisions"] = benchmark::Counter(decisions, benchmark::Counter::kAvgIterations);
 }
 BENCHMARK(BM_MaqlDecisionInFlight)
-    ->ArgsProduct({{0, 1}, {0, 8, 16}})
-    ->ArgNames({"event", "crossing"})
+    ->ArgsProduct({{0, 1}, {0, 8, 16}, {0, 1}})
+    ->ArgNames({"event", "crossing", "trained"})
     ->Unit(benchmark::kMillisecond);
 
 }  // namespace

@@ -40,7 +40,13 @@ Eigen::VectorXd maql_state(const SimulationView& view, std::size_t i, const Maql
 MaqlPlanner::MaqlPlanner(const MaqlModel& model) : MaqlPlanner(model, model.config.decisions) {}
 
 MaqlPlanner::MaqlPlanner(const MaqlModel& model, MaqlDecisions decisions)
-    : model_(model), mode_(decisions), trigger_(model.config.events) {}
+    : model_(model), mode_(decisions), trigger_(model.config.events) {
+  make_workspaces();
+}
+
+void MaqlPlanner::make_workspaces() {
+  for (const WfnnqAgent& a : model_.agents) workspaces_.push_back(a.network().make_workspace());
+}
 
 namespace {
 /// An input counts as outside its trained range beyond this many widths of it on either side:
@@ -103,6 +109,7 @@ MaqlPlanner::MaqlPlanner(MaqlModel& model, Rng& rng, double progress)
   const double p = std::clamp(progress, 0.0, 1.0);
   explore_ = c.explore_start * std::pow(c.explore_end / c.explore_start, p);
   noise_ = c.noise_start * std::pow(c.noise_end / c.noise_start, p);
+  make_workspaces();
 }
 
 std::size_t MaqlPlanner::network_of(std::size_t uav) const { return uav % model_.agents.size(); }
@@ -158,11 +165,14 @@ bool MaqlPlanner::clear_of_obstacles(const SimulationView& view, std::size_t i,
       return min_clearance_segment(from, to, o) >= needed;
     });
   };
-  // The segment where the decision's last failing candidate met a sphere first: the candidates
-  // differ only in k, and those that fail mostly fail there (the same verdict, found sooner).
-  if (obstacle_hint_ > 0 && !segment_clear(obstacle_hint_)) return false;
-  for (int g = 1; g <= samples.intervals(); ++g) {
-    if (g != obstacle_hint_ && !segment_clear(g)) {
+  // Outward from the segment where the decision's last failing candidate met a sphere (else from
+  // the first): the candidates differ only in k, and those that fail mostly fail there or next
+  // to it (the same verdict, found sooner).
+  const int n = samples.intervals(), from = std::clamp(obstacle_hint_, 1, n);
+  for (int step = 0; step < 2 * n; ++step) {
+    const int g = step % 2 == 0 ? from + step / 2 : from - (step + 1) / 2;
+    if (g < 1 || g > n) continue;
+    if (!segment_clear(g)) {
       obstacle_hint_ = g;
       return false;
     }
@@ -329,9 +339,6 @@ void MaqlPlanner::decide(const SimulationView& view, std::span<const std::size_t
       learner_->agents[network_of(i)].learn(p.state, p.action, shaped, &next);
     }
     note_range(s);
-    if (workspaces_.size() < model_.agents.size()) {
-      for (const WfnnqAgent& a : model_.agents) workspaces_.push_back(a.network().make_workspace());
-    }
     agent.evaluate(s, workspaces_[network_of(i)], wires_);
     std::size_t m = 0;
     Vec3 u;

@@ -106,7 +106,8 @@ class MaqlPlanner final : public Planner {
   std::vector<Candidate> sorted_;                     ///< nearest_first's output
   CandidatePlans path_;                               ///< the shield's candidate plans, sampled
   int obstacle_hint_ = 0;  ///< the segment where this decision's last candidate met a sphere
-  std::vector<Mlp::Workspace> workspaces_;  ///< one per network, made on first use
+  std::vector<Mlp::Workspace> workspaces_;  ///< one per network, made with the planner
+  void make_workspaces();
   double explore_ = 0.0, noise_ = 0.0;
   std::vector<Pending> pending_;
   WireSet wires_;
