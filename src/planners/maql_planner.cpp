@@ -329,14 +329,13 @@ void MaqlPlanner::decide(const SimulationView& view, std::span<const std::size_t
     forecast_time_ = -1.0;  // forecast_of's forecast lasts one decision
     const WfnnqAgent& agent = agent_for(i);
     Pending& p = pending_[i];
-    const auto start = std::chrono::steady_clock::now();
+    const auto start = std::chrono::steady_clock::now();  // training: its learning step too
     Eigen::VectorXd s = maql_state(view, i, model_.config, traffic(view, i));
-    if (rng_ != nullptr && p.open && p.rewarded) {
-      const Eigen::VectorXd& next = s;
+    if (rng_ != nullptr && p.open && p.rewarded) {  // the last decision's transition ends in s
       // r' = r + γΦ(s') − Φ(s) with Φ = −(distance to go): the potentials enter with that sign.
       const double shaped =
           p.reward - model_.config.learner.discount * potential(view, i) + p.potential;
-      learner_->agents[network_of(i)].learn(p.state, p.action, shaped, &next);
+      learner_->agents[network_of(i)].learn(p.state, p.action, shaped, &s);
     }
     note_range(s);
     agent.evaluate(s, workspaces_[network_of(i)], wires_);
