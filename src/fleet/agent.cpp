@@ -42,8 +42,14 @@ class Inbox {
     if (h.size() > keep_) h.pop_front();
   }
 
+  /// Whether `uav`'s broadcast of `round` itself has come: a newer one may overtake it (a late
+  /// reader's historical samples come after live ones), and flying the round on the one before
+  /// would make the plan differ from the in-process one.
   [[nodiscard]] bool has(std::size_t uav, std::uint32_t round) const {
-    return !heard_[uav].empty() && heard_[uav].back().round >= round;
+    const std::deque<Broadcast>& h = heard_[uav];
+    const auto at = std::lower_bound(
+        h.begin(), h.end(), round, [](const Broadcast& x, std::uint32_t r) { return x.round < r; });
+    return at != h.end() && at->round == round;
   }
 
   /// Per UAV, the newest broadcast of round ≤ `round` that is not dropped and old enough at t.

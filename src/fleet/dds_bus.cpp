@@ -47,6 +47,9 @@ namespace {
 dds_qos_t* fleet_qos(int depth, bool writer) {
   dds_qos_t* qos = dds_create_qos();
   dds_qset_reliability(qos, DDS_RELIABILITY_RELIABLE, DDS_SECS(10));
+  // A participant's own writers and readers do not match: the discovery counts are then counts
+  // of the others, and a barrier on them cannot pass with a peer still unmatched.
+  dds_qset_ignorelocal(qos, DDS_IGNORELOCAL_PARTICIPANT);
   if (depth > 0) {
     dds_qset_durability(qos, DDS_DURABILITY_VOLATILE);
     dds_qset_history(qos, DDS_HISTORY_KEEP_LAST, depth);
