@@ -44,8 +44,7 @@ std::string_view maql_input_name(const MaqlConfig& config, int input) {
                                                 "vT_z",  "frep_x", "frep_y", "frep_z"};
   if (input >= 0 && input < 12) return kNames[input];
   if (input == 12 && config.time_to_go_input) return "tgo";
-  const int traffic = config.time_to_go_input ? 13 : 12;
-  return input == traffic && config.traffic_input ? "traffic" : "?";
+  return input == config.state_dim() - 1 && config.traffic_input ? "traffic" : "?";
 }
 
 }  // namespace tau4d

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <limits>
+#include <optional>
 
 #include "tau4d/world/conflicts.hpp"
 
@@ -97,6 +98,14 @@ template <typename PositionAt>
 Clearance NeighbourForecast::clearance_of(PositionAt position_at, double distance, std::size_t must,
                                           std::size_t count) const {
   bool dropped = false;
+  // Neighbour j came too close: the answer when it is one to keep clear of or none is left.
+  const auto too_close = [&](std::size_t j) -> std::optional<Clearance> {
+    if (j < must) return Clearance::kNone;
+    if (must == 0) return Clearance::kGivenWayTo;
+    dropped = true;  // the others may still be kept clear of
+    count = must;
+    return std::nullopt;
+  };
   // Where the last plan checked came too close first: the plans checked against one forecast are
   // mostly the shield's candidates, which differ only in k (the same verdict, found sooner).
   if (hint_sample_ > 0 && hint_neighbour_ < count) {
@@ -104,10 +113,7 @@ Clearance NeighbourForecast::clearance_of(PositionAt position_at, double distanc
     if (min_distance_moving_points(
             position_at(static_cast<int>(g - 1)), position_at(static_cast<int>(g)),
             points_[(g - 1) * neighbours_ + j], points_[g * neighbours_ + j]) < distance) {
-      if (j < must) return Clearance::kNone;
-      if (must == 0) return Clearance::kGivenWayTo;
-      dropped = true;
-      count = must;
+      if (const auto answer = too_close(j)) return *answer;
     }
   }
   bound_.assign(neighbours_, 0.0);  // a lower bound of the distance at the previous sample
@@ -136,10 +142,7 @@ Clearance NeighbourForecast::clearance_of(PositionAt position_at, double distanc
         hint_sample_ = g;
         hint_neighbour_ = j;
       }
-      if (j < must) return Clearance::kNone;
-      dropped = true;
-      count = must;
-      if (must == 0) return Clearance::kGivenWayTo;
+      if (const auto answer = too_close(j)) return *answer;
     }
     previous = p;
   }

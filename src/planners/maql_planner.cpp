@@ -24,7 +24,7 @@ Eigen::VectorXd maql_state(const SimulationView& view, std::size_t i, const Maql
   const double v_max = view.scenario->v_max;
   const double t_go = u.goal.time - view.time;
   const double leg = u.goal.time - u.leg_start_time;
-  Eigen::VectorXd s(12 + (config.time_to_go_input ? 1 : 0) + (config.traffic_input ? 1 : 0));
+  Eigen::VectorXd s(config.state_dim());
   for (int a = 0; a < 3; ++a) {
     s(a) = (u.goal.position[a] - u.state.position[a]) / config.position_scale;  // χ
     s(3 + a) = (u.goal.velocity[a] - u.state.velocity[a]) / v_max;              // Δẋ
@@ -304,11 +304,10 @@ std::size_t MaqlPlanner::shielded_wire(const SimulationView& view, std::size_t i
 const NeighbourForecast& MaqlPlanner::forecast_of(const SimulationView& view, std::size_t i) {
   // The check that asked for this decision made it.
   if (const NeighbourForecast* made = trigger_.forecast_for(view, i)) return *made;
-  if (forecast_uav_ != i || forecast_time_ != view.time) {
+  if (!forecast_made_) {
     forecast_.predict(view, i, model_.config.events.samples, model_.config.events.give_way_by_index,
                       &trigger_.shared_samples());
-    forecast_uav_ = i;
-    forecast_time_ = view.time;
+    forecast_made_ = true;
   }
   return forecast_;
 }
@@ -326,7 +325,7 @@ void MaqlPlanner::decide(const SimulationView& view, std::span<const std::size_t
   if (pending_.size() < view.uavs.size()) pending_.resize(view.uavs.size());
   for (std::size_t d = 0; d < deciding.size(); ++d) {
     const std::size_t i = deciding[d];
-    forecast_time_ = -1.0;  // forecast_of's forecast lasts one decision
+    forecast_made_ = false;  // forecast_of's forecast lasts one decision
     const WfnnqAgent& agent = agent_for(i);
     Pending& p = pending_[i];
     const auto start = std::chrono::steady_clock::now();  // training: its learning step too

@@ -77,6 +77,10 @@ struct MaqlConfig {
   /// The trigger of event decisions; in event mode the shield also keeps the plan R_safe +
   /// conflict_margin from the neighbours' broadcast plans where some wire can.
   EventTriggerConfig events;
+  /// The state's inputs: the paper's 12, then T_go/T_leg and the traffic where chosen.
+  [[nodiscard]] int state_dim() const {
+    return 12 + (time_to_go_input ? 1 : 0) + (traffic_input ? 1 : 0);
+  }
 };
 
 /// The box of state vectors a policy met in training, per input (empty for models that predate it).
@@ -98,9 +102,7 @@ struct MaqlModel {
   InputRange trained_inputs;  ///< widened by every state a training planner decides on
   /// Fresh networks for `config`, initialised from `seed`.
   static MaqlModel create(const MaqlConfig& config, std::uint64_t seed);
-  [[nodiscard]] int state_dim() const {
-    return 12 + (config.time_to_go_input ? 1 : 0) + (config.traffic_input ? 1 : 0);
-  }
+  [[nodiscard]] int state_dim() const { return config.state_dim(); }
 };
 
 }  // namespace tau4d

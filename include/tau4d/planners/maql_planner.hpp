@@ -86,7 +86,7 @@ class MaqlPlanner final : public Planner {
   [[nodiscard]] std::size_t shielded_wire(const SimulationView& view, std::size_t uav,
                                           std::size_t first);
   /// UAV i's forecast of its neighbours now: the event check's when it made one, else made here
-  /// once per UAV and time.
+  /// once per decision.
   const NeighbourForecast& forecast_of(const SimulationView& view, std::size_t uav);
   /// The traffic input of docs/ALGORITHMS.md §5.4 (1 when the model has none).
   double traffic(const SimulationView& view, std::size_t uav);
@@ -96,9 +96,8 @@ class MaqlPlanner final : public Planner {
   Rng* rng_ = nullptr;
   MaqlDecisions mode_ = MaqlDecisions::kOneShot;
   EventTrigger trigger_;
-  NeighbourForecast forecast_;  ///< forecast_of's, made for forecast_uav_ at forecast_time_
-  std::size_t forecast_uav_ = 0;
-  double forecast_time_ = -1.0;
+  NeighbourForecast forecast_;                        ///< forecast_of's
+  bool forecast_made_ = false;                        ///< forecast_ is the deciding UAV's
   std::vector<Sphere> sensed_;                        ///< the deciding UAV's sensed obstacles
   std::vector<Candidate> candidates_;                 ///< the shield's, in order
   std::vector<std::size_t> order_;                    ///< wires by π
