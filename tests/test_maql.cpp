@@ -155,6 +155,7 @@ std::vector<UavView> flying_at_start(const Scenario& sc, const SimulationConfig&
     views[i].state = {0.0, sc.uavs[i].start.position, Vec3::Zero(), Vec3::Zero()};
     views[i].goal = sc.uavs[i].waypoints[0];
     views[i].plan = ItaugTrajectory(views[i].state, views[i].goal, Vec3::Constant(0.3), sim.guard);
+    views[i].leg_start_time = -1.0;  // decided before now: the plan is known
   }
   return views;
 }
@@ -169,6 +170,23 @@ TEST(MaqlEvents, TheForecastFindsTheClosestApproachBetweenSamples) {
   forecast.predict(view, 0, 3);  // samples at 0, 6.7, 13.3 and 20 s; they pass at 10 s
   ASSERT_FALSE(forecast.empty());
   EXPECT_LT(forecast.separation(views[0].plan), 1e-6);
+}
+
+TEST(MaqlEvents, ANeighbourWhoseLegStartsNowIsLeftOutOfTheForecast) {
+  // It decides at this instant: its broadcast plan is only the prediction of its executed k.
+  Scenario sc = head_on();
+  SimulationConfig sim;
+  std::vector<UavView> views = flying_at_start(sc, sim);
+  views[0].leg_start_time = 0.0;
+  const SimulationView view{&sc, &sim, 0.0, views};
+  NeighbourForecast of_1, of_0;
+  of_1.predict(view, 1, 20, true);
+  EXPECT_TRUE(of_1.empty());
+  EXPECT_TRUE(of_1.gives_way_to_a_deciding_neighbour());
+  views[1].leg_start_time = 0.0;
+  of_0.predict(view, 0, 20, true);  // UAV 0 gives way to nobody
+  EXPECT_TRUE(of_0.empty());
+  EXPECT_FALSE(of_0.gives_way_to_a_deciding_neighbour());
 }
 
 TEST(MaqlEvents, AUavGivesWayOnlyToNeighboursOfALowerIndex) {
@@ -208,6 +226,7 @@ TEST(MaqlEvents, TheBoundedNeighbourCheckAnswersAsTheExactSeparation) {
                 uniform_vec3(rng, -1.0, 1.0)};
       ks.push_back(uniform_vec3(rng, 0.05, 0.45));
       v.plan = ItaugTrajectory(v.state, v.goal, ks.back(), sim.guard);
+      v.leg_start_time = -1.0;
     }
     const SimulationView view{&sc, &sim, 0.0, views};
     NeighbourForecast forecast;
@@ -285,8 +304,8 @@ TEST(MaqlEvents, SharedBroadcastSamplesAreThoseOfThePlanAskedFor) {
 }
 
 TEST(MaqlEvents, TheTrafficInputIsTheClosestApproachToTheNeighboursGivenWayTo) {
-  // Head on, UAV 1 gives way to UAV 0, whose plan its own meets (input near 0); UAV 0 gives way to
-  // nobody (input 1). The inputs a training planner meets are recorded in the model's range.
+  // Head on, UAV 1 gives way to UAV 0; UAV 0 gives way to nobody (input 1). The inputs a training
+  // planner meets are recorded in the model's range.
   MaqlConfig config;
   config.traffic_input = true;
   MaqlModel model = MaqlModel::create(config, 3);
@@ -297,8 +316,35 @@ TEST(MaqlEvents, TheTrafficInputIsTheClosestApproachToTheNeighboursGivenWayTo) {
   MaqlPlanner learner(model, rng, 0.0);
   (void)simulate(head_on(), learner, maql_simulation_config(SimulationConfig{}, config));
   ASSERT_EQ(model.trained_inputs.lo.size(), 14);
-  EXPECT_LT(model.trained_inputs.lo[13], 0.05);
+  EXPECT_EQ(model.trained_inputs.lo[13], 0.0);  // UAV 0 decides at the same instant: unknown
   EXPECT_EQ(model.trained_inputs.hi[13], 1.0);
+
+  // UAV 1 takes off 2 s later on a lane 3 m to the side: UAV 0's plan is known, and the input is
+  // the closest approach of UAV 1's predicted plan to it.
+  Scenario later = head_on();
+  later.r_comm = 30.0;
+  const Vec3 along = later.uavs[0].waypoints[0].position - later.uavs[0].start.position;
+  const Vec3 side = 3.0 * Vec3(0.0, along.z(), -along.y()).normalized();  // ⟂ along
+  later.uavs[1].start.time = 2.0;
+  later.uavs[1].start.position += side;
+  later.uavs[1].waypoints[0].position += side;
+  ASSERT_TRUE(validate(later).empty());
+  MaqlModel fresh = MaqlModel::create(config, 3);
+  MaqlPlanner learner_later(fresh, rng, 0.0);
+  const SimulationResult r =
+      simulate(later, learner_later, maql_simulation_config(SimulationConfig{}, config));
+  const SimulationConfig sim;
+  const ItaugTrajectory plan_0(r.uavs[0].samples.front(), later.uavs[0].waypoints[0],
+                               r.uavs[0].decisions.front().k, sim.guard);
+  const ItaugTrajectory plan_1(later.uavs[1].start, later.uavs[1].waypoints[0],
+                               CouplingCoefficients::Constant(0.3), sim.guard);
+  double closest = kInfinity;
+  for (int g = 0; g <= 1800; ++g) {
+    const double t = 2.0 + 0.01 * g;
+    closest = std::min(closest, (plan_1.position(t) - plan_0.position(t)).norm());
+  }
+  ASSERT_GT(closest, 1.0);
+  EXPECT_NEAR(fresh.trained_inputs.lo[13] * later.r_comm, closest, 0.25);
   const MaqlModel back = parse_model(model_to_json(model), "m.json");
   EXPECT_TRUE(back.config.traffic_input);
   EXPECT_EQ(back.state_dim(), 14);

@@ -258,6 +258,49 @@ TEST(Simulation, MultiLegAndStaggeredStarts) {
   }
 }
 
+/// Fixed k = 0.3, recording, at every decision at a leg's start, how far each deciding UAV's plan
+/// before the decision is from its state now and from its leg's goal at the goal's time, and
+/// whether it is the plan of the UAV's executed k.
+class PlanBeforeDecision : public DecisionPolicy {
+ public:
+  void decide(const SimulationView& view, std::span<const std::size_t> deciding,
+              std::span<Decision> out) override {
+    for (const std::size_t i : deciding) {
+      const UavView& u = view.uavs[i];
+      if (std::abs(view.time - u.leg_start_time) > 1e-9) continue;  // not at a leg's start
+      from_state.push_back((u.plan.position(view.time) - u.state.position).norm());
+      from_goal.push_back((u.plan.position(u.goal.time) - u.goal.position).norm());
+      predicted.push_back(u.plan == ItaugTrajectory(u.state, u.goal, u.k, view.config->guard));
+    }
+    for (Decision& d : out) d.k = CouplingCoefficients::Constant(0.3);
+  }
+  std::vector<double> from_state, from_goal;
+  std::vector<bool> predicted;
+};
+
+TEST(Simulation, BeforeItDecidesAUavsPlanIsTheOneItsNeighboursPredict) {
+  // At take-off and at a leg switch a UAV broadcasts, until its decision, I-tau-G from its state
+  // to the new goal with its executed k (not an empty plan, not the last leg's).
+  Scenario sc;
+  sc.name = "legs";
+  sc.space.max = Vec3::Constant(100);
+  UavSpec u;
+  u.id = "u0";
+  u.start.position = Vec3(10, 10, 10);
+  u.waypoints.push_back({10.0, Vec3(30, 20, 15), Vec3(1, 0, 0)});
+  u.waypoints.push_back({25.0, Vec3(30, 40, 20), Vec3(0, 1, 0)});
+  sc.uavs.push_back(u);
+  ASSERT_TRUE(validate(sc).empty());
+  PlanBeforeDecision planner;
+  (void)simulate(sc, planner);
+  ASSERT_EQ(planner.from_goal.size(), 2u);
+  for (std::size_t d = 0; d < 2; ++d) {
+    EXPECT_LE(planner.from_state[d], 1e-9) << d;
+    EXPECT_LE(planner.from_goal[d], 1e-6) << d;
+    EXPECT_TRUE(planner.predicted[d]) << d;
+  }
+}
+
 TEST(Simulation, IsDeterministic) {
   const auto sc = generate_case(GeneratorConfig{}, 5, 3);
   ASSERT_TRUE(sc.has_value());

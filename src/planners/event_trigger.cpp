@@ -1,10 +1,12 @@
 #include "tau4d/planners/event_trigger.hpp"
 
 #include <algorithm>
+#include <cmath>
 #include <limits>
 #include <optional>
 
 #include "tau4d/world/conflicts.hpp"
+#include "tau4d/world/simulation_stages.hpp"
 
 namespace tau4d {
 
@@ -39,11 +41,15 @@ void NeighbourForecast::predict(const SimulationView& view, std::size_t i, int s
                                 bool give_way_by_index, BroadcastSamples* shared) {
   ids_.clear();
   view.neighbours(i, view.scenario->r_comm, ids_);
+  const auto gives_way_to = [&](std::size_t j) { return !give_way_by_index || j < i; };
+  deciding_given_way_ = false;
+  std::erase_if(ids_, [&](std::size_t j) {
+    const bool deciding = std::abs(view.uavs[j].leg_start_time - view.time) <= kInstantTolerance;
+    if (deciding && gives_way_to(j)) deciding_given_way_ = true;
+    return deciding;
+  });
   neighbours_ = ids_.size();  // ascending: those of a lower index first
-  given_way_ = give_way_by_index
-                   ? static_cast<std::size_t>(std::count_if(ids_.begin(), ids_.end(),
-                                                            [i](std::size_t j) { return j < i; }))
-                   : neighbours_;
+  given_way_ = static_cast<std::size_t>(std::count_if(ids_.begin(), ids_.end(), gives_way_to));
   times_.clear();
   points_.clear();
   hint_sample_ = 0;

@@ -314,9 +314,10 @@ const NeighbourForecast& MaqlPlanner::forecast_of(const SimulationView& view, st
 
 double MaqlPlanner::traffic(const SimulationView& view, std::size_t i) {
   if (!model_.config.traffic_input) return 1.0;
+  const NeighbourForecast& forecast = forecast_of(view, i);
+  if (forecast.gives_way_to_a_deciding_neighbour()) return 0.0;  // its plan unknown: the worst
   const double r_c = view.scenario->r_comm;
-  const double nearest =
-      forecast_of(view, i).separation(view.uavs[i].plan, 0.0, ForecastScope::kGivenWayTo);
+  const double nearest = forecast.separation(view.uavs[i].plan, 0.0, ForecastScope::kGivenWayTo);
   return std::min(nearest, r_c) / r_c;
 }
 

@@ -60,7 +60,8 @@ class BroadcastSamples {
 class NeighbourForecast {
  public:
   /// With `give_way_by_index` UAV i gives way only to the neighbours of a lower index, else to
-  /// every neighbour. With `shared` the plans' samples come from (and go to) it.
+  /// every neighbour. With `shared` the plans' samples come from (and go to) it. A neighbour
+  /// whose leg starts now is left out: it decides at this instant, its plan is not known yet.
   void predict(const SimulationView& view, std::size_t uav, int samples,
                bool give_way_by_index = false, BroadcastSamples* shared = nullptr);
   /// The closest approach of `plan` to the predicted neighbours at those times, m (+∞ without
@@ -79,6 +80,8 @@ class NeighbourForecast {
   [[nodiscard]] Clearance clearance(CandidatePlans& samples, double distance) const;
   [[nodiscard]] bool empty() const { return neighbours_ == 0; }
   [[nodiscard]] bool gives_way_to_every_neighbour() const { return given_way_ == neighbours_; }
+  /// Whether a neighbour left out (its leg starts now) is one UAV i gives way to.
+  [[nodiscard]] bool gives_way_to_a_deciding_neighbour() const { return deciding_given_way_; }
 
  private:
   /// separation() with the plan's position at the g-th time given by `position_at(g)`.
@@ -108,6 +111,7 @@ class NeighbourForecast {
   mutable std::size_t hint_sample_ = 0, hint_neighbour_ = 0;
   std::size_t neighbours_ = 0;
   std::size_t given_way_ = 0;  ///< the first this many of ids_ (ascending) are given way to
+  bool deciding_given_way_ = false;
 };
 
 class EventTrigger {
