@@ -52,12 +52,6 @@ const ItaugTrajectory& CandidatePlans::plan() {
   return plan_;
 }
 
-double CandidatePlans::sample(Axis& axis, int g) const {
-  double& position = axis.position[static_cast<std::size_t>(g)];
-  if (std::isnan(position)) position = axis.law.position(taus_[static_cast<std::size_t>(g)]);
-  return position;
-}
-
 Vec3 CandidatePlans::position(int g) {
   return {sample(axes_[0][current_[0]], g), sample(axes_[1][current_[1]], g),
           sample(axes_[2][current_[2]], g)};

@@ -4,6 +4,7 @@
 /// planned once and sampled once (on first use, at any time) for every candidate that has that
 /// k on that axis, and the shield's obstacle and neighbour checks share the samples.
 #include <array>
+#include <cmath>
 #include <vector>
 
 #include "tau4d/core/types.hpp"
@@ -33,7 +34,12 @@ class CandidatePlans {
     ItaugAxis law;                 ///< planned with it
     std::vector<double> position;  ///< its samples at time(g), NaN until computed
   };
-  [[nodiscard]] double sample(Axis& axis, int g) const;
+  /// Axis `axis`'s sample g, computed on first use (inline: it is the checks' innermost step).
+  [[nodiscard]] double sample(Axis& axis, int g) const {
+    double& position = axis.position[static_cast<std::size_t>(g)];
+    if (std::isnan(position)) position = axis.law.position(taus_[static_cast<std::size_t>(g)]);
+    return position;
+  }
 
   KinematicState start_;
   Waypoint goal_;
