@@ -10,14 +10,6 @@ namespace tau4d {
 
 namespace {
 constexpr std::size_t kGrain = 64;  // UAVs per parallel chunk
-
-/// Until it decides at a leg's start, a UAV's plan is the one the others predict of it
-/// (docs/ALGORITHMS.md §5.9): I-tau-G from its state to the leg's goal with its executed k.
-void plan_as_predicted(SimulationState& st, std::size_t i) {
-  UavView& u = st.views[i];
-  u.plan = ItaugTrajectory(u.state, u.goal, u.k, st.config.guard);
-  st.runtime[i].plan_inputs = {u.state, u.goal, u.k};
-}
 }  // namespace
 
 void take_off(SimulationState& st, double t) {
@@ -34,7 +26,8 @@ void take_off(SimulationState& st, double t) {
     u.leg = 0;
     u.goal = sc.uavs[i].waypoints[0];
     u.leg_start_time = t;
-    plan_as_predicted(st, i);
+    // Until it decides, its plan is the one the others predict of it (docs/ALGORITHMS.md §5.9).
+    replan(st, i, u.k);
     rt.needs_decision = true;
     st.result.uavs[i].samples.push_back(u.state);
   }
@@ -255,10 +248,10 @@ void end_legs(SimulationState& st, DecisionPolicy& policy, double t1) {
     } else {
       u.goal = sc.uavs[i].waypoints[u.leg];
       u.leg_start_time = t1;
-      plan_as_predicted(st, i);
       rt.needs_decision = true;
       rt.plan_fresh = false;
       rt.terminal = false;
+      replan(st, i, u.k);  // the others' prediction of it until it decides, as at take-off
     }
   }
 }
