@@ -4,7 +4,7 @@
 # DRHO, on the paper's 95 test cases and on 30 held-out antipodal crossings (4, 8 and 16 UAVs,
 # with and without a central sphere, seed 11), each without and with `--repair`; then the model
 # trained on the campaign's mix with configs/train-mixed.json (the traffic input and the shield in
-# training), with events. Costs are deterministic; decision times are not.
+# training, a second set of networks for groups of up to 5 UAVs), one-shot and with events. Costs are deterministic; decision times are not.
 #   bash scripts/event-figures.sh      # prints the table rows (expects build/tau4d)
 set -euo pipefail
 cd "$(dirname "$0")/.."
@@ -13,7 +13,7 @@ bin=$root/build/tau4d
 work=build/event-figures
 rm -rf "$work" && mkdir -p "$work" && cd "$work"
 bash "$root/scripts/paper-model.sh" "$bin" .
-"$bin" train --preset mixed --case-seed 7 --first 9 --episodes 40 --quiet \
+"$bin" train --preset mixed --case-seed 7 --first 300 --episodes 5 --quiet \
   --config "$root/configs/train-mixed.json" --out mixed.json
 for n in 4 8 16; do
   for o in 0 1; do
@@ -28,6 +28,7 @@ tau4d = sys.argv[1]
 runs = {"one-shot": ["--planner", "maql", "--model", "model.json", "--decisions", "one-shot"],
         "event": ["--planner", "maql", "--model", "model.json", "--decisions", "event"],
         "drho": ["--planner", "drho"],
+        "one-shot, mix-trained": ["--planner", "maql", "--model", "mixed.json", "--decisions", "one-shot"],
         "event, mix-trained": ["--planner", "maql", "--model", "mixed.json", "--decisions", "event"]}
 runs.update({name + " + repair": args + ["--repair"] for name, args in list(runs.items())})
 def plan(job):

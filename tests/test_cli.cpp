@@ -266,6 +266,8 @@ TEST_F(Cli, TrainOnAPresetTakesTheCampaignsCases) {
   EXPECT_EQ(model["state_dim"], 14);
   EXPECT_EQ(model["config"]["traffic_input"], true);
   EXPECT_EQ(model["config"]["shield_in_training"], true);
+  EXPECT_EQ(model["config"]["small_group"], 5);
+  EXPECT_EQ(model["networks"].size(), 10u);  // a second set for the groups of up to 5 UAVs
 }
 
 TEST_F(Cli, EvaluateWritesTheTablesAndPaperRunsTheWholePipeline) {

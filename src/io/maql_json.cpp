@@ -9,6 +9,7 @@ Json maql_config_json(const MaqlConfig& c) {
           {"k_max", c.k_max},
           {"shared_network", c.shared_network},
           {"networks", c.networks},
+          {"small_group", c.small_group},
           {"time_to_go_input", c.time_to_go_input},
           {"traffic_input", c.traffic_input},
           {"reward_scale", c.reward_scale},
@@ -83,6 +84,7 @@ void read_maql_config(const Node& node, MaqlConfig& c) {
                       "k_max",
                       "shared_network",
                       "networks",
+                      "small_group",
                       "time_to_go_input",
                       "traffic_input",
                       "reward_scale",
@@ -129,6 +131,7 @@ void read_maql_config(const Node& node, MaqlConfig& c) {
     node.child(node.has("k_max") ? "k_max" : "k_min").fail("k_min must be below k_max");
   boolean(node, "shared_network", c.shared_network);
   integer_in(node, "networks", c.networks, 1, 1000);
+  integer_in(node, "small_group", c.small_group, 0, 1000000);
   boolean(node, "time_to_go_input", c.time_to_go_input);
   boolean(node, "traffic_input", c.traffic_input);
   boolean(node, "distance_shaping", c.distance_shaping);

@@ -99,8 +99,7 @@ MaqlModel parse_model(std::string_view text, const std::string& file) {
   if (root.child("action_dim").integer() != 3) root.child("action_dim").fail("must be 3");
   const Node networks = root.child("networks");
   networks.expect_array();
-  const std::size_t expected_networks =
-      model.config.shared_network ? 1 : static_cast<std::size_t>(model.config.networks);
+  const auto expected_networks = static_cast<std::size_t>(model.config.network_count());
   if (networks.size() != expected_networks) {
     networks.fail("has " + std::to_string(networks.size()) + " networks, config implies " +
                   std::to_string(expected_networks));

@@ -11,7 +11,7 @@ MaqlModel MaqlModel::create(const MaqlConfig& config, std::uint64_t seed) {
   model.config = config;
   model.config.learner.state_dim = model.state_dim();
   model.seed = seed;
-  const int count = config.shared_network ? 1 : std::max(1, config.networks);
+  const int count = std::max(1, config.network_count());
   for (int i = 0; i < count; ++i) {
     Rng rng(mix_seed(seed, 1000 + static_cast<std::uint64_t>(i)));
     model.agents.emplace_back(model.config.learner, rng);

@@ -112,10 +112,11 @@ MaqlPlanner::MaqlPlanner(MaqlModel& model, Rng& rng, double progress)
   make_workspaces();
 }
 
-std::size_t MaqlPlanner::network_of(std::size_t uav) const { return uav % model_.agents.size(); }
-
-const WfnnqAgent& MaqlPlanner::agent_for(std::size_t uav) const {
-  return model_.agents[network_of(uav)];
+std::size_t MaqlPlanner::network_of(const SimulationView& view, std::size_t i) const {
+  const MaqlConfig& c = model_.config;
+  const std::size_t per_set = c.small_group > 0 ? model_.agents.size() / 2 : model_.agents.size();
+  const bool small = view.group_size(i) <= c.small_group;
+  return i % per_set + (c.small_group > 0 && !small ? per_set : 0);
 }
 
 double MaqlPlanner::to_k(double u) const {
@@ -327,7 +328,6 @@ void MaqlPlanner::decide(const SimulationView& view, std::span<const std::size_t
   for (std::size_t d = 0; d < deciding.size(); ++d) {
     const std::size_t i = deciding[d];
     forecast_made_ = false;  // forecast_of's forecast lasts one decision
-    const WfnnqAgent& agent = agent_for(i);
     Pending& p = pending_[i];
     const auto start = std::chrono::steady_clock::now();  // training: its learning step too
     Eigen::VectorXd s = maql_state(view, i, model_.config, traffic(view, i));
@@ -335,10 +335,12 @@ void MaqlPlanner::decide(const SimulationView& view, std::span<const std::size_t
       // r' = r + γΦ(s') − Φ(s) with Φ = −(distance to go): the potentials enter with that sign.
       const double shaped =
           p.reward - model_.config.learner.discount * potential(view, i) + p.potential;
-      learner_->agents[network_of(i)].learn(p.state, p.action, shaped, &s);
+      learner_->agents[p.network].learn(p.state, p.action, shaped, &s);
     }
     note_range(s);
-    agent.evaluate(s, workspaces_[network_of(i)], wires_);
+    const std::size_t network = network_of(view, i);
+    const WfnnqAgent& agent = model_.agents[network];
+    agent.evaluate(s, workspaces_[network], wires_);
     std::size_t m = 0;
     Vec3 u;
     if (rng_ == nullptr) {
@@ -385,6 +387,7 @@ void MaqlPlanner::decide(const SimulationView& view, std::span<const std::size_t
       p.state = std::move(s);
       p.action = executed;
       p.potential = potential(view, i);
+      p.network = network;
     }
   }
 }
@@ -400,8 +403,8 @@ void MaqlPlanner::observe(std::size_t uav, double step_cost, bool leg_done) {
   p.reward = -step_cost / model_.config.reward_scale;
   p.rewarded = true;
   if (leg_done) {
-    learner_->agents[network_of(uav)].learn(p.state, p.action, p.reward + p.potential,
-                                            nullptr);  // Φ(end) = 0
+    learner_->agents[p.network].learn(p.state, p.action, p.reward + p.potential,
+                                      nullptr);  // Φ(end) = 0
     p.open = false;
   }
 }

@@ -45,8 +45,12 @@ struct MaqlConfig {
   double decision_interval = 0.0;
   double k_min = 0.05;  ///< action box [k_min, k_max]³ (ũ = −1 … 1)
   double k_max = 0.45;
-  bool shared_network = false;   ///< one network for all UAVs instead of one per UAV
-  int networks = 5;              ///< networks when not shared (UAV i uses network i mod networks)
+  bool shared_network = false;  ///< one network for all UAVs instead of one per UAV
+  int networks = 5;             ///< networks when not shared (UAV i uses network i mod networks)
+  /// When above 0, a UAV whose group (1 + the UAVs within R_c, at its decision) has more than this
+  /// many UAVs decides with a second set of networks, and one in a smaller group with the first:
+  /// sparse traffic and swarms then do not share one network's k (docs/ALGORITHMS.md §5.10).
+  int small_group = 0;
   bool time_to_go_input = true;  ///< the 13th input T_go/T_leg (false: the paper's 12 inputs)
   /// The last input, the traffic on the UAV's way: the closest approach of its current plan to the
   /// broadcast plans of the neighbours it gives way to, over R_c (1 when none comes within R_c).
@@ -77,6 +81,10 @@ struct MaqlConfig {
   /// The trigger of event decisions; in event mode the shield also keeps the plan R_safe +
   /// conflict_margin from the neighbours' broadcast plans where some wire can.
   EventTriggerConfig events;
+  /// Networks in the model: one set (or one shared network), twice that with small_group.
+  [[nodiscard]] int network_count() const {
+    return (shared_network ? 1 : networks) * (small_group > 0 ? 2 : 1);
+  }
   /// The state's inputs: the paper's 12, then T_go/T_leg and the traffic where chosen.
   [[nodiscard]] int state_dim() const {
     return 12 + (time_to_go_input ? 1 : 0) + (traffic_input ? 1 : 0);

@@ -57,10 +57,12 @@ class MaqlPlanner final : public Planner {
     Eigen::VectorXd state;
     Vec3 action = Vec3::Zero();  // executed, normalised
     double reward = 0.0;
-    double potential = 0.0;  // Φ(s) of the shaping
+    double potential = 0.0;   // Φ(s) of the shaping
+    std::size_t network = 0;  // the network that decided
   };
-  [[nodiscard]] const WfnnqAgent& agent_for(std::size_t uav) const;
-  [[nodiscard]] std::size_t network_of(std::size_t uav) const;
+  /// The network UAV i decides with now: i mod networks, in the second set when its group is
+  /// larger than small_group.
+  [[nodiscard]] std::size_t network_of(const SimulationView& view, std::size_t i) const;
   [[nodiscard]] double to_k(double u) const;
   [[nodiscard]] double to_u(double k) const;
   [[nodiscard]] double potential(const SimulationView& view, std::size_t uav) const;
