@@ -3,8 +3,9 @@
 # seed 1, trained on the first 5 as `tau4d paper` does) one-shot and with event decisions, and
 # DRHO, on the paper's 95 test cases and on 30 held-out antipodal crossings (4, 8 and 16 UAVs,
 # with and without a central sphere, seed 11), each without and with `--repair`; then the model
-# trained on the campaign's mix with configs/train-mixed.json (the traffic input and the shield in
-# training, a second set of networks for groups of up to 5 UAVs), one-shot and with events. Costs are deterministic; decision times are not.
+# trained on the campaign's mix with configs/train-mixed.json (the traffic input, the shield in
+# training, a second set of networks for groups of more than 5 UAVs), one-shot and with events.
+# Costs are deterministic; decision times are not.
 #   bash scripts/event-figures.sh      # prints the table rows (expects build/tau4d)
 set -euo pipefail
 cd "$(dirname "$0")/.."

@@ -183,6 +183,11 @@ TEST(ConfigIo, AppliesAndRejects) {
   EXPECT_EQ(path_of(R"({"repulsion": "sideways"})"), "repulsion");
   EXPECT_EQ(path_of(R"({"integration_substeps": 0.5})"), "integration_substeps");
   EXPECT_EQ(path_of(R"({"maql": {"wires": 1}})"), "maql.wires");
+  // The networks' size is bounded before training allocates them (4e6 weights and biases in all):
+  // 50 networks of 68,054 parameters fit, twice as many (the swarm's second set) do not.
+  EXPECT_EQ(path_of(R"({"maql": {"hidden": [1000], "networks": 50}})"), "<accepted>");
+  EXPECT_EQ(path_of(R"({"maql": {"hidden": [1000], "networks": 50, "small_group": 5}})"), "maql");
+  EXPECT_EQ(path_of(R"({"maql": {"hidden": [4096, 4096], "networks": 1000}})"), "maql");
   EXPECT_EQ(path_of(R"({"maql": {"discount": 1.5}})"), "maql.discount");
   EXPECT_EQ(path_of(R"({"maql": {"hidden": [0]}})"), "maql.hidden[0]");
 }

@@ -185,6 +185,13 @@ void read_maql_config(const Node& node, MaqlConfig& c) {
   integer_in(node, "replay_capacity", l.replay_capacity, 0, 10000000);
   integer_in(node, "replay_batch", l.replay_batch, 0, 1000);
   boolean(node, "greedy_by_value", l.greedy_by_value);
+  // Bound the networks' size before anything is allocated: a small file must not ask for gigabytes.
+  if (c.parameter_count() > kMaxModelParameters) {
+    node.fail(std::to_string(c.network_count()) + " network(s) of " +
+              std::to_string(static_cast<long long>(c.parameter_count() / c.network_count())) +
+              " parameters each exceed the limit of " +
+              std::to_string(static_cast<long long>(kMaxModelParameters)) + " in all");
+  }
 }
 
 }  // namespace tau4d::io

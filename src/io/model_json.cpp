@@ -7,11 +7,6 @@
 
 namespace tau4d {
 
-namespace {
-constexpr double kMaxModelParameters =
-    4e6;  ///< weights and biases over all networks of a model file
-}
-
 using io::Json;
 using io::Node;
 
@@ -108,15 +103,6 @@ MaqlModel parse_model(std::string_view text, const std::string& file) {
   std::vector<int> sizes{lc.state_dim};
   sizes.insert(sizes.end(), lc.hidden.begin(), lc.hidden.end());
   sizes.push_back(lc.wires * 6);
-  // Bound the networks' size before anything is allocated: a small file must not ask for gigabytes.
-  double parameters = 0.0;
-  for (std::size_t l = 0; l + 1 < sizes.size(); ++l) parameters += (sizes[l] + 1.0) * sizes[l + 1];
-  if (parameters * static_cast<double>(networks.size()) > kMaxModelParameters) {
-    root.child("config").fail("networks of " + std::to_string(static_cast<long long>(parameters)) +
-                              " parameters each exceed the limit of " +
-                              std::to_string(static_cast<long long>(kMaxModelParameters)) +
-                              " in all");
-  }
   for (std::size_t n = 0; n < networks.size(); ++n) {
     const Node net = networks.at(n);
     net.expect_object({"updates", "layers"});

@@ -19,6 +19,12 @@ MaqlModel MaqlModel::create(const MaqlConfig& config, std::uint64_t seed) {
   return model;
 }
 
+double MaqlConfig::parameter_count() const {
+  WfnnqConfig one = learner;
+  one.state_dim = state_dim();
+  return wfnnq_parameters(one) * network_count();
+}
+
 void InputRange::widen(const Eigen::VectorXd& state) {
   if (empty()) {
     lo = hi = state;

@@ -113,10 +113,10 @@ MaqlPlanner::MaqlPlanner(MaqlModel& model, Rng& rng, double progress)
 }
 
 std::size_t MaqlPlanner::network_of(const SimulationView& view, std::size_t i) const {
-  const MaqlConfig& c = model_.config;
-  const std::size_t per_set = c.small_group > 0 ? model_.agents.size() / 2 : model_.agents.size();
-  const bool small = view.group_size(i) <= c.small_group;
-  return i % per_set + (c.small_group > 0 && !small ? per_set : 0);
+  const int small_group = model_.config.small_group;
+  if (small_group <= 0) return i % model_.agents.size();
+  const std::size_t per_set = model_.agents.size() / 2;
+  return i % per_set + (view.group_size(i) > small_group ? per_set : 0);
 }
 
 double MaqlPlanner::to_k(double u) const {

@@ -32,6 +32,10 @@ struct EventTriggerConfig {
   int samples = 20;          ///< samples of the remaining leg in a prediction
 };
 
+/// The most weights and biases a model may have over all its networks: model files and run
+/// configurations asking for more are refused before anything is allocated.
+inline constexpr double kMaxModelParameters = 4e6;
+
 struct MaqlConfig {
   MaqlConfig() {
     learner.hidden = {16, 16};
@@ -85,6 +89,8 @@ struct MaqlConfig {
   [[nodiscard]] int network_count() const {
     return (shared_network ? 1 : networks) * (small_group > 0 ? 2 : 1);
   }
+  /// Weights and biases over all the model's networks.
+  [[nodiscard]] double parameter_count() const;
   /// The state's inputs: the paper's 12, then T_go/T_leg and the traffic where chosen.
   [[nodiscard]] int state_dim() const {
     return 12 + (time_to_go_input ? 1 : 0) + (traffic_input ? 1 : 0);

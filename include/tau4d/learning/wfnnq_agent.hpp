@@ -32,6 +32,9 @@ struct WfnnqConfig {
   bool greedy_by_value = false;        ///< test-time wire: highest f instead of highest π
 };
 
+/// Weights and biases of one network of `config` (config.state_dim inputs).
+[[nodiscard]] double wfnnq_parameters(const WfnnqConfig& config);
+
 /// The wires of one state, decoded from the network output.
 struct WireSet {
   std::vector<Vec3> u;
