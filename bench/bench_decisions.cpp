@@ -8,7 +8,9 @@
 #include <chrono>
 
 #include "small_model.hpp"  // the tests' small model: 2 paper cases, 10 episodes each
+#include "tau4d/experiments/campaign.hpp"
 #include "tau4d/experiments/training.hpp"
+#include "tau4d/io/config_io.hpp"
 #include "tau4d/planners/maql_planner.hpp"
 #include "tau4d/world/generator.hpp"
 
@@ -63,13 +65,35 @@ const MaqlModel& paper_model() {
   return model;
 }
 
+/// The README's mix-trained model: `tau4d train --preset mixed --case-seed 7 --first 300
+/// --episodes 5 --config configs/train-mixed.json` (made on first use, some 20 s).
+const MaqlModel& mix_model() {
+  static const MaqlModel model = [] {
+    RunConfig config;
+    apply_config_file(TAU4D_SOURCE_DIR "/configs/train-mixed.json", config);
+    std::vector<Scenario> cases;
+    for (int c = 0; c < 300; ++c) cases.push_back(campaign_case("mixed", 7, c).first);
+    TrainOptions options;
+    options.episodes = 5;
+    options.maql = config.maql;
+    options.simulation = config.simulation;
+    return train_maql(cases, options).model;
+  }();
+  return model;
+}
+
+const MaqlModel& bench_model(std::int64_t which) {
+  if (which == 0) return test::small_model();
+  return which == 1 ? paper_model() : mix_model();
+}
+
 /// Arg 0: mode (0 one-shot, 1 event); arg 1: case (0 paper, N a crossing of N UAVs); arg 2:
 /// model (0 the tests' small one, whose untrained choices send the shield far down its list; 1
-/// the paper-trained one).
+/// the paper-trained one; 2 the mix-trained one).
 void BM_MaqlDecisionInFlight(benchmark::State& state) {
   const Scenario sc = bench_case(static_cast<int>(state.range(1)));
   const MaqlDecisions mode = state.range(0) == 0 ? MaqlDecisions::kOneShot : MaqlDecisions::kEvent;
-  const MaqlModel& model = state.range(2) == 0 ? test::small_model() : paper_model();
+  const MaqlModel& model = bench_model(state.range(2));
   double seconds = 0.0, decisions = 0.0, check_seconds = 0.0;
   for (auto _ : state) {
     MaqlPlanner planner(model, mode);
@@ -89,7 +113,7 @@ void BM_MaqlDecisionInFlight(benchmark::State& state) {
   state.counters["decisions"] = benchmark::Counter(decisions, benchmark::Counter::kAvgIterations);
 }
 BENCHMARK(BM_MaqlDecisionInFlight)
-    ->ArgsProduct({{0, 1}, {0, 8, 16}, {0, 1}})
+    ->ArgsProduct({{0, 1}, {0, 8, 16}, {0, 1, 2}})
     ->ArgNames({"event", "crossing", "trained"})
     ->Unit(benchmark::kMillisecond);
 

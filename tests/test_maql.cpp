@@ -12,6 +12,7 @@
 #include "tau4d/planners/event_trigger.hpp"
 #include "tau4d/planners/itaug_planner.hpp"
 #include "tau4d/planners/maql_planner.hpp"
+#include "tau4d/world/conflicts.hpp"
 #include "tau4d/world/generator.hpp"
 #include "tau4d/world/swarm.hpp"
 
@@ -207,6 +208,27 @@ TEST(MaqlEvents, AUavGivesWayOnlyToNeighboursOfALowerIndex) {
   }
 }
 
+/// The closest approach of `plan` to every other UAV's plan with every pair of samples measured
+/// (the forecast's times; between samples as two uniformly moving points).
+double closest_of_every_pair(const SimulationView& view, std::size_t i, const ItaugTrajectory& plan,
+                             int samples) {
+  double nearest = std::numeric_limits<double>::infinity();
+  const double from = view.time, until = view.uavs[i].goal.time;
+  for (std::size_t j = 0; j < view.uavs.size(); ++j) {
+    if (j == i) continue;
+    Vec3 p0 = Vec3::Zero(), q0 = Vec3::Zero();
+    for (int g = 0; g <= samples; ++g) {
+      const double t = from + (until - from) * g / samples;
+      const Vec3 p = plan.position(t), q = view.uavs[j].plan.position(t);
+      nearest =
+          std::min(nearest, g == 0 ? (q - p).norm() : min_distance_moving_points(p0, p, q0, q));
+      p0 = p;
+      q0 = q;
+    }
+  }
+  return nearest;
+}
+
 TEST(MaqlEvents, TheBoundedNeighbourCheckAnswersAsTheExactSeparation) {
   // keeps() skips a neighbour while the displacements since its last measured distance cannot
   // bring it within the distance: its verdict must be that of the exact closest approach, and
@@ -237,8 +259,17 @@ TEST(MaqlEvents, TheBoundedNeighbourCheckAnswersAsTheExactSeparation) {
     samples.select(uniform_vec3(rng, 0.05, 0.45));  // another candidate first: it is forgotten
     (void)samples.position(20);
     samples.select(ks[0]);
+    // separation() skips the neighbours that cannot come nearer than the nearest so far: the
+    // minimum of every pair, to the bit, with the plan sampled here or from shared samples.
+    const double every_pair = closest_of_every_pair(view, 0, plan, 20);
+    ASSERT_EQ(forecast.separation(plan), every_pair) << "case " << c;
+    BroadcastSamples shared;
+    NeighbourForecast sharing;
+    sharing.predict(view, 0, 20, false, &shared);
+    ASSERT_EQ(sharing.separation(plan), every_pair) << "case " << c;
     const double distance = uniform(rng, 0.0, 12.0);
-    const bool exact = forecast.separation(plan) >= distance;
+    const bool exact = every_pair >= distance;
+    ASSERT_EQ(sharing.keeps(plan, distance), exact) << "case " << c;
     ASSERT_EQ(forecast.keeps(plan, distance), exact) << "case " << c;
     ASSERT_EQ(forecast.keeps(samples, distance), exact) << "case " << c;
     // Another candidate against the same forecast, after it learnt where the first came close.

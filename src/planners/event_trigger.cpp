@@ -40,6 +40,9 @@ std::span<const Vec3> BroadcastSamples::of(std::size_t uav, const ItaugTrajector
 void NeighbourForecast::predict(const SimulationView& view, std::size_t i, int samples,
                                 bool give_way_by_index, BroadcastSamples* shared) {
   ids_.clear();
+  shared_ = shared;
+  uav_ = i;
+  now_ = view.time;
   view.neighbours(i, view.scenario->r_comm, ids_);
   const auto gives_way_to = [&](std::size_t j) { return !give_way_by_index || j < i; };
   deciding_given_way_ = false;
@@ -77,17 +80,34 @@ void NeighbourForecast::predict(const SimulationView& view, std::size_t i, int s
   }
 }
 
+/// A neighbour whose lower bound (below) exceeds the nearest approach so far by this much is not
+/// measured on a step: far more than the rounding of a measured distance, so the minimum found is
+/// the one every pair measured would give.
+constexpr double kSkipMargin = 1e-6;  // m
+
+/// Between two samples the distance to a neighbour falls by at most the two displacements
+/// (‖Δp‖ + ‖Δq‖): a neighbour that cannot come nearer than the nearest approach so far is skipped.
 template <typename PositionAt>
 double NeighbourForecast::closest(PositionAt position_at, double enough, std::size_t count) const {
   double nearest = std::numeric_limits<double>::infinity();
+  bound_.assign(neighbours_, 0.0);  // a lower bound of the distance at the previous sample
   Vec3 previous = Vec3::Zero();
   for (std::size_t g = 0; g < times_.size(); ++g) {
     const Vec3 p = position_at(static_cast<int>(g));
+    const double moved = g == 0 ? 0.0 : (p - previous).norm();
     for (std::size_t j = 0; j < count; ++j) {
       const Vec3& q = points_[g * neighbours_ + j];
-      nearest = std::min(nearest, g == 0 ? (q - p).norm()
-                                         : min_distance_moving_points(
-                                               previous, p, points_[(g - 1) * neighbours_ + j], q));
+      if (g > 0) {
+        const double bound = bound_[j] - moved - steps_[g * neighbours_ + j];
+        if (bound > nearest + kSkipMargin) {
+          bound_[j] = bound;
+          continue;
+        }
+        nearest = std::min(nearest, min_distance_moving_points(
+                                        previous, p, points_[(g - 1) * neighbours_ + j], q));
+      }
+      bound_[j] = (q - p).norm();
+      if (g == 0) nearest = std::min(nearest, bound_[j]);
     }
     if (nearest < enough) return nearest;
     previous = p;
@@ -157,12 +177,17 @@ Clearance NeighbourForecast::clearance_of(PositionAt position_at, double distanc
 
 double NeighbourForecast::separation(const ItaugTrajectory& plan, double enough,
                                      ForecastScope scope) const {
+  if (count(scope) == 0) return std::numeric_limits<double>::infinity();
+  if (shared_ != nullptr) return closest(own_at_times(plan), enough, count(scope));
   return closest(at_times(plan), enough, count(scope));
 }
 
 bool NeighbourForecast::keeps(const ItaugTrajectory& plan, double distance,
                               ForecastScope scope) const {
   const std::size_t n = count(scope);
+  if (n == 0) return true;
+  if (shared_ != nullptr)
+    return clearance_of(own_at_times(plan), distance, n, n) != Clearance::kNone;
   return clearance_of(at_times(plan), distance, n, n) != Clearance::kNone;
 }
 

@@ -98,11 +98,21 @@ class NeighbourForecast {
   [[nodiscard]] auto at_times(const ItaugTrajectory& plan) const {
     return [this, &plan](int g) { return plan.position(times_[static_cast<std::size_t>(g)]); };
   }
+  /// The same for a plan of the forecasting UAV (its broadcast one, as the event check and the
+  /// traffic input ask for): all times at once, from the shared samples where the others' forecasts
+  /// of this instant sampled it at the same times, and into them for the next.
+  [[nodiscard]] auto own_at_times(const ItaugTrajectory& plan) const {
+    const std::span<const Vec3> at = shared_->of(uav_, plan, times_, now_);
+    return [at](int g) { return at[static_cast<std::size_t>(g)]; };
+  }
   [[nodiscard]] std::size_t count(ForecastScope scope) const {
     return scope == ForecastScope::kEveryNeighbour ? neighbours_ : given_way_;
   }
 
   std::vector<std::size_t> ids_;
+  BroadcastSamples* shared_ = nullptr;  ///< predict's, when given
+  std::size_t uav_ = 0;                 ///< the forecasting UAV
+  double now_ = 0.0;
   std::vector<double> times_;
   std::vector<Vec3> points_;  ///< time-major: points_[g · neighbours + j]
   std::vector<double> steps_;  ///< ‖points_[g · neighbours + j] − the same at g − 1‖ (0 at g = 0)
