@@ -186,9 +186,9 @@ void read_maql_config(const Node& node, MaqlConfig& c) {
   integer_in(node, "replay_batch", l.replay_batch, 0, 1000);
   boolean(node, "greedy_by_value", l.greedy_by_value);
   // Bound the networks' size before anything is allocated: a small file must not ask for gigabytes.
-  if (c.parameter_count() > kMaxModelParameters) {
+  if (const double parameters = c.parameter_count(); parameters > kMaxModelParameters) {
     node.fail(std::to_string(c.network_count()) + " network(s) of " +
-              std::to_string(static_cast<long long>(c.parameter_count() / c.network_count())) +
+              std::to_string(static_cast<long long>(parameters / c.network_count())) +
               " parameters each exceed the limit of " +
               std::to_string(static_cast<long long>(kMaxModelParameters)) + " in all");
   }

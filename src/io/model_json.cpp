@@ -100,9 +100,7 @@ MaqlModel parse_model(std::string_view text, const std::string& file) {
                   std::to_string(expected_networks));
   }
   const WfnnqConfig& lc = model.config.learner;
-  std::vector<int> sizes{lc.state_dim};
-  sizes.insert(sizes.end(), lc.hidden.begin(), lc.hidden.end());
-  sizes.push_back(lc.wires * 6);
+  const std::vector<int> sizes = wfnnq_layer_sizes(lc);
   for (std::size_t n = 0; n < networks.size(); ++n) {
     const Node net = networks.at(n);
     net.expect_object({"updates", "layers"});
@@ -111,7 +109,7 @@ MaqlModel parse_model(std::string_view text, const std::string& file) {
     if (layers.size() != sizes.size() - 1)
       layers.fail("must have " + std::to_string(sizes.size() - 1) + " layers");
     Rng dummy(0);
-    Mlp mlp(MlpShape{lc.state_dim, lc.hidden, lc.wires * 6}, dummy);
+    Mlp mlp(MlpShape{lc.state_dim, lc.hidden, sizes.back()}, dummy);
     for (std::size_t l = 0; l + 1 < sizes.size(); ++l) {
       const Node layer = layers.at(l);
       layer.expect_object({"weights", "bias"});

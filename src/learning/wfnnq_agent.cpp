@@ -16,10 +16,15 @@ void to_policy(std::vector<double>& p, double pi_min) {
 }
 }  // namespace
 
-double wfnnq_parameters(const WfnnqConfig& config) {
+std::vector<int> wfnnq_layer_sizes(const WfnnqConfig& config) {
   std::vector<int> sizes{config.state_dim};
   sizes.insert(sizes.end(), config.hidden.begin(), config.hidden.end());
   sizes.push_back(config.wires * kPerWire);
+  return sizes;
+}
+
+double wfnnq_parameters(const WfnnqConfig& config) {
+  const std::vector<int> sizes = wfnnq_layer_sizes(config);
   double parameters = 0.0;
   for (std::size_t l = 0; l + 1 < sizes.size(); ++l) parameters += (sizes[l] + 1.0) * sizes[l + 1];
   return parameters;

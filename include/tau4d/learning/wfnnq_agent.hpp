@@ -32,7 +32,10 @@ struct WfnnqConfig {
   bool greedy_by_value = false;        ///< test-time wire: highest f instead of highest π
 };
 
-/// Weights and biases of one network of `config` (config.state_dim inputs).
+/// The layer sizes of one network of `config`: config.state_dim inputs, the hidden layers, the
+/// wires' outputs.
+[[nodiscard]] std::vector<int> wfnnq_layer_sizes(const WfnnqConfig& config);
+/// Weights and biases of one network of `config`.
 [[nodiscard]] double wfnnq_parameters(const WfnnqConfig& config);
 
 /// The wires of one state, decoded from the network output.
