@@ -37,24 +37,18 @@ void CandidatePlans::select(const CouplingCoefficients& k) {
       known[e].position.assign(times_.size(), std::numeric_limits<double>::quiet_NaN());
       ++used_[a];
     }
-    current_[a] = e;
+    current_[a] = &known[e];  // a later select may grow `known`: it sets current_ again
   }
   plan_made_ = false;
 }
 
 const ItaugTrajectory& CandidatePlans::plan() {
   if (!plan_made_) {
-    plan_ = ItaugTrajectory(
-        start_.time, goal_.time - start_.time,
-        {axes_[0][current_[0]].law, axes_[1][current_[1]].law, axes_[2][current_[2]].law});
+    plan_ = ItaugTrajectory(start_.time, goal_.time - start_.time,
+                            {current_[0]->law, current_[1]->law, current_[2]->law});
     plan_made_ = true;
   }
   return plan_;
-}
-
-Vec3 CandidatePlans::position(int g) {
-  return {sample(axes_[0][current_[0]], g), sample(axes_[1][current_[1]], g),
-          sample(axes_[2][current_[2]], g)};
 }
 
 }  // namespace tau4d

@@ -26,7 +26,9 @@ class CandidatePlans {
   /// The g-th time, s (g = 0 … intervals).
   [[nodiscard]] double time(int g) const { return times_[static_cast<std::size_t>(g)]; }
   /// The current candidate's position at time(g), as plan().position(time(g)).
-  [[nodiscard]] Vec3 position(int g);
+  [[nodiscard]] Vec3 position(int g) {
+    return {sample(*current_[0], g), sample(*current_[1], g), sample(*current_[2], g)};
+  }
 
  private:
   struct Axis {
@@ -49,7 +51,7 @@ class CandidatePlans {
   std::vector<double> taus_;               ///< time(g) − the start time, as the plan takes it
   std::array<std::vector<Axis>, 3> axes_;  ///< per axis, the ks planned so far
   std::array<std::size_t, 3> used_{};      ///< entries of axes_ in use this decision
-  std::array<std::size_t, 3> current_{};   ///< the current candidate's entry per axis
+  std::array<Axis*, 3> current_{};  ///< the current candidate's entry per axis (set by select)
   ItaugTrajectory plan_;
   bool plan_made_ = false;
 };
