@@ -424,28 +424,35 @@ TEST(Maql, TheShieldInTrainingReplacesExploredActionsThatBreakTheLimits) {
 TEST(Maql, SmallGroupsLearnInTheirOwnNetworksAndSwarmsInTheOthers) {
   // With small_group = 5 a UAV whose group has at most 5 UAVs decides (and learns) with networks
   // 0–4, one in a larger group with networks 5–9: one episode of a 4-UAV crossing (every UAV in
-  // a group of 4) changes only networks 0–3, one of an 8-UAV crossing only networks 5–9.
+  // a group of 4) changes only networks 0–3, one of an 8-UAV crossing only networks 5–9. The
+  // same with the traffic input and events, where the group is the decision's forecast's.
   MaqlConfig config;
   config.small_group = 5;
-  const MaqlModel fresh = MaqlModel::create(config, 4);
-  ASSERT_EQ(fresh.agents.size(), 10u);
-  const nlohmann::json before = nlohmann::json::parse(model_to_json(fresh))["networks"];
-  const auto changed_networks = [&](int uavs) {
+  const auto changed_networks = [&](const MaqlModel& fresh, int uavs) {
+    const nlohmann::json before = nlohmann::json::parse(model_to_json(fresh))["networks"];
     CrossingConfig c;
     c.uavs = uavs;
     const Scenario sc = crossing_case(c, 5, 0);
     MaqlModel model = fresh;
     Rng rng(3);
     MaqlPlanner learner(model, rng, 0.0);
-    (void)simulate(sc, learner, maql_simulation_config(SimulationConfig{}, config));
+    (void)simulate(sc, learner, maql_simulation_config(SimulationConfig{}, fresh.config));
     const nlohmann::json after = nlohmann::json::parse(model_to_json(model))["networks"];
     std::vector<int> changed;
     for (int n = 0; n < 10; ++n)
       if (after[n] != before[n]) changed.push_back(n);
     return changed;
   };
-  EXPECT_EQ(changed_networks(4), (std::vector<int>{0, 1, 2, 3}));
-  EXPECT_EQ(changed_networks(8), (std::vector<int>{5, 6, 7, 8, 9}));
+  const MaqlModel fresh = MaqlModel::create(config, 4);
+  ASSERT_EQ(fresh.agents.size(), 10u);
+  EXPECT_EQ(changed_networks(fresh, 4), (std::vector<int>{0, 1, 2, 3}));
+  EXPECT_EQ(changed_networks(fresh, 8), (std::vector<int>{5, 6, 7, 8, 9}));
+  MaqlConfig in_flight = config;
+  in_flight.traffic_input = true;
+  in_flight.decisions = MaqlDecisions::kEvent;
+  const MaqlModel with_forecast = MaqlModel::create(in_flight, 4);
+  EXPECT_EQ(changed_networks(with_forecast, 4), (std::vector<int>{0, 1, 2, 3}));
+  EXPECT_EQ(changed_networks(with_forecast, 8), (std::vector<int>{5, 6, 7, 8, 9}));
   // The model file says how many networks the configuration implies.
   nlohmann::ordered_json doc = nlohmann::ordered_json::parse(model_to_json(fresh));
   EXPECT_EQ(parse_model(doc.dump(), "m.json").agents.size(), 10u);

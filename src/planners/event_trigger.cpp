@@ -44,6 +44,7 @@ void NeighbourForecast::predict(const SimulationView& view, std::size_t i, int s
   uav_ = i;
   now_ = view.time;
   view.neighbours(i, view.scenario->r_comm, ids_);
+  group_size_ = 1 + static_cast<int>(ids_.size());
   const auto gives_way_to = [&](std::size_t j) { return !give_way_by_index || j < i; };
   deciding_given_way_ = false;
   std::erase_if(ids_, [&](std::size_t j) {

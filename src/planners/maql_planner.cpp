@@ -116,7 +116,11 @@ std::size_t MaqlPlanner::network_of(const SimulationView& view, std::size_t i) c
   const int small_group = model_.config.small_group;
   if (small_group <= 0) return i % model_.agents.size();
   const std::size_t per_set = model_.agents.size() / 2;
-  return i % per_set + (view.group_size(i) > small_group ? per_set : 0);
+  // The decision's forecast, when it has one, has found the group already.
+  const NeighbourForecast* forecast = trigger_.forecast_for(view, i);
+  if (forecast == nullptr && forecast_made_) forecast = &forecast_;
+  const int group = forecast != nullptr ? forecast->group_size() : view.group_size(i);
+  return i % per_set + (group > small_group ? per_set : 0);
 }
 
 double MaqlPlanner::to_k(double u) const {

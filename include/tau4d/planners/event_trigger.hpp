@@ -82,6 +82,8 @@ class NeighbourForecast {
   [[nodiscard]] bool gives_way_to_every_neighbour() const { return given_way_ == neighbours_; }
   /// Whether a neighbour left out (its leg starts now) is one UAV i gives way to.
   [[nodiscard]] bool gives_way_to_a_deciding_neighbour() const { return deciding_given_way_; }
+  /// 1 + the UAVs within R_c, those left out included: SimulationView::group_size at the instant.
+  [[nodiscard]] int group_size() const { return group_size_; }
 
  private:
   /// separation() with the plan's position at the g-th time given by `position_at(g)`.
@@ -122,6 +124,7 @@ class NeighbourForecast {
   std::size_t neighbours_ = 0;
   std::size_t given_way_ = 0;  ///< the first this many of ids_ (ascending) are given way to
   bool deciding_given_way_ = false;
+  int group_size_ = 1;
 };
 
 class EventTrigger {
