@@ -6,11 +6,14 @@
 #include <benchmark/benchmark.h>
 
 #include <chrono>
+#include <cstdlib>
+#include <exception>
 
 #include "small_model.hpp"  // the tests' small model: 2 paper cases, 10 episodes each
 #include "tau4d/experiments/campaign.hpp"
 #include "tau4d/experiments/training.hpp"
 #include "tau4d/io/config_io.hpp"
+#include "tau4d/io/model_io.hpp"
 #include "tau4d/planners/maql_planner.hpp"
 #include "tau4d/world/generator.hpp"
 
@@ -66,9 +69,11 @@ const MaqlModel& paper_model() {
 }
 
 /// The README's mix-trained model: `tau4d train --preset mixed --case-seed 7 --first 300
-/// --episodes 5 --config configs/train-mixed.json` (made on first use, some 20 s).
+/// --episodes 5 --config configs/train-mixed.json` (made on first use, some 25 s), or the model
+/// file TAU4D_BENCH_MIX_MODEL names (to time two builds with one model).
 const MaqlModel& mix_model() {
   static const MaqlModel model = [] {
+    if (const char* file = std::getenv("TAU4D_BENCH_MIX_MODEL")) return read_model_file(file);
     RunConfig config;
     apply_config_file(TAU4D_SOURCE_DIR "/configs/train-mixed.json", config);
     std::vector<Scenario> cases;
@@ -93,7 +98,14 @@ const MaqlModel& bench_model(std::int64_t which) {
 void BM_MaqlDecisionInFlight(benchmark::State& state) {
   const Scenario sc = bench_case(static_cast<int>(state.range(1)));
   const MaqlDecisions mode = state.range(0) == 0 ? MaqlDecisions::kOneShot : MaqlDecisions::kEvent;
-  const MaqlModel& model = bench_model(state.range(2));
+  const MaqlModel* loaded = nullptr;
+  try {
+    loaded = &bench_model(state.range(2));
+  } catch (const std::exception& e) {  // TAU4D_BENCH_MIX_MODEL's file unreadable
+    state.SkipWithError(e.what());
+    return;
+  }
+  const MaqlModel& model = *loaded;
   double seconds = 0.0, decisions = 0.0, check_seconds = 0.0;
   for (auto _ : state) {
     MaqlPlanner planner(model, mode);
