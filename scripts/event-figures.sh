@@ -16,12 +16,7 @@ rm -rf "$work" && mkdir -p "$work" && cd "$work"
 bash "$root/scripts/paper-model.sh" "$bin" .
 "$bin" train --preset mixed --case-seed 7 --first 300 --episodes 5 --quiet \
   --config "$root/configs/train-mixed.json" --out mixed.json
-for n in 4 8 16; do
-  for o in 0 1; do
-    "$bin" generate --preset crossing --uavs $n --obstacles $o --count 5 --seed 11 \
-      --out crossing/n$n-o$o >/dev/null
-  done
-done
+bash "$root/scripts/crossing-cases.sh" "$bin" .
 python3 - "$bin" <<'PY'
 import glob, json, statistics, subprocess, sys
 from concurrent.futures import ThreadPoolExecutor

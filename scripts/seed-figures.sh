@@ -13,12 +13,7 @@ bin=$root/build/tau4d
 work=build/seed-figures
 rm -rf "$work" && mkdir -p "$work" && cd "$work"
 "$bin" generate --count 100 --seed 1 --out paper >/dev/null
-for n in 4 8 16; do
-  for o in 0 1; do
-    "$bin" generate --preset crossing --uavs $n --obstacles $o --count 5 --seed 11 \
-      --out crossing/n$n-o$o >/dev/null
-  done
-done
+bash "$root/scripts/crossing-cases.sh" "$bin" .
 seeds="1 2 3 6 7"
 for s in $seeds; do
   "$bin" train --cases paper --first 5 --episodes 200 --seed $s --quiet --out paper-$s.json

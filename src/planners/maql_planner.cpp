@@ -117,8 +117,7 @@ std::size_t MaqlPlanner::network_of(const SimulationView& view, std::size_t i) c
   if (small_group <= 0) return i % model_.agents.size();
   const std::size_t per_set = model_.agents.size() / 2;
   // The decision's forecast, when it has one, has found the group already.
-  const NeighbourForecast* forecast = trigger_.forecast_for(view, i);
-  if (forecast == nullptr && forecast_made_) forecast = &forecast_;
+  const NeighbourForecast* forecast = made_forecast(view, i);
   const int group = forecast != nullptr ? forecast->group_size() : view.group_size(i);
   return i % per_set + (group > small_group ? per_set : 0);
 }
@@ -306,14 +305,18 @@ std::size_t MaqlPlanner::shielded_wire(const SimulationView& view, std::size_t i
   return best ? take(*best) : first;
 }
 
+const NeighbourForecast* MaqlPlanner::made_forecast(const SimulationView& view,
+                                                    std::size_t i) const {
+  // The check that asked for this decision made it, else forecast_of did.
+  if (const NeighbourForecast* made = trigger_.forecast_for(view, i)) return made;
+  return forecast_made_ ? &forecast_ : nullptr;
+}
+
 const NeighbourForecast& MaqlPlanner::forecast_of(const SimulationView& view, std::size_t i) {
-  // The check that asked for this decision made it.
-  if (const NeighbourForecast* made = trigger_.forecast_for(view, i)) return *made;
-  if (!forecast_made_) {
-    forecast_.predict(view, i, model_.config.events.samples, model_.config.events.give_way_by_index,
-                      &trigger_.shared_samples());
-    forecast_made_ = true;
-  }
+  if (const NeighbourForecast* made = made_forecast(view, i)) return *made;
+  forecast_.predict(view, i, model_.config.events.samples, model_.config.events.give_way_by_index,
+                    &trigger_.shared_samples());
+  forecast_made_ = true;
   return forecast_;
 }
 

@@ -90,6 +90,9 @@ class MaqlPlanner final : public Planner {
   /// UAV i's forecast of its neighbours now: the event check's when it made one, else made here
   /// once per decision.
   const NeighbourForecast& forecast_of(const SimulationView& view, std::size_t uav);
+  /// The forecast of this decision when one is made already (by the event check or forecast_of).
+  [[nodiscard]] const NeighbourForecast* made_forecast(const SimulationView& view,
+                                                       std::size_t uav) const;
   /// The traffic input of docs/ALGORITHMS.md §5.4 (1 when the model has none).
   double traffic(const SimulationView& view, std::size_t uav);
 
