@@ -14,8 +14,7 @@ bin=$root/build/tau4d
 work=build/event-figures
 rm -rf "$work" && mkdir -p "$work" && cd "$work"
 bash "$root/scripts/paper-model.sh" "$bin" .
-"$bin" train --preset mixed --case-seed 7 --first 300 --episodes 5 --quiet \
-  --config "$root/configs/train-mixed.json" --out mixed.json
+bash "$root/scripts/mix-model.sh" "$bin" mixed.json
 bash "$root/scripts/crossing-cases.sh" "$bin" .
 python3 - "$bin" <<'PY'
 import glob, json, statistics, subprocess, sys

@@ -17,8 +17,7 @@ bash "$root/scripts/crossing-cases.sh" "$bin" .
 seeds="1 2 3 6 7"
 for s in $seeds; do
   "$bin" train --cases paper --first 5 --episodes 200 --seed $s --quiet --out paper-$s.json
-  "$bin" train --preset mixed --case-seed 7 --first 300 --episodes 5 --seed $s --quiet \
-    --config "$root/configs/train-mixed.json" --out mixed-$s.json
+  bash "$root/scripts/mix-model.sh" "$bin" mixed-$s.json $s
 done
 python3 - "$bin" $seeds <<'PY'
 import glob, json, os, statistics, subprocess, sys
