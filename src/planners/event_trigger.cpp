@@ -86,29 +86,36 @@ void NeighbourForecast::predict(const SimulationView& view, std::size_t i, int s
 /// the one every pair measured would give.
 constexpr double kSkipMargin = 1e-6;  // m
 
+/// Lowers the bounds of neighbours [0, count) by the moves from sample g − 1 to g (own `moved`,
+/// theirs in steps_): a loop without branches, which the compiler makes two neighbours per
+/// instruction.
+void NeighbourForecast::lower_bounds(std::size_t g, double moved, std::size_t count) const {
+  const double* step = &steps_[g * neighbours_];
+  double* bound = bound_.data();
+  for (std::size_t j = 0; j < count; ++j) bound[j] = bound[j] - moved - step[j];
+}
+
 /// Between two samples the distance to a neighbour falls by at most the two displacements
 /// (‖Δp‖ + ‖Δq‖): a neighbour that cannot come nearer than the nearest approach so far is skipped.
 template <typename PositionAt>
 double NeighbourForecast::closest(PositionAt position_at, double enough, std::size_t count) const {
   double nearest = std::numeric_limits<double>::infinity();
-  bound_.assign(neighbours_, 0.0);  // a lower bound of the distance at the previous sample
-  Vec3 previous = Vec3::Zero();
-  for (std::size_t g = 0; g < times_.size(); ++g) {
+  bound_.resize(neighbours_);  // a lower bound of the distance at the previous sample
+  Vec3 previous = position_at(0);
+  for (std::size_t j = 0; j < count; ++j) {
+    bound_[j] = (points_[j] - previous).norm();
+    nearest = std::min(nearest, bound_[j]);
+  }
+  if (nearest < enough) return nearest;
+  for (std::size_t g = 1; g < times_.size(); ++g) {
     const Vec3 p = position_at(static_cast<int>(g));
-    const double moved = g == 0 ? 0.0 : (p - previous).norm();
+    lower_bounds(g, (p - previous).norm(), count);
     for (std::size_t j = 0; j < count; ++j) {
+      if (bound_[j] > nearest + kSkipMargin) continue;
       const Vec3& q = points_[g * neighbours_ + j];
-      if (g > 0) {
-        const double bound = bound_[j] - moved - steps_[g * neighbours_ + j];
-        if (bound > nearest + kSkipMargin) {
-          bound_[j] = bound;
-          continue;
-        }
-        nearest = std::min(nearest, min_distance_moving_points(
-                                        previous, p, points_[(g - 1) * neighbours_ + j], q));
-      }
+      nearest = std::min(nearest, min_distance_moving_points(
+                                      previous, p, points_[(g - 1) * neighbours_ + j], q));
       bound_[j] = (q - p).norm();
-      if (g == 0) nearest = std::min(nearest, bound_[j]);
     }
     if (nearest < enough) return nearest;
     previous = p;
@@ -143,32 +150,28 @@ Clearance NeighbourForecast::clearance_of(PositionAt position_at, double distanc
       if (const auto answer = too_close(j)) return *answer;
     }
   }
-  bound_.assign(neighbours_, 0.0);  // a lower bound of the distance at the previous sample
-  Vec3 previous = Vec3::Zero();
-  for (std::size_t g = 0; g < times_.size(); ++g) {
+  bound_.resize(neighbours_);  // a lower bound of the distance at the previous sample
+  Vec3 previous = position_at(0);
+  for (std::size_t j = 0; j < count; ++j) {
+    bound_[j] = (points_[j] - previous).norm();
+    if (bound_[j] >= distance) continue;
+    if (const auto answer = too_close(j)) return *answer;
+  }
+  for (std::size_t g = 1; g < times_.size(); ++g) {
     const Vec3 p = position_at(static_cast<int>(g));
-    const double moved = g == 0 ? 0.0 : (p - previous).norm();
+    lower_bounds(g, (p - previous).norm(), count);
     for (std::size_t j = 0; j < count; ++j) {
+      if (bound_[j] >= distance) continue;  // still far enough
       const Vec3& q = points_[g * neighbours_ + j];
-      bool close = false;
-      if (g > 0) {
-        const double bound = bound_[j] - moved - steps_[g * neighbours_ + j];
-        if (bound >= distance) {
-          bound_[j] = bound;
-          continue;
-        }
-        close = min_distance_moving_points(previous, p, points_[(g - 1) * neighbours_ + j], q) <
-                distance;
-      }
+      bool close =
+          min_distance_moving_points(previous, p, points_[(g - 1) * neighbours_ + j], q) < distance;
       if (!close) {
         bound_[j] = (q - p).norm();
         close = bound_[j] < distance;
       }
       if (!close) continue;
-      if (g > 0) {
-        hint_sample_ = g;
-        hint_neighbour_ = j;
-      }
+      hint_sample_ = g;
+      hint_neighbour_ = j;
       if (const auto answer = too_close(j)) return *answer;
     }
     previous = p;

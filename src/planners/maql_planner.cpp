@@ -173,13 +173,21 @@ bool MaqlPlanner::clear_of_obstacles(const SimulationView& view, std::size_t i,
   // the first): the candidates differ only in k, and those that fail mostly fail there or next
   // to it (the same verdict, found sooner).
   const int n = samples.intervals(), from = std::clamp(obstacle_hint_, 1, n);
-  for (int step = 0; step < 2 * n; ++step) {
-    const int g = step % 2 == 0 ? from + step / 2 : from - (step + 1) / 2;
-    if (g < 1 || g > n) continue;
-    if (!segment_clear(g)) {
-      obstacle_hint_ = g;
+  // A sample inside a sphere's margin fails its segments: the hint segment's end is tried first
+  // (3 axis samples, against the 6 of a segment).
+  if (obstacle_hint_ > 0) {
+    const Vec3 at = samples.position(from);
+    if (std::any_of(sensed_.begin(), sensed_.end(),
+                    [&](const Sphere& o) { return clearance(at, o) < needed; }))
       return false;
-    }
+  }
+  const auto fails = [&](int g) {
+    if (segment_clear(g)) return false;
+    obstacle_hint_ = g;
+    return true;
+  };
+  for (int up = from, down = from - 1; up <= n || down >= 1; ++up, --down) {
+    if ((up <= n && fails(up)) || (down >= 1 && fails(down))) return false;
   }
   return true;
 }
@@ -223,22 +231,34 @@ const std::vector<MaqlPlanner::Candidate>& MaqlPlanner::shield_candidates(std::s
       for (int c = -1; c <= 1; ++c) out.push_back({Vec3(a, b, c), kGridPoint});
     }
   }
-  nearest_first(out, grid_from, wires_.u[first]);
-  // Ties (the grid is symmetric) keep the order above.
-  if (current != nullptr) nearest_first(out, 1, *current);
+  // One sort: at a re-decision nearest to the current action, ties (the grid is symmetric) to
+  // the wires first and the grid points nearest to the policy's choice; else the grid alone.
+  if (current != nullptr) {
+    nearest_first(out, 1, *current, grid_from, wires_.u[first]);
+  } else {
+    nearest_first(out, grid_from, wires_.u[first], out.size(), wires_.u[first]);
+  }
   return out;
 }
 
-/// Stably sorts candidates [from, end) by their distance to `anchor` (ties keep their order): a
-/// sort of (distance, position) keys, then the candidates moved once.
+/// Stably sorts candidates [from, end) by their distance to `anchor`, ties by their distance to
+/// `tie_anchor` from `tie_from` on (those before it first), then by position: a sort of keys,
+/// then the candidates moved once.
 void MaqlPlanner::nearest_first(std::vector<Candidate>& candidates, std::size_t from,
-                                const Vec3& anchor) {
+                                const Vec3& anchor, std::size_t tie_from,
+                                const Vec3& tie_anchor) {
   keys_.clear();
-  for (std::size_t a = from; a < candidates.size(); ++a)
-    keys_.emplace_back((candidates[a].u - anchor).squaredNorm(), a);
-  std::sort(keys_.begin(), keys_.end());
+  for (std::size_t a = from; a < candidates.size(); ++a) {
+    const double tie = a >= tie_from ? (candidates[a].u - tie_anchor).squaredNorm() : -1.0;
+    keys_.push_back({(candidates[a].u - anchor).squaredNorm(), tie, a});
+  }
+  std::sort(keys_.begin(), keys_.end(), [](const SortKey& x, const SortKey& y) {
+    return x.distance != y.distance ? x.distance < y.distance
+           : x.tie != y.tie         ? x.tie < y.tie
+                                    : x.position < y.position;
+  });
   sorted_.assign(candidates.begin(), candidates.begin() + static_cast<std::ptrdiff_t>(from));
-  for (const auto& key : keys_) sorted_.push_back(candidates[key.second]);
+  for (const SortKey& key : keys_) sorted_.push_back(candidates[key.position]);
   candidates.swap(sorted_);
 }
 

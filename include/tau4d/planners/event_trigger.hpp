@@ -86,6 +86,7 @@ class NeighbourForecast {
   [[nodiscard]] int group_size() const { return group_size_; }
 
  private:
+  void lower_bounds(std::size_t g, double moved, std::size_t count) const;
   /// separation() with the plan's position at the g-th time given by `position_at(g)`.
   template <typename PositionAt>
   [[nodiscard]] double closest(PositionAt position_at, double enough, std::size_t count) const;

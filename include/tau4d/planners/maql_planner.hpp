@@ -82,7 +82,8 @@ class MaqlPlanner final : public Planner {
   [[nodiscard]] bool inside_obstacle_margin(const SimulationView& view, std::size_t uav) const;
   [[nodiscard]] static bool above_v_min(const Scenario& scenario, const ItaugTrajectory& plan);
   const std::vector<Candidate>& shield_candidates(std::size_t first, const Vec3* current);
-  void nearest_first(std::vector<Candidate>& candidates, std::size_t from, const Vec3& anchor);
+  void nearest_first(std::vector<Candidate>& candidates, std::size_t from, const Vec3& anchor,
+                     std::size_t tie_from, const Vec3& tie_anchor);
   /// The obstacles UAV i senses now (within R_avoid): the shield keeps its clearance of those.
   void sense_obstacles(const SimulationView& view, std::size_t uav);
   [[nodiscard]] std::size_t shielded_wire(const SimulationView& view, std::size_t uav,
@@ -106,7 +107,11 @@ class MaqlPlanner final : public Planner {
   std::vector<Sphere> sensed_;                        ///< the deciding UAV's sensed obstacles
   std::vector<Candidate> candidates_;                 ///< the shield's, in order
   std::vector<std::size_t> order_;                    ///< wires by π
-  std::vector<std::pair<double, std::size_t>> keys_;  ///< nearest_first's (distance, position)
+  struct SortKey {
+    double distance, tie;
+    std::size_t position;
+  };
+  std::vector<SortKey> keys_;                         ///< nearest_first's
   std::vector<Candidate> sorted_;                     ///< nearest_first's output
   CandidatePlans path_;                               ///< the shield's candidate plans, sampled
   int obstacle_hint_ = 0;  ///< the segment where this decision's last candidate met a sphere
