@@ -24,22 +24,35 @@ void CandidatePlans::reset(const KinematicState& start, const Waypoint& goal,
   }
 }
 
-void CandidatePlans::select(const CouplingCoefficients& k) {
+std::size_t CandidatePlans::entry(int axis, double k) {
+  const auto a = static_cast<std::size_t>(axis);
+  std::vector<Axis>& known = axes_[a];
+  std::size_t e = 0;
+  while (e < used_[a] && known[e].k != k) ++e;
+  if (e == used_[a]) {
+    if (known.size() == e) known.emplace_back();
+    known[e].k = k;
+    known[e].planned = false;
+    ++used_[a];
+  }
+  return e;
+}
+
+void CandidatePlans::select(const Entries& entries) {
   for (std::size_t a = 0; a < 3; ++a) {
-    std::vector<Axis>& known = axes_[a];
-    const double k_axis = k[static_cast<int>(a)];
-    std::size_t e = 0;
-    while (e < used_[a] && known[e].k != k_axis) ++e;
-    if (e == used_[a]) {
-      if (known.size() == e) known.emplace_back();
-      known[e].k = k_axis;
-      known[e].law = ItaugTrajectory::plan_axis(start_, goal_, static_cast<int>(a), k_axis, guard_);
-      known[e].position.assign(times_.size(), std::numeric_limits<double>::quiet_NaN());
-      ++used_[a];
+    Axis& axis = axes_[a][entries[a]];
+    if (!axis.planned) {
+      axis.law = ItaugTrajectory::plan_axis(start_, goal_, static_cast<int>(a), axis.k, guard_);
+      axis.position.assign(times_.size(), std::numeric_limits<double>::quiet_NaN());
+      axis.planned = true;
     }
-    current_[a] = &known[e];  // a later select may grow `known`: it sets current_ again
+    current_[a] = &axis;  // a later entry() may grow axes_[a]: select sets current_ again
   }
   plan_made_ = false;
+}
+
+void CandidatePlans::select(const CouplingCoefficients& k) {
+  select(Entries{entry(0, k[0]), entry(1, k[1]), entry(2, k[2])});
 }
 
 const ItaugTrajectory& CandidatePlans::plan() {

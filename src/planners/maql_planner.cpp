@@ -209,6 +209,10 @@ bool MaqlPlanner::above_v_min(const Scenario& sc, const ItaugTrajectory& plan) {
   return true;
 }
 
+CandidatePlans::Entries MaqlPlanner::entries_of(const Vec3& u) {
+  return {path_.entry(0, to_k(u[0])), path_.entry(1, to_k(u[1])), path_.entry(2, to_k(u[2]))};
+}
+
 /// The shield's candidates in order: the policy's wire, the other wires by π (then by value),
 /// then the points of a 3×3×3 grid of the action box nearest to the policy's choice. At a
 /// re-decision (`current`: the action flown) all but the policy's wire come nearest to the
@@ -221,14 +225,19 @@ const std::vector<MaqlPlanner::Candidate>& MaqlPlanner::shield_candidates(std::s
     return wires_.pi[a] != wires_.pi[b] ? wires_.pi[a] > wires_.pi[b] : wires_.f[a] > wires_.f[b];
   });
   std::vector<Candidate>& out = candidates_;
-  out.assign(1, {wires_.u[first], first});
+  out.assign(1, {wires_.u[first], first, entries_of(wires_.u[first])});
   for (const std::size_t w : order_) {
-    if (w != first) out.push_back({wires_.u[w], w});
+    if (w != first) out.push_back({wires_.u[w], w, entries_of(wires_.u[w])});
   }
   const std::size_t grid_from = out.size();
+  std::array<CandidatePlans::Entries, 3> grid{};  // the grid's entries, [u + 1][axis]
+  for (int v = -1; v <= 1; ++v) grid.at(v + 1) = entries_of(Vec3::Constant(v));
   for (int a = -1; a <= 1; ++a) {
     for (int b = -1; b <= 1; ++b) {
-      for (int c = -1; c <= 1; ++c) out.push_back({Vec3(a, b, c), kGridPoint});
+      for (int c = -1; c <= 1; ++c) {
+        out.push_back({Vec3(a, b, c), kGridPoint,
+                       {grid.at(a + 1)[0], grid.at(b + 1)[1], grid.at(c + 1)[2]}});
+      }
     }
   }
   // One sort: at a re-decision nearest to the current action, ties (the grid is symmetric) to
@@ -296,7 +305,7 @@ std::size_t MaqlPlanner::shielded_wire(const SimulationView& view, std::size_t i
   int found = -1;
   std::optional<Candidate> best;
   const auto judge = [&](const Candidate& c) {  // true: fly c
-    path_.select(Vec3(to_k(c.u[0]), to_k(c.u[1]), to_k(c.u[2])));
+    path_.select(c.entries);
     int level = 2;
     if (found < 0) {  // the limits first: nothing within them is known yet
       if (!within_limits(view, i, path_)) return false;
@@ -314,7 +323,8 @@ std::size_t MaqlPlanner::shielded_wire(const SimulationView& view, std::size_t i
     }
     return false;
   };
-  if (judge({wires_.u[first], first})) return first;  // before any list of candidates is built
+  // Before any list of candidates is built.
+  if (judge({wires_.u[first], first, entries_of(wires_.u[first])})) return first;
   const Vec3 current(to_u(uav.k[0]), to_u(uav.k[1]), to_u(uav.k[2]));  // the action flown
   const bool redeciding = mode_ == MaqlDecisions::kEvent && view.time > uav.leg_start_time;
   const std::vector<Candidate>& candidates =

@@ -18,6 +18,13 @@ class CandidatePlans {
   /// the start to the waypoint time. Keeps the storage of the previous decision's.
   void reset(const KinematicState& start, const Waypoint& goal, const DegeneracyGuard& guard,
              int intervals);
+  /// Per axis, an entry of this decision's coefficients (from entry()).
+  using Entries = std::array<std::size_t, 3>;
+  /// The entry of `axis` with coefficient k: a new one (planned when first selected) unless a
+  /// candidate of this decision asked for that k before. Entries last until reset.
+  [[nodiscard]] std::size_t entry(int axis, double k);
+  /// Makes the candidate with these entries the current one.
+  void select(const Entries& entries);
   /// Makes the candidate with coefficients `k` the current one.
   void select(const CouplingCoefficients& k);
   /// The current candidate's plan: ItaugTrajectory(start, goal, k, guard) (made on first use).
@@ -33,6 +40,7 @@ class CandidatePlans {
  private:
   struct Axis {
     double k = 0.0;                ///< as requested
+    bool planned = false;          ///< law and position made for this decision
     ItaugAxis law;                 ///< planned with it
     std::vector<double> position;  ///< its samples at time(g), NaN until computed
   };

@@ -70,8 +70,11 @@ class MaqlPlanner final : public Planner {
   struct Candidate {
     Vec3 u;
     std::size_t wire;
+    CandidatePlans::Entries entries{};  ///< its k per axis in the decision's candidate plans
   };
   static constexpr std::size_t kGridPoint = static_cast<std::size_t>(-1);
+  /// The entries of action u's k per axis in the decision's candidate plans.
+  [[nodiscard]] CandidatePlans::Entries entries_of(const Vec3& u);
   /// Whether the sampled plan keeps v_max, a_max, v_min and the sensed obstacles' clearance.
   [[nodiscard]] bool within_limits(const SimulationView& view, std::size_t uav,
                                    CandidatePlans& samples);
