@@ -87,12 +87,21 @@ void NeighbourForecast::predict(const SimulationView& view, std::size_t i, int s
 constexpr double kSkipMargin = 1e-6;  // m
 
 /// Lowers the bounds of neighbours [0, count) by the moves from sample g − 1 to g (own `moved`,
-/// theirs in steps_): a loop without branches, which the compiler makes two neighbours per
-/// instruction.
-void NeighbourForecast::lower_bounds(std::size_t g, double moved, std::size_t count) const {
+/// theirs in steps_) and lists in due_ those now below `threshold`; returns how many. Two loops
+/// without branches: the compiler makes the first two neighbours per instruction, and the list
+/// spares the measuring loop a branch that no predictor guesses.
+std::size_t NeighbourForecast::lower_bounds(std::size_t g, double moved, double threshold,
+                                            std::size_t count) const {
   const double* step = &steps_[g * neighbours_];
   double* bound = bound_.data();
   for (std::size_t j = 0; j < count; ++j) bound[j] = bound[j] - moved - step[j];
+  std::size_t* due = due_.data();
+  std::size_t n = 0;
+  for (std::size_t j = 0; j < count; ++j) {
+    due[n] = j;
+    n += bound[j] < threshold ? 1 : 0;
+  }
+  return n;
 }
 
 /// Between two samples the distance to a neighbour falls by at most the two displacements
@@ -101,6 +110,7 @@ template <typename PositionAt>
 double NeighbourForecast::closest(PositionAt position_at, double enough, std::size_t count) const {
   double nearest = std::numeric_limits<double>::infinity();
   bound_.resize(neighbours_);  // a lower bound of the distance at the previous sample
+  due_.resize(neighbours_ + 1);
   Vec3 previous = position_at(0);
   for (std::size_t j = 0; j < count; ++j) {
     bound_[j] = (points_[j] - previous).norm();
@@ -109,8 +119,11 @@ double NeighbourForecast::closest(PositionAt position_at, double enough, std::si
   if (nearest < enough) return nearest;
   for (std::size_t g = 1; g < times_.size(); ++g) {
     const Vec3 p = position_at(static_cast<int>(g));
-    lower_bounds(g, (p - previous).norm(), count);
-    for (std::size_t j = 0; j < count; ++j) {
+    // Those that may come nearer than the nearest approach so far (which falls as they are met).
+    const std::size_t n = lower_bounds(g, (p - previous).norm(),
+                                       std::nextafter(nearest + kSkipMargin, kInfinity), count);
+    for (std::size_t d = 0; d < n; ++d) {
+      const std::size_t j = due_[d];
       if (bound_[j] > nearest + kSkipMargin) continue;
       const Vec3& q = points_[g * neighbours_ + j];
       nearest = std::min(nearest, min_distance_moving_points(
@@ -151,6 +164,7 @@ Clearance NeighbourForecast::clearance_of(PositionAt position_at, double distanc
     }
   }
   bound_.resize(neighbours_);  // a lower bound of the distance at the previous sample
+  due_.resize(neighbours_ + 1);
   Vec3 previous = position_at(0);
   for (std::size_t j = 0; j < count; ++j) {
     bound_[j] = (points_[j] - previous).norm();
@@ -159,9 +173,9 @@ Clearance NeighbourForecast::clearance_of(PositionAt position_at, double distanc
   }
   for (std::size_t g = 1; g < times_.size(); ++g) {
     const Vec3 p = position_at(static_cast<int>(g));
-    lower_bounds(g, (p - previous).norm(), count);
-    for (std::size_t j = 0; j < count; ++j) {
-      if (bound_[j] >= distance) continue;  // still far enough
+    const std::size_t n = lower_bounds(g, (p - previous).norm(), distance, count);
+    for (std::size_t d = 0; d < n && due_[d] < count; ++d) {  // a drop below shortens count
+      const std::size_t j = due_[d];
       const Vec3& q = points_[g * neighbours_ + j];
       bool close =
           min_distance_moving_points(previous, p, points_[(g - 1) * neighbours_ + j], q) < distance;

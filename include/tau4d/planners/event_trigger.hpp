@@ -86,7 +86,7 @@ class NeighbourForecast {
   [[nodiscard]] int group_size() const { return group_size_; }
 
  private:
-  void lower_bounds(std::size_t g, double moved, std::size_t count) const;
+  std::size_t lower_bounds(std::size_t g, double moved, double threshold, std::size_t count) const;
   /// separation() with the plan's position at the g-th time given by `position_at(g)`.
   template <typename PositionAt>
   [[nodiscard]] double closest(PositionAt position_at, double enough, std::size_t count) const;
@@ -120,6 +120,7 @@ class NeighbourForecast {
   std::vector<Vec3> points_;  ///< time-major: points_[g · neighbours + j]
   std::vector<double> steps_;  ///< ‖points_[g · neighbours + j] − the same at g − 1‖ (0 at g = 0)
   mutable std::vector<double> bound_;  ///< clearance_of's scratch, one per neighbour
+  mutable std::vector<std::size_t> due_;  ///< lower_bounds' list of neighbours to measure
   /// The sample (from 1) and neighbour at which clearance_of last found a plan too close.
   mutable std::size_t hint_sample_ = 0, hint_neighbour_ = 0;
   std::size_t neighbours_ = 0;
