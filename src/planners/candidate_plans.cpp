@@ -26,15 +26,19 @@ void CandidatePlans::reset(const KinematicState& start, const Waypoint& goal,
 
 std::size_t CandidatePlans::entry(int axis, double k) {
   const auto a = static_cast<std::size_t>(axis);
-  std::vector<Axis>& known = axes_[a];
-  std::size_t e = 0;
-  while (e < used_[a] && known[e].k != k) ++e;
-  if (e == used_[a]) {
-    if (known.size() == e) known.emplace_back();
-    known[e].k = k;
-    known[e].planned = false;
-    ++used_[a];
+  for (std::size_t e = 0; e < used_[a]; ++e) {
+    if (axes_[a][e].k == k) return e;
   }
+  return add(axis, k);
+}
+
+std::size_t CandidatePlans::add(int axis, double k) {
+  const auto a = static_cast<std::size_t>(axis);
+  std::vector<Axis>& known = axes_[a];
+  const std::size_t e = used_[a]++;
+  if (known.size() == e) known.emplace_back();
+  known[e].k = k;
+  known[e].planned = false;
   return e;
 }
 

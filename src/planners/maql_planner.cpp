@@ -210,22 +210,23 @@ bool MaqlPlanner::above_v_min(const Scenario& sc, const ItaugTrajectory& plan) {
 }
 
 CandidatePlans::Entries MaqlPlanner::entries_of(const Vec3& u) {
-  return {path_.entry(0, to_k(u[0])), path_.entry(1, to_k(u[1])), path_.entry(2, to_k(u[2]))};
+  return {path_.add(0, to_k(u[0])), path_.add(1, to_k(u[1])), path_.add(2, to_k(u[2]))};
 }
 
 /// The shield's candidates in order: the policy's wire, the other wires by π (then by value),
 /// then the points of a 3×3×3 grid of the action box nearest to the policy's choice. At a
 /// re-decision (`current`: the action flown) all but the policy's wire come nearest to the
 /// current action first: the smallest change that clears the neighbours.
-const std::vector<MaqlPlanner::Candidate>& MaqlPlanner::shield_candidates(std::size_t first,
+const std::vector<MaqlPlanner::Candidate>& MaqlPlanner::shield_candidates(const Candidate& policy,
                                                                           const Vec3* current) {
+  const std::size_t first = policy.wire;
   order_.resize(wires_.pi.size());
   for (std::size_t w = 0; w < order_.size(); ++w) order_[w] = w;
   std::sort(order_.begin(), order_.end(), [&](std::size_t a, std::size_t b) {
     return wires_.pi[a] != wires_.pi[b] ? wires_.pi[a] > wires_.pi[b] : wires_.f[a] > wires_.f[b];
   });
   std::vector<Candidate>& out = candidates_;
-  out.assign(1, {wires_.u[first], first, entries_of(wires_.u[first])});
+  out.assign(1, policy);
   for (const std::size_t w : order_) {
     if (w != first) out.push_back({wires_.u[w], w, entries_of(wires_.u[w])});
   }
@@ -324,11 +325,12 @@ std::size_t MaqlPlanner::shielded_wire(const SimulationView& view, std::size_t i
     return false;
   };
   // Before any list of candidates is built.
-  if (judge({wires_.u[first], first, entries_of(wires_.u[first])})) return first;
+  const Candidate policy{wires_.u[first], first, entries_of(wires_.u[first])};
+  if (judge(policy)) return first;
   const Vec3 current(to_u(uav.k[0]), to_u(uav.k[1]), to_u(uav.k[2]));  // the action flown
   const bool redeciding = mode_ == MaqlDecisions::kEvent && view.time > uav.leg_start_time;
   const std::vector<Candidate>& candidates =
-      shield_candidates(first, redeciding ? &current : nullptr);
+      shield_candidates(policy, redeciding ? &current : nullptr);
   for (auto c = candidates.begin() + 1; c != candidates.end(); ++c) {
     if (judge(*c)) return take(*c);
   }

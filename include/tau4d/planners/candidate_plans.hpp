@@ -23,6 +23,9 @@ class CandidatePlans {
   /// The entry of `axis` with coefficient k: a new one (planned when first selected) unless a
   /// candidate of this decision asked for that k before. Entries last until reset.
   [[nodiscard]] std::size_t entry(int axis, double k);
+  /// A new entry of `axis` with coefficient k (planned when first selected), whether or not
+  /// another has that k: for candidates known to differ, without looking.
+  [[nodiscard]] std::size_t add(int axis, double k);
   /// Makes the candidate with these entries the current one.
   void select(const Entries& entries);
   /// Makes the candidate with coefficients `k` the current one.

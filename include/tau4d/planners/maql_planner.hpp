@@ -84,7 +84,7 @@ class MaqlPlanner final : public Planner {
   /// clearance.
   [[nodiscard]] bool inside_obstacle_margin(const SimulationView& view, std::size_t uav) const;
   [[nodiscard]] static bool above_v_min(const Scenario& scenario, const ItaugTrajectory& plan);
-  const std::vector<Candidate>& shield_candidates(std::size_t first, const Vec3* current);
+  const std::vector<Candidate>& shield_candidates(const Candidate& policy, const Vec3* current);
   void nearest_first(std::vector<Candidate>& candidates, std::size_t from, const Vec3& anchor,
                      std::size_t tie_from, const Vec3& tie_anchor);
   /// The obstacles UAV i senses now (within R_avoid): the shield keeps its clearance of those.
