@@ -9,6 +9,9 @@
 # instructions per decision (small and mix models), which do not vary: the instructions of 3
 # missions less those of 1, over 2 missions' decisions, counted inside MaqlPlanner::decide.
 #   bash scripts/decision-figures.sh [PREV]      # ROUNDS=12 IR=1 to override; expects build/
+# PREV is the build directory of another checkout, its tau4d_bench built, e.g.
+#   git worktree add ../prev REV && cmake -S ../prev -B ../prev/build -DCMAKE_BUILD_TYPE=Release \
+#     -DTAU4D_BUILD_BENCH=ON && cmake --build ../prev/build --target tau4d_bench
 set -euo pipefail
 cd "$(dirname "$0")/.."
 root=$PWD
