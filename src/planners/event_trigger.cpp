@@ -126,8 +126,8 @@ double NeighbourForecast::closest(PositionAt position_at, double enough, std::si
       const std::size_t j = due_[d];
       if (bound_[j] > nearest + kSkipMargin) continue;
       const Vec3& q = points_[g * neighbours_ + j];
-      nearest = std::min(nearest, min_distance_moving_points(
-                                      previous, p, points_[(g - 1) * neighbours_ + j], q));
+      nearest = std::min(
+          nearest, min_distance_moving_points(previous, p, points_[(g - 1) * neighbours_ + j], q));
       bound_[j] = (q - p).norm();
     }
     if (nearest < enough) return nearest;

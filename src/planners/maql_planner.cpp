@@ -236,8 +236,8 @@ const std::vector<MaqlPlanner::Candidate>& MaqlPlanner::shield_candidates(const 
   for (int a = -1; a <= 1; ++a) {
     for (int b = -1; b <= 1; ++b) {
       for (int c = -1; c <= 1; ++c) {
-        out.push_back({Vec3(a, b, c), kGridPoint,
-                       {grid.at(a + 1)[0], grid.at(b + 1)[1], grid.at(c + 1)[2]}});
+        out.push_back(
+            {Vec3(a, b, c), kGridPoint, {grid.at(a + 1)[0], grid.at(b + 1)[1], grid.at(c + 1)[2]}});
       }
     }
   }
@@ -255,8 +255,7 @@ const std::vector<MaqlPlanner::Candidate>& MaqlPlanner::shield_candidates(const 
 /// `tie_anchor` from `tie_from` on (those before it first), then by position: a sort of keys,
 /// then the candidates moved once.
 void MaqlPlanner::nearest_first(std::vector<Candidate>& candidates, std::size_t from,
-                                const Vec3& anchor, std::size_t tie_from,
-                                const Vec3& tie_anchor) {
+                                const Vec3& anchor, std::size_t tie_from, const Vec3& tie_anchor) {
   keys_.clear();
   for (std::size_t a = from; a < candidates.size(); ++a) {
     const double tie = a >= tie_from ? (candidates[a].u - tie_anchor).squaredNorm() : -1.0;

@@ -119,7 +119,7 @@ class NeighbourForecast {
   std::vector<double> times_;
   std::vector<Vec3> points_;  ///< time-major: points_[g · neighbours + j]
   std::vector<double> steps_;  ///< ‖points_[g · neighbours + j] − the same at g − 1‖ (0 at g = 0)
-  mutable std::vector<double> bound_;  ///< clearance_of's scratch, one per neighbour
+  mutable std::vector<double> bound_;     ///< clearance_of's scratch, one per neighbour
   mutable std::vector<std::size_t> due_;  ///< lower_bounds' list of neighbours to measure
   /// The sample (from 1) and neighbour at which clearance_of last found a plan too close.
   mutable std::size_t hint_sample_ = 0, hint_neighbour_ = 0;

@@ -105,18 +105,18 @@ class MaqlPlanner final : public Planner {
   Rng* rng_ = nullptr;
   MaqlDecisions mode_ = MaqlDecisions::kOneShot;
   EventTrigger trigger_;
-  NeighbourForecast forecast_;                        ///< forecast_of's
-  bool forecast_made_ = false;                        ///< forecast_ is the deciding UAV's
-  std::vector<Sphere> sensed_;                        ///< the deciding UAV's sensed obstacles
-  std::vector<Candidate> candidates_;                 ///< the shield's, in order
-  std::vector<std::size_t> order_;                    ///< wires by π
+  NeighbourForecast forecast_;         ///< forecast_of's
+  bool forecast_made_ = false;         ///< forecast_ is the deciding UAV's
+  std::vector<Sphere> sensed_;         ///< the deciding UAV's sensed obstacles
+  std::vector<Candidate> candidates_;  ///< the shield's, in order
+  std::vector<std::size_t> order_;     ///< wires by π
   struct SortKey {
     double distance, tie;
     std::size_t position;
   };
-  std::vector<SortKey> keys_;                         ///< nearest_first's
-  std::vector<Candidate> sorted_;                     ///< nearest_first's output
-  CandidatePlans path_;                               ///< the shield's candidate plans, sampled
+  std::vector<SortKey> keys_;      ///< nearest_first's
+  std::vector<Candidate> sorted_;  ///< nearest_first's output
+  CandidatePlans path_;            ///< the shield's candidate plans, sampled
   int obstacle_hint_ = 0;  ///< the segment where this decision's last candidate met a sphere
   std::vector<Mlp::Workspace> workspaces_;  ///< one per network, made with the planner
   void make_workspaces();
