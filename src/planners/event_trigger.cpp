@@ -110,7 +110,7 @@ template <typename PositionAt>
 double NeighbourForecast::closest(PositionAt position_at, double enough, std::size_t count) const {
   double nearest = std::numeric_limits<double>::infinity();
   bound_.resize(neighbours_);  // a lower bound of the distance at the previous sample
-  due_.resize(neighbours_ + 1);
+  due_.resize(neighbours_);
   Vec3 previous = position_at(0);
   for (std::size_t j = 0; j < count; ++j) {
     bound_[j] = (points_[j] - previous).norm();
@@ -164,7 +164,7 @@ Clearance NeighbourForecast::clearance_of(PositionAt position_at, double distanc
     }
   }
   bound_.resize(neighbours_);  // a lower bound of the distance at the previous sample
-  due_.resize(neighbours_ + 1);
+  due_.resize(neighbours_);
   Vec3 previous = position_at(0);
   for (std::size_t j = 0; j < count; ++j) {
     bound_[j] = (points_[j] - previous).norm();
