@@ -4,15 +4,8 @@
 set -euo pipefail
 cd "$(dirname "$0")/.."
 
-packages=(
-  build-essential cmake git ca-certificates clang clang-format clang-tidy
-  libeigen3-dev nlohmann-json3-dev libcli11-dev libfmt-dev
-  libgtest-dev libbenchmark-dev libopenmpi-dev openmpi-bin
-  libnlopt-cxx-dev libboost-dev libtbb-dev
-  pybind11-dev python3-dev python3-numpy
-  cyclonedds-dev cyclonedds-tools
-  chromium
-)
+# The list, with why each package is there: scripts/debian-packages.txt.
+mapfile -t packages < <(grep -v -e '^#' -e '^[[:space:]]*$' scripts/debian-packages.txt)
 # Node.js and npm for the report's web part: Debian's, unless the machine already has them
 # (a Node.js from another source ships its own npm and conflicts with Debian's npm package).
 command -v node >/dev/null 2>&1 || packages+=(nodejs)

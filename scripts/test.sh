@@ -11,6 +11,16 @@ cd "$(dirname "$0")/.."
 bash scripts/install-deps.sh
 jobs=$(nproc 2>/dev/null || echo 2)
 
+# Both compilers link a sanitized program before anything is built: a runtime the install list
+# misses fails here in seconds, not after the Release suite.
+toolcheck=$(mktemp -d)
+trap 'rm -rf "$toolcheck"' EXIT
+echo 'int main() { return 0; }' >"$toolcheck/t.cpp"
+for cxx in g++ clang++; do
+  "$cxx" -fsanitize=address,undefined "$toolcheck/t.cpp" -o "$toolcheck/t" 2>"$toolcheck/err" && "$toolcheck/t" \
+    || { cat "$toolcheck/err" >&2; echo "$cxx cannot link a sanitized program: scripts/debian-packages.txt lacks its runtime" >&2; exit 1; }
+done
+
 # The code keeps .clang-format's style (clang-format -i on the file mends it).
 git ls-files '*.cpp' '*.hpp' 2>/dev/null | xargs clang-format --dry-run --Werror \
   || { echo "clang-format: the files above break .clang-format" >&2; exit 1; }
@@ -44,5 +54,9 @@ cmake --build build-clang -j"$jobs"
 ASAN_OPTIONS=detect_leaks=1 UBSAN_OPTIONS=print_stacktrace=1 \
   ctest --test-dir build-clang --output-on-failure --no-tests=error -j"$jobs" -E '^Determinism\.'
 bash scripts/tidy.sh build-clang  # .clang-tidy's checks, warnings are errors
+
+# Every Debian file both builds used belongs to the install list or its Depends (a Recommends
+# installed on this machine by other means would pass the build here and fail on a fresh one).
+python3 scripts/check-install-list.py build build-clang
 
 echo "all tests passed"
