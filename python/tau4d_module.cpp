@@ -5,7 +5,9 @@
 #include <pybind11/pybind11.h>
 #include <pybind11/stl.h>
 
+#include <cmath>
 #include <map>
+#include <optional>
 
 #include "tau4d/core/version.hpp"
 #include "tau4d/experiments/campaign.hpp"
@@ -32,14 +34,53 @@ using Array = py::array_t<double, py::array::c_style | py::array::forcecast>;
 
 Vec3 vec3(const Array& a, const char* name) {
   if (a.size() != 3) throw std::invalid_argument(std::string(name) + ": must have 3 numbers");
-  return {a.data()[0], a.data()[1], a.data()[2]};
+  const Vec3 v(a.data()[0], a.data()[1], a.data()[2]);
+  if (!v.allFinite()) throw std::invalid_argument(std::string(name) + ": must be finite");
+  return v;
+}
+
+void require_finite(double v, const char* name) {
+  if (!std::isfinite(v)) throw std::invalid_argument(std::string(name) + ": must be finite");
+}
+
+/// The CLI's ranges (plan --k, --sample-dt; a configuration's decision_interval).
+void require_k(double k) {
+  if (!(k >= 0.01 && k <= 0.5)) throw std::invalid_argument("k: each must be in [0.01, 0.5]");
+}
+void require_sample_dt(double dt) {
+  if (!(dt >= 0.005 && dt <= 1.0))
+    throw std::invalid_argument("sample_dt: must be in [0.005, 1] s");
+}
+void require_decision_interval(double dt) {
+  if (!(dt >= 1e-3 && dt <= 1e7))
+    throw std::invalid_argument("decision_interval: must be in [0.001, 1e7] s");
+}
+
+/// The resource bound of one plan, before anything is allocated (the CLI's exit 2).
+void require_mission_size(const Scenario& sc, const SimulationConfig& config) {
+  const MissionSize size = mission_size(sc, config);
+  if (size.samples > kMaxPlanSamples || size.grid_points > kMaxPlanSamples) {
+    throw std::invalid_argument("scenario: the mission needs " + std::to_string(size.samples) +
+                                " samples at sample_dt " + std::to_string(config.sample_dt) +
+                                " s, above the limit of " + std::to_string(kMaxPlanSamples));
+  }
+}
+
+/// Times to evaluate a closed form at: finite.
+void require_finite_times(const Array& times) {
+  for (py::ssize_t i = 0; i < times.size(); ++i) require_finite(times.data()[i], "times");
 }
 
 /// x, ẋ, ẍ of one I-tau-G axis at `times` (s since the plan start).
 py::tuple itaug_axis(double x0, double v0, double x_goal, double v_goal, double duration, double k,
                      const Array& times) {
-  if (!(duration > 0.0)) throw std::invalid_argument("duration: must be greater than 0");
-  if (!(k > 0.0 && k <= 0.5)) throw std::invalid_argument("k: must be in (0, 0.5]");
+  for (const auto& [v, name] : {std::pair{x0, "x0"}, std::pair{v0, "v0"},
+                                std::pair{x_goal, "x_goal"}, std::pair{v_goal, "v_goal"}})
+    require_finite(v, name);
+  if (!(duration > 0.0 && std::isfinite(duration)))
+    throw std::invalid_argument("duration: must be finite and greater than 0");
+  require_k(k);
+  require_finite_times(times);
   const ItaugAxis axis(x0, v0, x_goal, v_goal, duration, k);
   Array x(times.size()), v(times.size()), a(times.size());
   for (py::ssize_t i = 0; i < times.size(); ++i) {
@@ -55,14 +96,15 @@ py::tuple itaug_axis(double x0, double v0, double x_goal, double v_goal, double 
 py::dict itaug_trajectory(const Array& p0, const Array& v0, const Array& p_goal,
                           const Array& v_goal, double duration, const Array& k,
                           const Array& times) {
-  if (!(duration > 0.0)) throw std::invalid_argument("duration: must be greater than 0");
+  if (!(duration > 0.0 && std::isfinite(duration)))
+    throw std::invalid_argument("duration: must be finite and greater than 0");
+  require_finite_times(times);
   KinematicState start;
   start.position = vec3(p0, "start_position");
   start.velocity = vec3(v0, "start_velocity");
   const Waypoint goal{duration, vec3(p_goal, "goal_position"), vec3(v_goal, "goal_velocity")};
   const Vec3 kk = vec3(k, "k");
-  if (!(kk.minCoeff() > 0.0 && kk.maxCoeff() <= 0.5))
-    throw std::invalid_argument("k: each must be in (0, 0.5]");
+  for (int a = 0; a < 3; ++a) require_k(kk[a]);
   const ItaugTrajectory traj(start, goal, kk);
   const auto n = times.size();
   Array pos({n, py::ssize_t{3}}), vel({n, py::ssize_t{3}}), acc({n, py::ssize_t{3}});
@@ -99,12 +141,14 @@ Scenario generate(const std::string& preset, std::uint64_t seed, int index, int 
 
 /// Plans `sc` and returns (plan JSON text, status name).
 py::tuple plan(const Scenario& sc, const std::string& planner, const Array& k,
-               const MaqlModel* model, bool repair, bool smooth, double sample_dt,
+               const MaqlModel* model, bool repair, bool smooth, std::optional<double> sample_dt,
                const std::string& decisions) {
   require_valid(sc);
   PlannerChoice choice;
   choice.name = planner;
   choice.k = vec3(k, "k");
+  for (int a = 0; a < 3; ++a) require_k(choice.k[a]);
+  if (sample_dt) require_sample_dt(*sample_dt);
   choice.model = model;
   MaqlModel with_mode;  // the model with the mode asked for
   if (!decisions.empty()) {
@@ -119,8 +163,9 @@ py::tuple plan(const Scenario& sc, const std::string& planner, const Array& k,
   }
   SimulationConfig base;
   base.smoothing.enabled = smooth;
-  if (sample_dt > 0.0) base.sample_dt = sample_dt;
+  if (sample_dt) base.sample_dt = *sample_dt;
   PreparedPlanner prepared = make_planner(choice, base);
+  require_mission_size(sc, prepared.simulation);
   PlanOutcome out;
   {
     py::gil_scoped_release release;
@@ -144,6 +189,7 @@ std::string verify(const std::string& plan_text, const Scenario* scenario) {
           "<plan>: the plan does not carry r_safe and v_max; pass scenario");
     sc = embedded_scenario(data);
   }
+  require_valid(sc);  // as the CLI's verify: check_plan needs a valid scenario
   return violations_to_json(check_plan(data, sc, {}));
 }
 
@@ -227,8 +273,11 @@ class Episode {
       : policy_(sc.uavs.size()) {
     require_valid(sc);
     if (sc.uavs.empty()) throw std::invalid_argument("scenario: no UAVs");
+    require_decision_interval(decision_interval);
+    require_sample_dt(sample_dt);
     config_.decision_interval = decision_interval;
     config_.sample_dt = sample_dt;
+    require_mission_size(sc, config_);
     sim_ = std::make_unique<SteppedSimulation>(sc, config_, policy_);
     deciding_ = sim_->run_to_decision();
   }
@@ -249,8 +298,7 @@ class Episode {
   void step(const std::map<std::size_t, std::array<double, 3>>& k) {
     for (const auto& [i, kk] : k) {
       if (i >= policy_.k_.size()) throw std::invalid_argument("unknown agent index");
-      for (double v : kk)
-        if (!(v > 0.0 && v <= 0.5)) throw std::invalid_argument("k: each must be in (0, 0.5]");
+      for (double v : kk) require_k(v);
       policy_.k_[i] = Vec3(kk[0], kk[1], kk[2]);
     }
     sim_->step();

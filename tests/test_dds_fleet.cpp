@@ -92,6 +92,36 @@ TEST_F(Fleet, DroppedMessagesAndAKilledAgentLeaveAConflictFreePlanThatVerifies) 
   }
 }
 
+TEST_F(Fleet, AFleetWithNoSurvivorsIsInfeasible) {
+  const std::string sc = eight_uavs();
+  std::string kills;
+  for (int i = 1; i <= 8; ++i) kills += " --kill uav" + std::to_string(i) + "@2";
+  const RunResult r = run("fleet --quiet --scenario " + sc + " --planner itaug" + kills +
+                          domain_option(4) + " --out " + path("f.json").string());
+  EXPECT_EQ(r.code, 3) << r.err;
+  EXPECT_NE(r.err.find("every agent was killed"), std::string::npos) << r.err;
+  EXPECT_EQ(read("f.json")["status"], "infeasible");
+}
+
+TEST_F(Fleet, TwoFleetsShareADomain) {
+  const std::string sc = eight_uavs();
+  const std::string domain = domain_option(5);
+  int other = -1;  // its own output files: run() of the fixture writes one pair
+  std::thread second([&] {
+    const std::string cmd = std::string(TAU4D_BIN) + " fleet --quiet --scenario " + sc +
+                            " --planner itaug" + domain + " --out " + path("b.json").string() +
+                            " >/dev/null 2>" + path("b.err").string();
+    other = std::system(cmd.c_str());
+  });
+  const RunResult first = run("fleet --quiet --scenario " + sc + " --planner itaug" + domain +
+                              " --out " + path("a.json").string());
+  second.join();
+  EXPECT_EQ(first.code, 0) << first.err;
+  EXPECT_EQ(other, 0) << slurp(path("b.err"));
+  EXPECT_EQ(max_position_difference(read("a.json"), read("b.json")),
+            0.0);  // neither heard the other
+}
+
 TEST_F(Fleet, RunsRepeatWithTheSameDropSeed) {
   const std::string sc = eight_uavs();
   for (const std::string name : {"a.json", "b.json"}) {
@@ -107,8 +137,8 @@ TEST_F(Fleet, BadRequestsAreUsageErrors) {
   const std::string sc = eight_uavs();
   const std::string base = "fleet --quiet --scenario " + sc + " --out " + path("f.json").string();
   for (const std::string bad :
-       {" --kill nobody@5", " --kill uav1@soon", " --drop 1.5", " --delay -1", " --planner maql",
-        " --planner nope", " --domain 999"}) {
+       {" --kill nobody@5", " --kill uav1@soon", " --kill uav1@1e300", " --kill uav1@-5",
+        " --drop 1.5", " --delay -1", " --planner maql", " --planner nope", " --domain 999"}) {
     const RunResult r = run(base + bad);
     EXPECT_EQ(r.code, 2) << bad << ": " << r.err;
     EXPECT_FALSE(fs::exists(path("f.json"))) << bad;

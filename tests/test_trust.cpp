@@ -229,6 +229,7 @@ TEST_F(Trust, CampaignResumesAndSplitsOverShardsAndRanksIdentically) {
     std::istringstream in(jsonl);
     for (std::string line; std::getline(in, line);) {
       Json j = Json::parse(line);
+      if (j.contains("campaign")) continue;  // each file's identity line
       j.erase("plan_seconds");
       rows.push_back(j);
     }

@@ -2,6 +2,7 @@
 
 #include <fmt/core.h>
 
+#include <cmath>
 #include <cstdio>
 #include <sstream>
 #include <vector>
@@ -76,6 +77,11 @@ void print_violations(const CheckReport& report, std::size_t max_lines) {
     std::fprintf(stderr, "  ... and %zu more (all of them in the plan file)\n",
                  report.violations.size() - max_lines);
   }
+}
+
+std::string metres(double value, int digits) {
+  if (std::isinf(value) && value > 0) return "none";
+  return fmt::format("{:.{}f} m", value, digits);
 }
 
 }  // namespace tau4d::cli

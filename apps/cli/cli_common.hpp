@@ -33,6 +33,10 @@ PlannerChoice choose_planner(const std::string& name, const std::string& k_text,
 /// The resource bound of one plan, checked before anything is allocated (exit 2).
 void check_mission_size(const Scenario& sc, const SimulationConfig& sim, const std::string& path);
 
+/// "2.529 m" with `digits` decimals, or "none" when nothing was measured (+inf: one UAV, no
+/// obstacle), never a 0 that reads as a collision.
+std::string metres(double value, int digits = 3);
+
 /// One violation as a line: "uav3: v_max: speed 6.52 > limit 6 at t = 3.250 s".
 std::string describe(const Violation& v);
 

@@ -136,7 +136,15 @@ std::vector<AgentKill> parse_kills(const Scenario& sc, const std::vector<std::st
     } catch (const std::exception&) {
       throw UsageError("--kill: '" + k.substr(at + 1) + "' is not a time in s");
     }
-    if (!std::isfinite(kill.time)) throw UsageError("--kill: the time must be finite");
+    double first = kInfinity, last = -kInfinity;
+    for (const UavSpec& u : sc.uavs) {
+      first = std::min(first, u.start.time);
+      last = std::max(last, u.waypoints.back().time);
+    }
+    if (!(kill.time >= first && kill.time <= last)) {
+      throw UsageError(fmt::format("--kill: t = {} s is outside the mission [{}, {}] s",
+                                   k.substr(at + 1), first, last));
+    }
     out.push_back(kill);
   }
   return out;
@@ -214,6 +222,9 @@ int cmd_fleet(const FleetArgs& a) {
     throw InfeasibleError(fmt::format("fleet: {}", e.what()));
   }
   PlanVerdict verdict = judge_plan(sc, f.result);
+  const bool survivors =
+      std::ranges::any_of(f.agents, [](const AgentUsage& u) { return !u.killed; });
+  if (!survivors) verdict.status = PlanStatus::kInfeasible;
   for (const AgentKill& k : o.kills) {
     verdict.warnings.push_back(fmt::format(
         "{}: its agent was killed at t = {} s; its path after its last broadcast is the "
@@ -226,12 +237,15 @@ int cmd_fleet(const FleetArgs& a) {
   for (const UavResult& u : f.result.uavs) t1 = std::max(t1, u.samples.back().time);
   print_usage(f, std::max(t1 - t0, 1e-9));
   const CheckReport& check = verdict.check;
-  std::fprintf(stderr, "wrote %s: status %s%s%s, cost_mean %.3f, min separation %.3f m\n",
+  std::fprintf(stderr, "wrote %s: status %s%s%s, cost_mean %.3f, min separation %s\n",
                a.out.c_str(), std::string(to_string(verdict.status)).c_str(),
                check.ok() ? "" : " (", check.ok() ? "" : (violation_summary(check) + ")").c_str(),
-               f.result.metrics.cost_mean,
-               std::isfinite(check.min_separation) ? check.min_separation : 0.0);
+               f.result.metrics.cost_mean, metres(check.min_separation).c_str());
   for (const std::string& w : verdict.warnings) std::fprintf(stderr, "warning: %s\n", w.c_str());
+  if (!survivors) {
+    std::fprintf(stderr, "infeasible: every agent was killed; no UAV flew the mission\n");
+    return 3;
+  }
   if (check.ok()) return 0;
   print_violations(check);
   return 3;

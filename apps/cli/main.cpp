@@ -168,12 +168,12 @@ int cmd_plan(const std::string& scenario_path, const std::string& planner_name,
   const PlanMetrics& m = outcome.result.metrics;
   const CheckReport& check = outcome.verdict.check;
   std::fprintf(stderr,
-               "wrote %s: status %s%s%s, cost_mean %.3f, min separation %.3f m, max speed %.3f "
+               "wrote %s: status %s%s%s, cost_mean %.3f, min separation %s, max speed %.3f "
                "m/s, max acceleration %.3f m/s², arrival error %.2e m\n",
                out.c_str(), std::string(to_string(outcome.verdict.status)).c_str(),
                check.ok() ? "" : " (", check.ok() ? "" : (violation_summary(check) + ")").c_str(),
-               m.cost_mean, std::isfinite(check.min_separation) ? check.min_separation : 0.0,
-               check.speed_max, check.acceleration_max, check.arrival_position_error_max);
+               m.cost_mean, metres(check.min_separation).c_str(), check.speed_max,
+               check.acceleration_max, check.arrival_position_error_max);
   for (const std::string& w : outcome.verdict.warnings)
     std::fprintf(stderr, "warning: %s\n", w.c_str());
   if (check.ok()) return 0;
@@ -480,6 +480,29 @@ int cmd_paper(const std::string& out_dir, std::uint64_t seed, int count, int fir
   return 0;
 }
 
+/// Gust and sensor-noise deviations beyond any flight the controller could be judged on.
+constexpr double kMaxWindStd = 30.0;   // m/s
+constexpr double kMaxNoiseStd = 10.0;  // m and m/s
+
+/// A plan is flown only when its samples pass the checker's sample checks and its flight, summed
+/// over UAVs, is no longer than the longest plan `plan` writes (kMaxPlanSamples at 0.05 s).
+void check_trackable(const PlanData& plan, const std::string& plan_path) {
+  const std::vector<Violation> problems = sample_problems(plan);
+  if (!problems.empty()) {
+    throw InputError(plan_path, "uavs[" + problems.front().uav + "]",
+                     problems.front().quantity + "; not flown (tau4d verify lists every check)");
+  }
+  double flown = 0.0;
+  for (const PlannedUav& u : plan.uavs) flown += u.samples.back().time - u.samples.front().time;
+  const double limit = kMaxPlanSamples * 0.05;
+  if (!(flown <= limit)) {
+    throw InputError(
+        plan_path, "uavs",
+        fmt::format("{:.3g} s of flight summed over UAVs exceeds the limit of {:.3g} s", flown,
+                    limit));
+  }
+}
+
 int cmd_track(const std::string& plan_path, const std::string& vehicle, const std::string& out,
               std::uint64_t seed, double wind, double noise) {
   const PlanData plan = read_plan_file(plan_path);
@@ -490,7 +513,9 @@ int cmd_track(const std::string& plan_path, const std::string& vehicle, const st
     options.vehicle = Vehicle::kFixedWing;
   else
     throw UsageError("--vehicle: must be quadrotor or fixedwing, not '" + vehicle + "'");
-  if (wind < 0 || noise < 0) throw UsageError("--wind and --noise must be at least 0");
+  if (!(wind >= 0 && wind <= kMaxWindStd)) throw UsageError("--wind: must be in [0, 30] m/s");
+  if (!(noise >= 0 && noise <= kMaxNoiseStd)) throw UsageError("--noise: must be in [0, 10]");
+  check_trackable(plan, plan_path);
   options.seed = seed;
   options.quadrotor.wind_gust_std = wind;
   options.quadrotor.position_noise_std = noise;
@@ -499,10 +524,10 @@ int cmd_track(const std::string& plan_path, const std::string& vehicle, const st
   write_file_atomic(out, track_to_json(plan, options, result));
   const TrackMetrics& m = result.metrics;
   std::fprintf(stderr,
-               "wrote %s: tracking error max %.3f m, arrival %.3f m / %.3f s, min separation %.3f "
-               "m, %.0fx real time\n",
+               "wrote %s: tracking error max %.3f m, arrival %.3f m / %.3f s, min separation %s, "
+               "%.0fx real time\n",
                out.c_str(), m.tracking_error_max, m.arrival_position_error, m.arrival_time_error,
-               std::isfinite(m.min_separation) ? m.min_separation : 0.0, result.real_time_factor);
+               metres(m.min_separation).c_str(), result.real_time_factor);
   return 0;
 }
 
@@ -539,11 +564,10 @@ int cmd_verify(const std::string& plan_path, const std::string& scenario_path, d
   if (r.ok()) {
     if (format == "text") {
       std::printf(
-          "ok %s: min separation %.4f m, min clearance %.4f m, max speed %.4f m/s, max arrival "
+          "ok %s: min separation %s, min clearance %s, max speed %.4f m/s, max arrival "
           "error %.2e m\n",
-          plan_path.c_str(), std::isfinite(r.min_separation) ? r.min_separation : 0.0,
-          std::isfinite(r.min_clearance) ? r.min_clearance : 0.0, r.speed_max,
-          r.arrival_position_error_max);
+          plan_path.c_str(), metres(r.min_separation, 4).c_str(),
+          metres(r.min_clearance, 4).c_str(), r.speed_max, r.arrival_position_error_max);
     }
     return 0;
   }
@@ -553,34 +577,39 @@ int cmd_verify(const std::string& plan_path, const std::string& scenario_path, d
   return 3;
 }
 
-int cmd_export(const std::string& plan_path, const std::string& format, const std::string& out,
-               double tolerance, std::optional<double> rate) {
+struct ExportPaths {
+  std::string plan, scenario, format, out;
+};
+
+int cmd_export(const ExportPaths& paths, double tolerance, std::optional<double> rate) {
+  const std::string& format = paths.format;
+  const std::string& out = paths.out;
   if (format != "crazyswarm" && format != "px4" && format != "mcap")
     throw UsageError("--format: must be crazyswarm, px4 or mcap, not '" + format + "'");
   if (!(tolerance >= 1e-6 && tolerance <= 1.0))
     throw UsageError("--tolerance: must be in [1e-6, 1] m");
   if (rate && !(*rate >= 1.0 && *rate <= 1000.0))
     throw UsageError("--rate: must be in [1, 1000] Hz");
-  const PlanData plan = read_plan_file(plan_path);
-  // Only a plan that holds goes to a vehicle: it is judged on its own facts first.
-  const CheckReport check = check_plan(plan, scenario_for_check(plan, plan_path, ""));
+  const PlanData plan = read_plan_file(paths.plan);
+  // Only a plan that holds goes to a vehicle: judged as verify judges it, first.
+  const CheckReport check = check_plan(plan, scenario_for_check(plan, paths.plan, paths.scenario));
   if (!check.ok()) {
-    std::fprintf(stderr, "%s fails %zu check(s): %s; nothing exported\n", plan_path.c_str(),
+    std::fprintf(stderr, "%s fails %zu check(s): %s; nothing exported\n", paths.plan.c_str(),
                  check.violations.size(), violation_summary(check).c_str());
     print_violations(check);
     return 3;
   }
   if (format == "crazyswarm") {
     const ExportSummary s = export_crazyswarm(plan, out, tolerance);
-    std::fprintf(stderr, "wrote %zu file(s) to %s: %zu polynomial pieces, max deviation %.3g m\n",
-                 s.files, out.c_str(), s.pieces, s.max_deviation);
-    if (s.max_deviation > tolerance) {
+    if (s.files == 0) {
       std::fprintf(stderr,
-                   "the deviation exceeds --tolerance %.3g m where one sample interval "
-                   "cannot do better\n",
-                   tolerance);
+                   "max deviation %.3g m exceeds --tolerance %.3g m where one sample interval "
+                   "cannot do better; nothing exported\n",
+                   s.max_deviation, tolerance);
       return 3;
     }
+    std::fprintf(stderr, "wrote %zu file(s) to %s: %zu polynomial pieces, max deviation %.3g m\n",
+                 s.files, out.c_str(), s.pieces, s.max_deviation);
   } else if (format == "px4") {
     const ExportSummary s = export_px4(plan, out, rate.value_or(50.0));
     std::fprintf(stderr, "wrote %zu file(s) to %s: %zu setpoints at %g Hz (NED)\n", s.files,
@@ -608,24 +637,43 @@ std::pair<int, int> parse_shard(const std::string& text) {
   }
 }
 
-/// The records already in a results file; a torn last line (a kill mid-write) and repeated
-/// (case, planner) pairs are dropped and the file rewritten without them.
-std::vector<CampaignRecord> read_campaign_results(const std::string& path, bool rewrite_torn) {
+/// The records already in a results file made by the campaign `identity` (its first line); a torn
+/// last line (a kill mid-write) and repeated (case, planner) pairs are dropped and the file
+/// rewritten without them. A file of another campaign, or a record outside this campaign's cases
+/// and planners, is a UsageError naming it.
+std::vector<CampaignRecord> read_campaign_results(const std::string& path,
+                                                  const CampaignIdentity& identity,
+                                                  bool rewrite_torn) {
   std::vector<CampaignRecord> records;
   std::error_code ec;
   if (!std::filesystem::exists(path, ec)) return records;
   const std::string text = read_text_file(path);
-  std::string kept;
-  std::size_t start = 0;
+  const std::size_t first_end = text.find('\n');
+  if (text.empty()) return records;
+  const auto made = first_end == std::string::npos
+                        ? std::nullopt
+                        : parse_campaign_identity(std::string_view(text).substr(0, first_end));
+  if (!made) throw UsageError("--out: " + path + " does not start with a campaign's identity line");
+  if (const std::string d = identity_difference(*made, identity); !d.empty())
+    throw UsageError(d + " (" + path + " is another campaign's; choose another --out)");
+  std::string kept = text.substr(0, first_end + 1);
+  std::size_t start = first_end + 1;
   bool torn = false;
   std::set<std::pair<int, std::string>> seen;
-  while (start < text.size()) {
+  for (int line_no = 2; start < text.size(); ++line_no) {
     const std::size_t end = text.find('\n', start);
     const std::string line =
         text.substr(start, end == std::string::npos ? std::string::npos : end - start);
     start = end == std::string::npos ? text.size() : end + 1;
     if (line.empty()) continue;
     const auto record = end == std::string::npos ? std::nullopt : parse_campaign_line(line);
+    if (record && (record->case_index < 0 || record->case_index >= identity.count ||
+                   std::find(identity.planners.begin(), identity.planners.end(), record->planner) ==
+                       identity.planners.end())) {
+      throw UsageError("--out: " + path + " line " + std::to_string(line_no) + ": case " +
+                       std::to_string(record->case_index) + " of " + record->planner +
+                       " is outside the campaign");
+    }
     if (!record || !seen.insert({record->case_index, record->planner}).second) {
       torn = true;
       continue;
@@ -635,6 +683,11 @@ std::vector<CampaignRecord> read_campaign_results(const std::string& path, bool 
   }
   if (torn && rewrite_torn) write_file_atomic(path, kept);
   return records;
+}
+
+bool file_has_content(const std::string& path) {
+  std::error_code ec;
+  return std::filesystem::exists(path, ec) && std::filesystem::file_size(path, ec) > 0;
 }
 
 /// The independent check of a campaign plan: the plan file's text, read back and checked.
@@ -650,13 +703,8 @@ struct CampaignArgs {
   bool repair = false, quiet = false;
 };
 
-int cmd_campaign(const CampaignArgs& a) {
-  cli::Ranks ranks;
-  const FileLock lock = ranks.rank() == 0 ? FileLock(a.out + ".lock") : FileLock();
-  if (ranks.rank() == 0 && !lock.held()) {
-    throw UsageError("--out: another campaign is writing " + a.out + " (" + a.out +
-                     ".lock is taken)");
-  }
+/// The campaign's options from its arguments, validated (UsageError naming the option).
+CampaignOptions campaign_options(const CampaignArgs& a) {
   if (const std::string problem = campaign_preset_problem(a.preset); !problem.empty())
     throw UsageError("--preset: " + problem);
   if (a.count < 0 || a.count > 1000000) throw UsageError("--count: must be in [0, 1000000]");
@@ -669,7 +717,6 @@ int cmd_campaign(const CampaignArgs& a) {
   o.threads = a.threads;
   std::tie(o.shard_index, o.shard_count) = parse_shard(a.shard);
   if (o.planners.empty()) throw UsageError("--planners: name at least one planner");
-  MaqlModel model;
   for (const std::string& p : o.planners) {
     if (!is_planner_name(p))
       throw UsageError("--planners: unknown planner '" + p + "' (itaug, maql, drho)");
@@ -678,12 +725,30 @@ int cmd_campaign(const CampaignArgs& a) {
   }
   if (!a.decisions.empty() && a.model.empty())
     throw UsageError("--decisions: only the maql planner (with --model) has modes");
+  return o;
+}
+
+int cmd_campaign(const CampaignArgs& a) {
+  cli::Ranks ranks;
+  CampaignOptions o = campaign_options(a);
+  MaqlModel model;
+  CampaignIdentity identity{a.preset, a.seed,      a.count,  o.planners,
+                            "",       a.decisions, a.repair, a.shard};
   if (!a.model.empty()) {
     model = read_model_file(a.model);
+    identity.model = fingerprint(model_to_json(model));
     apply_decisions(a.decisions, model);
     o.model = &model;
   }
-  std::vector<CampaignRecord> records = read_campaign_results(a.out, ranks.rank() == 0);
+  // Taken once the arguments hold, released (the file removed) on every exit.
+  const FileLock lock = ranks.rank() == 0 ? FileLock(a.out + ".lock") : FileLock();
+  if (ranks.rank() == 0 && !lock.held()) {
+    throw UsageError("--out: another campaign is writing " + a.out + " (" + a.out +
+                     ".lock is taken)");
+  }
+  std::vector<CampaignRecord> records = read_campaign_results(a.out, identity, ranks.rank() == 0);
+  if (ranks.rank() == 0 && records.empty() && !file_has_content(a.out))
+    write_file_atomic(a.out, campaign_identity_to_json(identity));
   std::set<std::pair<int, std::string>> done;
   for (const CampaignRecord& r : records) done.insert({r.case_index, r.planner});
   const auto tasks = campaign_tasks(o, done);
@@ -914,7 +979,7 @@ int run(int argc, char** argv) {
       ->capture_default_str();
   verify->footer("Example: tau4d verify --plan plan.json --scenario cases/case-005.json");
 
-  std::string export_plan, export_format, export_out;
+  std::string export_plan, export_format, export_out, export_scenario;
   double export_tolerance = 0.01;
   std::optional<double> export_rate;
   auto* exporter = app.add_subcommand(
@@ -922,6 +987,8 @@ int run(int argc, char** argv) {
   exporter->add_option("--plan", export_plan, "plan file (tau4d.plan/1)")->required();
   exporter->add_option("--format", export_format, "crazyswarm, px4 or mcap")->required();
   exporter->add_option("--out", export_out, "folder (crazyswarm, px4) or file (mcap)")->required();
+  exporter->add_option("--scenario", export_scenario,
+                       "judge the plan against this scenario (as verify does), not its own facts");
   exporter
       ->add_option("--tolerance", export_tolerance,
                    "crazyswarm: largest position deviation of the polynomials from the plan, m")
@@ -978,7 +1045,8 @@ int run(int argc, char** argv) {
     return code == 0 ? 0 : 2;
   }
   if (exporter->parsed())
-    return cmd_export(export_plan, export_format, export_out, export_tolerance, export_rate);
+    return cmd_export({export_plan, export_scenario, export_format, export_out}, export_tolerance,
+                      export_rate);
   if (gen->parsed()) {
     if (preset == "swarm" && obstacles_option->count() == 0) obstacles = 0;
     return cmd_generate(count, seed, out_dir, uavs, obstacles, false, preset);

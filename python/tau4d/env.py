@@ -8,6 +8,8 @@ normalised time to go); the action is k per axis in [0.05, 0.45] (a number or th
 is minus the Eq. 13 cost the agent accrued since the previous step. An agent terminates when it
 has flown its last waypoint; truncation does not occur (missions have a fixed end).
 """
+from collections.abc import Mapping
+
 import numpy as _np
 
 from . import _core
@@ -16,12 +18,22 @@ OBSERVATION_SIZE = 13
 ACTION_LOW, ACTION_HIGH = 0.05, 0.45
 
 
+def _clipped(v):
+    v = float(v)
+    if not _np.isfinite(v):
+        raise ValueError(f"an action's k must be finite, not {v}")
+    return min(max(v, ACTION_LOW), ACTION_HIGH)
+
+
 def _action(k):
-    """k per axis, clipped to the action box: from a number or three."""
+    """k per axis, clipped to the action box: from a number or three (finite)."""
     if isinstance(k, (int, float)):
-        v = min(max(float(k), ACTION_LOW), ACTION_HIGH)
+        v = _clipped(k)
         return [v, v, v]
-    values = [min(max(float(v), ACTION_LOW), ACTION_HIGH) for v in _np.ravel(k)]
+    try:
+        values = [_clipped(v) for v in _np.ravel(_np.asarray(k, dtype=float))]
+    except (TypeError, ValueError) as e:
+        raise ValueError(f"an action is k per axis: one number or three ({e})") from None
     if len(values) == 1:
         values *= 3
     if len(values) != 3:
@@ -80,6 +92,8 @@ class ParallelEnv:
         """Applies k to the agents deciding now and runs to the next decision instant."""
         if self._episode is None:
             raise RuntimeError("call reset() first")
+        if not isinstance(actions, Mapping):
+            raise TypeError(f"actions must map agents to k, not {type(actions).__name__}")
         index = self._agent_index
         ks = {}
         for agent, k in actions.items():

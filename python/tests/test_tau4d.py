@@ -76,6 +76,40 @@ class ModuleTest(unittest.TestCase):
         with self.assertRaises(ValueError):
             tau4d.itaug_axis(0, 0, 1, 0, -1.0, 0.3, [0.0])
 
+    def test_the_cli_ranges_hold_and_only_value_or_type_errors_are_raised(self):
+        nan, inf = float("nan"), float("inf")
+        for args in [(nan, 0, 1, 0, 5.0, 0.3), (0, inf, 1, 0, 5.0, 0.3), (0, 0, 1, 0, inf, 0.3),
+                     (0, 0, 1, 0, 5.0, nan), (0, 0, 1, 0, 5.0, 0.6), (0, 0, 1, 0, 5.0, 1e-4)]:
+            with self.assertRaises(ValueError, msg=str(args)):
+                tau4d.itaug_axis(*args, [0.0, 1.0])
+        with self.assertRaises(ValueError):
+            tau4d.itaug_axis(0, 0, 1, 0, 5.0, 0.3, [nan])
+        with self.assertRaises(ValueError):
+            tau4d.itaug_trajectory([0, 0, nan], [0, 0, 0], [1, 1, 1], [0, 0, 0], 5.0, [0.3] * 3,
+                                   [0.0])
+        with self.assertRaises(ValueError):
+            tau4d.itaug_trajectory([0, 0, 0], [0, 0, 0], [1, 1, 1], [0, 0, 0], 5.0,
+                                   [0.3, nan, 0.3], [0.0])
+        sc = tau4d.generate("paper", seed=1, index=0)
+        with self.assertRaisesRegex(ValueError, r"k: each must be in \[0.01, 0.5\]"):
+            tau4d.plan(sc, k=(1e-4, 1e-4, 1e-4))
+        for dt in (nan, -1.0, 0.0, 1e-9):
+            with self.assertRaisesRegex(ValueError, "sample_dt", msg=str(dt)):
+                tau4d.plan(sc, sample_dt=dt)
+        with self.assertRaisesRegex(ValueError, "sample_dt"):
+            tau4d.ParallelEnv(scenario=sc, sample_dt=1e-9).reset()
+        env = tau4d.ParallelEnv(scenario=sc)
+        obs, _ = env.reset()
+        with self.assertRaises(TypeError):
+            env.step(None)
+        with self.assertRaises(ValueError):
+            env.step({next(iter(obs)): inf})
+        # An embedded scenario that fails validation: ValueError naming the field, as the CLI.
+        plan = tau4d.plan(sc)
+        plan["r_safe"] = -1.0
+        with self.assertRaisesRegex(ValueError, "r_safe"):
+            tau4d.verify(plan)
+
     def test_verify_trusts_nothing_the_plan_says(self):
         sc = tau4d.generate("paper", seed=2, index=1)
         plan = tau4d.plan(sc, planner="itaug")
@@ -137,8 +171,9 @@ class ModuleTest(unittest.TestCase):
             subprocess.run([BIN, "campaign", "--preset", "mixed", "--count", "4", "--seed", "5",
                             "--planners", "itaug", "--quiet", "--out", str(out)], check=True,
                            stdout=subprocess.DEVNULL)
-            cli = sorted((json.loads(l) for l in out.read_text().splitlines()),
-                         key=lambda r: r["case"])
+            lines = [json.loads(l) for l in out.read_text().splitlines()]
+            self.assertIn("campaign", lines[0])  # the identity line: what made the file
+            cli = sorted(lines[1:], key=lambda r: r["case"])
         for mine, theirs in zip(records, cli):
             for key in ("name", "class", "exit", "verified", "violations", "cost_mean"):
                 self.assertEqual(mine[key], theirs[key], key)

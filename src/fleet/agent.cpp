@@ -88,7 +88,7 @@ std::size_t publish_setpoints(dds_entity_t writer, const KinematicState& a, cons
   for (long n = first;; ++n) {
     const double t = t0 + static_cast<double>(n) / rate;
     if (t >= b.time - 1e-9) break;
-    const Px4Setpoint s = px4_setpoint(a, b, t);
+    const Px4Setpoint s = px4_setpoint(a, b, t, px4_origin(t0));
     px4_msgs_msg_dds__TrajectorySetpoint_ m{};
     m.timestamp = s.timestamp_us;
     for (int i = 0; i < 3; ++i) {

@@ -2,11 +2,16 @@
 
 #include <fmt/format.h>
 
+#include <algorithm>
 #include <stdexcept>
 
 namespace tau4d::fleet {
 
 std::string loopback_config(int participants) {
+  // Every fleet on a domain shares its indices on the host: the room is the most a domain's port
+  // range holds (7400 + 250·d + 10 + 2·i stays below the next domain's ports for i ≤ 119), so
+  // fleets of up to 118 participants in all share a domain, and a larger one still has its own.
+  const int room = std::max(participants + 1, kParticipantIndexRoom);
   return fmt::format(
       "<CycloneDDS><Domain Id=\"any\">"
       "<General><Interfaces><NetworkInterface name=\"lo\"/></Interfaces>"
@@ -15,7 +20,7 @@ std::string loopback_config(int participants) {
       "<MaxAutoParticipantIndex>{}</MaxAutoParticipantIndex>"
       "<Peers><Peer Address=\"127.0.0.1\"/></Peers></Discovery>"
       "</Domain></CycloneDDS>",
-      participants + 1);
+      room);
 }
 
 dds_return_t checked(dds_return_t rc, const char* what) {
@@ -28,8 +33,12 @@ Bus::Bus(std::uint32_t domain, int participants) {
   domain_ = checked(dds_create_domain(domain, config.c_str()), "create the domain");
   participant_ = dds_create_participant(domain, nullptr, nullptr);
   if (participant_ < 0) {
+    const dds_return_t rc = participant_;
     dds_delete(domain_);
-    checked(participant_, "create the participant");
+    throw std::runtime_error(fmt::format(
+        "DDS domain {} is busy: no free participant index among its {} on this host (other "
+        "fleets on it?); choose another --domain ({})",
+        domain, std::max(participants + 1, kParticipantIndexRoom), dds_strretcode(rc)));
   }
   waitset_ = checked(dds_create_waitset(participant_), "create a waitset");
 }

@@ -1,4 +1,5 @@
 #include <fcntl.h>
+#include <pthread.h>
 #include <sys/file.h>
 #include <sys/stat.h>
 #include <unistd.h>
@@ -7,8 +8,10 @@
 #include <atomic>
 #include <cerrno>
 #include <csignal>
+#include <cstdlib>
 #include <cstring>
 #include <filesystem>
+#include <memory>
 
 #include "tau4d/io/errors.hpp"
 #include "tau4d/io/files.hpp"
@@ -91,26 +94,63 @@ std::string read_text_file(const std::string& path, std::size_t max_bytes) {
   return text;
 }
 
+namespace {
+
+/// The path a write to `path` lands on: a symlink at `path` is followed (written through, never
+/// replaced), relative links from their own folder. Throws OutputError on a loop.
+std::string written_path(const std::string& path) {
+  namespace fs = std::filesystem;
+  fs::path p(path);
+  for (int hops = 0; hops < 40; ++hops) {
+    struct stat st {};
+    if (::lstat(p.c_str(), &st) != 0 || !S_ISLNK(st.st_mode)) return p.string();
+    std::error_code ec;
+    const fs::path link = fs::read_symlink(p, ec);
+    if (ec) throw OutputError(path + ": cannot read the symlink: " + ec.message());
+    p = link.is_absolute() ? link : p.parent_path() / link;
+  }
+  throw OutputError(path + ": too many levels of symlinks");
+}
+
+/// Opens a fresh temporary beside `target` with O_EXCL (mkostemp): a name planted in advance, a
+/// symlink included, is never opened. Returns the descriptor and fills `tmp`.
+int open_temporary(const std::string& target, std::string& tmp) {
+  std::string name = target + ".tmp.XXXXXX";
+  const int fd = ::mkostemp(name.data(), O_CLOEXEC);
+  if (fd >= 0) tmp = name;
+  return fd;
+}
+
+}  // namespace
+
 AtomicFileWriter::AtomicFileWriter(const std::string& path) : path_(path) {
   namespace fs = std::filesystem;
-  const fs::path target(path);
-  std::error_code ec;
-  if (target.has_parent_path()) fs::create_directories(target.parent_path(), ec);
-  if (fs::is_directory(target, ec)) throw OutputError(path + ": is a directory");
-  tmp_ = path + ".tmp." + std::to_string(::getpid());
-  slot_ = claim_slot(tmp_);
-  fd_ = ::open(tmp_.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0644);
-  if (fd_ < 0) {
-    const std::string reason = std::strerror(errno);
-    release_slot(slot_);
-    throw OutputError(path + ": cannot write: " + reason);
+  target_ = written_path(path);
+  struct stat st {};
+  const bool exists = ::stat(target_.c_str(), &st) == 0;
+  if (exists && S_ISDIR(st.st_mode)) throw OutputError(path + ": is a directory");
+  if (exists && (S_ISCHR(st.st_mode) || S_ISFIFO(st.st_mode))) {
+    // A device or a pipe is written into as it is (as a shell's > would), never replaced.
+    direct_ = true;
+    fd_ = ::open(target_.c_str(), O_WRONLY | O_NOCTTY | O_CLOEXEC);
+    if (fd_ < 0) throw OutputError(path + ": cannot write: " + std::strerror(errno));
+    return;
   }
+  if (exists && !S_ISREG(st.st_mode))
+    throw OutputError(path + ": is not a regular file, a character device or a FIFO; not written");
+  std::error_code ec;
+  const fs::path folder = fs::path(target_).parent_path();
+  if (!folder.empty()) fs::create_directories(folder, ec);
+  fd_ = open_temporary(target_, tmp_);
+  if (fd_ < 0) throw OutputError(path + ": cannot write: " + std::strerror(errno));
+  ::fchmod(fd_, exists ? (st.st_mode & 07777) : 0644);
+  slot_ = claim_slot(tmp_);
 }
 
 AtomicFileWriter::~AtomicFileWriter() {
   if (committed_) return;
   if (fd_ >= 0) ::close(fd_);
-  ::unlink(tmp_.c_str());
+  if (!direct_) ::unlink(tmp_.c_str());
   release_slot(slot_);
 }
 
@@ -129,11 +169,21 @@ void AtomicFileWriter::commit() {
     throw OutputError(path_ + ": write failed: " + std::strerror(errno));
   }
   fd_ = -1;
-  if (std::rename(tmp_.c_str(), path_.c_str()) != 0) {
+  if (!direct_ && std::rename(tmp_.c_str(), target_.c_str()) != 0) {
     throw OutputError(path_ + ": cannot rename into place: " + std::strerror(errno));
   }
   committed_ = true;
   release_slot(slot_);
+}
+
+void FileSet::add(const std::string& path, std::string_view content) {
+  writers_.push_back(std::make_unique<AtomicFileWriter>(path));
+  writers_.back()->write(content);
+}
+
+void FileSet::commit() {
+  for (auto& w : writers_) w->commit();
+  writers_.clear();
 }
 
 void write_file_atomic(const std::string& path, const std::string& content) {
@@ -148,11 +198,25 @@ void write_pair_atomic(const std::string& path, const std::string& content,
   AtomicFileWriter companion(companion_path);
   main_file.write(content);
   companion.write(companion_content);
-  if (::unlink(companion_path.c_str()) != 0 && errno != ENOENT) {
-    throw OutputError(companion_path + ": cannot replace: " + std::strerror(errno));
+  // The three steps run with SIGINT, SIGTERM and SIGHUP held back, so such a signal ends the
+  // process after them (new pair), never between them (old main file alone).
+  sigset_t held, before;
+  sigemptyset(&held);
+  for (const int sig : {SIGINT, SIGTERM, SIGHUP}) sigaddset(&held, sig);
+  pthread_sigmask(SIG_BLOCK, &held, &before);
+  const char* widen = std::getenv("TAU4D_TEST_PAIR_WINDOW_MS");  // tests widen the window
+  std::string failure;
+  if (::unlink(companion_path.c_str()) != 0 && errno != ENOENT)
+    failure = companion_path + ": cannot replace: " + std::strerror(errno);
+  if (widen != nullptr) ::usleep(static_cast<useconds_t>(1000 * std::atoi(widen)));
+  try {
+    if (failure.empty()) main_file.commit();
+    if (failure.empty()) companion.commit();
+  } catch (const OutputError& e) {
+    failure = e.what();
   }
-  main_file.commit();
-  companion.commit();
+  pthread_sigmask(SIG_SETMASK, &before, nullptr);
+  if (!failure.empty()) throw OutputError(failure);
 }
 
 void append_to_file(const std::string& path, const std::string& text) {
@@ -172,16 +236,34 @@ void append_to_file(const std::string& path, const std::string& text) {
   ::close(fd);
 }
 
-FileLock::FileLock(const std::string& path) {
-  fd_ = ::open(path.c_str(), O_RDWR | O_CREAT | O_CLOEXEC, 0644);
-  if (fd_ >= 0 && ::flock(fd_, LOCK_EX | LOCK_NB) != 0) {
+FileLock::FileLock(const std::string& path) : path_(path) {
+  fd_ = ::open(path.c_str(), O_RDWR | O_CREAT | O_NOFOLLOW | O_CLOEXEC, 0644);
+  if (fd_ < 0) return;
+  // Held only if the locked file is still the one at the path (a holder that released it unlinks
+  // it, and a waiter may have opened the unlinked one).
+  struct stat held {
+  }, named{};
+  const bool locked = ::flock(fd_, LOCK_EX | LOCK_NB) == 0;
+  if (!locked || ::fstat(fd_, &held) != 0 || ::stat(path.c_str(), &named) != 0 ||
+      held.st_ino != named.st_ino || held.st_dev != named.st_dev) {
     ::close(fd_);
     fd_ = -1;
+    return;
   }
+  slot_ = claim_slot(path);  // a signal's cleanup removes it too
+}
+
+FileLock::FileLock(FileLock&& other) noexcept
+    : path_(std::move(other.path_)), fd_(other.fd_), slot_(other.slot_) {
+  other.fd_ = -1;
+  other.slot_ = -1;
 }
 
 FileLock::~FileLock() {
-  if (fd_ >= 0) ::close(fd_);
+  if (fd_ < 0) return;
+  ::unlink(path_.c_str());  // while still locked: no other process holds this file
+  ::close(fd_);
+  release_slot(slot_);
 }
 
 }  // namespace tau4d

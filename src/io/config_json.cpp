@@ -108,7 +108,7 @@ void apply_config_text(std::string_view text, const std::string& file, RunConfig
 }
 
 void apply_config_file(const std::string& path, RunConfig& cfg) {
-  apply_config_text(read_text_file(path), path, cfg);
+  apply_config_text(read_text_file(path, kMaxConfigBytes), path, cfg);
 }
 
 }  // namespace tau4d

@@ -75,6 +75,7 @@ std::string folder_file(const std::string& folder, const std::string& name) {
 
 ExportSummary export_crazyswarm(const PlanData& plan, const std::string& folder, double tolerance) {
   ExportSummary summary;
+  FileSet files;
   std::string header = "Duration";
   for (const char* axis : {"x", "y", "z", "yaw"})
     for (int n = 0; n < 8; ++n) header += fmt::format(",{}^{}", axis, n);
@@ -88,11 +89,13 @@ ExportSummary export_crazyswarm(const PlanData& plan, const std::string& folder,
         for (const double c : axis) out += fmt::format(",{}", c);
       out += ",0,0,0,0,0,0,0,0\n";  // yaw
     }
-    write_file_atomic(folder_file(folder, name), out);
+    files.add(folder_file(folder, name), out);
     summary.pieces += fit.pieces.size();
     summary.max_deviation = std::max(summary.max_deviation, fit.max_deviation);
-    ++summary.files;
   }
+  if (!(summary.max_deviation <= tolerance)) return summary;  // nothing written
+  files.commit();
+  summary.files = plan.uavs.size();
   return summary;
 }
 
@@ -104,28 +107,36 @@ KinematicState state_between(const KinematicState& a, const KinematicState& b, d
   return {t, seg.position(t), seg.velocity(t), (1.0 - w) * a.acceleration + w * b.acceleration};
 }
 
-Px4Setpoint px4_setpoint(const KinematicState& a, const KinematicState& b, double t) {
+Px4Setpoint px4_setpoint(const KinematicState& a, const KinematicState& b, double t,
+                         double origin) {
   const KinematicState k = state_between(a, b, t);
-  return {static_cast<std::uint64_t>(std::llround(t * 1e6)), enu_to_ned(k.position),
-          enu_to_ned(k.velocity), enu_to_ned(k.acceleration), std::numbers::pi / 2.0};
+  return {static_cast<std::uint64_t>(std::llround(std::max(0.0, t - origin) * 1e6)),
+          enu_to_ned(k.position), enu_to_ned(k.velocity), enu_to_ned(k.acceleration),
+          std::numbers::pi / 2.0};
 }
 
 ExportSummary export_px4(const PlanData& plan, const std::string& folder, double rate_hz) {
   ExportSummary summary;
+  FileSet files;
+  double first = 0.0;
+  for (const PlannedUav& u : plan.uavs) first = std::min(first, u.samples.front().time);
+  const double origin = px4_origin(first);
   for (const PlannedUav& u : plan.uavs) {
     const std::string name = file_name(u, plan.scenario);
     const std::vector<KinematicState> s = with_accelerations(u);
     std::string out = "timestamp_us,x,y,z,vx,vy,vz,ax,ay,az,yaw\n";
     for (const double t : stream_times(s, rate_hz)) {
-      const Px4Setpoint k = px4_setpoint(s[sample_before(s, t)], s[sample_before(s, t) + 1], t);
+      const Px4Setpoint k =
+          px4_setpoint(s[sample_before(s, t)], s[sample_before(s, t) + 1], t, origin);
       const Vec3 &p = k.position, &v = k.velocity, &a = k.acceleration;
       out += fmt::format("{},{},{},{},{},{},{},{},{},{},{}\n", k.timestamp_us, p.x(), p.y(), p.z(),
                          v.x(), v.y(), v.z(), a.x(), a.y(), a.z(), k.yaw);
       ++summary.setpoints;
     }
-    write_file_atomic(folder_file(folder, name), out);
-    ++summary.files;
+    files.add(folder_file(folder, name), out);
   }
+  files.commit();
+  summary.files = plan.uavs.size();
   return summary;
 }
 

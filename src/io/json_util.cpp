@@ -2,6 +2,7 @@
 
 #include <cmath>
 #include <cstdio>
+#include <limits>
 #include <vector>
 
 namespace tau4d::io {
@@ -86,6 +87,9 @@ class PathTrackingBuilder {
 }  // namespace
 
 Json parse_json(std::string_view text, const std::string& file, int max_depth) {
+  // JSON text has no raw NUL anywhere; a reader that stops at one sees another document.
+  if (const std::size_t nul = text.find('\0'); nul != std::string_view::npos)
+    throw InputError(file, "", "a NUL byte at offset " + std::to_string(nul) + " (not JSON text)");
   bool blank = true;
   for (const char c : text) blank = blank && (c == ' ' || c == '\n' || c == '\r' || c == '\t');
   if (blank) throw InputError(file, "", "empty file (expected a JSON document)");
@@ -177,6 +181,16 @@ std::string number_text(double v) {
   char buf[32];
   std::snprintf(buf, sizeof buf, "%.12g", v);
   return buf;
+}
+
+void require_measured(const Json& j, const char* where) {
+  if (j.is_number_float()) {
+    const double v = j.get<double>();
+    if (std::isnan(v) || v == -std::numeric_limits<double>::infinity()) throw NonFiniteError(where);
+  }
+  if (j.is_structured()) {
+    for (const Json& child : j) require_measured(child, where);
+  }
 }
 
 void require_finite(const Json& j, const char* where) {

@@ -53,6 +53,9 @@ Json to_json(const Vec3& v);
 
 /// Throws NonFiniteError naming `where` when `j` holds a NaN or an infinity anywhere.
 void require_finite(const Json& j, const char* where);
+/// Throws NonFiniteError for a NaN or −∞ anywhere in `j`; +∞ ("nothing measured", written as
+/// null, docs/DESIGN.md) is allowed.
+void require_measured(const Json& j, const char* where);
 
 /// A continuous minimum that had nothing to measure against (+huge) is written as null.
 inline Json distance_or_null(double d) {

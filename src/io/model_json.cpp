@@ -70,6 +70,7 @@ std::string model_to_json(const MaqlModel& model) {
     }
     doc["input_range"] = {{"min", std::move(lo)}, {"max", std::move(hi)}};
   }
+  io::require_finite(doc, "the model");
   return doc.dump() + "\n";
 }
 
@@ -142,7 +143,7 @@ MaqlModel parse_model(std::string_view text, const std::string& file) {
 }
 
 MaqlModel read_model_file(const std::string& path) {
-  return parse_model(read_text_file(path), path);
+  return parse_model(read_text_file(path, kMaxModelBytes), path);
 }
 
 }  // namespace tau4d

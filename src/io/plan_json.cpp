@@ -390,7 +390,9 @@ void write_plan_csv(const std::string& path, const SimulationResult& result) {
   file.commit();
 }
 
-PlanData read_plan_file(const std::string& path) { return parse_plan(read_text_file(path), path); }
+PlanData read_plan_file(const std::string& path) {
+  return parse_plan(read_text_file(path, kMaxPlanBytes), path);
+}
 
 CheckReport check_written_plan(const Scenario& sc, std::string_view planner,
                                const SimulationConfig& config, const SimulationResult& result,

@@ -79,7 +79,7 @@ Scenario parse_scenario(std::string_view text, const std::string& file) {
 }
 
 Scenario read_scenario_file(const std::string& path) {
-  return parse_scenario(read_text_file(path), path);
+  return parse_scenario(read_text_file(path, kMaxScenarioBytes), path);
 }
 
 std::string scenario_to_json(const Scenario& sc) {

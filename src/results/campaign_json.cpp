@@ -1,3 +1,5 @@
+#include <cstdio>
+
 #include "json_util.hpp"
 #include "tau4d/results/campaign_io.hpp"
 
@@ -37,6 +39,79 @@ std::optional<CampaignRecord> parse_campaign_line(std::string_view line) {
   } catch (const Json::exception&) {
     return std::nullopt;
   }
+}
+
+std::string campaign_identity_to_json(const CampaignIdentity& c) {
+  const Json j = {{"campaign",
+                   {{"preset", c.preset},
+                    {"seed", c.seed},
+                    {"count", c.count},
+                    {"planners", c.planners},
+                    {"model", c.model},
+                    {"decisions", c.decisions},
+                    {"repair", c.repair},
+                    {"shard", c.shard}}}};
+  return j.dump() + "\n";
+}
+
+std::optional<CampaignIdentity> parse_campaign_identity(std::string_view line) {
+  const Json j = Json::parse(line, nullptr, false);
+  if (j.is_discarded() || !j.is_object() || !j.contains("campaign")) return std::nullopt;
+  try {
+    const Json& c = j.at("campaign");
+    CampaignIdentity id;
+    id.preset = c.at("preset").get<std::string>();
+    id.seed = c.at("seed").get<std::uint64_t>();
+    id.count = c.at("count").get<int>();
+    id.planners = c.at("planners").get<std::vector<std::string>>();
+    id.model = c.at("model").get<std::string>();
+    id.decisions = c.at("decisions").get<std::string>();
+    id.repair = c.at("repair").get<bool>();
+    id.shard = c.at("shard").get<std::string>();
+    return id;
+  } catch (const Json::exception&) {
+    return std::nullopt;
+  }
+}
+
+namespace {
+std::string joined(const std::vector<std::string>& names) {
+  std::string out;
+  for (const std::string& n : names) out += (out.empty() ? "" : ",") + n;
+  return out;
+}
+std::string shown(const std::string& value) { return value.empty() ? "none" : value; }
+}  // namespace
+
+std::string identity_difference(const CampaignIdentity& file, const CampaignIdentity& run) {
+  auto differ = [](const char* option, const std::string& made, const std::string& now) {
+    return std::string(option) + ": the results file was made with " + shown(made) + ", not " +
+           shown(now);
+  };
+  if (file.preset != run.preset) return differ("--preset", file.preset, run.preset);
+  if (file.seed != run.seed)
+    return differ("--seed", std::to_string(file.seed), std::to_string(run.seed));
+  if (file.count != run.count)
+    return differ("--count", std::to_string(file.count), std::to_string(run.count));
+  if (file.planners != run.planners)
+    return differ("--planners", joined(file.planners), joined(run.planners));
+  if (file.model != run.model) return differ("--model (content)", file.model, run.model);
+  if (file.decisions != run.decisions) return differ("--decisions", file.decisions, run.decisions);
+  if (file.repair != run.repair)
+    return differ("--repair", file.repair ? "on" : "off", run.repair ? "on" : "off");
+  if (file.shard != run.shard) return differ("--shard", file.shard, run.shard);
+  return {};
+}
+
+std::string fingerprint(std::string_view text) {
+  std::uint64_t h = 1469598103934665603ULL;
+  for (const char c : text) {
+    h ^= static_cast<unsigned char>(c);
+    h *= 1099511628211ULL;
+  }
+  char hex[17];
+  std::snprintf(hex, sizeof hex, "%016llx", static_cast<unsigned long long>(h));
+  return hex;
 }
 
 }  // namespace tau4d

@@ -68,6 +68,7 @@ std::string evaluation_to_json(const EvaluationResult& r, const EvaluationOption
   }
   doc["per_case"] = std::move(per_case);
   doc["evaluation_seconds"] = r.seconds;
+  io::require_measured(doc, "the evaluation");
   return doc.dump(1) + "\n";
 }
 

@@ -73,6 +73,7 @@ std::string track_to_json(const PlanData& plan, const TrackOptions& o, const Tra
   doc["vehicle_model"] = std::move(vehicle);
   doc["seed"] = o.seed;
   doc["real_time_factor"] = r.real_time_factor;
+  io::require_measured(doc, "the track");
   return doc.dump(1) + "\n";
 }
 

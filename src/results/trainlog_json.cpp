@@ -27,6 +27,7 @@ std::string trainlog_to_json(const TrainResult& result, const TrainOptions& opti
   doc["converged"] = result.converged;
   doc["training_seconds"] = result.seconds;
   doc["config"] = io::maql_config_json(options.maql);
+  io::require_measured(doc, "the training log");
   return doc.dump(1) + "\n";
 }
 

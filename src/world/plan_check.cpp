@@ -98,8 +98,38 @@ bool finite_state(const KinematicState& s) {
          s.acceleration.allFinite();
 }
 
-/// Samples usable for every other check: at least two, finite, strictly increasing in time.
-bool check_samples(const PlannedUav& u, std::vector<Violation>& out) {
+/// What one sample step says about the motion, derived from its two samples alone.
+struct StepMotion {
+  double h = 0.0;                ///< s
+  HermiteSegment segment;        ///< the interpolant
+  Vec3 mean_velocity;            ///< Δp/h: any motion over the step has this mean velocity
+  Vec3 mean_acceleration;        ///< Δv/h: any motion over the step reaches it (in the hull)
+  double position_rounding = 0;  ///< m, what the sampled positions' roundoff may move Δp by
+  double velocity_rounding = 0;  ///< m/s, likewise for Δv
+
+  static StepMotion of(const KinematicState& a, const KinematicState& b) {
+    constexpr double eps = std::numeric_limits<double>::epsilon();
+    StepMotion m;
+    m.h = b.time - a.time;
+    m.segment = HermiteSegment::between(a, b);
+    m.mean_velocity = (b.position - a.position) / m.h;
+    m.mean_acceleration = (b.velocity - a.velocity) / m.h;
+    m.position_rounding = 4.0 * eps * (a.position.norm() + b.position.norm());
+    m.velocity_rounding = 4.0 * eps * (a.velocity.norm() + b.velocity.norm());
+    return m;
+  }
+  [[nodiscard]] bool finite() const {
+    bool ok = mean_velocity.allFinite() && mean_acceleration.allFinite();
+    for (const Vec3& c : segment.ctrl) ok = ok && c.allFinite();
+    for (const Vec3& c : segment.velocity_ctrl()) ok = ok && c.allFinite();
+    return ok && std::isfinite(position_rounding / (h * h));
+  }
+};
+
+/// Samples usable for every other check: at least two, finite, strictly increasing in time by at
+/// least `min_sample_step`, and every quantity derived from a step (Hermite control points, mean
+/// velocity, mean and interpolated acceleration) finite.
+bool check_samples(const PlannedUav& u, const CheckOptions& o, std::vector<Violation>& out) {
   auto bad = [&](std::string what, double time, double value) {
     out.push_back({ViolationKind::kSamples, u.id, "", std::move(what), time, 0.0, value});
     return false;
@@ -110,10 +140,15 @@ bool check_samples(const PlannedUav& u, std::vector<Violation>& out) {
     if (!finite_state(s))
       return bad("non-finite sample " + std::to_string(k), std::isfinite(s.time) ? s.time : 0.0,
                  0.0);
-    if (k > 0 && !(s.time > u.samples[k - 1].time)) {
-      return bad("sample " + std::to_string(k) + " time not after the previous", s.time,
-                 s.time - u.samples[k - 1].time);
+    if (k == 0) continue;
+    const KinematicState& p = u.samples[k - 1];
+    if (!(s.time - p.time >= o.min_sample_step)) {
+      return bad("sample " + std::to_string(k) + " less than min_sample_step after the previous",
+                 s.time, s.time - p.time);
     }
+    const StepMotion m = StepMotion::of(p, s);
+    if (!m.finite())
+      return bad("non-finite motion derived from step " + std::to_string(k), p.time, 0.0);
   }
   return true;
 }
@@ -206,98 +241,174 @@ std::pair<double, double> axis_range(const HermiteSegment& seg, int axis) {
   return {lo, hi};
 }
 
-/// Speed, acceleration, jerk, speed floor, space and kinematic consistency of one UAV.
-void check_motion(const PlannedUav& u, const Scenario& sc, const CheckOptions& o, CheckReport& r) {
-  WorstBreaches worst;
-  const double vlim = sc.v_max * (1 + o.limit_tolerance);
-  const double vlim_interp = sc.v_max * (1 + o.interpolant_tolerance);
+/// Whether `value` breaks `limit` (relative slack `tol`, absolute `floor`): NaN breaks it.
+bool above(double value, double limit, double tol, double floor = 0.0) {
+  return !(value <= limit * (1 + tol) + floor);
+}
+
+/// v_max, v_min and the stated a_max at each sample.
+void check_sample_limits(const PlannedUav& u, const Scenario& sc, const CheckOptions& o,
+                         WorstBreaches& worst, CheckReport& r) {
   for (const KinematicState& s : u.samples) {
     const double v = s.velocity.norm();
     r.speed_max = std::max(r.speed_max, v);
     r.speed_min = std::min(r.speed_min, v);
-    if (v > vlim)
+    if (above(v, sc.v_max, o.limit_tolerance))
       worst.offer({ViolationKind::kVMax, u.id, "", "speed", s.time, sc.v_max, v}, v - sc.v_max);
     if (sc.v_min && v < *sc.v_min * (1 - o.limit_tolerance)) {
       worst.offer({ViolationKind::kVMin, u.id, "", "speed", s.time, *sc.v_min, v}, *sc.v_min - v);
     }
-    if (u.has_acceleration) {
-      const double a = s.acceleration.norm();
-      r.acceleration_max = std::max(r.acceleration_max, a);
-      if (sc.a_max && a > *sc.a_max * (1 + o.limit_tolerance)) {
-        worst.offer({ViolationKind::kAMax, u.id, "", "acceleration", s.time, *sc.a_max, a},
-                    a - *sc.a_max);
-      }
+    if (!u.has_acceleration) continue;
+    const double a = s.acceleration.norm();
+    r.acceleration_max = std::max(r.acceleration_max, a);
+    if (sc.a_max && above(a, *sc.a_max, o.limit_tolerance)) {
+      worst.offer({ViolationKind::kAMax, u.id, "", "acceleration", s.time, *sc.a_max, a},
+                  a - *sc.a_max);
     }
   }
+}
+
+/// Speed on one step: the interpolant's extrema, and the mean speed ‖Δp‖/h that any motion over
+/// the step reaches somewhere.
+void check_step_speed(const PlannedUav& u, const StepMotion& m, const Scenario& sc,
+                      const CheckOptions& o, WorstBreaches& worst, CheckReport& r) {
+  const double t0 = m.segment.t0;
+  const double vlim_interp = sc.v_max * (1 + o.interpolant_tolerance);
+  const auto vctrl = m.segment.velocity_ctrl();
+  const NormExtremum vmax = max_norm(vctrl, 1e-9 * sc.v_max, vlim_interp);
+  r.speed_max = std::max(r.speed_max, vmax.value);
+  if (above(vmax.value, sc.v_max, o.interpolant_tolerance)) {
+    worst.offer({ViolationKind::kVMax, u.id, "", "interpolated speed", t0 + vmax.s * m.h, sc.v_max,
+                 vmax.value},
+                vmax.value - sc.v_max);
+  }
+  const double mean_speed = m.mean_velocity.norm();
+  if (above(mean_speed, sc.v_max, o.limit_tolerance, m.position_rounding / m.h)) {
+    worst.offer(
+        {ViolationKind::kVMax, u.id, "", "mean speed of a sample step", t0, sc.v_max, mean_speed},
+        mean_speed - sc.v_max);
+  }
+  if (!sc.v_min) return;
+  const double floor = *sc.v_min * (1 - o.interpolant_tolerance);
+  const NormExtremum vmin = min_norm(vctrl, Vec3::Zero(), 1e-9 * *sc.v_min, floor);
+  r.speed_min = std::min(r.speed_min, vmin.value);
+  if (vmin.value < floor) {
+    worst.offer({ViolationKind::kVMin, u.id, "", "interpolated speed", t0 + vmin.s * m.h, *sc.v_min,
+                 vmin.value},
+                *sc.v_min - vmin.value);
+  }
+}
+
+/// a_max on one step, as conditions every motion through the two samples must meet, whatever
+/// the plan states: the mean acceleration ‖Δv‖/h is reached somewhere, and since
+/// Δp − h(v0 + v1)/2 = ½∫a(s)(h − 2s)ds, the step needs an acceleration of at least
+/// 4‖Δp − h(v0 + v1)/2‖/h² (a jump the velocities cannot explain within a_max).
+void check_step_acceleration(const PlannedUav& u, std::size_t k, const StepMotion& m,
+                             const Scenario& sc, const CheckOptions& o, WorstBreaches& worst,
+                             CheckReport& r) {
+  const double t0 = m.segment.t0;
+  const double mean_acc = m.mean_acceleration.norm();
+  r.acceleration_max = std::max(r.acceleration_max, mean_acc);
+  if (!sc.a_max) return;
+  if (above(mean_acc, *sc.a_max, o.limit_tolerance, m.velocity_rounding / m.h)) {
+    worst.offer({ViolationKind::kAMax, u.id, "", "mean acceleration between samples", t0, *sc.a_max,
+                 mean_acc},
+                mean_acc - *sc.a_max);
+  }
+  const KinematicState& s0 = u.samples[k];
+  const KinematicState& s1 = u.samples[k + 1];
+  const Vec3 step = s1.position - s0.position;
+  const double mismatch = (step - 0.5 * m.h * (s0.velocity + s1.velocity)).norm();
+  const double needed = 4.0 * mismatch / (m.h * m.h);
+  const double rounding = 4.0 * (m.position_rounding + m.h * m.velocity_rounding) / (m.h * m.h);
+  if (above(needed, *sc.a_max, o.limit_tolerance, rounding)) {
+    worst.offer({ViolationKind::kAMax, u.id, "", "acceleration the position step needs", t0,
+                 *sc.a_max, needed},
+                needed - *sc.a_max);
+  }
+}
+
+/// j_max on one step's stated accelerations (Δa/h).
+void check_step_stated_jerk(const PlannedUav& u, std::size_t k, const Scenario& sc,
+                            const CheckOptions& o, WorstBreaches& worst) {
+  const KinematicState& s0 = u.samples[k];
+  const KinematicState& s1 = u.samples[k + 1];
+  const double jerk = (s1.acceleration - s0.acceleration).norm() / (s1.time - s0.time);
+  if (above(jerk, *sc.j_max, o.limit_tolerance)) {
+    worst.offer({ViolationKind::kJMax, u.id, "", "jerk between samples", s0.time, *sc.j_max, jerk},
+                jerk - *sc.j_max);
+  }
+}
+
+/// j_max from the sampled velocities of two consecutive steps. The mean acceleration Δv/h of a
+/// step equals, per axis, the acceleration at some instant of it (mean value theorem), so for a
+/// motion whose jerk stays within j_max, ‖Δ(Δv/h)‖ ≤ √3·j_max·(h₁ + h₂), whatever it states.
+void check_velocity_jerk(const PlannedUav& u, const StepMotion& a, const StepMotion& b,
+                         const Scenario& sc, const CheckOptions& o, WorstBreaches& worst) {
+  const double span = a.h + b.h;
+  const double jerk = (b.mean_acceleration - a.mean_acceleration).norm() / (std::sqrt(3.0) * span);
+  const double rounding = (a.velocity_rounding / a.h + b.velocity_rounding / b.h) / span;
+  if (above(jerk, *sc.j_max, o.limit_tolerance, rounding)) {
+    worst.offer({ViolationKind::kJMax, u.id, "", "jerk from sampled velocities", b.segment.t0,
+                 *sc.j_max, jerk},
+                jerk - *sc.j_max);
+  }
+}
+
+/// Kinematic consistency of one step: the position step against the stated velocities.
+void check_step_kinematics(const PlannedUav& u, std::size_t k, const StepMotion& m,
+                           const CheckOptions& o, WorstBreaches& worst) {
+  const KinematicState& s0 = u.samples[k];
+  const KinematicState& s1 = u.samples[k + 1];
+  const Vec3 step = s1.position - s0.position;
+  const double mismatch = (step - 0.5 * m.h * (s0.velocity + s1.velocity)).norm();
+  double a_bound = m.mean_acceleration.norm();
+  if (u.has_acceleration)
+    a_bound = std::max({a_bound, s0.acceleration.norm(), s1.acceleration.norm()});
+  const double allowed = o.kinematic_floor + 1e-12 * s0.position.norm() +
+                         o.kinematic_factor * a_bound * m.h * m.h / 4.0;
+  if (!(mismatch <= allowed)) {
+    worst.offer({ViolationKind::kKinematics, u.id, "", "position step against velocities", s0.time,
+                 allowed, mismatch},
+                mismatch / allowed);
+  }
+}
+
+/// The space box on one step's interpolant (exact per-axis range of the cubic).
+void check_step_space(const PlannedUav& u, const StepMotion& m, const Scenario& sc,
+                      WorstBreaches& worst) {
+  for (int a = 0; a < 3; ++a) {
+    const auto [lo, hi] = axis_range(m.segment, a);
+    const double slack = 1e-9 * std::max(1.0, sc.space.max[a] - sc.space.min[a]);
+    const char* axis = a == 0 ? "x" : a == 1 ? "y" : "z";
+    if (!(lo >= sc.space.min[a] - slack)) {
+      worst.offer({ViolationKind::kSpace, u.id, "", std::string(axis) + " below space.min",
+                   m.segment.t0, sc.space.min[a], lo},
+                  sc.space.min[a] - lo);
+    }
+    if (!(hi <= sc.space.max[a] + slack)) {
+      worst.offer({ViolationKind::kSpace, u.id, "", std::string(axis) + " above space.max",
+                   m.segment.t0, sc.space.max[a], hi},
+                  hi - sc.space.max[a]);
+    }
+  }
+}
+
+/// Speed, acceleration, jerk, speed floor, space and kinematic consistency of one UAV, judged on
+/// the motion the samples imply, not on what the plan states about it.
+void check_motion(const PlannedUav& u, const Scenario& sc, const CheckOptions& o, CheckReport& r) {
+  WorstBreaches worst;
+  check_sample_limits(u, sc, o, worst, r);
+  std::optional<StepMotion> previous;
   for (std::size_t k = 0; k + 1 < u.samples.size(); ++k) {
-    const KinematicState& s0 = u.samples[k];
-    const KinematicState& s1 = u.samples[k + 1];
-    const double h = s1.time - s0.time;
-    const HermiteSegment seg = segment(u, k);
-    const auto vctrl = seg.velocity_ctrl();
-    // Between samples: the interpolant's speed extrema.
-    const NormExtremum vmax = max_norm(vctrl, 1e-9 * sc.v_max, vlim_interp);
-    r.speed_max = std::max(r.speed_max, vmax.value);
-    if (vmax.value > vlim_interp) {
-      worst.offer({ViolationKind::kVMax, u.id, "", "interpolated speed", s0.time + vmax.s * h,
-                   sc.v_max, vmax.value},
-                  vmax.value - sc.v_max);
-    }
-    if (sc.v_min) {
-      const double floor = *sc.v_min * (1 - o.interpolant_tolerance);
-      const NormExtremum vmin = min_norm(vctrl, Vec3::Zero(), 1e-9 * *sc.v_min, floor);
-      r.speed_min = std::min(r.speed_min, vmin.value);
-      if (vmin.value < floor) {
-        worst.offer({ViolationKind::kVMin, u.id, "", "interpolated speed", s0.time + vmin.s * h,
-                     *sc.v_min, vmin.value},
-                    *sc.v_min - vmin.value);
-      }
-    }
-    // The mean acceleration of the segment: any motion between the samples reaches it somewhere.
-    const double mean_acc = (s1.velocity - s0.velocity).norm() / h;
-    r.acceleration_max = std::max(r.acceleration_max, mean_acc);
-    if (sc.a_max && mean_acc > *sc.a_max * (1 + o.limit_tolerance)) {
-      worst.offer({ViolationKind::kAMax, u.id, "", "mean acceleration between samples", s0.time,
-                   *sc.a_max, mean_acc},
-                  mean_acc - *sc.a_max);
-    }
-    if (sc.j_max && u.has_acceleration) {
-      const double jerk = (s1.acceleration - s0.acceleration).norm() / h;
-      if (jerk > *sc.j_max * (1 + o.limit_tolerance)) {
-        worst.offer(
-            {ViolationKind::kJMax, u.id, "", "jerk between samples", s0.time, *sc.j_max, jerk},
-            jerk - *sc.j_max);
-      }
-    }
-    // Kinematic consistency: the position step against the stated velocities.
-    const Vec3 step = s1.position - s0.position;
-    const double mismatch = (step - 0.5 * h * (s0.velocity + s1.velocity)).norm();
-    double a_bound = mean_acc;
-    if (u.has_acceleration)
-      a_bound = std::max({a_bound, s0.acceleration.norm(), s1.acceleration.norm()});
-    const double allowed =
-        o.kinematic_floor + 1e-12 * s0.position.norm() + o.kinematic_factor * a_bound * h * h / 4.0;
-    if (mismatch > allowed) {
-      worst.offer({ViolationKind::kKinematics, u.id, "", "position step against velocities",
-                   s0.time, allowed, mismatch},
-                  mismatch / allowed);
-    }
-    // The space box, on the interpolant.
-    for (int a = 0; a < 3; ++a) {
-      const auto [lo, hi] = axis_range(seg, a);
-      const double slack = 1e-9 * std::max(1.0, sc.space.max[a] - sc.space.min[a]);
-      const char* axis = a == 0 ? "x" : a == 1 ? "y" : "z";
-      if (lo < sc.space.min[a] - slack) {
-        worst.offer({ViolationKind::kSpace, u.id, "", std::string(axis) + " below space.min",
-                     s0.time, sc.space.min[a], lo},
-                    sc.space.min[a] - lo);
-      }
-      if (hi > sc.space.max[a] + slack) {
-        worst.offer({ViolationKind::kSpace, u.id, "", std::string(axis) + " above space.max",
-                     s0.time, sc.space.max[a], hi},
-                    hi - sc.space.max[a]);
-      }
-    }
+    const StepMotion m = StepMotion::of(u.samples[k], u.samples[k + 1]);
+    check_step_speed(u, m, sc, o, worst, r);
+    check_step_acceleration(u, k, m, sc, o, worst, r);
+    if (sc.j_max && u.has_acceleration) check_step_stated_jerk(u, k, sc, o, worst);
+    if (sc.j_max && previous) check_velocity_jerk(u, *previous, m, sc, o, worst);
+    check_step_kinematics(u, k, m, o, worst);
+    check_step_space(u, m, sc, worst);
+    previous = m;
   }
   worst.flush_into(r.violations);
 }
@@ -569,7 +680,7 @@ struct PlanEntry {
   CheckReport part;
 };
 
-std::vector<PlanEntry> entries_of(const PlanData& plan, const Scenario& sc,
+std::vector<PlanEntry> entries_of(const PlanData& plan, const Scenario& sc, const CheckOptions& o,
                                   std::vector<char>& seen) {
   std::unordered_map<std::string, std::size_t> scenario_index;
   for (std::size_t i = 0; i < sc.uavs.size(); ++i) scenario_index.emplace(sc.uavs[i].id, i);
@@ -586,7 +697,7 @@ std::vector<PlanEntry> entries_of(const PlanData& plan, const Scenario& sc,
           {ViolationKind::kMissingUav, u.id, "", "listed twice in the plan", 0, 0, 0});
     } else {
       e.spec = it->second;
-      e.usable = check_samples(u, e.part.violations);
+      e.usable = check_samples(u, o, e.part.violations);
     }
     entries.push_back(std::move(e));
   }
@@ -595,13 +706,19 @@ std::vector<PlanEntry> entries_of(const PlanData& plan, const Scenario& sc,
 
 }  // namespace
 
+std::vector<Violation> sample_problems(const PlanData& plan, const CheckOptions& o) {
+  std::vector<Violation> out;
+  for (const PlannedUav& u : plan.uavs) check_samples(u, o, out);
+  return out;
+}
+
 CheckReport check_plan(const PlanData& plan, const Scenario& scenario, const CheckOptions& o) {
   CheckReport r;
   std::optional<Scenario> reassigned;
   if (!plan.assignment.empty()) reassigned = assigned(plan, scenario, r);
   const Scenario& sc = reassigned ? *reassigned : scenario;
   std::vector<char> seen(sc.uavs.size(), 0);
-  std::vector<PlanEntry> entries = entries_of(plan, sc, seen);
+  std::vector<PlanEntry> entries = entries_of(plan, sc, o, seen);
   double t0 = kInf, t1 = -kInf;
   for (const PlanEntry& e : entries) {
     if (!e.usable) continue;

@@ -34,10 +34,16 @@ struct Px4Setpoint {
 /// The plan's state at t between consecutive samples a and b: cubic Hermite position and
 /// velocity, linear acceleration (the plan checker's model).
 KinematicState state_between(const KinematicState& a, const KinematicState& b, double t);
-/// The setpoint at t between consecutive samples a and b.
-Px4Setpoint px4_setpoint(const KinematicState& a, const KinematicState& b, double t);
+/// The setpoint at t between consecutive samples a and b; its timestamp counts µs from `origin`
+/// (≤ t), so that it never wraps.
+Px4Setpoint px4_setpoint(const KinematicState& a, const KinematicState& b, double t, double origin);
+/// The PX4 timestamps' origin of a mission whose first instant is `first_time`: mission time 0,
+/// or the first instant when the mission starts before 0 (timestamps are unsigned µs).
+inline double px4_origin(double first_time) { return first_time < 0.0 ? first_time : 0.0; }
 
-/// Throws InputError (naming the UAV) when an id cannot be a file name.
+/// Each throws InputError (naming the UAV) when an id cannot be a file name. The multi-file
+/// exports write every file or none (FileSet): crazyswarm writes none, and reports `files` 0 with
+/// the deviation it found, when a piece misses `tolerance`.
 ExportSummary export_crazyswarm(const PlanData& plan, const std::string& folder, double tolerance);
 ExportSummary export_px4(const PlanData& plan, const std::string& folder, double rate_hz);
 ExportSummary export_mcap(const PlanData& plan, const std::string& path, double rate_hz);

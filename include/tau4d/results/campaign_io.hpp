@@ -1,9 +1,11 @@
 #pragma once
 /// The campaign results file: one JSON object per line (JSON Lines), one line per (case, planner).
+#include <cstdint>
 #include <optional>
 #include <string>
 #include <string_view>
 #include <utility>
+#include <vector>
 
 #include "tau4d/experiments/campaign.hpp"
 
@@ -15,5 +17,31 @@ std::string campaign_record_to_json(const CampaignRecord& record);
 
 /// The record of one results line; no value for a torn or foreign line (a kill mid-write).
 std::optional<CampaignRecord> parse_campaign_line(std::string_view line);
+
+/// What made a results file: its first line, so that a resume continues only the same campaign.
+struct CampaignIdentity {
+  std::string preset;
+  std::uint64_t seed = 0;
+  int count = 0;
+  std::vector<std::string> planners;
+  std::string model;  ///< fingerprint of the model's content (fnv1a64), empty without a model
+  std::string decisions;
+  bool repair = false;
+  std::string shard;  ///< "I/N"
+};
+
+/// {"campaign": {"preset", "seed", "count", "planners", "model", "decisions", "repair",
+/// "shard"}} on one line, with the newline.
+std::string campaign_identity_to_json(const CampaignIdentity& identity);
+
+/// The identity of a results file's first line; no value when the line is not one.
+std::optional<CampaignIdentity> parse_campaign_identity(std::string_view line);
+
+/// Empty when both name the same campaign; else the first difference, as "--seed: the results
+/// file was made with 1, not 2".
+std::string identity_difference(const CampaignIdentity& file, const CampaignIdentity& run);
+
+/// A content fingerprint (FNV-1a, 64 bits, as 16 hex digits): equal texts, equal fingerprints.
+std::string fingerprint(std::string_view text);
 
 }  // namespace tau4d

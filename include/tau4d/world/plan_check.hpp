@@ -19,12 +19,12 @@ namespace tau4d {
 enum class ViolationKind : std::uint8_t {
   kSeparation,  ///< two UAVs closer than r_safe
   kClearance,   ///< a UAV closer than r_safe to an obstacle's surface
-  kVMax,        ///< speed above v_max (samples or interpolant)
-  kAMax,        ///< acceleration above a_max (stated samples, or the mean Δv/Δt of a segment)
-  kVMin,        ///< speed below v_min
-  kJMax,        ///< jerk above j_max (Δa/Δt of the stated accelerations)
-  kSpace,       ///< outside the scenario's space box
-  kArrival,     ///< a start state or waypoint missed beyond the tolerance
+  kVMax,        ///< speed above v_max (samples, interpolant, or the mean ‖Δp‖/h of a step)
+  kAMax,     ///< acceleration above a_max (stated, the mean Δv/h of a step, or the interpolant's)
+  kVMin,     ///< speed below v_min
+  kJMax,     ///< jerk above j_max (Δa/h of the stated accelerations, or from the velocities)
+  kSpace,    ///< outside the scenario's space box
+  kArrival,  ///< a start state or waypoint missed beyond the tolerance
   kKinematics,  ///< positions that the stated velocities cannot explain (a jump)
   kMissingUav,  ///< a scenario UAV absent from the plan, or a plan UAV the scenario lacks
   kSamples,     ///< too few, non-finite, unordered samples, or a span that misses the mission
@@ -61,6 +61,10 @@ struct CheckOptions {
   double kinematic_factor = 4.0;
   double kinematic_floor = 1e-6;     ///< m
   double geometry_tolerance = 1e-7;  ///< m, accuracy of the continuous-time minima
+  /// s, the smallest sample step judged: below it the derived velocities and accelerations lose
+  /// their meaning to roundoff (a 6 m teleport inside a 1e-308 s step overflowed them to inf).
+  /// The simulation merges instants closer than 1e-9 s, so its own steps are never below it.
+  double min_sample_step = 1e-9;
 };
 
 struct CheckReport {
@@ -94,6 +98,10 @@ struct PlanVerdict {
 /// Checks `plan` against `scenario` (which must be valid). Never throws on plan content.
 CheckReport check_plan(const PlanData& plan, const Scenario& scenario,
                        const CheckOptions& options = {});
+
+/// The `samples` checks alone (count, finite values, increasing times at least min_sample_step
+/// apart, finite derived motion), for a consumer that needs no scenario (`track`).
+std::vector<Violation> sample_problems(const PlanData& plan, const CheckOptions& options = {});
 
 /// "v_max 2, separation 1": the kinds present, in kViolationKinds order, with their counts.
 std::string violation_summary(const CheckReport& report);
