@@ -126,7 +126,8 @@ set_source_files_properties(src/results/report_html.cpp PROPERTIES COMPILE_DEFIN
   "TAU4D_REPORT_BUNDLE_PATH=\"${PROJECT_SOURCE_DIR}/report/web/dist/report.js\";TAU4D_GIT_REVISION=\"${TAU4D_GIT_REVISION}\"")
 
 add_executable(tau4d apps/cli/main.cpp apps/cli/ranks.cpp apps/cli/cli_common.cpp apps/cli/fleet_commands.cpp)
-target_link_libraries(tau4d PRIVATE tau4d_options tau4d::results tau4d::io tau4d::experiments tau4d::planners tau4d::world CLI11::CLI11 ${TAU4D_FMT})
+find_package(OpenSSL REQUIRED COMPONENTS Crypto)  # SHA-256 of a campaign's model (libssl-dev)
+target_link_libraries(tau4d PRIVATE tau4d_options tau4d::results tau4d::io tau4d::experiments tau4d::planners tau4d::world CLI11::CLI11 OpenSSL::Crypto ${TAU4D_FMT})
 
 # The DDS fleet (tau4d agent, tau4d fleet) on Cyclone DDS, when it is installed. Its messages
 # are generated from idl/ by Cyclone's idlc (C code, hence the C language). The module belongs

@@ -1,7 +1,9 @@
 #include "cli_common.hpp"
 
 #include <fmt/core.h>
+#include <openssl/sha.h>
 
+#include <array>
 #include <cmath>
 #include <cstdio>
 #include <sstream>
@@ -77,6 +79,14 @@ void print_violations(const CheckReport& report, std::size_t max_lines) {
     std::fprintf(stderr, "  ... and %zu more (all of them in the plan file)\n",
                  report.violations.size() - max_lines);
   }
+}
+
+std::string sha256_hex(std::string_view bytes) {
+  std::array<unsigned char, SHA256_DIGEST_LENGTH> digest{};
+  SHA256(reinterpret_cast<const unsigned char*>(bytes.data()), bytes.size(), digest.data());
+  std::string hex;
+  for (const unsigned char b : digest) hex += fmt::format("{:02x}", b);
+  return hex;
 }
 
 std::string metres(double value, int digits) {

@@ -3,6 +3,7 @@
 // helpers that read options and print verdicts.
 #include <stdexcept>
 #include <string>
+#include <string_view>
 
 #include "tau4d/core/types.hpp"
 #include "tau4d/learning/maql_model.hpp"
@@ -36,6 +37,9 @@ void check_mission_size(const Scenario& sc, const SimulationConfig& sim, const s
 /// "2.529 m" with `digits` decimals, or "none" when nothing was measured (+inf: one UAV, no
 /// obstacle), never a 0 that reads as a collision.
 std::string metres(double value, int digits = 3);
+
+/// The SHA-256 of `bytes` as 64 lower-case hex digits (OpenSSL's libcrypto).
+std::string sha256_hex(std::string_view bytes);
 
 /// One violation as a line: "uav3: v_max: speed 6.52 > limit 6 at t = 3.250 s".
 std::string describe(const Violation& v);

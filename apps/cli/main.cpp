@@ -736,7 +736,7 @@ int cmd_campaign(const CampaignArgs& a) {
                             "",       a.decisions, a.repair, a.shard};
   if (!a.model.empty()) {
     model = read_model_file(a.model);
-    identity.model = fingerprint(model_to_json(model));
+    identity.model_sha256 = sha256_hex(model_to_json(model));
     apply_decisions(a.decisions, model);
     o.model = &model;
   }

@@ -1,5 +1,3 @@
-#include <cstdio>
-
 #include "json_util.hpp"
 #include "tau4d/results/campaign_io.hpp"
 
@@ -47,7 +45,7 @@ std::string campaign_identity_to_json(const CampaignIdentity& c) {
                     {"seed", c.seed},
                     {"count", c.count},
                     {"planners", c.planners},
-                    {"model", c.model},
+                    {"model_sha256", c.model_sha256},
                     {"decisions", c.decisions},
                     {"repair", c.repair},
                     {"shard", c.shard}}}};
@@ -64,7 +62,7 @@ std::optional<CampaignIdentity> parse_campaign_identity(std::string_view line) {
     id.seed = c.at("seed").get<std::uint64_t>();
     id.count = c.at("count").get<int>();
     id.planners = c.at("planners").get<std::vector<std::string>>();
-    id.model = c.at("model").get<std::string>();
+    id.model_sha256 = c.at("model_sha256").get<std::string>();
     id.decisions = c.at("decisions").get<std::string>();
     id.repair = c.at("repair").get<bool>();
     id.shard = c.at("shard").get<std::string>();
@@ -95,23 +93,13 @@ std::string identity_difference(const CampaignIdentity& file, const CampaignIden
     return differ("--count", std::to_string(file.count), std::to_string(run.count));
   if (file.planners != run.planners)
     return differ("--planners", joined(file.planners), joined(run.planners));
-  if (file.model != run.model) return differ("--model (content)", file.model, run.model);
+  if (file.model_sha256 != run.model_sha256)
+    return differ("--model (SHA-256 of its content)", file.model_sha256, run.model_sha256);
   if (file.decisions != run.decisions) return differ("--decisions", file.decisions, run.decisions);
   if (file.repair != run.repair)
     return differ("--repair", file.repair ? "on" : "off", run.repair ? "on" : "off");
   if (file.shard != run.shard) return differ("--shard", file.shard, run.shard);
   return {};
-}
-
-std::string fingerprint(std::string_view text) {
-  std::uint64_t h = 1469598103934665603ULL;
-  for (const char c : text) {
-    h ^= static_cast<unsigned char>(c);
-    h *= 1099511628211ULL;
-  }
-  char hex[17];
-  std::snprintf(hex, sizeof hex, "%016llx", static_cast<unsigned long long>(h));
-  return hex;
 }
 
 }  // namespace tau4d

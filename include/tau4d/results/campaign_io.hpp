@@ -24,13 +24,13 @@ struct CampaignIdentity {
   std::uint64_t seed = 0;
   int count = 0;
   std::vector<std::string> planners;
-  std::string model;  ///< fingerprint of the model's content (fnv1a64), empty without a model
+  std::string model_sha256;  ///< SHA-256 of the model's content (hex), empty without a model
   std::string decisions;
   bool repair = false;
   std::string shard;  ///< "I/N"
 };
 
-/// {"campaign": {"preset", "seed", "count", "planners", "model", "decisions", "repair",
+/// {"campaign": {"preset", "seed", "count", "planners", "model_sha256", "decisions", "repair",
 /// "shard"}} on one line, with the newline.
 std::string campaign_identity_to_json(const CampaignIdentity& identity);
 
@@ -40,8 +40,5 @@ std::optional<CampaignIdentity> parse_campaign_identity(std::string_view line);
 /// Empty when both name the same campaign; else the first difference, as "--seed: the results
 /// file was made with 1, not 2".
 std::string identity_difference(const CampaignIdentity& file, const CampaignIdentity& run);
-
-/// A content fingerprint (FNV-1a, 64 bits, as 16 hex digits): equal texts, equal fingerprints.
-std::string fingerprint(std::string_view text);
 
 }  // namespace tau4d
