@@ -19,7 +19,10 @@ import tempfile
 
 ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
 TOOLS = ["cmake", "ctest", "c++", "g++", "clang++", "clang-format", "clang-tidy", "git",
-         "mpirun", "idlc", "chromium", "node", "npm", "llvm-symbolizer"]
+         "mpirun", "idlc", "chromium", "node", "npm"]
+# Files the test command names by path (the sanitizers' symbolizer: llvm-14's, as Debian's
+# unversioned /usr/bin/llvm-symbolizer comes with the `llvm` package, which is not listed).
+FILES = ["/usr/lib/llvm-14/bin/llvm-symbolizer"]
 
 
 def listed_packages():
@@ -87,7 +90,8 @@ def sanitizer_runtime():
 
 
 def tool_files():
-    return {shutil.which(t) or f"(missing tool) {t}" for t in TOOLS}
+    tools = {shutil.which(t) or f"(missing tool) {t}" for t in TOOLS}
+    return tools | {f if os.path.exists(f) else f"(missing tool) {f}" for f in FILES}
 
 
 def candidates(path):
@@ -119,7 +123,7 @@ def main(build_dirs):
     problems, unowned = undocumented(listed_packages()), 0
     for path in sorted(needed):
         if path.startswith("(missing tool)"):
-            problems.append(f"{path[15:]}: not on PATH")
+            problems.append(f"{path[15:]}: not installed (not on PATH or missing)")
             continue
         found = set().union(*(owners.get(c, set()) for c in candidates(path)))
         if not found:

@@ -51,7 +51,10 @@ cmake -S . -B build-clang -DCMAKE_C_COMPILER=clang -DCMAKE_CXX_COMPILER=clang++ 
 cmake --build build-clang -j"$jobs"
 # Determinism (plans equal for 1, 2 and 8 threads) runs in the Release suite; under the sanitizers
 # it took 111 s alone and adds no memory check the other plans do not make.
-ASAN_OPTIONS=detect_leaks=1 UBSAN_OPTIONS=print_stacktrace=1 \
+# The reports are symbolised by llvm-14's llvm-symbolizer (not on PATH: Debian's unversioned name
+# comes with the unlisted `llvm` package).
+symbolizer=external_symbolizer_path=/usr/lib/llvm-14/bin/llvm-symbolizer
+ASAN_OPTIONS=detect_leaks=1:$symbolizer UBSAN_OPTIONS=print_stacktrace=1:$symbolizer \
   ctest --test-dir build-clang --output-on-failure --no-tests=error -j"$jobs" -E '^Determinism\.'
 bash scripts/tidy.sh build-clang  # .clang-tidy's checks, warnings are errors
 
