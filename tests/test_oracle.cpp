@@ -15,6 +15,7 @@
 #include "tau4d/planners/registry.hpp"
 #include "tau4d/planners/repair.hpp"
 #include "tau4d/world/generator.hpp"
+#include "tau4d/world/hermite_segment.hpp"
 #include "tau4d/world/plan_check.hpp"
 #include "tau4d/world/presets.hpp"
 
@@ -326,6 +327,76 @@ TEST(OracleFuzz, NoMutantThatVerifyAcceptsBreaksTheIndependentCheck) {
     EXPECT_GE(n.verify_rejects, n.independent_rejects) << sc->name;
   }
   EXPECT_GE(total, 2000);
+}
+
+// ---- The separation's broad phase against every pair ---------------------------------------
+
+/// A fleet of `n` UAVs on straight-ish tracks (a common sample grid) in a cube of `size` m: dense
+/// fleets have near pairs, sparse ones none within the checker's cutoff (its farther search).
+std::pair<Scenario, PlanData> random_fleet(std::mt19937_64& rng, int n, double size) {
+  std::uniform_real_distribution<double> unit(0.0, 1.0);
+  Scenario sc;
+  sc.name = "fleet";
+  sc.space = {Vec3::Constant(-size), Vec3::Constant(2 * size)};
+  sc.v_max = 100.0;
+  sc.r_safe = 1.0;
+  PlanData plan;
+  const int steps = 20;
+  const double h = 0.5;
+  for (int u = 0; u < n; ++u) {
+    const Vec3 p0(size * unit(rng), size * unit(rng), size * unit(rng));
+    const Vec3 v(4 * unit(rng) - 2, 4 * unit(rng) - 2, 4 * unit(rng) - 2);
+    const Vec3 wobble(unit(rng) - 0.5, unit(rng) - 0.5, unit(rng) - 0.5);
+    PlannedUav pu;
+    pu.id = "u" + std::to_string(u);
+    for (int k = 0; k <= steps; ++k) {
+      const double t = k * h;
+      pu.samples.push_back(
+          {t, p0 + t * v + std::sin(t) * wobble, v + std::cos(t) * wobble, Vec3::Zero()});
+    }
+    const KinematicState& last = pu.samples.back();
+    sc.uavs.push_back({pu.id, pu.samples.front(), {{last.time, last.position, last.velocity}}});
+    plan.uavs.push_back(std::move(pu));
+  }
+  return {sc, plan};
+}
+
+/// The minimum distance of every pair, each step measured on its own (no bounds, no pruning).
+double all_pairs_minimum(const PlanData& plan, double tol, int& violating) {
+  double nearest = kInfinity;
+  violating = 0;
+  for (std::size_t i = 0; i < plan.uavs.size(); ++i) {
+    for (std::size_t j = i + 1; j < plan.uavs.size(); ++j) {
+      double pair = kInfinity;
+      const auto& a = plan.uavs[i].samples;
+      const auto& b = plan.uavs[j].samples;
+      for (std::size_t k = 0; k + 1 < a.size(); ++k) {
+        const auto rel =
+            HermiteSegment::between(a[k], a[k + 1]).minus(HermiteSegment::between(b[k], b[k + 1]));
+        pair = std::min(pair, min_norm(rel, Vec3::Zero(), tol).value);
+      }
+      nearest = std::min(nearest, pair);
+      violating += pair < 1.0 ? 1 : 0;
+    }
+  }
+  return nearest;
+}
+
+TEST(OracleBroadPhase, MinimaAndVerdictsEqualEveryPairsOnDenseAndSparseFleets) {
+  std::mt19937_64 rng(test::seed() + 91);
+  for (int fleet = 0; fleet < 12; ++fleet) {
+    const int n = 2 + static_cast<int>(rng() % 119);
+    // Dense: about one UAV per 300 m³ (near pairs); sparse: the cube grows with n so that
+    // neighbours keep tens of metres apart (nothing within the cutoff).
+    const double size = fleet % 2 == 0 ? std::cbrt(300.0 * n) : 150.0 * std::cbrt(n);
+    const auto [sc, plan] = random_fleet(rng, n, size);
+    const CheckReport r = check_plan(plan, sc);
+    int violating = 0;
+    const double reference = all_pairs_minimum(plan, CheckOptions{}.geometry_tolerance, violating);
+    EXPECT_NEAR(r.min_separation, reference, 2 * CheckOptions{}.geometry_tolerance)
+        << n << " UAVs in " << size << " m";
+    EXPECT_EQ(r.count(ViolationKind::kSeparation), violating) << n << " UAVs in " << size << " m";
+  }
 }
 
 }  // namespace

@@ -533,6 +533,45 @@ double sampled_upper_bound(const std::vector<const PlannedUav*>& uavs,
   return closest.empty() ? kInf : *std::min_element(closest.begin(), closest.end());
 }
 
+/// The exact minimum distance over every pair when none comes within `cutoff`: the pairs within
+/// a reach that doubles until one of them comes closer than it (a pair outside the reach is at
+/// least that far apart at every instant), or every pair once the reach takes them all in. On a
+/// formation whose UAVs all keep more than `cutoff` apart this measures the neighbours, not the
+/// N²/2 pairs.
+double farther_minimum(const std::vector<const PlannedUav*>& uavs,
+                       const std::vector<TrackBounds>& bounds, std::size_t windows, double cutoff,
+                       const CheckOptions& o) {
+  const std::size_t all = uavs.size() * (uavs.size() - 1) / 2;
+  for (double reach = 2.0 * cutoff; std::isfinite(reach); reach *= 2.0) {
+    const auto pairs = near_pairs(bounds, windows, reach);
+    if (pairs.size() == all) break;
+    // Resolved exactly below the closest distance seen at a few instants (an upper bound on the
+    // minimum), so that the far pairs are pruned at once.
+    const double seen = sampled_upper_bound(uavs, pairs);
+    const double threshold = std::min(reach, seen * (1.0 + 1e-9) + 1e-9);
+    std::vector<double> minima(pairs.size(), kInf);
+    parallel_for(pairs.size(), 16, [&](std::size_t begin, std::size_t end) {
+      for (std::size_t p = begin; p < end; ++p) {
+        const auto [i, j] = pairs[p];
+        minima[p] =
+            pair_minimum(*uavs[i], *uavs[j], bounds[i], bounds[j], threshold, o.geometry_tolerance)
+                .value;
+      }
+    });
+    const double nearest = minima.empty() ? kInf : *std::min_element(minima.begin(), minima.end());
+    if (nearest < reach) return nearest;
+  }
+  double nearest = kInf;  // the reach holds every pair: each measured below the best so far
+  for (std::size_t i = 0; i < uavs.size(); ++i) {
+    for (std::size_t j = i + 1; j < uavs.size(); ++j) {
+      const NormExtremum m = pair_minimum(*uavs[i], *uavs[j], bounds[i], bounds[j],
+                                          std::max(nearest, cutoff), o.geometry_tolerance);
+      nearest = std::min(nearest, m.value);
+    }
+  }
+  return nearest;
+}
+
 void check_separation(const std::vector<const PlannedUav*>& uavs,
                       const std::vector<TrackBounds>& bounds, std::size_t windows,
                       const Scenario& sc, const CheckOptions& o, CheckReport& r) {
@@ -553,15 +592,7 @@ void check_separation(const std::vector<const PlannedUav*>& uavs,
   });
   double nearest = kInf;
   for (const NormExtremum& m : minima) nearest = std::min(nearest, m.value);
-  if (!(nearest < cutoff)) {  // nothing near: the exact minimum over every pair
-    for (std::size_t i = 0; i < uavs.size(); ++i) {
-      for (std::size_t j = i + 1; j < uavs.size(); ++j) {
-        const NormExtremum m = pair_minimum(*uavs[i], *uavs[j], bounds[i], bounds[j],
-                                            std::max(nearest, cutoff), o.geometry_tolerance);
-        nearest = std::min(nearest, m.value);
-      }
-    }
-  }
+  if (!(nearest < cutoff)) nearest = farther_minimum(uavs, bounds, windows, cutoff, o);
   r.min_separation = std::min(r.min_separation, nearest);
   for (std::size_t p = 0; p < pairs.size(); ++p) {
     if (minima[p].value < sc.r_safe) {
