@@ -316,7 +316,10 @@ TEST(OracleFuzz, NoMutantThatVerifyAcceptsBreaksTheIndependentCheck) {
   for (const Scenario* sc : {&*dense, &cross}) {
     const PlanData base = verified_plan(*sc);
     ASSERT_TRUE(check_plan(base, *sc).ok());
-    const FuzzCount n = fuzz(*sc, base, 1000, test::seed() + static_cast<std::uint64_t>(total));
+    // 1,000 mutants per plan where the suite runs its full case count (the Release build of the
+    // test command: 2,000 in all); 250 in the sanitizer build's smaller run, which checks memory.
+    const int mutants = test::cases() >= 10000 ? 1000 : 250;
+    const FuzzCount n = fuzz(*sc, base, mutants, test::seed() + static_cast<std::uint64_t>(total));
     total += n.mutants;
     std::printf("%s: %d mutants, verify rejects %d, independent %d, %.2f s / %.2f s\n",
                 sc->name.c_str(), n.mutants, n.verify_rejects, n.independent_rejects, n.check_s,
@@ -326,7 +329,7 @@ TEST(OracleFuzz, NoMutantThatVerifyAcceptsBreaksTheIndependentCheck) {
     EXPECT_GT(n.independent_rejects, n.mutants / 10) << sc->name;
     EXPECT_GE(n.verify_rejects, n.independent_rejects) << sc->name;
   }
-  EXPECT_GE(total, 2000);
+  if (test::cases() >= 10000) EXPECT_GE(total, 2000);
 }
 
 // ---- The separation's broad phase against every pair ---------------------------------------
