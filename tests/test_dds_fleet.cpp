@@ -103,23 +103,23 @@ TEST_F(Fleet, AFleetWithNoSurvivorsIsInfeasible) {
   EXPECT_EQ(read("f.json")["status"], "infeasible");
 }
 
-TEST_F(Fleet, TwoFleetsShareADomain) {
+TEST_F(Fleet, ASecondFleetOnABusyDomainSaysSo) {
   const std::string sc = eight_uavs();
   const std::string domain = domain_option(5);
-  int other = -1;  // its own output files: run() of the fixture writes one pair
-  std::thread second([&] {
-    const std::string cmd = std::string(TAU4D_BIN) + " fleet --quiet --scenario " + sc +
-                            " --planner itaug" + domain + " --out " + path("b.json").string() +
-                            " >/dev/null 2>" + path("b.err").string();
-    other = std::system(cmd.c_str());
-  });
-  const RunResult first = run("fleet --quiet --scenario " + sc + " --planner itaug" + domain +
-                              " --out " + path("a.json").string());
-  second.join();
-  EXPECT_EQ(first.code, 0) << first.err;
-  EXPECT_EQ(other, 0) << slurp(path("b.err"));
-  EXPECT_EQ(max_position_difference(read("a.json"), read("b.json")),
-            0.0);  // neither heard the other
+  // The first fleet runs for a few seconds; the second starts inside that time on its domain.
+  const std::string first = std::string(TAU4D_BIN) + " fleet --quiet --scenario " + sc +
+                            " --planner itaug" + domain + " --out " + path("a.json").string() +
+                            " >/dev/null 2>" + path("a.err").string() + "; echo $? > " +
+                            path("a.rc").string();
+  ASSERT_EQ(std::system(("(" + first + ") &").c_str()), 0);
+  std::this_thread::sleep_for(std::chrono::milliseconds(300));
+  const RunResult second = run("fleet --quiet --scenario " + sc + " --planner itaug" + domain +
+                               " --out " + path("b.json").string());
+  for (int i = 0; i < 1000 && !fs::exists(path("a.rc")); ++i)
+    std::this_thread::sleep_for(std::chrono::milliseconds(20));
+  const std::string both = second.err + slurp(path("a.err"));
+  EXPECT_NE(both.find("is busy"), std::string::npos) << both;  // one of them names the cause
+  EXPECT_TRUE(second.code != 0 || slurp(path("a.rc")) != "0\n") << both;
 }
 
 TEST_F(Fleet, RunsRepeatWithTheSameDropSeed) {

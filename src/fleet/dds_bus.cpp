@@ -2,16 +2,14 @@
 
 #include <fmt/format.h>
 
-#include <algorithm>
 #include <stdexcept>
 
 namespace tau4d::fleet {
 
 std::string loopback_config(int participants) {
-  // Every fleet on a domain shares its indices on the host: the room is the most a domain's port
-  // range holds (7400 + 250·d + 10 + 2·i stays below the next domain's ports for i ≤ 119), so
-  // fleets of up to 118 participants in all share a domain, and a larger one still has its own.
-  const int room = std::max(participants + 1, kParticipantIndexRoom);
+  // Room for this fleet alone: a second fleet on the domain finds no free index and says so
+  // (fleets sharing a domain's topics interfere: one measured run of two timed out).
+  const int room = participants + 1;
   return fmt::format(
       "<CycloneDDS><Domain Id=\"any\">"
       "<General><Interfaces><NetworkInterface name=\"lo\"/></Interfaces>"
@@ -30,15 +28,20 @@ dds_return_t checked(dds_return_t rc, const char* what) {
 
 Bus::Bus(std::uint32_t domain, int participants) {
   const std::string config = loopback_config(participants);
-  domain_ = checked(dds_create_domain(domain, config.c_str()), "create the domain");
+  // Cyclone takes the participant index when the domain is created; none free: a busy domain.
+  auto busy = [&](dds_return_t rc) {
+    return std::runtime_error(fmt::format(
+        "DDS domain {} is busy: no free participant index among its {} on this host (another "
+        "fleet on it?); choose another --domain ({})",
+        domain, participants + 2, dds_strretcode(rc)));
+  };
+  domain_ = dds_create_domain(domain, config.c_str());
+  if (domain_ < 0) throw busy(domain_);
   participant_ = dds_create_participant(domain, nullptr, nullptr);
   if (participant_ < 0) {
     const dds_return_t rc = participant_;
     dds_delete(domain_);
-    throw std::runtime_error(fmt::format(
-        "DDS domain {} is busy: no free participant index among its {} on this host (other "
-        "fleets on it?); choose another --domain ({})",
-        domain, std::max(participants + 1, kParticipantIndexRoom), dds_strretcode(rc)));
+    throw busy(rc);
   }
   waitset_ = checked(dds_create_waitset(participant_), "create a waitset");
 }

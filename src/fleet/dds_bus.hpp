@@ -21,8 +21,6 @@ inline constexpr const char* kClockTopic = "rt/tau4d/clock";
 /// The Cyclone configuration of a loopback fleet: interface lo, no multicast, unicast discovery
 /// of 127.0.0.1 with room for `participants` participant indices.
 std::string loopback_config(int participants);
-/// Participant indices a domain offers on one host (shared by every fleet on it).
-inline constexpr int kParticipantIndexRoom = 119;
 
 /// One participant on its own domain (created with the loopback configuration); closes both.
 class Bus {
