@@ -336,7 +336,8 @@ TEST(OracleFuzz, NoMutantThatVerifyAcceptsBreaksTheIndependentCheck) {
 
 /// A fleet of `n` UAVs on straight-ish tracks (a common sample grid) in a cube of `size` m: dense
 /// fleets have near pairs, sparse ones none within the checker's cutoff (its farther search).
-std::pair<Scenario, PlanData> random_fleet(std::mt19937_64& rng, int n, double size) {
+std::pair<Scenario, PlanData> random_fleet(std::mt19937_64& rng, int n, double size,
+                                           bool lattice = false, int sprinters = 0) {
   std::uniform_real_distribution<double> unit(0.0, 1.0);
   Scenario sc;
   sc.name = "fleet";
@@ -347,8 +348,13 @@ std::pair<Scenario, PlanData> random_fleet(std::mt19937_64& rng, int n, double s
   const int steps = 20;
   const double h = 0.5;
   for (int u = 0; u < n; ++u) {
-    const Vec3 p0(size * unit(rng), size * unit(rng), size * unit(rng));
-    const Vec3 v(4 * unit(rng) - 2, 4 * unit(rng) - 2, 4 * unit(rng) - 2);
+    // A lattice formation puts whole layers side by side (what a sweep along one axis cannot
+    // separate); a sprinter crosses the cube within the mission (a box far larger than the rest).
+    const int side = static_cast<int>(std::ceil(std::cbrt(n)));
+    const Vec3 p0 = lattice ? Vec3(u % side, (u / side) % side, u / (side * side)) * size / side
+                            : Vec3(size * unit(rng), size * unit(rng), size * unit(rng));
+    const double speed = u < sprinters ? 0.2 * size : 2.0;
+    const Vec3 v = speed * Vec3(2 * unit(rng) - 1, 2 * unit(rng) - 1, 2 * unit(rng) - 1);
     const Vec3 wobble(unit(rng) - 0.5, unit(rng) - 0.5, unit(rng) - 0.5);
     PlannedUav pu;
     pu.id = "u" + std::to_string(u);
@@ -385,20 +391,24 @@ double all_pairs_minimum(const PlanData& plan, double tol, int& violating) {
   return nearest;
 }
 
-TEST(OracleBroadPhase, MinimaAndVerdictsEqualEveryPairsOnDenseAndSparseFleets) {
+TEST(OracleBroadPhase, MinimaAndVerdictsEqualEveryPairsOnDenseSparseLatticeAndMixedFleets) {
   std::mt19937_64 rng(test::seed() + 91);
-  for (int fleet = 0; fleet < 12; ++fleet) {
-    const int n = 2 + static_cast<int>(rng() % 119);
+  for (int fleet = 0; fleet < 16; ++fleet) {
+    const int n = 2 + static_cast<int>(rng() % (fleet < 8 ? 119 : 299));
     // Dense: about one UAV per 300 m³ (near pairs); sparse: the cube grows with n so that
-    // neighbours keep tens of metres apart (nothing within the cutoff).
+    // neighbours keep tens of metres apart (nothing within the cutoff). Every fourth fleet is a
+    // lattice, and every third has a few sprinters.
     const double size = fleet % 2 == 0 ? std::cbrt(300.0 * n) : 150.0 * std::cbrt(n);
-    const auto [sc, plan] = random_fleet(rng, n, size);
+    const bool lattice = fleet % 4 == 1 || fleet % 4 == 2;
+    const int sprinters = fleet % 3 == 0 ? 1 + static_cast<int>(rng() % 3) : 0;
+    const auto [sc, plan] = random_fleet(rng, n, size, lattice, sprinters);
     const CheckReport r = check_plan(plan, sc);
     int violating = 0;
     const double reference = all_pairs_minimum(plan, CheckOptions{}.geometry_tolerance, violating);
     EXPECT_NEAR(r.min_separation, reference, 2 * CheckOptions{}.geometry_tolerance)
-        << n << " UAVs in " << size << " m";
-    EXPECT_EQ(r.count(ViolationKind::kSeparation), violating) << n << " UAVs in " << size << " m";
+        << n << " UAVs in " << size << " m, lattice " << lattice << ", sprinters " << sprinters;
+    EXPECT_EQ(r.count(ViolationKind::kSeparation), violating)
+        << n << " UAVs in " << size << " m, lattice " << lattice << ", sprinters " << sprinters;
   }
 }
 

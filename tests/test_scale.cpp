@@ -6,6 +6,7 @@
 #include <algorithm>
 #include <cmath>
 #include <numeric>
+#include <set>
 
 #include "cli_fixture.hpp"
 #include "property.hpp"
@@ -17,6 +18,7 @@
 #include "tau4d/world/apf.hpp"
 #include "tau4d/world/assignment.hpp"
 #include "tau4d/world/plan_check.hpp"
+#include "tau4d/world/presets.hpp"
 #include "tau4d/world/simulation_stages.hpp"
 #include "tau4d/world/spatial_grid.hpp"
 #include "tau4d/world/swarm.hpp"
@@ -93,6 +95,71 @@ TEST(Assignment, HungarianMatchesBruteForceOnRandomMatrices) {
     for (std::size_t i = 0; i < n; ++i) total += cost[i * n + pick[i]];
     ASSERT_NEAR(total, brute_force_assignment(cost, n), 1e-9) << "round " << round;
   }
+}
+
+/// Total squared distance of a pairing.
+double pairing_cost(std::span<const Vec3> starts, std::span<const Vec3> goals,
+                    const std::vector<std::size_t>& goal_of) {
+  double total = 0.0;
+  for (std::size_t i = 0; i < starts.size(); ++i)
+    total += (goals[goal_of[i]] - starts[i]).squaredNorm();
+  return total;
+}
+
+TEST(Assignment, SparsePairingIsOptimalAgainstTheHungarianMethod) {
+  Rng rng(test::seed() + 2);
+  const long rounds = std::max(12L, test::cases() / 2000);
+  for (long round = 0; round < rounds; ++round) {
+    const auto n = static_cast<std::size_t>(1 + uniform_index(rng, 300));
+    std::vector<Vec3> starts, goals;
+    const int kind = static_cast<int>(round % 3);
+    for (std::size_t i = 0; i < n; ++i) {
+      // Random blobs; a lattice shifted by whole spacings (ties everywhere); far-apart clouds
+      // (each start's nearest goals all on the wrong side: pricing must add pairs).
+      if (kind == 0) {
+        starts.push_back(uniform_vec3(rng, 0, 50));
+        goals.push_back(uniform_vec3(rng, 0, 50));
+      } else if (kind == 1) {
+        const Vec3 p(static_cast<double>(i % 7), static_cast<double>((i / 7) % 7),
+                     static_cast<double>(i / 49));
+        starts.push_back(4.0 * p);
+        goals.push_back(4.0 * (p + Vec3(1, 0, 0)));
+      } else {
+        starts.push_back(uniform_vec3(rng, 0, 10) + Vec3(i % 2 ? 100 : 0, 0, 0));
+        goals.push_back(uniform_vec3(rng, 0, 10) + Vec3(i % 3 ? 100 : 0, 0, 0));
+      }
+    }
+    std::vector<double> cost(n * n);
+    for (std::size_t a = 0; a < n; ++a)
+      for (std::size_t b = 0; b < n; ++b) cost[a * n + b] = (goals[b] - starts[a]).squaredNorm();
+    const double exact = pairing_cost(starts, goals, optimal_assignment(cost, n));
+    for (const std::size_t neighbours : {std::size_t{1}, std::size_t{4}, std::size_t{16}}) {
+      const Pairing p = sparse_pairing(starts, goals, neighbours, 1000);
+      std::vector<std::size_t> sorted = p.goal_of;
+      std::sort(sorted.begin(), sorted.end());
+      for (std::size_t i = 0; i < n; ++i) ASSERT_EQ(sorted[i], i) << "not a permutation";
+      EXPECT_TRUE(p.proven_optimal) << n << " points, kind " << kind;
+      EXPECT_NEAR(pairing_cost(starts, goals, p.goal_of), exact, 1e-9 * (1.0 + exact))
+          << n << " points, kind " << kind << ", " << neighbours << " neighbours";
+    }
+  }
+}
+
+TEST(Assignment, SparsePairingWithoutPricingRoundsIsAPermutationAndSaysSo) {
+  // Two clouds whose nearest goals all lie in one of them: one round cannot prove optimality.
+  std::vector<Vec3> starts, goals;
+  for (int i = 0; i < 40; ++i) {
+    starts.emplace_back(i, 0, 0);
+    goals.emplace_back(i < 20 ? i : 200 + i, 1, 0);
+  }
+  const Pairing p = sparse_pairing(starts, goals, 1, 1);
+  std::vector<std::size_t> sorted = p.goal_of;
+  std::sort(sorted.begin(), sorted.end());
+  for (std::size_t i = 0; i < sorted.size(); ++i) ASSERT_EQ(sorted[i], i);
+  EXPECT_EQ(p.rounds, 1);
+  const Pairing full = sparse_pairing(starts, goals, 1, 1000);
+  EXPECT_TRUE(full.proven_optimal);
+  EXPECT_LE(pairing_cost(starts, goals, full.goal_of), pairing_cost(starts, goals, p.goal_of));
 }
 
 TEST(Assignment, GoalsSwapOnlyBetweenUavsWithTheSameTimes) {
@@ -271,6 +338,49 @@ TEST(TiledCases, KeepThePaperDensityAndTwentySeconds) {
     EXPECT_LE(per_uav, 1.5 * tiles * 25.0 * 25.0 * 25.0 / n) << n;  // few empty tiles
     EXPECT_EQ(sc->uavs.back().waypoints.back().time, 20.0);
   }
+}
+
+TEST(LatticeCases, EveryChangeKeepsTheLatticeSpacingAndCasesAreValid) {
+  std::set<LatticeChange> seen;
+  for (int index = 0; index < 16; ++index) {
+    LatticeConfig cfg;
+    cfg.uavs = 1 + (index * 37) % 150;
+    const Scenario sc = lattice_case(cfg, 5, index);
+    seen.insert(lattice_change(5, index));
+    ASSERT_EQ(sc.uavs.size(), static_cast<std::size_t>(cfg.uavs)) << sc.name;
+    EXPECT_TRUE(validate(sc).empty()) << sc.name;
+    EXPECT_NE(sc.name.find(to_string(lattice_change(5, index))), std::string::npos);
+    double nearest = INFINITY, farthest = 0.0;
+    for (std::size_t a = 0; a < sc.uavs.size(); ++a) {
+      const Waypoint& goal = sc.uavs[a].waypoints[0];
+      farthest = std::max(farthest, (goal.position - sc.uavs[a].start.position).norm());
+      for (std::size_t b = a + 1; b < sc.uavs.size(); ++b)
+        nearest = std::min(nearest, (sc.uavs[a].start.position - sc.uavs[b].start.position).norm());
+    }
+    if (sc.uavs.size() > 1) {
+      EXPECT_NEAR(nearest, cfg.spacing, 1e-9) << sc.name;
+    }
+    EXPECT_GE(sc.uavs[0].waypoints[0].time, cfg.arrival_time_min);
+    if (sc.uavs.size() > 1) EXPECT_GT(farthest, 0.0) << sc.name;
+    // Every UAV flies within v_max for every k of the action box, as given and as assigned.
+    EXPECT_TRUE(speed_feasible_for_action_box(sc, cfg.k_min, cfg.k_max)) << sc.name;
+    EXPECT_TRUE(
+        speed_feasible_for_action_box(with_assignment(sc, assign_goals(sc)), cfg.k_min, cfg.k_max))
+        << sc.name;
+    EXPECT_EQ(lattice_case(cfg, 5, index).uavs.back().waypoints[0].position,
+              sc.uavs.back().waypoints[0].position);  // the same seed, the same case
+  }
+  EXPECT_EQ(seen.size(), 4u);  // rotate, shrink, shift and transpose all occur
+}
+
+TEST(Presets, FleetScalePresetsTakeTwentyThousandUavsAndNoMore) {
+  for (const char* preset : {"swarm", "lattice", "tiled"}) {
+    EXPECT_NO_THROW(validate(PresetRequest{preset, kMaxFleetPresetUavs, 0})) << preset;
+    EXPECT_THROW(validate(PresetRequest{preset, kMaxFleetPresetUavs + 1, 0}), std::invalid_argument)
+        << preset;
+  }
+  EXPECT_THROW(validate(PresetRequest{"paper", 10001, 0}), std::invalid_argument);
+  EXPECT_TRUE(is_preset_name("lattice"));
 }
 
 TEST(PlanCheck, NearPairPruningFallsBackToTheExactMinimumWhenNothingIsNear) {

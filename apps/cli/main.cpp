@@ -134,9 +134,7 @@ int cmd_plan(const std::string& scenario_path, const std::string& planner_name,
     throw UsageError("--sample-dt: must be in [0.005, 1] s");
   std::optional<ThreadLimit> limit;
   if (options.threads > 0) limit.emplace(options.threads);
-  GoalAssignment assignment;
-  const Scenario sc = assigned_scenario(read_scenario_file(scenario_path), options.assign,
-                                        scenario_path, assignment);
+  const Scenario read = read_scenario_file(scenario_path);
   RunConfig cfg;
   if (!config_path.empty()) apply_config_file(config_path, cfg);
   if (options.sample_dt) cfg.simulation.sample_dt = *options.sample_dt;
@@ -149,7 +147,9 @@ int cmd_plan(const std::string& scenario_path, const std::string& planner_name,
   const PreparedPlanner prepared = make_planner(choice, cfg.simulation);
   Planner& planner = *prepared.planner;
   const SimulationConfig& simulation = prepared.simulation;
-  check_mission_size(sc, simulation, scenario_path);
+  check_mission_size(read, simulation, scenario_path);  // before any assignment: times only
+  GoalAssignment assignment;
+  const Scenario sc = assigned_scenario(read, options.assign, scenario_path, assignment);
   RepairSummary repaired;
   const PlanOutcome outcome =
       repair ? plan_with_repair(sc, planner, simulation, RepairOptions{}, CheckOptions{}, &repaired)
@@ -827,7 +827,9 @@ int run(int argc, char** argv) {
                   "crossing (antipodal swaps on a 10 m sphere; --obstacles > 0 puts a sphere at "
                   "the centre), swarm (drone-show formation changes of N UAVs: grid, sphere, "
                   "ring, line, random), tiled (paper cases side by side: the paper's density at "
-                  "any N) or fixedwing (§5-scale cases: 3 UAVs at 150 m/s, km scale)")
+                  "any N), lattice (a 3-D lattice at the paper's density rotated, shrunk, "
+                  "shifted or transposed) or fixedwing (§5-scale cases: 3 UAVs at 150 m/s, km "
+                  "scale)")
       ->capture_default_str();
   gen->footer("Example: tau4d generate --count 100 --seed 1 --out cases");
 

@@ -45,7 +45,7 @@ def itaug_trajectory(start_position, start_velocity, goal_position, goal_velocit
 
 
 def generate(preset="paper", seed=1, index=0, uavs=5, obstacles=-1):
-    """Case `index` of a preset family (paper, dense, crossing, swarm, tiled, fixedwing) as a Scenario.
+    """Case `index` of a preset family (paper, dense, crossing, swarm, tiled, fixedwing, lattice) as a Scenario.
 
     Same seed and index, same case as `tau4d generate`. obstacles=-1 keeps the preset's count.
     """

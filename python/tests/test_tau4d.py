@@ -143,7 +143,7 @@ class ModuleTest(unittest.TestCase):
 
     def test_generate_gives_the_cases_of_the_cli(self):
         with tempfile.TemporaryDirectory() as tmp:
-            for preset in ("tiled", "crossing", "swarm", "dense"):
+            for preset in ("tiled", "crossing", "swarm", "dense", "lattice"):
                 out = pathlib.Path(tmp) / preset
                 subprocess.run([BIN, "generate", "--preset", preset, "--uavs", "8", "--count", "2",
                                 "--seed", "3", "--obstacles", "0", "--out", str(out)], check=True,
@@ -154,7 +154,7 @@ class ModuleTest(unittest.TestCase):
                 for key in ("cost_mean", "min_separation", "uav_conflicts", "decisions"):
                     self.assertEqual(a[key], b[key], preset + " " + key)
         with self.assertRaisesRegex(ValueError, "preset: must be paper, dense, crossing, swarm, "
-                                                "tiled or fixedwing"):
+                                                "tiled, fixedwing or lattice, not 'nope'"):
             tau4d.generate("nope")
 
     def test_campaign_records_match_the_cli(self):

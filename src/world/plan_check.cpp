@@ -482,31 +482,79 @@ NormExtremum pair_minimum(const PlannedUav& a, const PlannedUav& b, const TrackB
 /// comes that close, every pair is measured.
 double near_cutoff(const Scenario& sc) { return std::max(3.0 * sc.r_safe, 10.0); }
 
-/// Pairs (i < j, ascending) whose tracks' boxes come within `cutoff` in some time window: a
-/// sweep along x per window.
-std::vector<std::pair<std::size_t, std::size_t>> near_pairs(const std::vector<TrackBounds>& bounds,
-                                                            std::size_t windows, double cutoff) {
-  std::vector<std::pair<std::size_t, std::size_t>> pairs;
-  std::vector<std::size_t> order;
-  for (std::size_t w = 0; w < windows; ++w) {
-    order.clear();
-    for (std::size_t i = 0; i < bounds.size(); ++i) {
-      if ((bounds[i].lo[w].array() <= bounds[i].hi[w].array()).all()) order.push_back(i);
-    }
-    std::sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) {
-      return bounds[a].lo[w].x() < bounds[b].lo[w].x() ||
-             (bounds[a].lo[w].x() == bounds[b].lo[w].x() && a < b);
-    });
-    for (std::size_t a = 0; a < order.size(); ++a) {
-      const TrackBounds& ba = bounds[order[a]];
-      for (std::size_t b = a + 1; b < order.size(); ++b) {
-        const TrackBounds& bb = bounds[order[b]];
-        if (bb.lo[w].x() - ba.hi[w].x() >= cutoff) break;
-        if (ba.gap(bb, w) < cutoff)
-          pairs.emplace_back(std::min(order[a], order[b]), std::max(order[a], order[b]));
+/// One time window's boxes, as a broad phase sees them: the centre and half-diagonal of each
+/// track's box, and which tracks have a box there at all.
+struct WindowBoxes {
+  std::vector<Vec3> centres;
+  std::vector<double> half;
+  std::vector<std::size_t> active;  ///< ascending
+};
+
+WindowBoxes window_boxes(const std::vector<TrackBounds>& bounds, std::size_t w) {
+  WindowBoxes b{std::vector<Vec3>(bounds.size(), Vec3::Constant(kInf)),
+                std::vector<double>(bounds.size(), kInf),
+                {}};
+  for (std::size_t i = 0; i < bounds.size(); ++i) {
+    if (w >= bounds[i].lo.size() || (bounds[i].lo[w].array() > bounds[i].hi[w].array()).any())
+      continue;
+    const Vec3 extent = bounds[i].hi[w] - bounds[i].lo[w];
+    b.centres[i] = bounds[i].lo[w] + 0.5 * extent;
+    b.half[i] = 0.5 * extent.norm();
+    b.active.push_back(i);
+  }
+  return b;
+}
+
+/// The pairs (i < j) whose boxes come within `cutoff` in window `w`. The boxes' centres go into a
+/// uniform grid (docs/DESIGN.md "Scale"): two boxes within `cutoff` have centres within their
+/// half-diagonals plus `cutoff`, so each box looks only at the cells around it, O(N) per window at
+/// a bounded density on any formation. A box far larger than the typical one (or one whose centre
+/// overflows) is compared with every box instead, so that it does not widen every cell.
+void window_pairs(const std::vector<TrackBounds>& bounds, std::size_t w, double cutoff,
+                  std::vector<std::pair<std::size_t, std::size_t>>& out) {
+  const WindowBoxes b = window_boxes(bounds, w);
+  if (b.active.size() < 2) return;
+  std::vector<double> halves;
+  for (const std::size_t i : b.active) halves.push_back(b.half[i]);
+  std::nth_element(halves.begin(), halves.begin() + halves.size() / 2, halves.end());
+  const double large = std::max(4.0 * halves[halves.size() / 2], cutoff);
+  std::vector<char> gridded(bounds.size(), 0);
+  double half_max = 0.0;
+  for (const std::size_t i : b.active) {
+    gridded[i] = b.half[i] <= large && b.centres[i].allFinite() ? 1 : 0;
+    if (gridded[i]) half_max = std::max(half_max, b.half[i]);
+  }
+  auto offer = [&](std::size_t i, std::size_t j) {
+    if (bounds[i].gap(bounds[j], w) < cutoff) out.emplace_back(std::min(i, j), std::max(i, j));
+  };
+  SpatialGrid grid;
+  grid.build(b.centres, gridded, 2.0 * half_max + cutoff);
+  std::vector<std::size_t> found;
+  for (const std::size_t i : b.active) {
+    if (gridded[i]) {
+      found.clear();
+      const double reach = b.half[i] + half_max + cutoff;
+      grid.query(b.centres[i], reach * (1.0 + 1e-12) + 1e-12, found);
+      for (const std::size_t j : found) {
+        if (j > i) offer(i, j);
+      }
+    } else {
+      for (const std::size_t j : b.active) {
+        if (j != i && (gridded[j] || j > i)) offer(i, j);
       }
     }
   }
+}
+
+/// Pairs (i < j, ascending) whose tracks' boxes come within `cutoff` in some time window.
+std::vector<std::pair<std::size_t, std::size_t>> near_pairs(const std::vector<TrackBounds>& bounds,
+                                                            std::size_t windows, double cutoff) {
+  std::vector<std::vector<std::pair<std::size_t, std::size_t>>> per_window(windows);
+  parallel_for(windows, 1, [&](std::size_t begin, std::size_t end) {
+    for (std::size_t w = begin; w < end; ++w) window_pairs(bounds, w, cutoff, per_window[w]);
+  });
+  std::vector<std::pair<std::size_t, std::size_t>> pairs;
+  for (const auto& found : per_window) pairs.insert(pairs.end(), found.begin(), found.end());
   std::sort(pairs.begin(), pairs.end());
   pairs.erase(std::unique(pairs.begin(), pairs.end()), pairs.end());
   return pairs;

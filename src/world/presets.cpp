@@ -11,8 +11,8 @@
 namespace tau4d {
 
 bool is_preset_name(std::string_view name) {
-  constexpr std::array<std::string_view, 6> kNames = {"paper", "dense", "crossing",
-                                                      "swarm", "tiled", "fixedwing"};
+  constexpr std::array<std::string_view, 7> kNames = {"paper", "dense",     "crossing", "swarm",
+                                                      "tiled", "fixedwing", "lattice"};
   return std::find(kNames.begin(), kNames.end(), name) != kNames.end();
 }
 
@@ -21,11 +21,11 @@ void validate(const PresetRequest& r) {
     throw std::invalid_argument("preset: must be " + std::string(kPresetNames) + ", not '" +
                                 r.preset + "'");
   if (r.uavs < 1) throw std::invalid_argument("uavs: must be at least 1");
-  if (r.uavs > 10000) throw std::invalid_argument("uavs: at most 10000");
-  if (r.preset == "swarm" && static_cast<std::size_t>(r.uavs) > kMaxAssignedGroup)
-    throw std::invalid_argument("uavs: at most " + std::to_string(kMaxAssignedGroup) +
-                                " for the swarm preset (its arrival time comes from an optimal "
-                                "assignment)");
+  const bool fleet_scale = r.preset == "swarm" || r.preset == "lattice" || r.preset == "tiled";
+  const int most = fleet_scale ? kMaxFleetPresetUavs : 10000;
+  if (r.uavs > most)
+    throw std::invalid_argument("uavs: at most " + std::to_string(most) + " for the " + r.preset +
+                                " preset");
 }
 
 std::optional<Scenario> preset_case(const PresetRequest& r, std::uint64_t seed, int index) {
@@ -37,6 +37,11 @@ std::optional<Scenario> preset_case(const PresetRequest& r, std::uint64_t seed, 
     return swarm_case(swarm, seed, index);
   }
   if (r.preset == "tiled") return tiled_case(r.uavs, seed, index);
+  if (r.preset == "lattice") {
+    LatticeConfig lattice;
+    lattice.uavs = r.uavs;
+    return lattice_case(lattice, seed, index);
+  }
   if (r.preset == "crossing") {
     CrossingConfig crossing;
     crossing.uavs = std::max(2, r.uavs);

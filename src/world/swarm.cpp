@@ -250,6 +250,20 @@ double arrival_time_for(double distance, const SwarmConfig& cfg) {
   return std::ceil(t * 10.0) / 10.0;
 }
 
+/// The first n points, layer by layer, of a cubic lattice `s` apart with ⌈∛n⌉ points along x
+/// and y, centred on their mean.
+std::vector<Vec3> lattice_slots(int n, double s) {
+  const int side = static_cast<int>(std::ceil(std::cbrt(static_cast<double>(n)) - 1e-9));
+  std::vector<Vec3> out;
+  Vec3 mean = Vec3::Zero();
+  for (int k = 0; k < n; ++k) {
+    out.push_back(s * Vec3(k % side, (k / side) % side, k / (side * side)));
+    mean += out.back() / n;
+  }
+  for (Vec3& p : out) p -= mean;
+  return out;
+}
+
 /// The longest start-to-goal distance squared of the optimal pairing (what `plan --assign` flies).
 double farthest_assigned(const std::vector<Vec3>& starts, const std::vector<Vec3>& goals) {
   const std::vector<std::size_t> pick = nearest_pairing(starts, goals);
@@ -316,6 +330,101 @@ Scenario swarm_case(const SwarmConfig& cfg, std::uint64_t seed, int index) {
       clear =
           clearance(starts[i], s) >= cfg.r_safe + 1.0 && clearance(goals[i], s) >= cfg.r_safe + 1.0;
     if (clear) sc.obstacles.push_back(s);
+  }
+  return sc;
+}
+
+std::string_view to_string(LatticeChange change) {
+  switch (change) {
+    case LatticeChange::kRotate:
+      return "rotate";
+    case LatticeChange::kShrink:
+      return "shrink";
+    case LatticeChange::kShift:
+      return "shift";
+    case LatticeChange::kTranspose:
+      return "transpose";
+  }
+  return "?";
+}
+
+LatticeChange lattice_change(std::uint64_t seed, int index) {
+  Rng rng(mix_seed(mix_seed(seed, static_cast<std::uint64_t>(index)), 0x1a77));
+  return static_cast<LatticeChange>(uniform_index(rng, 4));
+}
+
+namespace {
+
+/// The lattice's slots changed as `change` says, its amount drawn from `rng`.
+std::vector<Vec3> changed_slots(std::vector<Vec3> slots, LatticeChange change, double spacing,
+                                Rng& rng) {
+  switch (change) {
+    case LatticeChange::kRotate: {
+      const double angle = uniform(rng, 15.0, 45.0) * std::numbers::pi / 180.0;
+      const Eigen::Matrix3d rot = Eigen::AngleAxisd(angle, Vec3::UnitZ()).toRotationMatrix();
+      for (Vec3& p : slots) p = rot * p;
+      break;
+    }
+    case LatticeChange::kShrink: {
+      const double factor = uniform(rng, 0.75, 0.9);
+      for (Vec3& p : slots) p *= factor;
+      break;
+    }
+    case LatticeChange::kShift: {
+      const double heading = uniform(rng, 0.0, 2.0 * std::numbers::pi);
+      const Vec3 shift =
+          uniform(rng, 0.5, 1.5) * spacing * Vec3(std::cos(heading), std::sin(heading), 0.0);
+      for (Vec3& p : slots) p += shift;
+      break;
+    }
+    case LatticeChange::kTranspose:
+      for (Vec3& p : slots) p = Vec3(p.z(), p.y(), p.x());
+      break;
+  }
+  return slots;
+}
+
+}  // namespace
+
+Scenario lattice_case(const LatticeConfig& cfg, std::uint64_t seed, int index) {
+  if (cfg.uavs < 1 || !(cfg.spacing > 0.0))
+    throw std::invalid_argument("lattice_case: N ≥ 1 and spacing > 0");
+  Rng rng(mix_seed(mix_seed(seed, static_cast<std::uint64_t>(index)), 0x1a78));
+  const LatticeChange change = lattice_change(seed, index);
+  std::vector<Vec3> starts = lattice_slots(cfg.uavs, cfg.spacing);
+  std::vector<Vec3> goals = changed_slots(starts, change, cfg.spacing, rng);
+  double farthest = farthest_assigned(starts, goals);
+  for (std::size_t i = 0; i < starts.size(); ++i)
+    farthest = std::max(farthest, (goals[i] - starts[i]).squaredNorm());
+  SwarmConfig timing;
+  timing.v_max = cfg.v_max;
+  timing.arrival_time_min = cfg.arrival_time_min;
+  timing.k_min = cfg.k_min;
+  timing.k_max = cfg.k_max;
+  const double arrival = arrival_time_for(std::sqrt(farthest), timing);
+  Vec3 lo = Vec3::Constant(kInfinity), hi = Vec3::Constant(-kInfinity);
+  for (const auto* set : {&starts, &goals}) {
+    for (const Vec3& p : *set) lo = lo.cwiseMin(p), hi = hi.cwiseMax(p);
+  }
+  const Vec3 margin = Vec3::Constant(cfg.r_avoid + 2.0);
+  Scenario sc;
+  char name[64];
+  std::snprintf(name, sizeof name, "lattice-%s-%d-%03d", std::string(to_string(change)).c_str(),
+                cfg.uavs, index);
+  sc.name = name;
+  sc.space = {Vec3::Zero(), hi - lo + 2.0 * margin};
+  sc.v_max = cfg.v_max;
+  sc.a_max = cfg.a_max;
+  sc.j_max = cfg.j_max;
+  sc.r_safe = cfg.r_safe;
+  sc.r_avoid = cfg.r_avoid;
+  sc.r_comm = cfg.r_comm;
+  for (std::size_t i = 0; i < starts.size(); ++i) {
+    UavSpec u;
+    u.id = uav_id(i, starts.size());
+    u.start.position = starts[i] - lo + margin;
+    u.waypoints.push_back({arrival, goals[i] - lo + margin, Vec3::Zero()});
+    sc.uavs.push_back(std::move(u));
   }
   return sc;
 }

@@ -12,14 +12,17 @@ namespace tau4d {
 
 struct PresetRequest {
   std::string preset = "paper";
-  int uavs = 5;        ///< 1 … 10,000 (swarm: up to kMaxAssignedGroup; fixedwing: its own 3)
+  int uavs = 5;  ///< 1 … 10,000 (swarm, lattice, tiled: kMaxFleetPresetUavs; fixedwing: its 3)
   int obstacles = -1;  ///< < 0: the preset's own (paper and dense 3, swarm 0, crossing none);
                        ///< crossing: > 0 puts a sphere at the centre
 };
 
-/// "paper, dense, crossing, swarm, tiled or fixedwing".
+/// At most this many UAVs in a case of the fleet-scale presets (swarm, lattice, tiled).
+inline constexpr int kMaxFleetPresetUavs = 20000;
+
+/// "paper, dense, crossing, swarm, tiled, fixedwing or lattice".
 inline constexpr std::string_view kPresetNames =
-    "paper, dense, crossing, swarm, tiled or fixedwing";
+    "paper, dense, crossing, swarm, tiled, fixedwing or lattice";
 [[nodiscard]] bool is_preset_name(std::string_view name);
 
 /// Throws std::invalid_argument, naming the field ("preset: …", "uavs: …"), for a request out of
