@@ -73,7 +73,7 @@ tau4d_module(world
           src/world/conflicts.cpp src/world/simulation.cpp src/world/generator.cpp
           src/world/plan_data.cpp src/world/hermite_segment.cpp src/world/plan_check.cpp
           src/world/spatial_grid.cpp src/world/simulation_stages.cpp src/world/simulation_advance.cpp
-          src/world/simulation_account.cpp src/world/swarm.cpp src/world/assignment.cpp src/world/sparse_assignment.cpp src/world/polynomial_pieces.cpp src/world/onset_window.cpp src/world/stepped_simulation.cpp
+          src/world/simulation_account.cpp src/world/swarm.cpp src/world/assignment.cpp src/world/auction_pairing.cpp src/world/polynomial_pieces.cpp src/world/onset_window.cpp src/world/stepped_simulation.cpp
           src/world/broadcast.cpp src/world/fleet_mission.cpp src/world/presets.cpp
   PUBLIC_DEPS tau4d::core tau4d::guidance)
 

@@ -106,60 +106,63 @@ double pairing_cost(std::span<const Vec3> starts, std::span<const Vec3> goals,
   return total;
 }
 
-TEST(Assignment, SparsePairingIsOptimalAgainstTheHungarianMethod) {
+TEST(Assignment, AuctionPairingIsWithinItsToleranceOfTheHungarianMethodAndProvesIt) {
   Rng rng(test::seed() + 2);
   const long rounds = std::max(12L, test::cases() / 2000);
   for (long round = 0; round < rounds; ++round) {
     const auto n = static_cast<std::size_t>(1 + uniform_index(rng, 300));
     std::vector<Vec3> starts, goals;
-    const int kind = static_cast<int>(round % 3);
+    const int kind = static_cast<int>(round % 4);
     for (std::size_t i = 0; i < n; ++i) {
-      // Random blobs; a lattice shifted by whole spacings (ties everywhere); far-apart clouds
-      // (each start's nearest goals all on the wrong side: pricing must add pairs).
-      if (kind == 0) {
-        starts.push_back(uniform_vec3(rng, 0, 50));
-        goals.push_back(uniform_vec3(rng, 0, 50));
-      } else if (kind == 1) {
-        const Vec3 p(static_cast<double>(i % 7), static_cast<double>((i / 7) % 7),
-                     static_cast<double>(i / 49));
-        starts.push_back(4.0 * p);
-        goals.push_back(4.0 * (p + Vec3(1, 0, 0)));
-      } else {
-        starts.push_back(uniform_vec3(rng, 0, 10) + Vec3(i % 2 ? 100 : 0, 0, 0));
-        goals.push_back(uniform_vec3(rng, 0, 10) + Vec3(i % 3 ? 100 : 0, 0, 0));
+      // Random blobs; a lattice shifted by whole spacings (ties everywhere); two far-apart clouds
+      // split differently (most starts must fly across); every point the same.
+      const Vec3 p(static_cast<double>(i % 7), static_cast<double>((i / 7) % 7),
+                   static_cast<double>(i / 49));
+      switch (kind) {
+        case 0:
+          starts.push_back(uniform_vec3(rng, 0, 50));
+          goals.push_back(uniform_vec3(rng, 0, 50));
+          break;
+        case 1:
+          starts.push_back(4.0 * p);
+          goals.push_back(4.0 * (p + Vec3(1, 0, 0)));
+          break;
+        case 2:
+          starts.push_back(uniform_vec3(rng, 0, 10) + Vec3(i % 2 ? 100 : 0, 0, 0));
+          goals.push_back(uniform_vec3(rng, 0, 10) + Vec3(i % 3 ? 100 : 0, 0, 0));
+          break;
+        default:
+          starts.emplace_back(3, 3, 3);
+          goals.emplace_back(3, 3, 3);
       }
     }
     std::vector<double> cost(n * n);
     for (std::size_t a = 0; a < n; ++a)
       for (std::size_t b = 0; b < n; ++b) cost[a * n + b] = (goals[b] - starts[a]).squaredNorm();
     const double exact = pairing_cost(starts, goals, optimal_assignment(cost, n));
-    for (const std::size_t neighbours : {std::size_t{1}, std::size_t{4}, std::size_t{16}}) {
-      const Pairing p = sparse_pairing(starts, goals, neighbours, 1000);
+    for (const double tolerance : {1e-2, 1e-6}) {
+      const Pairing p = auction_pairing(starts, goals, AuctionOptions{tolerance});
       std::vector<std::size_t> sorted = p.goal_of;
       std::sort(sorted.begin(), sorted.end());
       for (std::size_t i = 0; i < n; ++i) ASSERT_EQ(sorted[i], i) << "not a permutation";
-      EXPECT_TRUE(p.proven_optimal) << n << " points, kind " << kind;
-      EXPECT_NEAR(pairing_cost(starts, goals, p.goal_of), exact, 1e-9 * (1.0 + exact))
-          << n << " points, kind " << kind << ", " << neighbours << " neighbours";
+      const double total = pairing_cost(starts, goals, p.goal_of);
+      const double slack = 1e-9 * (1.0 + exact);  // rounding of the sums
+      EXPECT_NEAR(p.total, total, slack);
+      EXPECT_GE(total, exact - slack);
+      EXPECT_LE(total, exact / (1.0 - tolerance) + slack) << n << " points, kind " << kind;
+      // The certificate: below the optimum, and within the tolerance of the total.
+      EXPECT_LE(p.lower_bound, exact + slack) << n << " points, kind " << kind;
+      EXPECT_GE(p.lower_bound, total - tolerance * total - slack) << n << " points, kind " << kind;
     }
   }
 }
 
-TEST(Assignment, SparsePairingWithoutPricingRoundsIsAPermutationAndSaysSo) {
-  // Two clouds whose nearest goals all lie in one of them: one round cannot prove optimality.
-  std::vector<Vec3> starts, goals;
-  for (int i = 0; i < 40; ++i) {
-    starts.emplace_back(i, 0, 0);
-    goals.emplace_back(i < 20 ? i : 200 + i, 1, 0);
-  }
-  const Pairing p = sparse_pairing(starts, goals, 1, 1);
-  std::vector<std::size_t> sorted = p.goal_of;
-  std::sort(sorted.begin(), sorted.end());
-  for (std::size_t i = 0; i < sorted.size(); ++i) ASSERT_EQ(sorted[i], i);
-  EXPECT_EQ(p.rounds, 1);
-  const Pairing full = sparse_pairing(starts, goals, 1, 1000);
-  EXPECT_TRUE(full.proven_optimal);
-  EXPECT_LE(pairing_cost(starts, goals, full.goal_of), pairing_cost(starts, goals, p.goal_of));
+TEST(Assignment, AuctionPairingRefusesPointsItCannotPrice) {
+  const std::vector<Vec3> far{Vec3(-1e200, 0, 0), Vec3(1e200, 0, 0)};
+  EXPECT_THROW((void)auction_pairing(far, far), std::invalid_argument);
+  const std::vector<Vec3> one{Vec3::Zero()};
+  EXPECT_THROW((void)auction_pairing(one, far), std::invalid_argument);
+  EXPECT_THROW((void)auction_pairing(one, one, AuctionOptions{0.0}), std::invalid_argument);
 }
 
 TEST(Assignment, GoalsSwapOnlyBetweenUavsWithTheSameTimes) {

@@ -56,7 +56,12 @@ std::vector<std::size_t> optimal_assignment(std::span<const double> cost, std::s
 std::vector<std::size_t> nearest_pairing(std::span<const Vec3> starts,
                                          std::span<const Vec3> goals) {
   if (starts.size() != goals.size()) throw std::invalid_argument("nearest_pairing: sizes differ");
-  return sparse_pairing(starts, goals).goal_of;
+  const std::size_t n = starts.size();
+  if (n > kExactPairingMax) return auction_pairing(starts, goals).goal_of;
+  std::vector<double> cost(n * n);
+  for (std::size_t a = 0; a < n; ++a)
+    for (std::size_t b = 0; b < n; ++b) cost[a * n + b] = (goals[b] - starts[a]).squaredNorm();
+  return optimal_assignment(cost, n);
 }
 
 bool interchangeable(const UavSpec& a, const UavSpec& b) {

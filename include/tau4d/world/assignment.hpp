@@ -17,24 +17,34 @@ namespace tau4d {
 /// method in its shortest-augmenting-path form with potentials, O(n³) time, O(n) extra memory).
 std::vector<std::size_t> optimal_assignment(std::span<const double> cost, std::size_t n);
 
-/// What `sparse_pairing` found.
-struct Pairing {
-  std::vector<std::size_t> goal_of;  ///< for each start, the index of its goal
-  bool proven_optimal = false;  ///< the duals hold on every start–goal pair: optimal over all
-  int rounds = 0;               ///< pricing rounds
-  std::size_t pairs = 0;        ///< start–goal pairs the paths ran over
+struct AuctionOptions {
+  double tolerance = 1e-6;  ///< the total may exceed the optimum by at most this share of itself
 };
 
-/// The pairing minimising Σ‖goal − start‖² by shortest augmenting paths (Dijkstra with
-/// potentials) over each start's `neighbours` nearest goals, then priced against every pair: the
-/// pairs whose reduced cost is negative join and the paths resume, until none is (the pairing is
-/// then optimal over all pairs, as the Hungarian method's) or `max_rounds` pass. O(n²) time for
-/// the nearest goals and each pricing, O(n·neighbours) memory: no n×n matrix.
-Pairing sparse_pairing(std::span<const Vec3> starts, std::span<const Vec3> goals,
-                       std::size_t neighbours = 16, int max_rounds = 32);
+/// What `auction_pairing` found: a pairing and a lower bound on every pairing's total, so that
+/// total − lower_bound bounds its excess over the optimum.
+struct Pairing {
+  std::vector<std::size_t> goal_of;  ///< for each start, the index of its goal
+  double total = 0.0;                ///< Σ‖goal − start‖²
+  double lower_bound = 0.0;          ///< Σ_i min_j (c_ij + p_j) − Σ_j p_j at the final prices p
+  int phases = 0;                    ///< ε-scaling phases of the auction
+  std::size_t bids = 0;              ///< bids over all phases
+};
 
-/// For each start, the index of its goal in the pairing that minimises the total squared distance
-/// (`sparse_pairing`'s).
+/// The pairing minimising Σ‖goal − start‖² to within `tolerance` of the optimum, at any size and
+/// without an n×n matrix: the auction algorithm with ε-scaling (Bertsekas), each bid finding its
+/// best and second-best goal at the current prices in a k-d tree over the goals (the price a lower
+/// bound per branch). Each phase ends with every start within ε of its best goal over all goals,
+/// so the total lies within n·ε of the optimum; phases shrink ε until n·ε ≤ tolerance × total, and
+/// `lower_bound` (the dual of the final prices) proves the gap. O(n) memory.
+Pairing auction_pairing(std::span<const Vec3> starts, std::span<const Vec3> goals,
+                        const AuctionOptions& options = {});
+
+/// Up to this many starts `nearest_pairing` is exact (the Hungarian method); above, the auction.
+inline constexpr std::size_t kExactPairingMax = 2000;
+
+/// For each start, the index of its goal in the pairing that minimises the total squared distance:
+/// the Hungarian method's up to kExactPairingMax starts, `auction_pairing`'s above.
 std::vector<std::size_t> nearest_pairing(std::span<const Vec3> starts, std::span<const Vec3> goals);
 
 /// At most this many UAVs in one group of interchangeable UAVs (O(n²) time per pricing round).
