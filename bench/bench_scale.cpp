@@ -1,7 +1,9 @@
 // Fleet scale: one full plan (simulation and the independent check of the plan) on tiled paper
-// cases (the paper's density, 20 s missions) at N = 10, 100 and 1,000 for itaug and maql, at 10
-// and 100 for drho; and one drho decision at N = 10 … 1,000. `tau4d_scale_sweep` runs them and
-// ends with the growth exponents fitted to the medians (log–log slope from N = 100 to 1,000).
+// cases (the paper's density, 20 s missions) at N = 10 … 10,000 for itaug and maql, at 10 and 100
+// for drho; itaug on the lattice family (a rotation, the paper's density) and on the swarm family
+// with its goals assigned at N = 100 … 10,000; and one drho decision at N = 10 … 1,000.
+// `tau4d_scale_sweep` runs them and ends with the growth exponents fitted to the medians (log–log
+// slopes between successive sizes).
 #include <benchmark/benchmark.h>
 #include <sys/resource.h>
 
@@ -13,6 +15,7 @@
 
 #include "tau4d/experiments/training.hpp"
 #include "tau4d/planners/registry.hpp"
+#include "tau4d/world/assignment.hpp"
 #include "tau4d/world/simulation_stages.hpp"
 #include "tau4d/world/swarm.hpp"
 
@@ -89,10 +92,10 @@ void full_plan_sizes(benchmark::internal::Benchmark* b, std::initializer_list<in
   b->Unit(benchmark::kMillisecond)->UseRealTime()->MeasureProcessCPUTime();
 }
 BENCHMARK_CAPTURE(BM_ScaleFullPlan, itaug, "itaug")->Apply([](auto* b) {
-  full_plan_sizes(b, {10, 100, 1000});
+  full_plan_sizes(b, {10, 100, 1000, 10000});
 });
 BENCHMARK_CAPTURE(BM_ScaleFullPlan, maql, "maql")->Apply([](auto* b) {
-  full_plan_sizes(b, {10, 100, 1000});
+  full_plan_sizes(b, {10, 100, 1000, 10000});
 });
 BENCHMARK_CAPTURE(BM_ScaleFullPlan, drho, "drho")->Apply([](auto* b) {
   full_plan_sizes(b, {10, 100});
@@ -125,6 +128,66 @@ void BM_ScaleDrhoDecision(benchmark::State& state) {
   }
   state.counters["group"] = st.view.group_size(middle);
 }
+/// The lattice family's first rotation case (`generate --preset lattice --seed 1`) of N UAVs.
+const Scenario& rotated_lattice(int n) {
+  static std::map<int, Scenario> cache;
+  auto it = cache.find(n);
+  if (it == cache.end()) {
+    int index = 0;
+    while (lattice_change(1, index) != LatticeChange::kRotate) ++index;
+    LatticeConfig cfg;
+    cfg.uavs = n;
+    it = cache.emplace(n, lattice_case(cfg, 1, index)).first;
+  }
+  return it->second;
+}
+
+/// The swarm family's case 0 of seed 1 (a line folded into rows flying to a sphere) of N UAVs.
+const Scenario& swarm(int n) {
+  static std::map<int, Scenario> cache;
+  auto it = cache.find(n);
+  if (it == cache.end()) {
+    SwarmConfig cfg;
+    cfg.uavs = n;
+    it = cache.emplace(n, swarm_case(cfg, 1, 0)).first;
+  }
+  return it->second;
+}
+
+/// One itaug plan and its check on a fleet-scale family, at the family's sample step (the
+/// missions are longer than the paper's; swarm missions grow with N). The swarm's goals are
+/// assigned inside the timing, as `plan --assign` does.
+void BM_ScaleFamily(benchmark::State& state, const char* family) {
+  const bool is_swarm = std::string(family) == "swarm";
+  const int n = static_cast<int>(state.range(0));
+  const Scenario& sc = is_swarm ? swarm(n) : rotated_lattice(n);
+  SimulationConfig simulation;
+  simulation.sample_dt = is_swarm ? 0.5 : 0.2;
+  PlannerChoice choice;
+  choice.name = "itaug";
+  int conflicts = 0;
+  std::size_t violations = 0;
+  reset_peak_memory();
+  for (auto _ : state) {
+    const Scenario flown = is_swarm ? with_assignment(sc, assign_goals(sc)) : sc;
+    PreparedPlanner p = make_planner(choice, simulation);
+    const PlanOutcome outcome = plan_scenario(flown, *p.planner, p.simulation);
+    conflicts = outcome.result.metrics.uav_conflicts;
+    violations = outcome.verdict.check.violations.size();
+    benchmark::DoNotOptimize(outcome.result.metrics.cost_mean);
+  }
+  state.counters["uavs"] = static_cast<double>(sc.uavs.size());
+  state.counters["conflicts"] = conflicts;
+  state.counters["violations"] = static_cast<double>(violations);
+  state.counters["peak_rss_MB"] = peak_memory_mb();
+}
+BENCHMARK_CAPTURE(BM_ScaleFamily, lattice_itaug, "lattice")->Apply([](auto* b) {
+  full_plan_sizes(b, {100, 1000, 10000});
+});
+BENCHMARK_CAPTURE(BM_ScaleFamily, swarm_itaug_assign, "swarm")->Apply([](auto* b) {
+  full_plan_sizes(b, {100, 1000, 10000});
+});
+
 BENCHMARK(BM_ScaleDrhoDecision)->Arg(10)->Arg(100)->Arg(1000)->Unit(benchmark::kMicrosecond);
 
 }  // namespace
@@ -168,7 +231,8 @@ class SweepReporter : public benchmark::ConsoleReporter {
     }
     std::printf("\nGrowth of the median wall time, t ~ N^e:\n\n");
     for (const auto& [family, by_n] : figures_) {
-      for (const auto& [from, to] : {std::pair{10.0, 100.0}, std::pair{100.0, 1000.0}}) {
+      for (const auto& [from, to] :
+           {std::pair{10.0, 100.0}, std::pair{100.0, 1000.0}, std::pair{1000.0, 10000.0}}) {
         const auto a = by_n.find(from), b = by_n.find(to);
         if (a == by_n.end() || b == by_n.end()) continue;
         std::printf("- %s: e(%.0f → %.0f) = %.2f\n", label(family).c_str(), from, to,
@@ -186,8 +250,13 @@ class SweepReporter : public benchmark::ConsoleReporter {
   static std::string label(const std::string& family) {
     if (family == "BM_ScaleDrhoDecision") return "one drho decision (one UAV, one sweep)";
     const auto slash = family.find('/');
+    if (family.rfind("BM_ScaleFamily/", 0) == 0) {
+      const std::string rest = family.substr(slash + 1);
+      if (rest.rfind("lattice", 0) == 0) return "lattice rotation, itaug plan and check";
+      return "swarm line to sphere, --assign, itaug plan and check";
+    }
     if (slash != std::string::npos)
-      return "one full plan and its check, " + family.substr(slash + 1);
+      return "tiled, one full plan and its check, " + family.substr(slash + 1);
     return family;
   }
   static std::string fmt(double value, const std::string& name) {

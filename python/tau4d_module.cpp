@@ -132,9 +132,9 @@ void require_valid(const Scenario& sc) {
                                 problems.front().message);
 }
 
-Scenario generate(const std::string& preset, std::uint64_t seed, int index, int uavs,
-                  int obstacles) {
-  const auto sc = preset_case({preset, uavs, obstacles}, seed, index);
+Scenario generate(const std::string& preset, std::uint64_t seed, int index, int uavs, int obstacles,
+                  std::optional<double> spacing, const std::string& transform) {
+  const auto sc = preset_case({preset, uavs, obstacles, spacing, transform}, seed, index);
   if (!sc) throw std::invalid_argument("generate: no case found for these settings");
   return *sc;
 }
@@ -376,7 +376,8 @@ PYBIND11_MODULE(_core, m) {
   m.def("load_scenario", &read_scenario_file, py::arg("path"));
   m.def("parse_scenario", &parse_scenario, py::arg("text"), py::arg("name") = "<string>");
   m.def("generate", &generate, py::arg("preset"), py::arg("seed"), py::arg("index"),
-        py::arg("uavs"), py::arg("obstacles"));
+        py::arg("uavs"), py::arg("obstacles"), py::arg("spacing") = std::nullopt,
+        py::arg("transform") = "");
   m.def(
       "campaign_case",
       [](const std::string& preset, std::uint64_t seed, int index) {

@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # The README's fleet-scale figures come from this script, never by hand. It runs the scale sweep
 # (build/tau4d_scale_sweep: one full plan with its independent check on tiled paper cases at
-# N = 10, 100, 1,000; one drho decision at N = 10 ... 1,000) and the drone-show check (two
+# N = 10 ... 10,000, on a lattice rotation and on an assigned swarm at N = 100 ... 10,000; one drho
+# decision at N = 10 ... 1,000) and the drone-show check (two
 # 1,000-UAV swarm cases planned with --assign by maql and drho, then verify), and writes both
 # between the README's scale markers. Timings depend on the machine and its load: run it on a
 # quiet machine. Expects a Release build in build/ (scripts/test.sh makes one).
@@ -20,7 +21,10 @@ block="$work/block.md"
 cpu=$(sed -n 's/^model name[[:space:]]*: //p' /proc/cpuinfo | head -1)
 {
   echo "Measured by \`scripts/scale-figures.sh\` on $(nproc) cores ($cpu), $(date -u +%Y-%m-%d);"
-  echo "medians of ${REPETITIONS:-5} runs. Tiled paper cases: the paper's density and 20 s missions."
+  echo "medians of ${REPETITIONS:-5} runs. Tiled: paper cases side by side, the paper's density and"
+  echo "20 s missions, the default 0.05 s step. Lattice: \`generate --preset lattice --seed 1\`'s first"
+  echo "rotation (the paper's density, 0.2 s step). Swarm: case 0 of seed 1 (a line to a sphere; its"
+  echo "mission grows with N, 0.5 s step), goals assigned inside the timing."
   echo
   build/tau4d_scale_sweep --benchmark_repetitions="${REPETITIONS:-5}" --benchmark_color=false \
     2>/dev/null | sed -n '/<!-- scale sweep summary -->/,$p' | tail -n +2

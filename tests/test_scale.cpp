@@ -12,6 +12,7 @@
 #include "property.hpp"
 #include "tau4d/core/parallel.hpp"
 #include "tau4d/core/random.hpp"
+#include "tau4d/io/scenario_io.hpp"
 #include "tau4d/experiments/training.hpp"
 #include "tau4d/planners/itaug_planner.hpp"
 #include "tau4d/planners/registry.hpp"
@@ -403,6 +404,40 @@ TEST(PlanCheck, NearPairPruningFallsBackToTheExactMinimumWhenNothingIsNear) {
   EXPECT_NEAR(outcome.verdict.check.min_separation, 40.0, 1e-6);
   EXPECT_NEAR(outcome.verdict.check.min_clearance, 65.0, 1e-6);
   EXPECT_TRUE(outcome.verdict.check.ok());
+}
+
+TEST_F(Cli, LatticeTakesItsSpacingAndTransformAndRefusesThemElsewhere) {
+  const RunResult made =
+      run("generate --preset lattice --uavs 27 --spacing 8 --transform rotate "
+          "--count 2 --seed 4 --out " +
+          path("c").string());
+  ASSERT_EQ(made.code, 0) << made.err;
+  int files = 0;
+  for (const auto& e : fs::directory_iterator(path("c"))) {
+    ++files;
+    EXPECT_NE(e.path().filename().string().find("lattice-rotate-27-"), std::string::npos);
+    const Scenario sc = read_scenario_file(e.path().string());
+    EXPECT_NEAR((sc.uavs[1].start.position - sc.uavs[0].start.position).norm(), 8.0, 1e-9);
+  }
+  EXPECT_EQ(files, 2);
+  const RunResult spin =
+      run("generate --preset lattice --uavs 8 --transform spin --count 1 "
+          "--seed 1 --out " +
+          path("d").string());
+  EXPECT_EQ(spin.code, 2);
+  EXPECT_NE(spin.err.find("--transform: must be rotate, shrink, shift or transpose"),
+            std::string::npos)
+      << spin.err;
+  const RunResult elsewhere =
+      run("generate --preset swarm --uavs 8 --spacing 5 --count 1 --seed 1 --out " +
+          path("e").string());
+  EXPECT_EQ(elsewhere.code, 2);
+  EXPECT_NE(elsewhere.err.find("--spacing: only the lattice preset has it"), std::string::npos)
+      << elsewhere.err;
+  EXPECT_EQ(run("generate --preset lattice --uavs 8 --spacing 1 --count 1 --seed 1 --out " +
+                path("f").string())
+                .code,
+            2);
 }
 
 TEST_F(Cli, SwarmPlannedWithAssignmentVerifiesAndATamperedAssignmentDoesNot) {

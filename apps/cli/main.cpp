@@ -57,10 +57,12 @@ using namespace tau4d;
 using namespace tau4d::cli;
 
 int cmd_generate(int count, std::uint64_t seed, const std::string& out_dir, int uavs, int obstacles,
-                 bool quiet = false, const std::string& preset = "paper") {
+                 bool quiet = false, const std::string& preset = "paper",
+                 const std::optional<double>& spacing = std::nullopt,
+                 const std::string& transform = "") {
   if (count < 0) throw UsageError("--count: must be at least 0");
   if (obstacles < 0) throw UsageError("--obstacles: must be at least 0");
-  const PresetRequest request{preset, uavs, obstacles};
+  const PresetRequest request{preset, uavs, obstacles, spacing, transform};
   try {
     validate(request);
   } catch (const std::invalid_argument& e) {
@@ -831,7 +833,16 @@ int run(int argc, char** argv) {
                   "shifted or transposed) or fixedwing (§5-scale cases: 3 UAVs at 150 m/s, km "
                   "scale)")
       ->capture_default_str();
-  gen->footer("Example: tau4d generate --count 100 --seed 1 --out cases");
+  std::optional<double> gen_spacing;
+  std::string gen_transform;
+  gen->add_option("--spacing", gen_spacing,
+                  "lattice: metres between neighbours (default the paper's density, 14.62)");
+  gen->add_option("--transform", gen_transform,
+                  "lattice: rotate, shrink, shift or transpose (default drawn per case)");
+  gen->footer(
+      "Example: tau4d generate --count 100 --seed 1 --out cases\n"
+      "         tau4d generate --preset lattice --uavs 1000 --transform rotate --count 1 --seed 1 "
+      "--out lattice");
 
   std::vector<std::string> files;
   auto* val = app.add_subcommand("validate", "check scenario files");
@@ -1051,7 +1062,8 @@ int run(int argc, char** argv) {
                       export_rate);
   if (gen->parsed()) {
     if (preset == "swarm" && obstacles_option->count() == 0) obstacles = 0;
-    return cmd_generate(count, seed, out_dir, uavs, obstacles, false, preset);
+    return cmd_generate(count, seed, out_dir, uavs, obstacles, false, preset, gen_spacing,
+                        gen_transform);
   }
   if (val->parsed()) return cmd_validate(files);
   if (plan->parsed())

@@ -44,12 +44,15 @@ def itaug_trajectory(start_position, start_velocity, goal_position, goal_velocit
                                   float(duration), k, _np.atleast_1d(_np.asarray(times, dtype=float)))
 
 
-def generate(preset="paper", seed=1, index=0, uavs=5, obstacles=-1):
+def generate(preset="paper", seed=1, index=0, uavs=5, obstacles=-1, spacing=None, transform=""):
     """Case `index` of a preset family (paper, dense, crossing, swarm, tiled, fixedwing, lattice) as a Scenario.
 
     Same seed and index, same case as `tau4d generate`. obstacles=-1 keeps the preset's count.
+    lattice only: spacing (m, default the paper's density) and transform (rotate, shrink, shift or
+    transpose; default drawn per case), as `--spacing` and `--transform`.
     """
-    return _core.generate(preset, int(seed), int(index), int(uavs), int(obstacles))
+    return _core.generate(preset, int(seed), int(index), int(uavs), int(obstacles),
+                          None if spacing is None else float(spacing), str(transform))
 
 
 def campaign_case(preset="mixed", seed=1, index=0):

@@ -153,6 +153,20 @@ class ModuleTest(unittest.TestCase):
                 a, b = tau4d.plan(mine)["metrics"], tau4d.plan(cli)["metrics"]
                 for key in ("cost_mean", "min_separation", "uav_conflicts", "decisions"):
                     self.assertEqual(a[key], b[key], preset + " " + key)
+        with tempfile.TemporaryDirectory() as tmp:
+            out = pathlib.Path(tmp) / "lattice"
+            subprocess.run([BIN, "generate", "--preset", "lattice", "--uavs", "27", "--count", "1",
+                            "--seed", "3", "--spacing", "6", "--transform", "shrink", "--out",
+                            str(out)], check=True, stderr=subprocess.DEVNULL)
+            cli = tau4d.load_scenario(str(next(out.iterdir())))
+            mine = tau4d.generate("lattice", seed=3, index=0, uavs=27, spacing=6, transform="shrink")
+            self.assertEqual(tau4d.plan(mine)["metrics"]["cost_mean"],
+                             tau4d.plan(cli)["metrics"]["cost_mean"])
+        with self.assertRaisesRegex(ValueError, "transform: must be rotate, shrink, shift or "
+                                                "transpose, not 'spin'"):
+            tau4d.generate("lattice", uavs=8, transform="spin")
+        with self.assertRaisesRegex(ValueError, "spacing: only the lattice preset has it"):
+            tau4d.generate("swarm", uavs=8, spacing=5)
         with self.assertRaisesRegex(ValueError, "preset: must be paper, dense, crossing, swarm, "
                                                 "tiled, fixedwing or lattice, not 'nope'"):
             tau4d.generate("nope")

@@ -21,6 +21,14 @@ void validate(const PresetRequest& r) {
     throw std::invalid_argument("preset: must be " + std::string(kPresetNames) + ", not '" +
                                 r.preset + "'");
   if (r.uavs < 1) throw std::invalid_argument("uavs: must be at least 1");
+  if (r.preset != "lattice" && (r.spacing || !r.transform.empty()))
+    throw std::invalid_argument(std::string(r.spacing ? "spacing" : "transform") +
+                                ": only the lattice preset has it");
+  if (r.spacing && !(*r.spacing >= 2.0 && *r.spacing <= 1000.0))
+    throw std::invalid_argument("spacing: must be in [2, 1000] m");
+  if (!r.transform.empty() && !lattice_change_from_string(r.transform))
+    throw std::invalid_argument("transform: must be rotate, shrink, shift or transpose, not '" +
+                                r.transform + "'");
   const bool fleet_scale = r.preset == "swarm" || r.preset == "lattice" || r.preset == "tiled";
   const int most = fleet_scale ? kMaxFleetPresetUavs : 10000;
   if (r.uavs > most)
@@ -40,6 +48,8 @@ std::optional<Scenario> preset_case(const PresetRequest& r, std::uint64_t seed, 
   if (r.preset == "lattice") {
     LatticeConfig lattice;
     lattice.uavs = r.uavs;
+    if (r.spacing) lattice.spacing = *r.spacing;
+    if (!r.transform.empty()) lattice.change = lattice_change_from_string(r.transform);
     return lattice_case(lattice, seed, index);
   }
   if (r.preset == "crossing") {

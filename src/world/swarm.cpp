@@ -348,6 +348,14 @@ std::string_view to_string(LatticeChange change) {
   return "?";
 }
 
+std::optional<LatticeChange> lattice_change_from_string(std::string_view name) {
+  for (const LatticeChange c : {LatticeChange::kRotate, LatticeChange::kShrink,
+                                LatticeChange::kShift, LatticeChange::kTranspose}) {
+    if (to_string(c) == name) return c;
+  }
+  return std::nullopt;
+}
+
 LatticeChange lattice_change(std::uint64_t seed, int index) {
   Rng rng(mix_seed(mix_seed(seed, static_cast<std::uint64_t>(index)), 0x1a77));
   return static_cast<LatticeChange>(uniform_index(rng, 4));
@@ -390,7 +398,7 @@ Scenario lattice_case(const LatticeConfig& cfg, std::uint64_t seed, int index) {
   if (cfg.uavs < 1 || !(cfg.spacing > 0.0))
     throw std::invalid_argument("lattice_case: N ≥ 1 and spacing > 0");
   Rng rng(mix_seed(mix_seed(seed, static_cast<std::uint64_t>(index)), 0x1a78));
-  const LatticeChange change = lattice_change(seed, index);
+  const LatticeChange change = cfg.change.value_or(lattice_change(seed, index));
   std::vector<Vec3> starts = lattice_slots(cfg.uavs, cfg.spacing);
   std::vector<Vec3> goals = changed_slots(starts, change, cfg.spacing, rng);
   double farthest = farthest_assigned(starts, goals);

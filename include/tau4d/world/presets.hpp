@@ -1,6 +1,6 @@
 #pragma once
 /// The case generators by name, as `tau4d generate --preset` and the Python module's
-/// `generate` offer them: paper, dense, crossing, swarm, tiled, fixedwing.
+/// `generate` offer them: paper, dense, crossing, swarm, tiled, fixedwing, lattice.
 #include <cstdint>
 #include <optional>
 #include <string>
@@ -15,6 +15,9 @@ struct PresetRequest {
   int uavs = 5;  ///< 1 … 10,000 (swarm, lattice, tiled: kMaxFleetPresetUavs; fixedwing: its 3)
   int obstacles = -1;  ///< < 0: the preset's own (paper and dense 3, swarm 0, crossing none);
                        ///< crossing: > 0 puts a sphere at the centre
+  std::optional<double> spacing;  ///< lattice only: m between neighbours, [2, 1000]
+  std::string transform;          ///< lattice only: rotate, shrink, shift or transpose; empty:
+                                  ///< drawn from the seed and the index
 };
 
 /// At most this many UAVs in a case of the fleet-scale presets (swarm, lattice, tiled).

@@ -48,6 +48,8 @@ Scenario swarm_case(const SwarmConfig& config, std::uint64_t seed, int index);
 
 enum class LatticeChange : std::uint8_t { kRotate, kShrink, kShift, kTranspose };
 std::string_view to_string(LatticeChange change);
+/// The change named "rotate", "shrink", "shift" or "transpose"; none for another name.
+std::optional<LatticeChange> lattice_change_from_string(std::string_view name);
 
 struct LatticeConfig {
   int uavs = 1000;  ///< N ≥ 1: the first N slots of the most cube-like nx ≥ ny ≥ nz block
@@ -61,19 +63,20 @@ struct LatticeConfig {
   double k_min = 0.05, k_max = 0.45;  ///< every UAV flies within v_max for k in this box
   std::optional<double> a_max = kMultirotorAMax;  ///< m/s²
   std::optional<double> j_max = kMultirotorJMax;  ///< m/s³
+  std::optional<LatticeChange> change;            ///< unset: drawn from the seed and the index
 };
 
 /// A 3-D lattice formation change (`generate --preset lattice`): N hovering UAVs on a cubic
 /// lattice fly, all arriving at once, to the same lattice changed by one of: a rotation about the
 /// vertical through its centre (15°–45°), a shrink about its centre (to 0.75–0.9 of its size),
 /// a horizontal shift (0.5–1.5 spacings), or its layers transposed (x and z exchanged). The change
-/// and its amount are drawn from the seed and the index. UAV i flies to slot i changed (the
-/// formation keeps its order); `plan --assign` pairs them optimally instead. The arrival time is
-/// the shortest (≥ arrival_time_min) at which the farthest UAV flies within v_max for every k of
-/// the action box, for both pairings.
+/// (unless `config.change` names it) and its amount are drawn from the seed and the index. UAV i
+/// flies to slot i changed (the formation keeps its order); `plan --assign` pairs them optimally
+/// instead. The arrival time is the shortest (≥ arrival_time_min) at which the farthest UAV flies
+/// within v_max for every k of the action box, for both pairings.
 Scenario lattice_case(const LatticeConfig& config, std::uint64_t seed, int index);
 
-/// The change of case `index`.
+/// The change drawn for case `index` (what `lattice_case` flies unless the config names one).
 LatticeChange lattice_change(std::uint64_t seed, int index);
 
 /// The shapes of case `index` (what `swarm_case` flies from and to).
