@@ -1,7 +1,8 @@
 // Fleet scale: one full plan (simulation and the independent check of the plan) on tiled paper
-// cases (the paper's density, 20 s missions) at N = 10 … 10,000 for itaug and maql, at 10 and 100
-// for drho; itaug on the lattice family (a rotation, the paper's density) and on the swarm family
-// with its goals assigned at N = 100 … 10,000; and one drho decision at N = 10 … 1,000.
+// cases (the paper's density, 20 s missions) at N = 10, 100 and 1,000 for itaug and maql, at 10
+// and 100 for drho; the three families (tiled, a lattice rotation at the paper's density, a swarm
+// with its goals assigned) planned by itaug at N = 100, 1,000 and 10,000, one sample step per
+// family; and one drho decision at N = 10 … 1,000.
 // `tau4d_scale_sweep` runs them and ends with the growth exponents fitted to the medians (log–log
 // slopes between successive sizes).
 #include <benchmark/benchmark.h>
@@ -77,6 +78,10 @@ void BM_ScaleFullPlan(benchmark::State& state, const char* name) {
   for (auto _ : state) {
     PreparedPlanner p = make_planner(choice, SimulationConfig{});
     const PlanOutcome outcome = plan_scenario(sc, *p.planner, p.simulation);
+    if (outcome.verdict.status == PlanStatus::kInvalidInput) {
+      state.SkipWithError("the library refused the mission (invalid or over the size bound)");
+      break;
+    }
     conflicts = outcome.result.metrics.uav_conflicts;
     violations = outcome.verdict.check.violations.size();
     benchmark::DoNotOptimize(outcome.result.metrics.cost_mean);
@@ -92,10 +97,10 @@ void full_plan_sizes(benchmark::internal::Benchmark* b, std::initializer_list<in
   b->Unit(benchmark::kMillisecond)->UseRealTime()->MeasureProcessCPUTime();
 }
 BENCHMARK_CAPTURE(BM_ScaleFullPlan, itaug, "itaug")->Apply([](auto* b) {
-  full_plan_sizes(b, {10, 100, 1000, 10000});
+  full_plan_sizes(b, {10, 100, 1000});
 });
 BENCHMARK_CAPTURE(BM_ScaleFullPlan, maql, "maql")->Apply([](auto* b) {
-  full_plan_sizes(b, {10, 100, 1000, 10000});
+  full_plan_sizes(b, {10, 100, 1000});
 });
 BENCHMARK_CAPTURE(BM_ScaleFullPlan, drho, "drho")->Apply([](auto* b) {
   full_plan_sizes(b, {10, 100});
@@ -128,16 +133,16 @@ void BM_ScaleDrhoDecision(benchmark::State& state) {
   }
   state.counters["group"] = st.view.group_size(middle);
 }
-/// The lattice family's first rotation case (`generate --preset lattice --seed 1`) of N UAVs.
+/// The lattice family's rotation (`generate --preset lattice --transform rotate --seed 1`, case 0)
+/// of N UAVs.
 const Scenario& rotated_lattice(int n) {
   static std::map<int, Scenario> cache;
   auto it = cache.find(n);
   if (it == cache.end()) {
-    int index = 0;
-    while (lattice_change(1, index) != LatticeChange::kRotate) ++index;
     LatticeConfig cfg;
     cfg.uavs = n;
-    it = cache.emplace(n, lattice_case(cfg, 1, index)).first;
+    cfg.change = LatticeChange::kRotate;
+    it = cache.emplace(n, lattice_case(cfg, 1, 0)).first;
   }
   return it->second;
 }
@@ -154,24 +159,31 @@ const Scenario& swarm(int n) {
   return it->second;
 }
 
-/// One itaug plan and its check on a fleet-scale family, at the family's sample step (the
-/// missions are longer than the paper's; swarm missions grow with N). The swarm's goals are
-/// assigned inside the timing, as `plan --assign` does.
+/// One itaug plan and its check on a fleet-scale family, one sample step per family for every N
+/// (tiled 0.1 s, lattice and swarm 0.5 s: their missions are longer than the paper's and the
+/// swarm's grow with N), so that 10,000 UAVs stay within the mission-size bound. The swarm's goals
+/// are assigned inside the timing, as `plan --assign` does. A plan the library refuses is an error.
 void BM_ScaleFamily(benchmark::State& state, const char* family) {
-  const bool is_swarm = std::string(family) == "swarm";
+  const std::string name = family;
   const int n = static_cast<int>(state.range(0));
-  const Scenario& sc = is_swarm ? swarm(n) : rotated_lattice(n);
+  const Scenario& sc = name == "swarm"     ? swarm(n)
+                       : name == "lattice" ? rotated_lattice(n)
+                                           : tiled(n);
   SimulationConfig simulation;
-  simulation.sample_dt = is_swarm ? 0.5 : 0.2;
+  simulation.sample_dt = name == "tiled" ? 0.1 : 0.5;
   PlannerChoice choice;
   choice.name = "itaug";
   int conflicts = 0;
   std::size_t violations = 0;
   reset_peak_memory();
   for (auto _ : state) {
-    const Scenario flown = is_swarm ? with_assignment(sc, assign_goals(sc)) : sc;
+    const Scenario flown = name == "swarm" ? with_assignment(sc, assign_goals(sc)) : sc;
     PreparedPlanner p = make_planner(choice, simulation);
     const PlanOutcome outcome = plan_scenario(flown, *p.planner, p.simulation);
+    if (outcome.verdict.status == PlanStatus::kInvalidInput) {
+      state.SkipWithError("the library refused the mission (invalid or over the size bound)");
+      break;
+    }
     conflicts = outcome.result.metrics.uav_conflicts;
     violations = outcome.verdict.check.violations.size();
     benchmark::DoNotOptimize(outcome.result.metrics.cost_mean);
@@ -181,6 +193,9 @@ void BM_ScaleFamily(benchmark::State& state, const char* family) {
   state.counters["violations"] = static_cast<double>(violations);
   state.counters["peak_rss_MB"] = peak_memory_mb();
 }
+BENCHMARK_CAPTURE(BM_ScaleFamily, tiled_itaug, "tiled")->Apply([](auto* b) {
+  full_plan_sizes(b, {100, 1000, 10000});
+});
 BENCHMARK_CAPTURE(BM_ScaleFamily, lattice_itaug, "lattice")->Apply([](auto* b) {
   full_plan_sizes(b, {100, 1000, 10000});
 });
@@ -201,6 +216,7 @@ class SweepReporter : public benchmark::ConsoleReporter {
     for (const Run& run : runs) {
       // With repetitions only the median counts; a single run stands for itself.
       if (run.run_type == Run::RT_Aggregate && run.aggregate_name != "median") continue;
+      if (run.error_occurred) continue;  // a refused plan has no figure
       const double n = std::atof(run.run_name.args.c_str());
       if (n <= 0) continue;
       Figure& f = figures_[run.run_name.function_name][n];
@@ -252,8 +268,9 @@ class SweepReporter : public benchmark::ConsoleReporter {
     const auto slash = family.find('/');
     if (family.rfind("BM_ScaleFamily/", 0) == 0) {
       const std::string rest = family.substr(slash + 1);
-      if (rest.rfind("lattice", 0) == 0) return "lattice rotation, itaug plan and check";
-      return "swarm line to sphere, --assign, itaug plan and check";
+      if (rest.rfind("lattice", 0) == 0) return "lattice rotation (0.5 s step), itaug";
+      if (rest.rfind("tiled", 0) == 0) return "tiled (0.1 s step), itaug";
+      return "swarm line to sphere (0.5 s step), --assign, itaug";
     }
     if (slash != std::string::npos)
       return "tiled, one full plan and its check, " + family.substr(slash + 1);

@@ -21,10 +21,12 @@ block="$work/block.md"
 cpu=$(sed -n 's/^model name[[:space:]]*: //p' /proc/cpuinfo | head -1)
 {
   echo "Measured by \`scripts/scale-figures.sh\` on $(nproc) cores ($cpu), $(date -u +%Y-%m-%d);"
-  echo "medians of ${REPETITIONS:-5} runs. Tiled: paper cases side by side, the paper's density and"
-  echo "20 s missions, the default 0.05 s step. Lattice: \`generate --preset lattice --seed 1\`'s first"
-  echo "rotation (the paper's density, 0.2 s step). Swarm: case 0 of seed 1 (a line to a sphere; its"
-  echo "mission grows with N, 0.5 s step), goals assigned inside the timing."
+  echo "medians of ${REPETITIONS:-5} runs; every plan includes its independent check. Tiled: paper cases"
+  echo "side by side, the paper's density and 20 s missions (the default 0.05 s step, and 0.1 s in the"
+  echo "family rows). Lattice: \`generate --preset lattice --transform rotate --seed 1\` (the paper's"
+  echo "density, a 0.5 s step). Swarm: case 0 of seed 1 (a line to a sphere; its mission grows with N,"
+  echo "a 0.5 s step), goals assigned inside the timing. One step per family keeps 10,000 UAVs within"
+  echo "the mission-size bound (4e6 samples)."
   echo
   build/tau4d_scale_sweep --benchmark_repetitions="${REPETITIONS:-5}" --benchmark_color=false \
     2>/dev/null | sed -n '/<!-- scale sweep summary -->/,$p' | tail -n +2
