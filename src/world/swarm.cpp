@@ -257,7 +257,8 @@ std::vector<Vec3> lattice_slots(int n, double s) {
   std::vector<Vec3> out;
   Vec3 mean = Vec3::Zero();
   for (int k = 0; k < n; ++k) {
-    out.push_back(s * Vec3(k % side, (k / side) % side, k / (side * side)));
+    const int x = k % side, y = (k / side) % side, layer = k / (side * side);
+    out.push_back(s * Vec3(x, y, layer));
     mean += out.back() / n;
   }
   for (Vec3& p : out) p -= mean;
