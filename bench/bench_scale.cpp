@@ -67,17 +67,18 @@ double peak_memory_mb() {
   return static_cast<double>(usage.ru_maxrss) / 1024.0;
 }
 
-void BM_ScaleFullPlan(benchmark::State& state, const char* name) {
-  const Scenario& sc = tiled(static_cast<int>(state.range(0)));
-  PlannerChoice choice;
-  choice.name = name;
-  choice.model = &paper_model();
+/// One full plan and its check of `sc` per iteration (its goals assigned first when `assign`, as
+/// `plan --assign` does), with the plan's counters and the peak memory. A plan the library refuses
+/// is an error, not a figure.
+void time_full_plans(benchmark::State& state, const Scenario& sc, const PlannerChoice& choice,
+                     const SimulationConfig& simulation, bool assign) {
   int conflicts = 0;
   std::size_t violations = 0;
   reset_peak_memory();
   for (auto _ : state) {
-    PreparedPlanner p = make_planner(choice, SimulationConfig{});
-    const PlanOutcome outcome = plan_scenario(sc, *p.planner, p.simulation);
+    const Scenario flown = assign ? with_assignment(sc, assign_goals(sc)) : sc;
+    PreparedPlanner p = make_planner(choice, simulation);
+    const PlanOutcome outcome = plan_scenario(flown, *p.planner, p.simulation);
     if (outcome.verdict.status == PlanStatus::kInvalidInput) {
       state.SkipWithError("the library refused the mission (invalid or over the size bound)");
       break;
@@ -90,6 +91,14 @@ void BM_ScaleFullPlan(benchmark::State& state, const char* name) {
   state.counters["conflicts"] = conflicts;
   state.counters["violations"] = static_cast<double>(violations);
   state.counters["peak_rss_MB"] = peak_memory_mb();
+}
+
+void BM_ScaleFullPlan(benchmark::State& state, const char* name) {
+  const Scenario& sc = tiled(static_cast<int>(state.range(0)));
+  PlannerChoice choice;
+  choice.name = name;
+  choice.model = &paper_model();
+  time_full_plans(state, sc, choice, SimulationConfig{}, false);
 }
 /// Wall time in ms over the whole process's CPU, at the given fleet sizes.
 void full_plan_sizes(benchmark::internal::Benchmark* b, std::initializer_list<int> sizes) {
@@ -173,25 +182,7 @@ void BM_ScaleFamily(benchmark::State& state, const char* family) {
   simulation.sample_dt = name == "tiled" ? 0.1 : 0.5;
   PlannerChoice choice;
   choice.name = "itaug";
-  int conflicts = 0;
-  std::size_t violations = 0;
-  reset_peak_memory();
-  for (auto _ : state) {
-    const Scenario flown = name == "swarm" ? with_assignment(sc, assign_goals(sc)) : sc;
-    PreparedPlanner p = make_planner(choice, simulation);
-    const PlanOutcome outcome = plan_scenario(flown, *p.planner, p.simulation);
-    if (outcome.verdict.status == PlanStatus::kInvalidInput) {
-      state.SkipWithError("the library refused the mission (invalid or over the size bound)");
-      break;
-    }
-    conflicts = outcome.result.metrics.uav_conflicts;
-    violations = outcome.verdict.check.violations.size();
-    benchmark::DoNotOptimize(outcome.result.metrics.cost_mean);
-  }
-  state.counters["uavs"] = static_cast<double>(sc.uavs.size());
-  state.counters["conflicts"] = conflicts;
-  state.counters["violations"] = static_cast<double>(violations);
-  state.counters["peak_rss_MB"] = peak_memory_mb();
+  time_full_plans(state, sc, choice, simulation, name == "swarm");
 }
 BENCHMARK_CAPTURE(BM_ScaleFamily, tiled_itaug, "tiled")->Apply([](auto* b) {
   full_plan_sizes(b, {100, 1000, 10000});

@@ -265,6 +265,31 @@ std::vector<Vec3> lattice_slots(int n, double s) {
   return out;
 }
 
+/// A formation change as a scenario: hovering UAVs at `starts` flying to `goals`, all arriving at
+/// `arrival`, with the limits and ranges of `cfg` (a SwarmConfig or a LatticeConfig).
+template <class Config>
+Scenario formation_change(std::string name, const Box& space, const Config& cfg,
+                          const std::vector<Vec3>& starts, const std::vector<Vec3>& goals,
+                          double arrival) {
+  Scenario sc;
+  sc.name = std::move(name);
+  sc.space = space;
+  sc.v_max = cfg.v_max;
+  sc.a_max = cfg.a_max;
+  sc.j_max = cfg.j_max;
+  sc.r_safe = cfg.r_safe;
+  sc.r_avoid = cfg.r_avoid;
+  sc.r_comm = cfg.r_comm;
+  for (std::size_t i = 0; i < starts.size(); ++i) {
+    UavSpec u;
+    u.id = uav_id(i, starts.size());
+    u.start.position = starts[i];
+    u.waypoints.push_back({arrival, goals[i], Vec3::Zero()});
+    sc.uavs.push_back(std::move(u));
+  }
+  return sc;
+}
+
 /// The longest start-to-goal distance squared of the optimal pairing (what `plan --assign` flies).
 double farthest_assigned(const std::vector<Vec3>& starts, const std::vector<Vec3>& goals) {
   const std::vector<std::size_t> pick = nearest_pairing(starts, goals);
@@ -303,25 +328,11 @@ Scenario swarm_case(const SwarmConfig& cfg, std::uint64_t seed, int index) {
     std::swap(goals[a - 1], goals[uniform_index(rng, a)]);
   const double arrival = arrival_time_for(std::sqrt(farthest_assigned(starts, goals)), cfg);
 
-  Scenario sc;
   char name[64];
   std::snprintf(name, sizeof name, "swarm-%s-to-%s-%03d", std::string(to_string(from)).c_str(),
                 std::string(to_string(to)).c_str(), index);
-  sc.name = name;
-  sc.space = {Vec3::Zero(), Vec3::Constant(side)};
-  sc.v_max = cfg.v_max;
-  sc.a_max = cfg.a_max;
-  sc.j_max = cfg.j_max;
-  sc.r_safe = cfg.r_safe;
-  sc.r_avoid = cfg.r_avoid;
-  sc.r_comm = cfg.r_comm;
-  for (std::size_t i = 0; i < starts.size(); ++i) {
-    UavSpec u;
-    u.id = uav_id(i, starts.size());
-    u.start.position = starts[i];
-    u.waypoints.push_back({arrival, goals[i], Vec3::Zero()});
-    sc.uavs.push_back(std::move(u));
-  }
+  Scenario sc =
+      formation_change(name, {Vec3::Zero(), Vec3::Constant(side)}, cfg, starts, goals, arrival);
   for (int tries = 0; static_cast<int>(sc.obstacles.size()) < cfg.obstacles && tries < 100000;
        ++tries) {
     const double r = uniform(rng, 1.5, 3.0);
@@ -416,26 +427,13 @@ Scenario lattice_case(const LatticeConfig& cfg, std::uint64_t seed, int index) {
     for (const Vec3& p : *set) lo = lo.cwiseMin(p), hi = hi.cwiseMax(p);
   }
   const Vec3 margin = Vec3::Constant(cfg.r_avoid + 2.0);
-  Scenario sc;
+  for (auto* set : {&starts, &goals})
+    for (Vec3& p : *set) p = p - lo + margin;
   char name[64];
   std::snprintf(name, sizeof name, "lattice-%s-%d-%03d", std::string(to_string(change)).c_str(),
                 cfg.uavs, index);
-  sc.name = name;
-  sc.space = {Vec3::Zero(), hi - lo + 2.0 * margin};
-  sc.v_max = cfg.v_max;
-  sc.a_max = cfg.a_max;
-  sc.j_max = cfg.j_max;
-  sc.r_safe = cfg.r_safe;
-  sc.r_avoid = cfg.r_avoid;
-  sc.r_comm = cfg.r_comm;
-  for (std::size_t i = 0; i < starts.size(); ++i) {
-    UavSpec u;
-    u.id = uav_id(i, starts.size());
-    u.start.position = starts[i] - lo + margin;
-    u.waypoints.push_back({arrival, goals[i] - lo + margin, Vec3::Zero()});
-    sc.uavs.push_back(std::move(u));
-  }
-  return sc;
+  return formation_change(name, {Vec3::Zero(), hi - lo + 2.0 * margin}, cfg, starts, goals,
+                          arrival);
 }
 
 }  // namespace tau4d
