@@ -84,7 +84,7 @@ tau4d_module(learning
 tau4d_module(planners
   SOURCES src/planners/planner.cpp src/planners/itaug_planner.cpp src/planners/maql_planner.cpp
           src/planners/box_optimizer.cpp src/planners/drho_planner.cpp src/planners/repair.cpp src/planners/registry.cpp
-          src/planners/event_trigger.cpp src/planners/candidate_plans.cpp
+          src/planners/event_trigger.cpp src/planners/candidate_plans.cpp src/planners/plan_request.cpp
   PUBLIC_DEPS tau4d::core tau4d::guidance tau4d::world tau4d::learning
   PRIVATE_DEPS NLopt::nlopt)
 
@@ -112,6 +112,7 @@ tau4d_module(io
 tau4d_module(results
   SOURCES src/results/eval_json.cpp src/results/track_json.cpp src/results/campaign_json.cpp
           src/results/trainlog_json.cpp src/results/report_html.cpp
+          src/results/paper_io.cpp
   PUBLIC_DEPS tau4d::io tau4d::experiments
   PRIVATE_DEPS nlohmann_json::nlohmann_json ${TAU4D_FMT})
 target_include_directories(tau4d_results PRIVATE ${PROJECT_SOURCE_DIR}/src/io)
@@ -125,7 +126,12 @@ endif()
 set_source_files_properties(src/results/report_html.cpp PROPERTIES COMPILE_DEFINITIONS
   "TAU4D_REPORT_BUNDLE_PATH=\"${PROJECT_SOURCE_DIR}/report/web/dist/report.js\";TAU4D_GIT_REVISION=\"${TAU4D_GIT_REVISION}\"")
 
-add_executable(tau4d apps/cli/main.cpp apps/cli/ranks.cpp apps/cli/cli_common.cpp apps/cli/fleet_commands.cpp)
+add_executable(tau4d apps/cli/main.cpp apps/cli/ranks.cpp apps/cli/cli_common.cpp
+  apps/cli/commands/commands.cpp apps/cli/commands/generate.cpp apps/cli/commands/validate.cpp
+  apps/cli/commands/plan.cpp apps/cli/commands/train.cpp apps/cli/commands/evaluate.cpp
+  apps/cli/commands/paper.cpp apps/cli/commands/track.cpp apps/cli/commands/verify.cpp
+  apps/cli/commands/export.cpp apps/cli/commands/campaign.cpp apps/cli/commands/fleet.cpp
+  apps/cli/commands/report.cpp)
 find_package(OpenSSL REQUIRED COMPONENTS Crypto)  # SHA-256 of a campaign's model (libssl-dev)
 target_link_libraries(tau4d PRIVATE tau4d_options tau4d::results tau4d::io tau4d::experiments tau4d::planners tau4d::world CLI11::CLI11 OpenSSL::Crypto ${TAU4D_FMT})
 

@@ -93,10 +93,10 @@ void time_full_plans(benchmark::State& state, const Scenario& sc, const PlannerC
   state.counters["peak_rss_MB"] = peak_memory_mb();
 }
 
-void BM_ScaleFullPlan(benchmark::State& state, const char* name) {
+void BM_ScaleFullPlan(benchmark::State& state, std::string_view name) {
   const Scenario& sc = tiled(static_cast<int>(state.range(0)));
   PlannerChoice choice;
-  choice.name = name;
+  choice.name = std::string(name);
   choice.model = &paper_model();
   time_full_plans(state, sc, choice, SimulationConfig{}, false);
 }
@@ -105,13 +105,13 @@ void full_plan_sizes(benchmark::internal::Benchmark* b, std::initializer_list<in
   for (const int n : sizes) b->Arg(n);
   b->Unit(benchmark::kMillisecond)->UseRealTime()->MeasureProcessCPUTime();
 }
-BENCHMARK_CAPTURE(BM_ScaleFullPlan, itaug, "itaug")->Apply([](auto* b) {
+BENCHMARK_CAPTURE(BM_ScaleFullPlan, itaug, tau4d::kItaugPlanner)->Apply([](auto* b) {
   full_plan_sizes(b, {10, 100, 1000});
 });
-BENCHMARK_CAPTURE(BM_ScaleFullPlan, maql, "maql")->Apply([](auto* b) {
+BENCHMARK_CAPTURE(BM_ScaleFullPlan, maql, tau4d::kMaqlPlanner)->Apply([](auto* b) {
   full_plan_sizes(b, {10, 100, 1000});
 });
-BENCHMARK_CAPTURE(BM_ScaleFullPlan, drho, "drho")->Apply([](auto* b) {
+BENCHMARK_CAPTURE(BM_ScaleFullPlan, drho, tau4d::kDrhoPlanner)->Apply([](auto* b) {
   full_plan_sizes(b, {10, 100});
 });
 
@@ -181,7 +181,7 @@ void BM_ScaleFamily(benchmark::State& state, const char* family) {
   SimulationConfig simulation;
   simulation.sample_dt = name == "tiled" ? 0.1 : 0.5;
   PlannerChoice choice;
-  choice.name = "itaug";
+  choice.name = std::string(kItaugPlanner);
   time_full_plans(state, sc, choice, simulation, name == "swarm");
 }
 BENCHMARK_CAPTURE(BM_ScaleFamily, tiled_itaug, "tiled")->Apply([](auto* b) {

@@ -17,6 +17,7 @@
 #include "tau4d/io/model_io.hpp"
 #include "tau4d/io/plan_io.hpp"
 #include "tau4d/io/scenario_io.hpp"
+#include "tau4d/planners/plan_request.hpp"
 #include "tau4d/planners/registry.hpp"
 #include "tau4d/planners/repair.hpp"
 #include "tau4d/world/generator.hpp"
@@ -58,12 +59,8 @@ void require_decision_interval(double dt) {
 
 /// The resource bound of one plan, before anything is allocated (the CLI's exit 2).
 void require_mission_size(const Scenario& sc, const SimulationConfig& config) {
-  const MissionSize size = mission_size(sc, config);
-  if (size.samples > kMaxPlanSamples || size.grid_points > kMaxPlanSamples) {
-    throw std::invalid_argument("scenario: the mission needs " + std::to_string(size.samples) +
-                                " samples at sample_dt " + std::to_string(config.sample_dt) +
-                                " s, above the limit of " + std::to_string(kMaxPlanSamples));
-  }
+  if (const std::string problem = mission_size_problem(sc, config); !problem.empty())
+    throw std::invalid_argument("scenario: " + problem);
 }
 
 /// Times to evaluate a closed form at: finite.
@@ -139,58 +136,38 @@ Scenario generate(const std::string& preset, std::uint64_t seed, int index, int 
   return *sc;
 }
 
-/// Plans `sc` and returns (plan JSON text, status name).
+/// Plans `sc` through the library's PlanRequest (as `tau4d plan`) and returns (plan JSON text,
+/// status name). A refused request raises ValueError with its first problem.
 py::tuple plan(const Scenario& sc, const std::string& planner, const Array& k,
                const MaqlModel* model, bool repair, bool smooth, std::optional<double> sample_dt,
-               const std::string& decisions) {
-  require_valid(sc);
-  PlannerChoice choice;
-  choice.name = planner;
-  choice.k = vec3(k, "k");
-  for (int a = 0; a < 3; ++a) require_k(choice.k[a]);
-  if (sample_dt) require_sample_dt(*sample_dt);
-  choice.model = model;
-  MaqlModel with_mode;  // the model with the mode asked for
-  if (!decisions.empty()) {
-    if (planner != "maql" || model == nullptr)
-      throw std::invalid_argument("decisions: only the maql planner (with a model) has modes");
-    const auto mode = decisions_from_string(decisions);
-    if (!mode)
-      throw std::invalid_argument("decisions: must be one-shot or event, not '" + decisions + "'");
-    with_mode = *model;
-    with_mode.config.decisions = *mode;
-    choice.model = &with_mode;
-  }
-  SimulationConfig base;
-  base.smoothing.enabled = smooth;
-  if (sample_dt) base.sample_dt = *sample_dt;
-  PreparedPlanner prepared = make_planner(choice, base);
-  require_mission_size(sc, prepared.simulation);
-  PlanOutcome out;
+               const std::string& decisions, bool assign) {
+  PlanRequest request;
+  request.scenario = sc;
+  request.planner = planner;
+  request.k = vec3(k, "k");
+  request.model = model;
+  request.options.repair = repair;
+  request.options.smooth = smooth;
+  request.options.sample_dt = sample_dt;
+  request.options.decisions = decisions;
+  request.options.assign = assign;
+  if (const auto problems = request.validate(); !problems.empty())
+    throw std::invalid_argument(describe(problems.front()));
+  RequestOutcome out;
   {
     py::gil_scoped_release release;
-    out = repair ? plan_with_repair(sc, *prepared.planner, prepared.simulation)
-                 : plan_scenario(sc, *prepared.planner, prepared.simulation);
+    out = request.plan();
   }
-  return py::make_tuple(plan_to_json(sc, {prepared.planner->name(), prepared.planner->mode()},
-                                     prepared.simulation, out.result, out.verdict),
+  return py::make_tuple(plan_to_json(out.scenario, {out.planner_name, out.planner_mode},
+                                     out.simulation, out.result, out.verdict, out.assignment),
                         std::string(to_string(out.verdict.status)));
 }
 
-/// The independent check of a plan's JSON text, against `scenario` or the facts it carries.
+/// The independent check of a plan's JSON text, against `scenario` or the facts it carries, by
+/// the call `tau4d verify` makes.
 std::string verify(const std::string& plan_text, const Scenario* scenario) {
   const PlanData data = parse_plan(plan_text, "<plan>");
-  Scenario sc;
-  if (scenario) {
-    sc = *scenario;
-  } else {
-    if (!data.limits.r_safe || !data.limits.v_max)
-      throw std::invalid_argument(
-          "<plan>: the plan does not carry r_safe and v_max; pass scenario");
-    sc = embedded_scenario(data);
-  }
-  require_valid(sc);  // as the CLI's verify: check_plan needs a valid scenario
-  return violations_to_json(check_plan(data, sc, {}));
+  return violations_to_json(check_plan_file(data, "<plan>", scenario));
 }
 
 MaqlModel train(const std::vector<Scenario>& cases, int episodes, std::uint64_t seed) {
@@ -212,7 +189,8 @@ std::vector<py::dict> campaign(const std::string& preset, int count, std::uint64
   if (count < 1) throw std::invalid_argument("count: must be at least 1");
   for (const std::string& p : planners) {
     if (!is_planner_name(p)) throw std::invalid_argument("planners: unknown planner '" + p + "'");
-    if (p == "maql" && !model) throw std::invalid_argument("model: maql needs a trained model");
+    if (needs_model(p) && !model)
+      throw std::invalid_argument("model: " + p + " needs a trained model");
   }
   CampaignOptions o;
   o.preset = preset;

@@ -3,13 +3,18 @@
 #include <fmt/core.h>
 #include <openssl/sha.h>
 
+#include <algorithm>
 #include <array>
 #include <cmath>
 #include <cstdio>
+#include <filesystem>
 #include <sstream>
 #include <vector>
 
+#include "tau4d/io/config_io.hpp"
+#include "tau4d/io/errors.hpp"
 #include "tau4d/io/model_io.hpp"
+#include "tau4d/io/scenario_io.hpp"
 
 namespace tau4d::cli {
 
@@ -36,31 +41,68 @@ CouplingCoefficients parse_k(const std::string& text) {
   return {values[0], values[1], values[2]};
 }
 
-PlannerChoice choose_planner(const std::string& name, const std::string& k_text,
-                             const std::string& model_path, MaqlModel& model) {
-  if (!is_planner_name(name))
-    throw UsageError("--planner: unknown planner '" + name + "' (itaug, maql, drho)");
-  PlannerChoice choice;
-  choice.name = name;
-  if (name == "itaug") choice.k = parse_k(k_text);
-  if (name == "maql") {
-    if (model_path.empty())
-      throw UsageError("--model: the maql planner needs a trained model (tau4d train)");
-    model = read_model_file(model_path);
-    choice.model = &model;
-  }
-  return choice;
+void add_mission_options(CLI::App* c, MissionArgs& a) {
+  c->add_option("--scenario", a.scenario, "scenario file")->required();
+  c->add_option("--planner", a.planner, planner_name_list())->capture_default_str();
+  c->add_option("--k", a.k, "itaug coupling coefficients KX,KY,KZ in [0.01, 0.5], or one value")
+      ->capture_default_str();
+  c->add_option("--model", a.model, "trained tau-MAQL model (maql)");
+  c->add_option("--config", a.config, "run configuration (tau4d.config/1)");
 }
 
-/// The resource bound of one plan, checked before anything is allocated (exit 2).
-void check_mission_size(const Scenario& sc, const SimulationConfig& sim, const std::string& path) {
-  const MissionSize size = mission_size(sc, sim);
-  if (size.samples > kMaxPlanSamples || size.grid_points > kMaxPlanSamples) {
-    throw UsageError(fmt::format(
-        "{}: the mission needs {:.3g} samples at sample_dt {} s ({:.3g} time steps); the "
-        "limit is {:.3g}: shorten it, split it, or raise --sample-dt",
-        path, size.samples, sim.sample_dt, size.grid_points, kMaxPlanSamples));
+PlanRequest mission_request(const MissionArgs& a, MaqlModel& model) {
+  PlanRequest request;
+  request.scenario = read_scenario_file(a.scenario);
+  RunConfig cfg;
+  if (!a.config.empty()) apply_config_file(a.config, cfg);
+  request.simulation = cfg.simulation;
+  request.planner = a.planner;
+  if (a.planner == kItaugPlanner) request.k = parse_k(a.k);
+  if (needs_model(a.planner) && !a.model.empty()) {
+    model = read_model_file(a.model);
+    request.model = &model;
   }
+  return request;
+}
+
+void raise_first(const std::vector<RequestProblem>& problems, const std::string& scenario_path) {
+  if (problems.empty()) return;
+  const RequestProblem& p = problems.front();
+  if (p.path == "scenario") throw InputError(scenario_path, "", p.message);
+  if (p.path.rfind("scenario.", 0) == 0)
+    throw InputError(scenario_path, p.path.substr(9), p.message);
+  std::string option = p.path;
+  std::replace(option.begin(), option.end(), '_', '-');
+  throw UsageError("--" + option + ": " + p.message);
+}
+
+std::vector<std::string> split_list(const std::string& text) {
+  std::vector<std::string> out;
+  std::stringstream ss(text);
+  std::string item;
+  while (std::getline(ss, item, ',')) {
+    if (!item.empty()) out.push_back(item);
+  }
+  return out;
+}
+
+std::vector<std::string> scenario_files(const std::string& dir, const std::string& option) {
+  std::error_code ec;
+  if (!std::filesystem::is_directory(dir, ec))
+    throw UsageError(option + ": " + dir + " is not a folder");
+  std::vector<std::string> files;
+  for (const auto& entry : std::filesystem::directory_iterator(dir)) {
+    if (entry.is_regular_file() && entry.path().extension() == ".json")
+      files.push_back(entry.path().string());
+  }
+  std::sort(files.begin(), files.end());
+  return files;
+}
+
+std::vector<Scenario> read_cases(const std::vector<std::string>& files, std::size_t from) {
+  std::vector<Scenario> cases;
+  for (std::size_t i = from; i < files.size(); ++i) cases.push_back(read_scenario_file(files[i]));
+  return cases;
 }
 
 /// One violation as a line: "uav3: v_max: speed 6.52 > limit 6 at t = 3.250 s".

@@ -1,16 +1,19 @@
 #pragma once
-// What the tau4d program's commands share: its error kinds (mapped to exit codes in main) and the
-// helpers that read options and print verdicts.
+// What the tau4d program's commands share: its error kinds (mapped to exit codes in main), the
+// mission options of plan, agent and fleet, and the helpers that read options and print verdicts.
+#include <CLI/CLI.hpp>
+#include <functional>
+#include <memory>
 #include <stdexcept>
 #include <string>
 #include <string_view>
+#include <vector>
 
 #include "tau4d/core/types.hpp"
 #include "tau4d/learning/maql_model.hpp"
-#include "tau4d/planners/registry.hpp"
+#include "tau4d/planners/plan_request.hpp"
 #include "tau4d/world/plan_check.hpp"
 #include "tau4d/world/scenario.hpp"
-#include "tau4d/world/simulation.hpp"
 
 namespace tau4d::cli {
 
@@ -23,16 +26,48 @@ struct InfeasibleError : std::runtime_error {
   using std::runtime_error::runtime_error;
 };
 
+/// One command of the program: its subcommand (with the options it bound) and its action.
+struct Command {
+  CLI::App* app = nullptr;
+  std::function<int()> run;
+};
+
+/// The command of subcommand `sub`: `bind(sub, args)` adds its options on an Args it owns, and
+/// `action(args)` runs once they are parsed.
+template <class Args, class Bind, class Action>
+Command make_command(CLI::App* sub, Bind bind, Action action) {
+  auto args = std::make_shared<Args>();
+  bind(sub, *args);
+  return {sub, [args, action] { return action(static_cast<const Args&>(*args)); }};
+}
+
+/// The options of a mission, as plan, agent and fleet take them.
+struct MissionArgs {
+  std::string scenario, planner{kItaugPlanner}, k = "0.3,0.3,0.3", model, config;
+};
+
+/// --planner, --k, --model, --config (and --scenario, required) on `c`.
+void add_mission_options(CLI::App* c, MissionArgs& a);
+
+/// The request of a mission's files and options: the scenario read, the run configuration and
+/// the model (into `model`, which must outlive the request) applied. Reads only; validate() next.
+PlanRequest mission_request(const MissionArgs& a, MaqlModel& model);
+
+/// Throws the first problem of a request: InputError naming the scenario file and field for the
+/// scenario's, UsageError naming the option ("--sample-dt: ...") for the others.
+void raise_first(const std::vector<RequestProblem>& problems, const std::string& scenario_path);
+
 /// "KX,KY,KZ" or one value for all axes, each in [0.01, 0.5]. Throws UsageError.
 CouplingCoefficients parse_k(const std::string& text);
 
-/// The planner of `--planner NAME` with `--k` (itaug) or `--model` (maql, read into `model`,
-/// which must outlive the choice). Throws UsageError, InputError for a bad model file.
-PlannerChoice choose_planner(const std::string& name, const std::string& k_text,
-                             const std::string& model_path, MaqlModel& model);
+/// "a,b,c" as its non-empty items.
+std::vector<std::string> split_list(const std::string& text);
 
-/// The resource bound of one plan, checked before anything is allocated (exit 2).
-void check_mission_size(const Scenario& sc, const SimulationConfig& sim, const std::string& path);
+/// The scenario files of a folder, sorted by name (UsageError naming `option` if it is none).
+std::vector<std::string> scenario_files(const std::string& dir, const std::string& option);
+
+/// The scenarios of `files` from index `from` on.
+std::vector<Scenario> read_cases(const std::vector<std::string>& files, std::size_t from);
 
 /// "2.529 m" with `digits` decimals, or "none" when nothing was measured (+inf: one UAV, no
 /// obstacle), never a 0 that reads as a collision.

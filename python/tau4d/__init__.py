@@ -65,18 +65,19 @@ def campaign_case(preset="mixed", seed=1, index=0):
 
 
 def plan(scenario, planner="itaug", k=(0.3, 0.3, 0.3), model=None, repair=False, smooth=False,
-         sample_dt=None, decisions=""):
+         sample_dt=None, decisions="", assign=False):
     """Plans every UAV of `scenario` and checks the plan, like `tau4d plan`.
 
     planner: "itaug" (fixed k), "maql" (needs `model`) or "drho". decisions (maql): "one-shot"
     or "event" (`plan --decisions`; "" keeps the model's). Returns the plan as a dict
     (tau4d.plan/1: "status", "metrics", "uavs" with "t", "position", ... per UAV, "violations";
     maql plans also "decisions", the mode they ran). sample_dt: None keeps the configuration's,
-    else in [0.005, 1] s as `plan --sample-dt`.
+    else in [0.005, 1] s as `plan --sample-dt`. assign: interchangeable UAVs exchange goals
+    first, as `plan --assign` (the plan's "assignment" lists them).
     """
     dt = None if sample_dt is None else float(sample_dt)
     text, _status = _core.plan(scenario, planner, _np.asarray(k, dtype=float), model,
-                               bool(repair), bool(smooth), dt, str(decisions))
+                               bool(repair), bool(smooth), dt, str(decisions), bool(assign))
     return _json.loads(text)
 
 

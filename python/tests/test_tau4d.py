@@ -120,6 +120,35 @@ class ModuleTest(unittest.TestCase):
         self.assertFalse(report["ok"])
         self.assertIn("arrival", {v["kind"] for v in report["violations"]})
 
+    def test_verify_refuses_an_invalid_embedded_scenario_as_the_cli_does(self):
+        plan = tau4d.plan(tau4d.generate("paper", seed=3, index=0))
+        plan["r_safe"] = -1.0
+        with self.assertRaisesRegex(ValueError, r"^<plan>: r_safe: "):
+            tau4d.verify(plan)
+        with tempfile.TemporaryDirectory() as d:
+            path = os.path.join(d, "bad.plan.json")
+            with open(path, "w") as f:
+                json.dump(plan, f)
+            cli = subprocess.run([BIN, "verify", "--plan", path], capture_output=True,
+                                 text=True)
+        self.assertEqual(cli.returncode, 2)
+        self.assertIn(path + ": r_safe: ", cli.stderr)
+
+    def test_plan_assigns_goals_as_the_cli_does(self):
+        sc = tau4d.generate("swarm", seed=5, index=0, uavs=24)
+        plan = tau4d.plan(sc, assign=True)
+        self.assertEqual(len(plan["assignment"]), 24)
+        with tempfile.TemporaryDirectory() as d:
+            case, out = os.path.join(d, "case.json"), os.path.join(d, "plan.json")
+            with open(case, "w") as f:
+                f.write(sc.to_json())
+            subprocess.run([BIN, "plan", "--scenario", case, "--assign", "--out", out],
+                           check=True, capture_output=True)
+            with open(out) as f:
+                cli = json.load(f)
+        self.assertEqual(plan["assignment"], cli["assignment"])
+        self.assertEqual(plan["uavs"][3]["position"], cli["uavs"][3]["position"])
+
     def test_smooth_plan_starts_at_rest(self):
         plan = tau4d.plan(tau4d.generate("paper", seed=4, index=0), smooth=True)
         for u in plan["uavs"]:

@@ -12,6 +12,7 @@
 #include <stdexcept>
 
 #include "tau4d/core/random.hpp"
+#include "tau4d/planners/planner_names.hpp"
 #include "tau4d/planners/repair.hpp"
 #include "tau4d/world/generator.hpp"
 
@@ -124,7 +125,7 @@ std::string campaign_table(const std::vector<CampaignRecord>& records) {
   for (const CampaignRecord& r : records) {
     classes.insert(r.case_class);
     planners.insert(r.planner);
-    if (r.planner == "drho") drho[{r.case_index, r.case_class}] = &r;
+    if (r.planner == kDrhoPlanner) drho[{r.case_index, r.case_class}] = &r;
   }
   std::string out =
       fmt::format("{:<10}{:<8}{:>7}{:>9}{:>9}{:>14}{:>13}{:>13}\n", "class", "planner", "cases",

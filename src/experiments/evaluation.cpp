@@ -49,7 +49,7 @@ EvaluationResult evaluate_planners(const std::vector<Scenario>& cases, const Eva
                                    const std::function<void(int, int)>& progress) {
   for (const std::string& p : o.planners) {
     if (!is_planner_name(p)) throw std::invalid_argument("unknown planner " + p);
-    if (p == "maql" && o.model == nullptr) throw std::invalid_argument("maql needs a model");
+    if (needs_model(p) && o.model == nullptr) throw std::invalid_argument(p + " needs a model");
   }
   const auto start = std::chrono::steady_clock::now();
   EvaluationResult result;
@@ -120,13 +120,13 @@ EvaluationResult evaluate_planners(const std::vector<Scenario>& cases, const Eva
     }
     result.planners.push_back(std::move(s));
   }
-  const auto find = [&](const char* name) -> const PlannerSummary* {
+  const auto find = [&](std::string_view name) -> const PlannerSummary* {
     for (const auto& s : result.planners) {
       if (s.name == name) return &s;
     }
     return nullptr;
   };
-  if (const auto* a = find("maql"), *b = find("drho"); a && b && b->cost_mean > 0) {
+  if (const auto* a = find(kMaqlPlanner), *b = find(kDrhoPlanner); a && b && b->cost_mean > 0) {
     result.cost_ratio = a->cost_mean / b->cost_mean;
   }
   result.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();

@@ -402,4 +402,23 @@ CheckReport check_written_plan(const Scenario& sc, std::string_view planner,
   return check_plan(plan, sc);
 }
 
+CheckReport check_plan_file(const PlanData& plan, const std::string& source,
+                            const Scenario* scenario, const CheckOptions& options) {
+  if (scenario != nullptr) {
+    const auto problems = validate(*scenario);
+    if (!problems.empty())
+      throw InputError(scenario->name.empty() ? "scenario" : scenario->name, problems.front().path,
+                       problems.front().message);
+    return check_plan(plan, *scenario, options);
+  }
+  if (!plan.limits.r_safe || !plan.limits.v_max) {
+    throw InputError(source, plan.limits.r_safe ? "v_max" : "r_safe",
+                     "the plan does not carry r_safe and v_max; pass the scenario");
+  }
+  const Scenario carried = embedded_scenario(plan);
+  const auto problems = validate(carried);
+  if (!problems.empty()) throw InputError(source, problems.front().path, problems.front().message);
+  return check_plan(plan, carried, options);
+}
+
 }  // namespace tau4d

@@ -1,4 +1,8 @@
+#include <algorithm>
+#include <set>
+
 #include "json_util.hpp"
+#include "tau4d/io/errors.hpp"
 #include "tau4d/results/campaign_io.hpp"
 
 namespace tau4d {
@@ -100,6 +104,59 @@ std::string identity_difference(const CampaignIdentity& file, const CampaignIden
     return differ("--repair", file.repair ? "on" : "off", run.repair ? "on" : "off");
   if (file.shard != run.shard) return differ("--shard", file.shard, run.shard);
   return {};
+}
+
+namespace {
+
+bool in_campaign(const CampaignRecord& r, const CampaignIdentity& identity) {
+  return r.case_index >= 0 && r.case_index < identity.count &&
+         std::find(identity.planners.begin(), identity.planners.end(), r.planner) !=
+             identity.planners.end();
+}
+
+/// The identity of a results file's text, checked against the campaign's (InputError).
+std::size_t check_identity(const std::string& path, const std::string& text,
+                           const CampaignIdentity& identity) {
+  const std::size_t first_end = text.find('\n');
+  const auto made = first_end == std::string::npos
+                        ? std::nullopt
+                        : parse_campaign_identity(std::string_view(text).substr(0, first_end));
+  if (!made) throw InputError(path, "", "does not start with a campaign's identity line");
+  if (const std::string d = identity_difference(*made, identity); !d.empty())
+    throw InputError(path, "", d + " (this file is another campaign's; choose another --out)");
+  return first_end;
+}
+
+}  // namespace
+
+CampaignResults parse_campaign_results(const std::string& path, const std::string& text,
+                                       const CampaignIdentity& identity) {
+  CampaignResults out;
+  if (text.empty()) return out;
+  const std::size_t first_end = check_identity(path, text, identity);
+  out.kept = text.substr(0, first_end + 1);
+  std::size_t start = first_end + 1;
+  std::set<std::pair<int, std::string>> seen;
+  for (int line_no = 2; start < text.size(); ++line_no) {
+    const std::size_t end = text.find('\n', start);
+    const std::string line =
+        text.substr(start, end == std::string::npos ? std::string::npos : end - start);
+    start = end == std::string::npos ? text.size() : end + 1;
+    if (line.empty()) continue;
+    const auto record = end == std::string::npos ? std::nullopt : parse_campaign_line(line);
+    if (record && !in_campaign(*record, identity)) {
+      throw InputError(path, "line " + std::to_string(line_no),
+                       "case " + std::to_string(record->case_index) + " of " + record->planner +
+                           " is outside the campaign");
+    }
+    if (!record || !seen.insert({record->case_index, record->planner}).second) {
+      out.torn = true;
+      continue;
+    }
+    out.records.push_back(*record);
+    out.kept += line + "\n";
+  }
+  return out;
 }
 
 }  // namespace tau4d

@@ -1,6 +1,7 @@
 #include <fmt/core.h>
 
 #include "json_util.hpp"
+#include "tau4d/planners/planner_names.hpp"
 #include "tau4d/results/eval_io.hpp"
 
 namespace tau4d {
@@ -9,7 +10,7 @@ using io::Json;
 
 namespace {
 
-const PlannerSummary* find(const EvaluationResult& r, const std::string& name) {
+const PlannerSummary* find(const EvaluationResult& r, std::string_view name) {
   for (const auto& s : r.planners) {
     if (s.name == name) return &s;
   }
@@ -42,7 +43,7 @@ std::string evaluation_to_json(const EvaluationResult& r, const EvaluationOption
                   {"decisions", s.decisions},
                   {"fallbacks", s.fallbacks},
                   {"infeasible_decisions", s.infeasible_decisions}};
-    if (s.name == "itaug") entry["k"] = io::to_json(o.itaug_k);
+    if (s.name == kItaugPlanner) entry["k"] = io::to_json(o.itaug_k);
     planners[s.name] = std::move(entry);
   }
   doc["planners"] = std::move(planners);
@@ -86,9 +87,9 @@ std::string paper_tables(const EvaluationResult& r) {
     }
     return line;
   };
-  const PlannerSummary* maql = find(r, "maql");
-  const PlannerSummary* drho = find(r, "drho");
-  const PlannerSummary* itaug = find(r, "itaug");
+  const PlannerSummary* maql = find(r, kMaqlPlanner);
+  const PlannerSummary* drho = find(r, kDrhoPlanner);
+  const PlannerSummary* itaug = find(r, kItaugPlanner);
   out += "Table 1. Mean decision time t̄ (s) by the number of communication-established UAVs, and\n";
   out += "mean cost ratio C̄_r = R̄_MAQL / R̄_DRHO (Eq. 13 cost per UAV)\n";
   out += fmt::format("{:<22}{:>11}{:>11}{:>11}{:>11}{:>11}{:>9}{:>12}\n", "", "1", "2", "3", "4",

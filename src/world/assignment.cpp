@@ -72,22 +72,28 @@ bool interchangeable(const UavSpec& a, const UavSpec& b) {
   return true;
 }
 
-std::vector<std::size_t> assign_goals(const Scenario& sc) {
-  const std::size_t n = sc.uavs.size();
-  std::vector<std::size_t> goals_of(n);
-  for (std::size_t i = 0; i < n; ++i) goals_of[i] = i;
-  // Groups of interchangeable UAVs, keyed by the start time and the waypoint times.
+std::vector<std::vector<std::size_t>> interchangeable_groups(const Scenario& sc) {
+  // Keyed by the start time and the waypoint times.
   std::map<std::vector<double>, std::vector<std::size_t>> by_times;
-  for (std::size_t i = 0; i < n; ++i) {
+  for (std::size_t i = 0; i < sc.uavs.size(); ++i) {
     std::vector<double> key{sc.uavs[i].start.time};
     for (const Waypoint& w : sc.uavs[i].waypoints) key.push_back(w.time);
     by_times[key].push_back(i);
   }
-  for (const auto& [key, members] : by_times) {
+  std::vector<std::vector<std::size_t>> groups;
+  for (auto& [key, members] : by_times) groups.push_back(std::move(members));
+  return groups;
+}
+
+std::vector<std::size_t> assign_goals(const Scenario& sc) {
+  const std::size_t n = sc.uavs.size();
+  std::vector<std::size_t> goals_of(n);
+  for (std::size_t i = 0; i < n; ++i) goals_of[i] = i;
+  for (const std::vector<std::size_t>& members : interchangeable_groups(sc)) {
     const std::size_t m = members.size();
     if (m < 2) continue;
     if (m > kMaxAssignedGroup)
-      throw std::length_error("--assign: " + std::to_string(m) + " interchangeable UAVs, at most " +
+      throw std::length_error(std::to_string(m) + " interchangeable UAVs, at most " +
                               std::to_string(kMaxAssignedGroup) + " in one group");
     std::vector<Vec3> starts, goals;
     for (const std::size_t i : members) {

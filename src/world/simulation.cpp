@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <limits>
 
 #include "tau4d/core/status.hpp"
@@ -94,6 +95,17 @@ MissionSize mission_size(const Scenario& sc, const SimulationConfig& cfg) {
     for (const UavSpec& u : sc.uavs) size.grid_points += static_cast<double>(u.waypoints.size());
   }
   return size;
+}
+
+std::string mission_size_problem(const Scenario& sc, const SimulationConfig& cfg) {
+  const MissionSize size = mission_size(sc, cfg);
+  if (size.samples <= kMaxPlanSamples && size.grid_points <= kMaxPlanSamples) return {};
+  char text[256];
+  std::snprintf(text, sizeof text,
+                "the mission needs %.3g samples at sample_dt %g s (%.3g time steps); the limit is "
+                "%.3g: shorten it, split it, or raise the sample step (--sample-dt)",
+                size.samples, cfg.sample_dt, size.grid_points, kMaxPlanSamples);
+  return text;
 }
 
 SimulationState::SimulationState(const Scenario& sc, const SimulationConfig& cfg)

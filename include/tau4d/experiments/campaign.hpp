@@ -13,6 +13,7 @@
 #include <vector>
 
 #include "tau4d/planners/planner.hpp"
+#include "tau4d/planners/planner_names.hpp"
 #include "tau4d/planners/registry.hpp"
 #include "tau4d/world/scenario.hpp"
 
@@ -50,7 +51,7 @@ struct CampaignOptions {
   std::string preset = "mixed";
   int count = 100;
   std::uint64_t seed = 1;
-  std::vector<std::string> planners = {"itaug"};
+  std::vector<std::string> planners = {std::string(kItaugPlanner)};
   const MaqlModel* model = nullptr;
   bool repair = false;
   int threads = 0;      ///< 0: all cores

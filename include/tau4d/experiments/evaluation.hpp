@@ -11,14 +11,16 @@
 #include "tau4d/core/status.hpp"
 #include "tau4d/planners/drho_planner.hpp"
 #include "tau4d/planners/maql_planner.hpp"
+#include "tau4d/planners/planner_names.hpp"
 #include "tau4d/world/scenario.hpp"
 #include "tau4d/world/simulation.hpp"
 
 namespace tau4d {
 
 struct EvaluationOptions {
-  std::vector<std::string> planners = {"maql", "drho"};  ///< any of maql, drho, itaug
-  const MaqlModel* model = nullptr;                      ///< needed for maql
+  std::vector<std::string> planners = {std::string(kMaqlPlanner),
+                                       std::string(kDrhoPlanner)};  ///< any of kPlannerNames
+  const MaqlModel* model = nullptr;                                 ///< needed for maql
   CouplingCoefficients itaug_k = CouplingCoefficients::Constant(0.3);
   DrhoConfig drho;
   SimulationConfig simulation;

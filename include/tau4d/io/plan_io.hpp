@@ -57,4 +57,12 @@ CheckReport check_written_plan(const Scenario& scenario, std::string_view planne
                                const PlanVerdict& verdict);
 PlanData read_plan_file(const std::string& path);
 
+/// The independent check of a plan on its own facts, the one call behind `tau4d verify`,
+/// `tau4d export` and Python's verify: against `scenario` when one is given, else against the
+/// scenario the plan carries (its limits, space, obstacles, starts and waypoints). Either is
+/// validated as a scenario first. Throws InputError naming `source` (the plan) and the field when
+/// the plan carries no r_safe and v_max or its scenario is invalid.
+CheckReport check_plan_file(const PlanData& plan, const std::string& source,
+                            const Scenario* scenario = nullptr, const CheckOptions& options = {});
+
 }  // namespace tau4d

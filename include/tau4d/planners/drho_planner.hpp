@@ -11,6 +11,7 @@
 #include "tau4d/core/status.hpp"
 #include "tau4d/planners/box_optimizer.hpp"
 #include "tau4d/planners/planner.hpp"
+#include "tau4d/planners/planner_names.hpp"
 
 namespace tau4d {
 
@@ -37,7 +38,7 @@ struct DrhoConfig {
 class DrhoPlanner final : public Planner {
  public:
   explicit DrhoPlanner(const DrhoConfig& config = {}) : config_(config) {}
-  [[nodiscard]] std::string_view name() const override { return "drho"; }
+  [[nodiscard]] std::string_view name() const override { return kDrhoPlanner; }
   void decide(const SimulationView& view, std::span<const std::size_t> deciding,
               std::span<Decision> out) override;
   bool wants_replan(const SimulationView& view, std::size_t uav) override;

@@ -14,6 +14,7 @@
 #include "tau4d/planners/candidate_plans.hpp"
 #include "tau4d/planners/event_trigger.hpp"
 #include "tau4d/planners/planner.hpp"
+#include "tau4d/planners/planner_names.hpp"
 
 namespace tau4d {
 
@@ -36,7 +37,7 @@ class MaqlPlanner final : public Planner {
   /// exploration decay.
   MaqlPlanner(MaqlModel& model, Rng& rng, double progress);
 
-  [[nodiscard]] std::string_view name() const override { return "maql"; }
+  [[nodiscard]] std::string_view name() const override { return kMaqlPlanner; }
   [[nodiscard]] std::string_view mode() const override { return to_string(mode_); }
   void decide(const SimulationView& view, std::span<const std::size_t> deciding,
               std::span<Decision> out) override;

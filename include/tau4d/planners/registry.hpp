@@ -1,16 +1,18 @@
 #pragma once
-/// One place that builds a planner by name: `itaug`, `maql`, `drho`.
+/// One place that names the planners (`itaug`, `maql`, `drho`) and builds one by name. Nothing
+/// else spells a planner's name.
 #include <memory>
 #include <string>
 #include <string_view>
 
 #include "tau4d/planners/drho_planner.hpp"
 #include "tau4d/planners/maql_planner.hpp"
+#include "tau4d/planners/planner_names.hpp"
 
 namespace tau4d {
 
 struct PlannerChoice {
-  std::string name = "itaug";                                    ///< itaug, maql or drho
+  std::string name{kItaugPlanner};                               ///< one of kPlannerNames
   CouplingCoefficients k = CouplingCoefficients::Constant(0.3);  ///< itaug's fixed coefficients
   const MaqlModel* model = nullptr;                              ///< maql's trained model
   DrhoConfig drho;                                               ///< drho's optimiser
@@ -24,6 +26,12 @@ struct PreparedPlanner {
 };
 
 [[nodiscard]] bool is_planner_name(std::string_view name);
+/// "itaug, maql or drho": the names for a help text or an error.
+[[nodiscard]] std::string planner_name_list();
+/// Whether the planner needs a trained model (maql).
+[[nodiscard]] bool needs_model(std::string_view name);
+/// Whether the planner has decision modes (maql: one-shot or event).
+[[nodiscard]] bool has_decision_modes(std::string_view name);
 
 /// Throws std::invalid_argument for an unknown name or maql without a model.
 PreparedPlanner make_planner(const PlannerChoice& choice, const SimulationConfig& base);

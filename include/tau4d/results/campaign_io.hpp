@@ -41,4 +41,17 @@ std::optional<CampaignIdentity> parse_campaign_identity(std::string_view line);
 /// file was made with 1, not 2".
 std::string identity_difference(const CampaignIdentity& file, const CampaignIdentity& run);
 
+/// The records of a results file's text made by the campaign `identity` (its first line).
+struct CampaignResults {
+  std::vector<CampaignRecord> records;  ///< in file order, each (case, planner) once
+  std::string kept;                     ///< the text without torn or repeated lines
+  bool torn = false;                    ///< a line was dropped (a kill mid-write, a repeat)
+};
+
+/// Reads `text` (the file `path`; empty: a new campaign). A torn last line and repeated (case,
+/// planner) pairs are dropped. A file of another campaign, or a record outside this campaign's
+/// cases and planners, is an InputError naming the file (and the line).
+CampaignResults parse_campaign_results(const std::string& path, const std::string& text,
+                                       const CampaignIdentity& identity);
+
 }  // namespace tau4d

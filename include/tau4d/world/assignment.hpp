@@ -50,6 +50,10 @@ std::vector<std::size_t> nearest_pairing(std::span<const Vec3> starts, std::span
 /// At most this many UAVs in one group of interchangeable UAVs (O(n²) time per pricing round).
 inline constexpr std::size_t kMaxAssignedGroup = 20000;
 
+/// The groups of interchangeable UAVs (the same start time and waypoint times), each in index
+/// order, the groups in the order of their times.
+std::vector<std::vector<std::size_t>> interchangeable_groups(const Scenario& scenario);
+
 /// For every UAV i of the scenario, the UAV whose waypoints it flies (the identity where nothing
 /// is exchanged). Throws std::length_error above kMaxAssignedGroup.
 std::vector<std::size_t> assign_goals(const Scenario& scenario);

@@ -162,6 +162,10 @@ MissionSize mission_size(const Scenario& scenario, const SimulationConfig& confi
 /// and as many grid points, about 1 GB of memory at the peak of writing the plan file.
 inline constexpr double kMaxPlanSamples = 4e6;
 
+/// What is wrong with the mission's size under `config` (above kMaxPlanSamples), or empty: the
+/// resource bound every entry point checks before anything is allocated.
+std::string mission_size_problem(const Scenario& scenario, const SimulationConfig& config);
+
 /// Runs one episode of `scenario` with `policy` deciding. The scenario must be valid.
 SimulationResult simulate(const Scenario& scenario, DecisionPolicy& policy,
                           const SimulationConfig& config = {});

@@ -1,5 +1,5 @@
-#include "fleet_commands.hpp"
-
+// tau4d agent and tau4d fleet: one UAV's decision loop as a process, and the fleet of them on
+// Cyclone DDS (docs/INTERFACES.md). Without Cyclone DDS in the build both commands say so.
 #include <fmt/core.h>
 #include <unistd.h>
 
@@ -9,14 +9,9 @@
 #include <cstdio>
 #include <filesystem>
 
-#include "cli_common.hpp"
-#include "progress.hpp"
-#include "tau4d/io/config_io.hpp"
-#include "tau4d/io/model_io.hpp"
+#include "../progress.hpp"
+#include "commands.hpp"
 #include "tau4d/io/plan_io.hpp"
-#include "tau4d/io/scenario_io.hpp"
-#include "tau4d/planners/planner.hpp"
-#include "tau4d/planners/registry.hpp"
 #ifdef TAU4D_WITH_DDS
 #include "tau4d/fleet/fleet.hpp"
 #endif
@@ -25,12 +20,23 @@ namespace tau4d::cli {
 
 namespace {
 
-void add_mission_options(CLI::App* c, FleetArgs& a) {
-  c->add_option("--scenario", a.scenario, "scenario file")->required();
-  c->add_option("--planner", a.planner, "itaug, maql or drho")->capture_default_str();
-  c->add_option("--k", a.k, "itaug: KX,KY,KZ or one value")->capture_default_str();
-  c->add_option("--model", a.model, "maql: trained model file");
-  c->add_option("--config", a.config, "tau4d.config/1 file");
+struct FleetArgs {
+  MissionArgs mission;
+  std::string out;
+  std::string uav;               // agent: its UAV's id
+  std::uint32_t domain = 0;      // 0: the fleet picks one of its own
+  std::uint64_t mission_id = 0;  // agent: the fleet run's identifier
+  double drop = 0.0, delay = 0.0;
+  std::uint64_t seed = 1;
+  std::vector<std::string> kills;  // fleet: ID@T
+  std::string px4;                 // agent: namespace ("{uav}" becomes its id)
+  bool px4_all = false;            // fleet: every agent publishes PX4 setpoints
+  double timeout = 60.0;
+  bool quiet = false;
+};
+
+void add_fleet_options(CLI::App* c, FleetArgs& a) {
+  add_mission_options(c, a.mission);
   c->add_option("--domain", a.domain, "DDS domain id (fleet: 0 picks one of its own)");
   c->add_option("--drop", a.drop, "fraction of the others' messages dropped at each receiver")
       ->capture_default_str();
@@ -41,25 +47,45 @@ void add_mission_options(CLI::App* c, FleetArgs& a) {
       ->capture_default_str();
 }
 
-/// The mission's settings and planner, as `plan` builds them.
+void bind_agent(CLI::App* c, FleetArgs& a) {
+  add_fleet_options(c, a);
+  c->add_option("--uav", a.uav, "its UAV's id")->required();
+  c->add_option("--mission", a.mission_id, "the fleet run's identifier");
+  c->add_option("--px4", a.px4,
+                "also publish PX4 setpoints on rt/NS/fmu/in/trajectory_setpoint "
+                "(\"{uav}\" in NS becomes the UAV's id)");
+}
+
+void bind_fleet(CLI::App* c, FleetArgs& a) {
+  add_fleet_options(c, a);
+  c->add_option("--out", a.out, "plan file to write (tau4d.plan/1)")->required();
+  c->add_option("--kill", a.kills, "ID@T: SIGKILL that UAV's agent at mission time T s");
+  c->add_flag("--px4", a.px4_all,
+              "every agent also publishes PX4 setpoints in its UAV's namespace");
+  c->add_flag("--quiet", a.quiet, "no progress output");
+  c->footer(
+      "Example: tau4d fleet --scenario cases/case-005.json --planner maql --model model.json "
+      "--out fleet.json --kill uav3@5");
+}
+
+#ifdef TAU4D_WITH_DDS
+
+/// The mission's settings and planner, as `plan` builds them (the library's PlanRequest).
 struct Mission {
-  Scenario scenario;
   MaqlModel model;
-  PreparedPlanner planner;
+  PreparedRequest prepared;
 };
 
 std::unique_ptr<Mission> prepare(const FleetArgs& a) {
   auto m = std::make_unique<Mission>();
-  m->scenario = read_scenario_file(a.scenario);
-  RunConfig cfg;
-  if (!a.config.empty()) apply_config_file(a.config, cfg);
-  const PlannerChoice choice = choose_planner(a.planner, a.k, a.model, m->model);
-  m->planner = make_planner(choice, cfg.simulation);
+  const PlanRequest request = mission_request(a.mission, m->model);
+  raise_first(request.validate(), a.mission.scenario);
   if (!(a.drop >= 0.0 && a.drop < 1.0)) throw UsageError("--drop: must be in [0, 1)");
   if (!(a.delay >= 0.0 && a.delay <= 10.0)) throw UsageError("--delay: must be in [0, 10] s");
   if (!(a.timeout > 0.0 && a.timeout <= 3600.0))
     throw UsageError("--timeout: must be in (0, 3600] s");
   if (a.domain > 230) throw UsageError("--domain: must be at most 230");
+  m->prepared = request.prepare();
   return m;
 }
 
@@ -70,54 +96,25 @@ std::size_t uav_index(const Scenario& sc, const std::string& id, const std::stri
   throw UsageError(fmt::format("{}: the scenario has no UAV '{}'", option, id));
 }
 
-}  // namespace
-
-FleetCommands add_fleet_commands(CLI::App& app, FleetArgs& a) {
-  FleetCommands c;
-  c.agent = app.add_subcommand(
-      "agent", "one UAV's decision loop as its own process on DDS (started by tau4d fleet)");
-  add_mission_options(c.agent, a);
-  c.agent->add_option("--uav", a.uav, "its UAV's id")->required();
-  c.agent->add_option("--mission", a.mission, "the fleet run's identifier");
-  c.agent->add_option("--px4", a.px4,
-                      "also publish PX4 setpoints on rt/NS/fmu/in/trajectory_setpoint "
-                      "(\"{uav}\" in NS becomes the UAV's id)");
-  c.fleet = app.add_subcommand(
-      "fleet", "fly a scenario with one agent process per UAV over DDS on loopback");
-  add_mission_options(c.fleet, a);
-  c.fleet->add_option("--out", a.out, "plan file to write (tau4d.plan/1)")->required();
-  c.fleet->add_option("--kill", a.kills, "ID@T: SIGKILL that UAV's agent at mission time T s");
-  c.fleet->add_flag("--px4", a.px4_all,
-                    "every agent also publishes PX4 setpoints in its UAV's namespace");
-  c.fleet->add_flag("--quiet", a.quiet, "no progress output");
-  c.fleet->footer(
-      "Example: tau4d fleet --scenario cases/case-005.json --planner maql --model model.json "
-      "--out fleet.json --kill uav3@5");
-  return c;
-}
-
-#ifdef TAU4D_WITH_DDS
-
 int cmd_agent(const FleetArgs& a) {
   const std::unique_ptr<Mission> m = prepare(a);
   AgentOptions o;
-  o.uav = uav_index(m->scenario, a.uav, "--uav");
+  o.uav = uav_index(m->prepared.scenario, a.uav, "--uav");
   o.domain = a.domain;
-  o.mission = a.mission;
+  o.mission = a.mission_id;
   o.faults = {a.drop, a.delay, a.seed};
   o.timeout = a.timeout;
   o.px4_namespace = a.px4;
   if (const auto at = o.px4_namespace.find("{uav}"); at != std::string::npos)
     o.px4_namespace.replace(at, 5, a.uav);
   try {
-    run_agent(m->scenario, m->planner.simulation, *m->planner.planner, o);
+    run_agent(m->prepared.scenario, m->prepared.planner.simulation, *m->prepared.planner.planner,
+              o);
   } catch (const std::runtime_error& e) {
     throw InfeasibleError(fmt::format("agent {}: {}", a.uav, e.what()));
   }
   return 0;
 }
-
-namespace {
 
 /// The fleet's size bound: one process each, and Cyclone's participant indices on one host.
 constexpr std::size_t kMaxAgents = 100;
@@ -155,11 +152,11 @@ std::vector<std::string> agent_command(const FleetArgs& a, std::uint32_t domain,
   std::vector<std::string> c = {std::filesystem::read_symlink("/proc/self/exe").string(),
                                 "agent",
                                 "--scenario",
-                                a.scenario,
+                                a.mission.scenario,
                                 "--planner",
-                                a.planner,
+                                a.mission.planner,
                                 "--k",
-                                a.k,
+                                a.mission.k,
                                 "--domain",
                                 std::to_string(domain),
                                 "--mission",
@@ -172,8 +169,8 @@ std::vector<std::string> agent_command(const FleetArgs& a, std::uint32_t domain,
                                 std::to_string(a.seed),
                                 "--timeout",
                                 fmt::format("{}", a.timeout)};
-  if (!a.model.empty()) c.insert(c.end(), {"--model", a.model});
-  if (!a.config.empty()) c.insert(c.end(), {"--config", a.config});
+  if (!a.mission.model.empty()) c.insert(c.end(), {"--model", a.mission.model});
+  if (!a.mission.config.empty()) c.insert(c.end(), {"--config", a.mission.config});
   if (a.px4_all) c.insert(c.end(), {"--px4", "{uav}"});
   return c;
 }
@@ -193,16 +190,14 @@ void print_usage(const FleetOutcome& f, double mission_seconds) {
                100.0 * median / mission_seconds, 100.0 * max / mission_seconds, mission_seconds);
 }
 
-}  // namespace
-
 int cmd_fleet(const FleetArgs& a) {
   const std::unique_ptr<Mission> m = prepare(a);
-  const Scenario& sc = m->scenario;
-  if (sc.uavs.empty()) throw UsageError(a.scenario + ": no UAVs to fly");
+  const Scenario& sc = m->prepared.scenario;
+  const PreparedPlanner& planner = m->prepared.planner;
+  if (sc.uavs.empty()) throw UsageError(a.mission.scenario + ": no UAVs to fly");
   if (sc.uavs.size() > kMaxAgents)
     throw UsageError(fmt::format("{}: {} UAVs; a fleet on one host runs at most {} agents",
-                                 a.scenario, sc.uavs.size(), kMaxAgents));
-  check_mission_size(sc, m->planner.simulation, a.scenario);
+                                 a.mission.scenario, sc.uavs.size(), kMaxAgents));
   FleetOptions o;
   o.domain = a.domain != 0 ? a.domain : static_cast<std::uint32_t>(1 + getpid() % 200);
   o.mission =
@@ -217,7 +212,7 @@ int cmd_fleet(const FleetArgs& a) {
   };
   FleetOutcome f;
   try {
-    f = run_fleet(sc, m->planner.simulation, o);
+    f = run_fleet(sc, planner.simulation, o);
   } catch (const std::runtime_error& e) {
     throw InfeasibleError(fmt::format("fleet: {}", e.what()));
   }
@@ -231,7 +226,7 @@ int cmd_fleet(const FleetArgs& a) {
         "prediction the others flew against (I-tau-G from that state with its last k)",
         sc.uavs[k.uav].id, k.time));
   }
-  write_plan_json(a.out, sc, m->planner.planner->name(), m->planner.simulation, f.result, verdict);
+  write_plan_json(a.out, sc, planner.planner->name(), planner.simulation, f.result, verdict);
   const double t0 = f.result.uavs.front().samples.front().time;
   double t1 = t0;
   for (const UavResult& u : f.result.uavs) t1 = std::max(t1, u.samples.back().time);
@@ -261,5 +256,21 @@ int cmd_fleet(const FleetArgs&) {
 }
 
 #endif
+
+}  // namespace
+
+Command add_agent(CLI::App& app) {
+  return make_command<FleetArgs>(
+      app.add_subcommand(
+          "agent", "one UAV's decision loop as its own process on DDS (started by tau4d fleet)"),
+      bind_agent, cmd_agent);
+}
+
+Command add_fleet(CLI::App& app) {
+  return make_command<FleetArgs>(
+      app.add_subcommand("fleet",
+                         "fly a scenario with one agent process per UAV over DDS on loopback"),
+      bind_fleet, cmd_fleet);
+}
 
 }  // namespace tau4d::cli

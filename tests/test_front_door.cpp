@@ -1,0 +1,189 @@
+// The front door: one PlanRequest behind `tau4d plan`, Python's plan and the fleet, and one
+// check_plan_file behind `tau4d verify`, `tau4d export` and Python's verify.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <nlohmann/json.hpp>
+
+#include "cli_fixture.hpp"
+#include "small_model.hpp"
+#include "tau4d/io/errors.hpp"
+#include "tau4d/io/plan_io.hpp"
+#include "tau4d/io/scenario_io.hpp"
+#include "tau4d/planners/plan_request.hpp"
+#include "tau4d/world/assignment.hpp"
+#include "tau4d/world/generator.hpp"
+#include "tau4d/world/presets.hpp"
+
+namespace tau4d {
+namespace {
+
+Scenario paper_case(int index) { return *generate_case(GeneratorConfig{}, 3, index); }
+
+bool has_problem(const std::vector<RequestProblem>& problems, const std::string& path) {
+  return std::any_of(problems.begin(), problems.end(),
+                     [&](const RequestProblem& p) { return p.path == path; });
+}
+
+TEST(PlanRequest, ValidateNamesEveryProblemByItsPath) {
+  PlanRequest ok;
+  ok.scenario = paper_case(0);
+  EXPECT_TRUE(ok.validate().empty());
+
+  PlanRequest r = ok;
+  r.scenario.r_safe = -2.0;
+  r.planner = "nope";
+  r.options.sample_dt = 2.0;
+  r.options.threads = -1;
+  const auto problems = r.validate();
+  EXPECT_TRUE(has_problem(problems, "scenario.r_safe"));
+  EXPECT_TRUE(has_problem(problems, "planner"));
+  EXPECT_TRUE(has_problem(problems, "sample_dt"));
+  EXPECT_TRUE(has_problem(problems, "threads"));
+
+  PlanRequest maql = ok;
+  maql.planner = std::string(kMaqlPlanner);
+  EXPECT_TRUE(has_problem(maql.validate(), "model"));
+  maql.model = &test::small_model();
+  EXPECT_TRUE(maql.validate().empty());
+  maql.options.decisions = "sometimes";
+  EXPECT_TRUE(has_problem(maql.validate(), "decisions"));
+
+  PlanRequest modes = ok;
+  modes.options.decisions = "event";
+  EXPECT_TRUE(has_problem(modes.validate(), "decisions"));  // itaug has no modes
+  PlanRequest k = ok;
+  k.k = Vec3(0.3, 0.9, 0.3);
+  EXPECT_TRUE(has_problem(k.validate(), "k"));
+  PlanRequest huge = ok;
+  huge.options.sample_dt = 0.005;
+  for (UavSpec& u : huge.scenario.uavs) u.waypoints.back().time = 9e6;
+  EXPECT_TRUE(has_problem(huge.validate(), "scenario"));
+}
+
+TEST(PlanRequest, RefusedRequestsPlanNothingAndPrepareThrows) {
+  PlanRequest r;
+  r.scenario = paper_case(1);
+  r.planner = "nope";
+  const RequestOutcome out = r.plan();
+  EXPECT_FALSE(out.planned());
+  EXPECT_TRUE(out.result.uavs.empty());
+  EXPECT_THROW((void)r.prepare(), std::invalid_argument);
+}
+
+TEST(PlanRequest, PlansAsThePlannerAndTheSimulationDoDirectly) {
+  for (const std::string_view name : kPlannerNames) {
+    PlanRequest r;
+    r.scenario = paper_case(2);
+    r.planner = std::string(name);
+    r.model = &test::small_model();
+    const RequestOutcome out = r.plan();
+    ASSERT_TRUE(out.planned()) << name;
+    PlannerChoice choice;
+    choice.name = std::string(name);
+    choice.model = &test::small_model();
+    const PreparedPlanner direct = make_planner(choice, SimulationConfig{});
+    const PlanOutcome expected = plan_scenario(r.scenario, *direct.planner, direct.simulation);
+    EXPECT_EQ(out.planner_name, name);
+    EXPECT_EQ(out.verdict.status, expected.verdict.status) << name;
+    ASSERT_EQ(out.result.uavs.size(), expected.result.uavs.size());
+    for (std::size_t i = 0; i < out.result.uavs.size(); ++i) {
+      const auto& a = out.result.uavs[i].samples;
+      const auto& b = expected.result.uavs[i].samples;
+      ASSERT_EQ(a.size(), b.size()) << name;
+      for (std::size_t s = 0; s < a.size(); ++s) {
+        ASSERT_EQ(a[s].position, b[s].position) << name << " uav " << i << " sample " << s;
+        ASSERT_EQ(a[s].velocity, b[s].velocity) << name << " uav " << i << " sample " << s;
+      }
+    }
+  }
+}
+
+TEST(PlanRequest, AssignsGoalsForEveryCaller) {
+  const PresetRequest swarm{"swarm", 24, 0, std::nullopt, ""};
+  PlanRequest r;
+  r.scenario = *preset_case(swarm, 5, 0);
+  r.options.assign = true;
+  const PreparedRequest prepared = r.prepare();
+  const std::vector<std::size_t> goals_of = assign_goals(r.scenario);
+  ASSERT_EQ(prepared.assignment.size(), goals_of.size());
+  std::size_t moved = 0;
+  for (std::size_t i = 0; i < goals_of.size(); ++i) {
+    EXPECT_EQ(prepared.assignment[i].first, r.scenario.uavs[i].id);
+    EXPECT_EQ(prepared.assignment[i].second, static_cast<std::int64_t>(goals_of[i]));
+    EXPECT_EQ(prepared.scenario.uavs[i].waypoints.front().position,
+              r.scenario.uavs[goals_of[i]].waypoints.front().position);
+    moved += goals_of[i] != i ? 1 : 0;
+  }
+  EXPECT_EQ(prepared.reassigned, moved);
+  EXPECT_GT(moved, 0U);  // the case exchanges goals at all
+}
+
+TEST(PlanRequest, TheDecisionModeIsTheRequestsNotTheModels) {
+  PlanRequest r;
+  r.scenario = paper_case(0);
+  r.planner = std::string(kMaqlPlanner);
+  r.model = &test::small_model();
+  r.options.decisions = "event";
+  const PreparedRequest prepared = r.prepare();
+  EXPECT_EQ(prepared.planner.planner->mode(), "event");
+  EXPECT_EQ(prepared.model->config.decisions, MaqlDecisions::kEvent);
+}
+
+/// A plan whose embedded scenario is invalid: its r_safe made negative.
+std::string plan_with_invalid_scenario() {
+  PlanRequest r;
+  r.scenario = paper_case(0);
+  const RequestOutcome out = r.plan();
+  nlohmann::json plan = nlohmann::json::parse(
+      plan_to_json(out.scenario, {out.planner_name}, out.simulation, out.result, out.verdict));
+  plan["r_safe"] = -1.0;
+  return plan.dump();
+}
+
+TEST(CheckPlanFile, RefusesAPlanWhoseScenarioIsInvalidNamingTheField) {
+  const PlanData plan = parse_plan(plan_with_invalid_scenario(), "p.json");
+  try {
+    (void)check_plan_file(plan, "p.json");
+    FAIL() << "an invalid embedded scenario was judged";
+  } catch (const InputError& e) {
+    EXPECT_EQ(e.file(), "p.json");
+    EXPECT_EQ(e.path(), "r_safe");
+  }
+}
+
+TEST_F(Cli, VerifyAndExportJudgeAnInvalidEmbeddedScenarioAsTheLibraryDoes) {
+  write("bad.plan.json", plan_with_invalid_scenario());
+  const RunResult verify = run("verify --plan " + path("bad.plan.json").string());
+  EXPECT_EQ(verify.code, 2) << verify.err;
+  EXPECT_NE(verify.err.find("bad.plan.json: r_safe:"), std::string::npos) << verify.err;
+  const RunResult exported = run("export --plan " + path("bad.plan.json").string() +
+                                 " --format px4 --out " + path("px4").string());
+  EXPECT_EQ(exported.code, 2) << exported.err;
+  EXPECT_NE(exported.err.find("bad.plan.json: r_safe:"), std::string::npos) << exported.err;
+  EXPECT_FALSE(fs::exists(path("px4")));
+}
+
+TEST_F(Cli, PlanNamesTheOptionOrTheScenarioFieldOfAProblem) {
+  write("case.json", scenario_to_json(paper_case(0)));
+  const std::string scenario = " --scenario " + path("case.json").string();
+  const std::string out = " --out " + path("p.json").string();
+  const RunResult dt = run("plan" + scenario + out + " --sample-dt 3");
+  EXPECT_EQ(dt.code, 2);
+  EXPECT_NE(dt.err.find("--sample-dt: must be in [0.005, 1] s"), std::string::npos) << dt.err;
+  const RunResult modes = run("plan" + scenario + out + " --decisions event");
+  EXPECT_EQ(modes.code, 2);
+  EXPECT_NE(modes.err.find("--decisions:"), std::string::npos) << modes.err;
+  const RunResult planner = run("plan" + scenario + out + " --planner nope");
+  EXPECT_EQ(planner.code, 2);
+  EXPECT_NE(planner.err.find("--planner: unknown planner 'nope' (itaug, maql or drho)"),
+            std::string::npos)
+      << planner.err;
+  const RunResult model = run("plan" + scenario + out + " --planner maql");
+  EXPECT_EQ(model.code, 2);
+  EXPECT_NE(model.err.find("--model:"), std::string::npos) << model.err;
+  EXPECT_FALSE(fs::exists(path("p.json")));
+}
+
+}  // namespace
+}  // namespace tau4d
