@@ -16,8 +16,8 @@ namespace tau4d {
 
 namespace {
 
-/// The predicted trajectory of one candidate k and what the objective and constraints need.
-struct Prediction {
+/// What the objective and the constraints need of one candidate k's predicted trajectory.
+struct PredictedQuantities {
   double objective = 0.0;
   double separation = kInfinity;  // min distance to the neighbours' broadcast plans
   double clearance = kInfinity;   // min surface distance to the sensed obstacles
@@ -86,6 +86,148 @@ class PredictedFlight {
 
 }  // namespace
 
+/// The prediction of one UAV's solve (docs/ALGORITHMS.md §6.2): for a candidate k, its remaining
+/// flight sampled at n + 1 times, its Eq. 13 cost by the simulation's own rules, and its
+/// separation from the neighbours' broadcast plans and clearance from the sensed obstacles.
+/// Memoised on the last k: the optimiser asks the objective and every constraint at one point.
+class DrhoPrediction {
+ public:
+  /// `neighbour_positions`: (n + 1) samples per neighbour, in the order of `neighbours`.
+  DrhoPrediction(const SimulationView& view, std::size_t i,
+                 const std::vector<std::size_t>& neighbours, std::vector<Vec3> neighbour_positions,
+                 const DrhoConfig& config)
+      : view_(view),
+        uav_(view.uavs[i]),
+        n_(std::max(2, config.horizon_samples)),
+        t0_(view.time),
+        t_go_(uav_.goal.time - view.time),
+        smooth_(smooth_onsets(*view.scenario, *view.config)),
+        penalties_(!config.constraints),
+        neighbour_positions_(std::move(neighbour_positions)),
+        p_(static_cast<std::size_t>(n_ + 1)) {
+    const Scenario& sc = *view.scenario;
+    for (const std::size_t j : neighbours) {
+      weights_.push_back(comm_weight((view.uavs[j].state.position - uav_.state.position).norm(),
+                                     sc.r_comm, sc.r_safe));
+    }
+    for (const Sphere& o : sc.obstacles) {
+      if (sensed(view, i, o)) obstacles_.push_back(&o);
+    }
+  }
+
+  [[nodiscard]] int samples() const { return n_; }
+  [[nodiscard]] bool has_neighbours() const { return !weights_.empty(); }
+  [[nodiscard]] bool has_obstacles() const { return !obstacles_.empty(); }
+
+  const PredictedQuantities& predict(const Point3& x) {
+    if (x == cached_x_) return cached_;
+    cached_x_ = x;
+    cached_ = PredictedQuantities{};
+    const PredictedFlight flight(uav_, t0_, Vec3(x[0], x[1], x[2]), *view_.config, smooth_);
+    CostAccumulator cost(view_.config->cost);  // Eq. 13 of the prediction
+    sample_flight(flight, cost);
+    add_neighbours(cost);
+    add_obstacles();
+    const Scenario& sc = *view_.scenario;
+    if (penalties_) {
+      if (cached_.separation < sc.r_safe) cost.add_uav_conflict();
+      if (cached_.clearance < sc.r_safe) cost.add_obstacle_conflict();
+    }
+    cached_.speed_max = cost.terms().speed_max;
+    if (sc.j_max) cached_.jerk_max = flight.jerk_max(n_);
+    cached_.objective = cost.total();
+    return cached_;
+  }
+
+ private:
+  /// The samples of the flight, its motion cost, speeds, acceleration and excursion from the box.
+  void sample_flight(const PredictedFlight& flight, CostAccumulator& cost) {
+    const Box& space = view_.scenario->space;
+    const double dt = t_go_ / n_;
+    double previous_speed = 0.0, amax2 = 0.0;
+    for (int g = 0; g <= n_; ++g) {
+      const KinematicState s = flight.evaluate(t0_ + dt * g);
+      p_[static_cast<std::size_t>(g)] = s.position;
+      const double speed = s.velocity.norm();
+      if (g > 0) cost.add_motion(dt, previous_speed, speed);
+      previous_speed = speed;
+      cached_.speed_min = std::min(cached_.speed_min, speed);
+      amax2 = std::max(amax2, s.acceleration.squaredNorm());
+      cached_.space_excess = std::max(
+          cached_.space_excess,
+          std::max((space.min - s.position).maxCoeff(), (s.position - space.max).maxCoeff()));
+    }
+    cached_.acceleration_max = std::sqrt(amax2);
+  }
+
+  /// The proximity cost (the trapezoid of proximity_step, sample by sample) and the separation.
+  void add_neighbours(CostAccumulator& cost) {
+    const double dt = t_go_ / n_, eps = view_.config->cost.proximity_eps;
+    const auto stride = static_cast<std::size_t>(n_ + 1);
+    for (std::size_t a = 0; a < weights_.size(); ++a) {
+      const Vec3* q = &neighbour_positions_[a * stride];
+      double integral = 0.0, previous = 0.0;
+      for (std::size_t g = 0; g < stride; ++g) {
+        const double value = 1.0 / ((p_[g] - q[g]).squaredNorm() + eps);
+        if (g > 0) {
+          integral += 0.5 * dt * (value + previous);
+          cached_.separation = std::min(
+              cached_.separation, min_distance_moving_points(p_[g - 1], p_[g], q[g - 1], q[g]));
+        }
+        previous = value;
+      }
+      cost.add_proximity(weights_[a], integral);
+    }
+  }
+
+  void add_obstacles() {
+    for (const Sphere* o : obstacles_) {
+      for (std::size_t g = 1; g < p_.size(); ++g)
+        cached_.clearance =
+            std::min(cached_.clearance, min_clearance_segment(p_[g - 1], p_[g], *o));
+    }
+  }
+
+  const SimulationView& view_;
+  const UavView& uav_;
+  int n_;
+  double t0_, t_go_;
+  bool smooth_, penalties_;
+  std::vector<double> weights_;
+  std::vector<Vec3> neighbour_positions_;
+  std::vector<const Sphere*> obstacles_;
+  std::vector<Vec3> p_;  // the samples of the last k
+  Point3 cached_x_{-1, -1, -1};
+  PredictedQuantities cached_;
+};
+
+namespace {
+
+/// The constraints of variant (ii) on a prediction: separation and clearance of `needed`, v_max,
+/// the space box, and v_min, a_max and the law's share of j_max where the scenario sets them.
+void add_constraints(BoxProblem& problem, DrhoPrediction& prediction, const SimulationView& view,
+                     const DrhoConfig& config, double needed) {
+  const Scenario& sc = *view.scenario;
+  auto add = [&](auto excess) {
+    problem.constraints.push_back(
+        [&prediction, excess](const Point3& x) { return excess(prediction.predict(x)); });
+  };
+  using Q = const PredictedQuantities&;
+  if (prediction.has_neighbours()) add([needed](Q q) { return needed - q.separation; });
+  if (prediction.has_obstacles()) add([needed](Q q) { return needed - q.clearance; });
+  add([v_max = sc.v_max](Q q) { return q.speed_max - v_max; });
+  if (config.keep_in_space)
+    add([margin = config.space_margin](Q q) { return q.space_excess + margin; });
+  if (sc.v_min) add([v_min = *sc.v_min](Q q) { return v_min - q.speed_min; });
+  if (sc.a_max) add([a_max = *sc.a_max](Q q) { return q.acceleration_max - a_max; });
+  if (sc.j_max) {  // the law's share of j_max; the onsets keep the rest (§1.8)
+    const double law_jerk = (1.0 - view.config->smoothing.jerk_share) * *sc.j_max;
+    add([law_jerk](Q q) { return q.jerk_max - law_jerk; });
+  }
+}
+
+}  // namespace
+
 std::vector<std::size_t> DrhoPlanner::nearest_neighbours(const SimulationView& view,
                                                          std::size_t i) const {
   std::vector<std::size_t> in_range;
@@ -104,123 +246,30 @@ std::vector<std::size_t> DrhoPlanner::nearest_neighbours(const SimulationView& v
   return out;
 }
 
-BoxSolution DrhoPlanner::solve(const SimulationView& view, std::size_t i,
-                               const std::vector<std::size_t>& neighbours, const PlanBoard& board,
-                               bool grid_seed) const {
-  const Scenario& sc = *view.scenario;
-  const SimulationConfig& sim = *view.config;
-  const CostWeights& w = sim.cost;
-  const UavView& u = view.uavs[i];
-  const double t0 = view.time, t_go = u.goal.time - view.time;
+std::vector<Vec3> DrhoPlanner::neighbour_samples(const SimulationView& view, std::size_t i,
+                                                 const std::vector<std::size_t>& neighbours,
+                                                 const PlanBoard& board) const {
   const int n = std::max(2, config_.horizon_samples);
-  const bool smooth = smooth_onsets(sc, sim);
-
-  // Neighbours' predicted positions at the sample times (independent of this UAV's k).
-  std::vector<double> weights;
+  const double t0 = view.time, t_go = view.uavs[i].goal.time - view.time;
+  std::vector<Vec3> out;
+  out.reserve(neighbours.size() * static_cast<std::size_t>(n + 1));
   for (const std::size_t j : neighbours) {
-    weights.push_back(
-        comm_weight((view.uavs[j].state.position - u.state.position).norm(), sc.r_comm, sc.r_safe));
+    for (int g = 0; g <= n; ++g) out.push_back(board.plan(j).position(t0 + t_go * g / n));
   }
-  std::vector<Vec3> neighbour_positions(neighbours.size() * static_cast<std::size_t>(n + 1));
-  for (std::size_t a = 0; a < neighbours.size(); ++a) {
-    for (int g = 0; g <= n; ++g) {
-      neighbour_positions[a * static_cast<std::size_t>(n + 1) + static_cast<std::size_t>(g)] =
-          board.plan(neighbours[a]).position(t0 + t_go * g / n);
-    }
-  }
-  std::vector<const Sphere*> obstacles;
-  for (const Sphere& o : sc.obstacles) {
-    if (sensed(view, i, o)) obstacles.push_back(&o);
-  }
+  return out;
+}
 
-  Point3 cached_x{-1, -1, -1};
-  Prediction cached;
-  std::vector<Vec3> p(static_cast<std::size_t>(n + 1));
-  auto predict = [&](const Point3& x) -> const Prediction& {
-    if (x == cached_x) return cached;
-    cached_x = x;
-    cached = Prediction{};
-    const PredictedFlight traj(u, t0, Vec3(x[0], x[1], x[2]), sim, smooth);
-    CostAccumulator cost(w);  // Eq. 13 of the prediction, by the simulation's own rules
-    double previous_speed = 0.0, amax2 = 0.0;
-    const double dt = t_go / n;
-    for (int g = 0; g <= n; ++g) {
-      const KinematicState s = traj.evaluate(t0 + dt * g);
-      p[static_cast<std::size_t>(g)] = s.position;
-      const double speed = s.velocity.norm();
-      if (g > 0) cost.add_motion(dt, previous_speed, speed);
-      previous_speed = speed;
-      cached.speed_min = std::min(cached.speed_min, speed);
-      amax2 = std::max(amax2, s.acceleration.squaredNorm());
-      cached.space_excess = std::max(
-          cached.space_excess,
-          std::max((sc.space.min - s.position).maxCoeff(), (s.position - sc.space.max).maxCoeff()));
-    }
-    for (std::size_t a = 0; a < neighbours.size(); ++a) {
-      const Vec3* q = &neighbour_positions[a * static_cast<std::size_t>(n + 1)];
-      double integral = 0.0, previous = 0.0;  // the trapezoid of proximity_step, sample by sample
-      for (int g = 0; g <= n; ++g) {
-        const auto G = static_cast<std::size_t>(g);
-        const double value = 1.0 / ((p[G] - q[G]).squaredNorm() + w.proximity_eps);
-        if (g > 0) {
-          integral += 0.5 * dt * (value + previous);
-          cached.separation = std::min(cached.separation,
-                                       min_distance_moving_points(p[G - 1], p[G], q[G - 1], q[G]));
-        }
-        previous = value;
-      }
-      cost.add_proximity(weights[a], integral);
-    }
-    for (const Sphere* o : obstacles) {
-      for (int g = 1; g <= n; ++g) {
-        const auto G = static_cast<std::size_t>(g);
-        cached.clearance = std::min(cached.clearance, min_clearance_segment(p[G - 1], p[G], *o));
-      }
-    }
-    if (!config_.constraints) {
-      if (cached.separation < sc.r_safe) cost.add_uav_conflict();
-      if (cached.clearance < sc.r_safe) cost.add_obstacle_conflict();
-    }
-    cached.speed_max = cost.terms().speed_max;
-    cached.acceleration_max = std::sqrt(amax2);
-    if (sc.j_max) cached.jerk_max = traj.jerk_max(n);
-    cached.objective = cost.total();
-    return cached;
-  };
-
+BoxProblem DrhoPlanner::problem_for(const SimulationView& view, std::size_t i,
+                                    DrhoPrediction& prediction, bool grid_seed) const {
   BoxProblem problem;
+  problem.objective = [&prediction](const Point3& x) { return prediction.predict(x).objective; };
   const double extra = i < memory_.size() ? memory_[i].extra_margin : 0.0;
-  const double needed = sc.r_safe + config_.margin + extra;
-  problem.objective = [&](const Point3& x) { return predict(x).objective; };
-  if (config_.constraints) {
-    if (!neighbours.empty())
-      problem.constraints.push_back(
-          [&](const Point3& x) { return needed - predict(x).separation; });
-    if (!obstacles.empty())
-      problem.constraints.push_back([&](const Point3& x) { return needed - predict(x).clearance; });
-    problem.constraints.push_back([&](const Point3& x) { return predict(x).speed_max - sc.v_max; });
-    if (config_.keep_in_space) {
-      const double space_margin = config_.space_margin;
-      problem.constraints.push_back(
-          [&, space_margin](const Point3& x) { return predict(x).space_excess + space_margin; });
-    }
-    if (sc.v_min) {
-      const double v_min = *sc.v_min;
-      problem.constraints.push_back(
-          [&, v_min](const Point3& x) { return v_min - predict(x).speed_min; });
-    }
-    if (sc.a_max) {
-      const double a_max = *sc.a_max;
-      problem.constraints.push_back(
-          [&, a_max](const Point3& x) { return predict(x).acceleration_max - a_max; });
-    }
-    if (sc.j_max) {  // the law's share of j_max; the onsets keep the rest (§1.8)
-      const double law_jerk = (1.0 - sim.smoothing.jerk_share) * *sc.j_max;
-      problem.constraints.push_back(
-          [&, law_jerk](const Point3& x) { return predict(x).jerk_max - law_jerk; });
-    }
-  }
+  if (config_.constraints)
+    add_constraints(problem, prediction, view, config_,
+                    view.scenario->r_safe + config_.margin + extra);
   // Bounds: the action box, tightened per axis by the feasibility cap (docs/ALGORITHMS.md §6.2).
+  const UavView& u = view.uavs[i];
+  const double t_go = u.goal.time - view.time;
   for (int a = 0; a < 3; ++a) {
     const auto A = static_cast<std::size_t>(a);
     const double rho = u.goal.position[a] - u.state.position[a] - u.goal.velocity[a] * t_go;
@@ -229,17 +278,23 @@ BoxSolution DrhoPlanner::solve(const SimulationView& view, std::size_t i,
     problem.upper[A] = std::min(config_.k_max, cap);
     problem.lower[A] = std::min(config_.k_min, 0.5 * cap);
   }
+  problem.use_warm_start = true;
+  problem.warm_start = {0.3, 0.3, 0.3};
   if (i < memory_.size() && memory_[i].known) {
-    problem.use_warm_start = true;
     for (std::size_t a = 0; a < 3; ++a)
       problem.warm_start[a] = memory_[i].k[static_cast<Eigen::Index>(a)];
-  } else {
-    problem.use_warm_start = true;
-    problem.warm_start = {0.3, 0.3, 0.3};
   }
   problem.grid_points = grid_seed ? config_.grid_points : 0;
   problem.max_evaluations = config_.max_evaluations;
-  return minimize_in_box(problem);
+  return problem;
+}
+
+BoxSolution DrhoPlanner::solve(const SimulationView& view, std::size_t i,
+                               const std::vector<std::size_t>& neighbours, const PlanBoard& board,
+                               bool grid_seed) const {
+  DrhoPrediction prediction(view, i, neighbours, neighbour_samples(view, i, neighbours, board),
+                            config_);
+  return minimize_in_box(problem_for(view, i, prediction, grid_seed));
 }
 
 void DrhoPlanner::warm_start(std::size_t uav, const CouplingCoefficients& k) {

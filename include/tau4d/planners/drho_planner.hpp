@@ -15,6 +15,8 @@
 
 namespace tau4d {
 
+class DrhoPrediction;  // one solve's predicted trajectory of a candidate k (drho_planner.cpp)
+
 struct DrhoConfig {
   double k_min = 0.05;  ///< bounds of every axis's k (tightened by the feasibility cap)
   double k_max = 0.45;
@@ -65,6 +67,14 @@ class DrhoPlanner final : public Planner {
       return slot[j] >= 0 ? fresh[static_cast<std::size_t>(slot[j])] : view->uavs[j].plan;
     }
   };
+  /// The neighbours' broadcast positions at one solve's sample times (independent of its k).
+  [[nodiscard]] std::vector<Vec3> neighbour_samples(const SimulationView& view, std::size_t uav,
+                                                    const std::vector<std::size_t>& neighbours,
+                                                    const PlanBoard& board) const;
+  /// The box problem of one UAV's solve on its prediction: the Eq. 13 objective, the constraints,
+  /// the action box tightened by the feasibility cap, the warm start and the grid seed.
+  [[nodiscard]] BoxProblem problem_for(const SimulationView& view, std::size_t uav,
+                                       DrhoPrediction& prediction, bool grid_seed) const;
   /// One UAV's optimisation against its neighbours' plans on the board.
   BoxSolution solve(const SimulationView& view, std::size_t uav,
                     const std::vector<std::size_t>& neighbours, const PlanBoard& board,
