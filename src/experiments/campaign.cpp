@@ -1,16 +1,16 @@
 #include "tau4d/experiments/campaign.hpp"
 
 #include <fmt/core.h>
-#include <tbb/global_control.h>
-#include <tbb/parallel_for.h>
 
 #include <algorithm>
+#include <optional>
 #include <array>
 #include <chrono>
 #include <cmath>
 #include <memory>
 #include <stdexcept>
 
+#include "tau4d/core/parallel.hpp"
 #include "tau4d/core/random.hpp"
 #include "tau4d/planners/planner_names.hpp"
 #include "tau4d/planners/repair.hpp"
@@ -92,17 +92,15 @@ CampaignRecord run_campaign_task(const CampaignOptions& o, int case_index,
 void run_campaign(const CampaignOptions& o, const std::vector<std::pair<int, std::string>>& tasks,
                   const IndependentCheck& check,
                   const std::function<void(const std::vector<CampaignRecord>&)>& deliver) {
-  std::unique_ptr<tbb::global_control> limit;
-  if (o.threads > 0) {
-    limit = std::make_unique<tbb::global_control>(tbb::global_control::max_allowed_parallelism,
-                                                  static_cast<std::size_t>(o.threads));
-  }
+  std::optional<ThreadLimit> limit;
+  if (o.threads > 0) limit.emplace(o.threads);
   const std::size_t chunk = static_cast<std::size_t>(std::max(1, o.chunk));
   for (std::size_t first = 0; first < tasks.size(); first += chunk) {
     const std::size_t n = std::min(chunk, tasks.size() - first);
     std::vector<CampaignRecord> records(n);
-    tbb::parallel_for(std::size_t{0}, n, [&](std::size_t t) {
-      records[t] = run_campaign_task(o, tasks[first + t].first, tasks[first + t].second, check);
+    parallel_for(n, 1, [&](std::size_t begin, std::size_t end) {
+      for (std::size_t t = begin; t < end; ++t)
+        records[t] = run_campaign_task(o, tasks[first + t].first, tasks[first + t].second, check);
     });
     deliver(records);
   }

@@ -1,15 +1,15 @@
 #include "tau4d/experiments/evaluation.hpp"
 
-#include <tbb/global_control.h>
-#include <tbb/parallel_for.h>
 
 #include <algorithm>
+#include <optional>
 #include <atomic>
 #include <chrono>
 #include <memory>
 #include <mutex>
 #include <stdexcept>
 
+#include "tau4d/core/parallel.hpp"
 #include "tau4d/planners/registry.hpp"
 #include "tau4d/planners/repair.hpp"
 
@@ -43,6 +43,47 @@ CaseResult run_case(const Scenario& sc, const std::string& planner, const Evalua
   return out;
 }
 
+/// One row of the tables: planner `p`'s results over every case, reduced in case order (the same
+/// figures whatever the thread count).
+PlannerSummary summarize(const std::string& name, const EvaluationResult& result, std::size_t p) {
+  PlannerSummary s;
+  s.name = name;
+  const std::size_t n = result.per_case.size();
+  std::map<int, std::pair<double, int>> by_group;
+  double time_sum = 0.0;
+  for (std::size_t c = 0; c < n; ++c) {
+    const CaseResult& r = result.per_case[c][p];
+    const PlanMetrics& pm = r.metrics;
+    s.cost_mean += pm.cost_mean / static_cast<double>(n);
+    const bool u = pm.uav_conflicts > 0, ob = pm.obstacle_conflicts > 0;
+    s.cases_conflict_uav_only += u && !ob;
+    s.cases_conflict_obstacle_only += ob && !u;
+    s.cases_conflict_both += u && ob;
+    s.cases_speed_limit_exceeded += pm.speed_limit_exceeded;
+    s.cases_verified += r.verified;
+    s.arrival_position_error_max =
+        std::max(s.arrival_position_error_max, pm.arrival_position_error_max);
+    s.arrival_velocity_error_max =
+        std::max(s.arrival_velocity_error_max, pm.arrival_velocity_error_max);
+    s.min_separation = std::min(s.min_separation, pm.min_separation);
+    s.min_obstacle_clearance = std::min(s.min_obstacle_clearance, pm.min_obstacle_clearance);
+    s.decisions += pm.decisions;
+    s.fallbacks += pm.fallbacks;
+    s.infeasible_decisions += pm.infeasible_decisions;
+    for (const auto& [g, v] : r.decision_time_by_group) {
+      by_group[g].first += v.first;
+      by_group[g].second += v.second;
+      time_sum += v.first;
+    }
+  }
+  s.decision_time_mean_s = s.decisions > 0 ? time_sum / s.decisions : 0.0;
+  for (const auto& [g, v] : by_group) {
+    s.decision_time_by_group_size_s[g] = v.first / v.second;
+    s.decisions_by_group_size[g] = v.second;
+  }
+  return s;
+}
+
 }  // namespace
 
 EvaluationResult evaluate_planners(const std::vector<Scenario>& cases, const EvaluationOptions& o,
@@ -64,62 +105,23 @@ EvaluationResult evaluate_planners(const std::vector<Scenario>& cases, const Eva
   std::atomic<int> done{0};
   std::mutex progress_mutex;
   const int total = static_cast<int>(n * m);
-  auto body = [&](std::size_t task) {
-    const std::size_t c = task / m, p = task % m;
-    result.per_case[c][p] =
-        run_case(cases[c], rows[p], o, o.keep_plans ? &result.plans[c][p] : nullptr);
-    const int now = ++done;
-    if (progress) {
-      std::lock_guard<std::mutex> lock(progress_mutex);
-      progress(now, total);
-    }
-  };
   {
-    std::unique_ptr<tbb::global_control> limit;
-    if (o.threads > 0) {
-      limit = std::make_unique<tbb::global_control>(tbb::global_control::max_allowed_parallelism,
-                                                    static_cast<std::size_t>(o.threads));
-    }
-    tbb::parallel_for(std::size_t{0}, n * m, body);
-  }
-  // Reduce in case order: the same figures whatever the thread count.
-  for (std::size_t p = 0; p < m; ++p) {
-    PlannerSummary s;
-    s.name = rows[p];
-    std::map<int, std::pair<double, int>> by_group;
-    double time_sum = 0.0;
-    for (std::size_t c = 0; c < n; ++c) {
-      const CaseResult& r = result.per_case[c][p];
-      const PlanMetrics& pm = r.metrics;
-      s.cost_mean += pm.cost_mean / static_cast<double>(n);
-      const bool u = pm.uav_conflicts > 0, ob = pm.obstacle_conflicts > 0;
-      s.cases_conflict_uav_only += u && !ob;
-      s.cases_conflict_obstacle_only += ob && !u;
-      s.cases_conflict_both += u && ob;
-      s.cases_speed_limit_exceeded += pm.speed_limit_exceeded;
-      s.cases_verified += r.verified;
-      s.arrival_position_error_max =
-          std::max(s.arrival_position_error_max, pm.arrival_position_error_max);
-      s.arrival_velocity_error_max =
-          std::max(s.arrival_velocity_error_max, pm.arrival_velocity_error_max);
-      s.min_separation = std::min(s.min_separation, pm.min_separation);
-      s.min_obstacle_clearance = std::min(s.min_obstacle_clearance, pm.min_obstacle_clearance);
-      s.decisions += pm.decisions;
-      s.fallbacks += pm.fallbacks;
-      s.infeasible_decisions += pm.infeasible_decisions;
-      for (const auto& [g, v] : r.decision_time_by_group) {
-        by_group[g].first += v.first;
-        by_group[g].second += v.second;
-        time_sum += v.first;
+    std::optional<ThreadLimit> limit;
+    if (o.threads > 0) limit.emplace(o.threads);
+    parallel_for(n * m, 1, [&](std::size_t begin, std::size_t end) {
+      for (std::size_t task = begin; task < end; ++task) {
+        const std::size_t c = task / m, p = task % m;
+        result.per_case[c][p] =
+            run_case(cases[c], rows[p], o, o.keep_plans ? &result.plans[c][p] : nullptr);
+        const int now = ++done;
+        if (progress) {
+          std::lock_guard<std::mutex> lock(progress_mutex);
+          progress(now, total);
+        }
       }
-    }
-    s.decision_time_mean_s = s.decisions > 0 ? time_sum / s.decisions : 0.0;
-    for (const auto& [g, v] : by_group) {
-      s.decision_time_by_group_size_s[g] = v.first / v.second;
-      s.decisions_by_group_size[g] = v.second;
-    }
-    result.planners.push_back(std::move(s));
+    });
   }
+  for (std::size_t p = 0; p < m; ++p) result.planners.push_back(summarize(rows[p], result, p));
   const auto find = [&](std::string_view name) -> const PlannerSummary* {
     for (const auto& s : result.planners) {
       if (s.name == name) return &s;
