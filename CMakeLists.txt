@@ -61,7 +61,14 @@ tau4d_module(core
   SOURCES src/core/random.cpp src/core/version.cpp src/core/parallel.cpp
   PUBLIC_DEPS Eigen3::Eigen
   PRIVATE_DEPS TBB::tbb)
-target_compile_definitions(tau4d_core PRIVATE TAU4D_VERSION="${PROJECT_VERSION}")
+find_package(Git QUIET)
+set(TAU4D_GIT_REVISION "unknown")
+if(GIT_FOUND AND EXISTS "${PROJECT_SOURCE_DIR}/.git")
+  execute_process(COMMAND ${GIT_EXECUTABLE} rev-parse --short HEAD WORKING_DIRECTORY ${PROJECT_SOURCE_DIR}
+                  OUTPUT_VARIABLE TAU4D_GIT_REVISION OUTPUT_STRIP_TRAILING_WHITESPACE ERROR_QUIET)
+endif()
+target_compile_definitions(tau4d_core PRIVATE TAU4D_VERSION="${PROJECT_VERSION}"
+                           TAU4D_GIT_REVISION="${TAU4D_GIT_REVISION}")
 
 tau4d_module(guidance
   SOURCES src/guidance/itaug_axis.cpp src/guidance/itaug_trajectory.cpp src/guidance/feedback_law.cpp
@@ -103,8 +110,8 @@ tau4d_module(experiments
 tau4d_module(io
   SOURCES src/io/json_util.cpp src/io/scenario_json.cpp src/io/config_json.cpp src/io/plan_json.cpp
           src/io/atomic_file.cpp src/io/maql_json.cpp src/io/model_json.cpp src/io/export_io.cpp
-          src/io/mcap_writer.cpp
-  PUBLIC_DEPS tau4d::core tau4d::world tau4d::learning
+          src/io/mcap_writer.cpp src/io/config_tables.cpp
+  PUBLIC_DEPS tau4d::core tau4d::world tau4d::learning tau4d::planners
   PRIVATE_DEPS nlohmann_json::nlohmann_json ${TAU4D_FMT})
 
 # The experiments' result files (evaluation, track, campaign, train log) and the HTML report:
@@ -117,14 +124,8 @@ tau4d_module(results
   PRIVATE_DEPS nlohmann_json::nlohmann_json ${TAU4D_FMT})
 target_include_directories(tau4d_results PRIVATE ${PROJECT_SOURCE_DIR}/src/io)
 
-find_package(Git QUIET)
-set(TAU4D_GIT_REVISION "unknown")
-if(GIT_FOUND AND EXISTS "${PROJECT_SOURCE_DIR}/.git")
-  execute_process(COMMAND ${GIT_EXECUTABLE} rev-parse --short HEAD WORKING_DIRECTORY ${PROJECT_SOURCE_DIR}
-                  OUTPUT_VARIABLE TAU4D_GIT_REVISION OUTPUT_STRIP_TRAILING_WHITESPACE ERROR_QUIET)
-endif()
 set_source_files_properties(src/results/report_html.cpp PROPERTIES COMPILE_DEFINITIONS
-  "TAU4D_REPORT_BUNDLE_PATH=\"${PROJECT_SOURCE_DIR}/report/web/dist/report.js\";TAU4D_GIT_REVISION=\"${TAU4D_GIT_REVISION}\"")
+  "TAU4D_REPORT_BUNDLE_PATH=\"${PROJECT_SOURCE_DIR}/report/web/dist/report.js\"")
 
 add_executable(tau4d apps/cli/main.cpp apps/cli/ranks.cpp apps/cli/cli_common.cpp
   apps/cli/commands/commands.cpp apps/cli/commands/generate.cpp apps/cli/commands/validate.cpp

@@ -158,9 +158,7 @@ py::tuple plan(const Scenario& sc, const std::string& planner, const Array& k,
     py::gil_scoped_release release;
     out = request.plan();
   }
-  return py::make_tuple(plan_to_json(out.scenario, {out.planner_name, out.planner_mode},
-                                     out.simulation, out.result, out.verdict, out.assignment),
-                        std::string(to_string(out.verdict.status)));
+  return py::make_tuple(plan_to_json(out), std::string(to_string(out.verdict.status)));
 }
 
 /// The independent check of a plan's JSON text, against `scenario` or the facts it carries, by

@@ -7,6 +7,8 @@
 
 #include "cli_fixture.hpp"
 #include "small_model.hpp"
+#include "tau4d/core/version.hpp"
+#include "tau4d/io/config_io.hpp"
 #include "tau4d/io/errors.hpp"
 #include "tau4d/io/plan_io.hpp"
 #include "tau4d/io/scenario_io.hpp"
@@ -183,6 +185,113 @@ TEST_F(Cli, PlanNamesTheOptionOrTheScenarioFieldOfAProblem) {
   EXPECT_EQ(model.code, 2);
   EXPECT_NE(model.err.find("--model:"), std::string::npos) << model.err;
   EXPECT_FALSE(fs::exists(path("p.json")));
+}
+
+TEST(ConfigTable, DocsConfigIsTheTablesReference) {
+  const std::string expected = config_reference();
+  const std::string docs = slurp(fs::path(TAU4D_SOURCE_DIR) / "docs" / "CONFIG.md");
+  if (docs != expected) {
+    const fs::path fresh = fs::temp_directory_path() / "tau4d-CONFIG.md";
+    std::ofstream(fresh, std::ios::binary) << expected;
+    FAIL() << "docs/CONFIG.md differs from the configuration tables; the fresh one is " << fresh;
+  }
+}
+
+TEST(ConfigTable, ARunConfigurationReadsBackToItself) {
+  RunConfig run;
+  run.simulation.sample_dt = 0.1;
+  run.simulation.hold_time = 0.2;
+  run.simulation.smoothing.enabled = true;
+  run.simulation.apf.governor_band = 0.4;
+  run.simulation.apf.wall_range = 3.0;
+  run.simulation.cost.proximity = 7.0;
+  run.maql.k_max = 0.4;
+  run.maql.learner.hidden = {16, 8};
+  run.maql.decisions = MaqlDecisions::kEvent;
+  run.drho.horizon_samples = 12;
+  run.drho.constraints = false;
+  const std::string text = run_config_to_json(run);
+  RunConfig read;
+  apply_config_text(text, "c.json", read);
+  EXPECT_EQ(run_config_to_json(read), text);
+  EXPECT_EQ(read.drho.horizon_samples, 12);
+  EXPECT_EQ(read.simulation.apf.wall_range, 3.0);
+}
+
+TEST(ConfigTable, EveryRangeIsEnforcedWithThePath) {
+  RunConfig run;
+  EXPECT_THROW(apply_config_text(R"({"drho": {"horizon_samples": 1}})", "c.json", run), InputError);
+  EXPECT_THROW(apply_config_text(R"({"apf": {"governor_band": 0}})", "c.json", run), InputError);
+  EXPECT_THROW(apply_config_text(R"({"drho": {"nope": 1}})", "c.json", run), InputError);
+  EXPECT_THROW(apply_config_text(R"({"smoothing": 3})", "c.json", run), InputError);
+  try {
+    apply_config_text(R"({"drho": {"k_min": 0.7}})", "c.json", run);
+    FAIL();
+  } catch (const InputError& e) {
+    EXPECT_EQ(e.path(), "drho.k_min");
+  }
+  apply_config_text(R"({"smoothing": true, "drho": {"max_neighbours": 3}})", "c.json", run);
+  EXPECT_TRUE(run.simulation.smoothing.enabled);
+  EXPECT_EQ(run.drho.max_neighbours, 3);
+}
+
+TEST_F(Cli, APlansProvenanceConfigPlansItAgain) {
+  write("case.json", scenario_to_json(paper_case(1)));
+  write("c.json",
+        R"({"sample_dt": 0.1, "smoothing": {"enabled": true, "terminal_k": 0.2},
+            "apf": {"zeta": 2}, "drho": {"horizon_samples": 12, "max_evaluations": 60}})");
+  for (const std::string planner : {"itaug", "drho"}) {
+    const std::string base =
+        "plan --scenario " + path("case.json").string() + " --planner " + planner + " --out ";
+    ASSERT_NE(run(base + path("a.json").string() + " --config " + path("c.json").string()).code, 2);
+    const nlohmann::json a = nlohmann::json::parse(slurp(path("a.json")));
+    ASSERT_TRUE(a.contains("provenance"));
+    for (const char* key : {"version", "git_revision", "host", "cores", "config"})
+      EXPECT_TRUE(a["provenance"].contains(key)) << key;
+    write("again.json", a["provenance"]["config"].dump());
+    ASSERT_NE(run(base + path("b.json").string() + " --config " + path("again.json").string()).code,
+              2);
+    const nlohmann::json b = nlohmann::json::parse(slurp(path("b.json")));
+    EXPECT_EQ(a["provenance"]["config"], b["provenance"]["config"]) << planner;
+    ASSERT_EQ(a["uavs"].size(), b["uavs"].size());
+    for (std::size_t i = 0; i < a["uavs"].size(); ++i) {
+      EXPECT_EQ(a["uavs"][i]["position"], b["uavs"][i]["position"]) << planner << " uav " << i;
+      EXPECT_EQ(a["uavs"][i]["velocity"], b["uavs"][i]["velocity"]) << planner << " uav " << i;
+    }
+    EXPECT_EQ(a["config"]["sample_dt"], 0.1);
+    if (planner == "drho") EXPECT_EQ(a["provenance"]["config"]["drho"]["horizon_samples"], 12);
+  }
+}
+
+TEST_F(Cli, EveryResultFileSaysWhatMadeIt) {
+  fs::create_directories(path("cases"));
+  write("cases/case.json", scenario_to_json(paper_case(2)));
+  const std::string the_case = path("cases/case.json").string();
+  ASSERT_EQ(run("plan --scenario " + the_case + " --out " + path("p.json").string()).code, 0);
+  ASSERT_EQ(
+      run("track --plan " + path("p.json").string() + " --out " + path("t.json").string()).code, 0);
+  ASSERT_EQ(run("evaluate --cases " + path("cases").string() + " --skip 0 --planners itaug --out " +
+                path("e.json").string() + " --quiet")
+                .code,
+            0);
+  ASSERT_EQ(
+      run("campaign --preset paper --count 1 --out " + path("r.jsonl").string() + " --quiet").code,
+      0);
+  const std::string campaign = slurp(path("r.jsonl"));
+  const std::vector<nlohmann::json> files = {
+      nlohmann::json::parse(slurp(path("p.json"))), nlohmann::json::parse(slurp(path("t.json"))),
+      nlohmann::json::parse(slurp(path("e.json"))),
+      nlohmann::json::parse(campaign.substr(0, campaign.find('\n')))};
+  for (const nlohmann::json& f : files) {
+    ASSERT_TRUE(f.contains("provenance")) << f.dump().substr(0, 200);
+    const nlohmann::json& p = f["provenance"];
+    EXPECT_EQ(p["version"], std::string(version()));
+    EXPECT_EQ(p["git_revision"], std::string(git_revision()));
+    EXPECT_TRUE(p["host"].is_string());
+    EXPECT_GE(p["cores"].get<int>(), 1);
+    EXPECT_TRUE(p["config"].is_object());
+  }
+  EXPECT_EQ(files[0]["provenance"]["config"]["format"], "tau4d.config/1");
 }
 
 }  // namespace

@@ -56,6 +56,7 @@ PlanRequest mission_request(const MissionArgs& a, MaqlModel& model) {
   RunConfig cfg;
   if (!a.config.empty()) apply_config_file(a.config, cfg);
   request.simulation = cfg.simulation;
+  request.drho = cfg.drho;
   request.planner = a.planner;
   if (a.planner == kItaugPlanner) request.k = parse_k(a.k);
   if (needs_model(a.planner) && !a.model.empty()) {

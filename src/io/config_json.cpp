@@ -1,5 +1,7 @@
+#include "config_table.hpp"
 #include "json_util.hpp"
 #include "maql_json.hpp"
+#include "tau4d/core/version.hpp"
 #include "tau4d/io/config_io.hpp"
 #include "tau4d/io/files.hpp"
 
@@ -8,103 +10,86 @@ namespace tau4d {
 using io::Node;
 
 namespace {
-/// Every number of a run configuration has a range, so that finite-but-huge values never reach
-/// the simulation (they would overflow to infinities there).
-constexpr double kMaxValue = 1e9;
-void in_range(const Node& n, double& out, double lo, double hi, bool open_low) {
-  const double v = n.number();
-  if (open_low ? !(v > lo) : !(v >= lo))
-    n.fail(std::string("must be ") + (open_low ? "greater than " : "at least ") +
-           io::number_text(lo));
-  if (v > hi) n.fail("must be at most " + io::number_text(hi));
-  out = v;
-}
-void non_negative(const Node& n, double& out) { in_range(n, out, 0.0, kMaxValue, false); }
 
-/// "smoothing": true | false | {"enabled", "onset_jerk", "jerk_share", "catch_up", "min_time",
-/// "max_fraction", "terminal_time", "terminal_fraction", "terminal_k"}
-void read_smoothing(const Node& n, SmoothingConfig& s) {
-  if (n.value().is_boolean()) {
-    s.enabled = n.value().get<bool>();
-    return;
-  }
-  n.expect_object({"enabled", "onset_jerk", "jerk_share", "catch_up", "min_time", "max_fraction",
-                   "terminal_time", "terminal_fraction", "terminal_k"});
-  if (n.has("enabled")) {
-    const Node e = n.child("enabled");
-    if (!e.value().is_boolean()) e.fail("must be true or false");
-    s.enabled = e.value().get<bool>();
-  }
-  if (n.has("onset_jerk")) in_range(n.child("onset_jerk"), s.onset_jerk, 1e-3, 1e7, false);
-  if (n.has("jerk_share")) in_range(n.child("jerk_share"), s.jerk_share, 0.0, 1.0, true);
-  if (n.has("catch_up")) in_range(n.child("catch_up"), s.catch_up, 1.0, 100.0, false);
-  if (n.has("min_time")) in_range(n.child("min_time"), s.min_time, 0.0, 100.0, false);
-  if (n.has("max_fraction")) in_range(n.child("max_fraction"), s.max_fraction, 0.0, 0.5, true);
-  if (n.has("terminal_time")) in_range(n.child("terminal_time"), s.terminal_time, 0.0, 1e6, false);
-  if (n.has("terminal_fraction"))
-    in_range(n.child("terminal_fraction"), s.terminal_fraction, 0.0, 0.5, false);
-  if (n.has("terminal_k")) in_range(n.child("terminal_k"), s.terminal_k, 0.01, 0.5, false);
+/// "smoothing": true | false, the short form of {"enabled": ...}.
+bool smoothing_shortcut(const Node& n, const std::string& section, SimulationConfig& c) {
+  if (section != "smoothing") return false;
+  if (!n.value().is_boolean()) n.fail("must be true, false or an object");
+  c.smoothing.enabled = n.value().get<bool>();
+  return true;
 }
+
 }  // namespace
 
 void apply_config_text(std::string_view text, const std::string& file, RunConfig& run) {
-  SimulationConfig& cfg = run.simulation;
   const io::Json doc = io::parse_json(text, file);
   const Node root(doc, "", file);
-  root.expect_object({"format", "decision_interval", "sample_dt", "integration_substeps",
-                      "repulsion", "hold_time", "hold_fraction", "smoothing", "apf", "cost",
-                      "maql"});
-  if (root.has("maql")) io::read_maql_config(root.child("maql"), run.maql);
-  if (root.has("format") && root.child("format").string() != kConfigFormat) {
+  if (!root.value().is_object()) root.fail("must be an object");
+  if (root.has("format") && root.child("format").string() != kConfigFormat)
     root.child("format").fail("must be \"" + std::string(kConfigFormat) + "\"");
+  const std::vector<std::string> sections{"format", "maql", "drho"};
+  io::read_table<SimulationConfig>(root, io::simulation_table(), run.simulation, sections,
+                                   smoothing_shortcut);
+  if (root.has("maql")) io::read_maql_config(root.child("maql"), run.maql);
+  if (root.has("drho")) io::read_table(root.child("drho"), io::drho_table(), run.drho);
+  if (run.drho.k_min >= run.drho.k_max) root.child("drho").fail("k_min must be below k_max");
+}
+
+namespace io {
+
+Json run_config_json(const SimulationConfig& simulation, const MaqlConfig* maql,
+                     const DrhoConfig* drho) {
+  Json out = write_table(simulation_table(), simulation);
+  out["format"] = kConfigFormat;
+  if (maql != nullptr) out["maql"] = maql_config_json(*maql);
+  if (drho != nullptr) out["drho"] = write_table(drho_table(), *drho);
+  return out;
+}
+
+Json provenance_json(Json config) {
+  return {{"version", std::string(version())},
+          {"git_revision", std::string(git_revision())},
+          {"host", host_cpu()},
+          {"cores", host_cores()},
+          {"config", std::move(config)}};
+}
+
+}  // namespace io
+
+namespace {
+
+/// One section's table in Markdown: key, range, default.
+template <class C>
+std::string reference_table(const io::ConfigTable<C>& table, const std::string& prefix) {
+  const io::Json defaults = io::write_table(table, C{});
+  std::string out = "| key | range | default |\n|---|---|---|\n";
+  for (const io::ConfigField<C>& f : table) {
+    const auto [section, leaf] = io::split_key(f.key);
+    const io::Json& value = section.empty() ? defaults.at(leaf) : defaults.at(section).at(leaf);
+    out += "| `" + prefix + f.key + "` | " + f.range + " | `" + value.dump() + "` |\n";
   }
-  if (root.has("decision_interval"))
-    in_range(root.child("decision_interval"), cfg.decision_interval, 1e-3, 1e7, false);
-  if (root.has("sample_dt")) in_range(root.child("sample_dt"), cfg.sample_dt, 1e-3, 10.0, false);
-  if (root.has("integration_substeps")) {
-    const Node n = root.child("integration_substeps");
-    const auto v = n.integer();
-    if (v < 1 || v > 1000) n.fail("must be an integer in [1, 1000]");
-    cfg.integration_substeps = static_cast<int>(v);
-  }
-  if (root.has("repulsion")) {
-    const Node n = root.child("repulsion");
-    const std::string mode = n.string();
-    if (mode == "acceleration")
-      cfg.repulsion = RepulsionMode::kAcceleration;
-    else if (mode == "feature")
-      cfg.repulsion = RepulsionMode::kFeatureOnly;
-    else
-      n.fail("must be \"acceleration\" or \"feature\"");
-  }
-  if (root.has("hold_time")) in_range(root.child("hold_time"), cfg.hold_time, 0.0, 10.0, false);
-  if (root.has("hold_fraction"))
-    in_range(root.child("hold_fraction"), cfg.hold_fraction, 0.0, 0.5, false);
-  if (root.has("smoothing")) read_smoothing(root.child("smoothing"), cfg.smoothing);
-  if (root.has("apf")) {
-    const Node apf = root.child("apf");
-    apf.expect_object({"zeta", "epsilon", "speed_governor"});
-    if (apf.has("zeta")) in_range(apf.child("zeta"), cfg.apf.zeta, 0.0, 1e6, false);
-    if (apf.has("epsilon")) in_range(apf.child("epsilon"), cfg.apf.epsilon, 1e-6, 1e6, false);
-    if (apf.has("speed_governor")) {
-      const Node g = apf.child("speed_governor");
-      if (!g.value().is_boolean()) g.fail("must be true or false");
-      cfg.apf.speed_governor = g.value().get<bool>();
-    }
-  }
-  if (root.has("cost")) {
-    const Node c = root.child("cost");
-    c.expect_object({"w_length", "w_speed", "w_proximity", "eps_proximity", "w_uav_conflict",
-                     "w_obstacle_conflict"});
-    if (c.has("w_length")) non_negative(c.child("w_length"), cfg.cost.length);
-    if (c.has("w_speed")) non_negative(c.child("w_speed"), cfg.cost.speed);
-    if (c.has("w_proximity")) non_negative(c.child("w_proximity"), cfg.cost.proximity);
-    if (c.has("eps_proximity"))
-      in_range(c.child("eps_proximity"), cfg.cost.proximity_eps, 1e-6, kMaxValue, false);
-    if (c.has("w_uav_conflict")) non_negative(c.child("w_uav_conflict"), cfg.cost.uav_conflict);
-    if (c.has("w_obstacle_conflict"))
-      non_negative(c.child("w_obstacle_conflict"), cfg.cost.obstacle_conflict);
-  }
+  return out;
+}
+
+}  // namespace
+
+std::string config_reference() {
+  return "# Run configuration (`tau4d.config/1`)\n\n"
+         "Generated from the configuration tables (src/io/config_tables.cpp); the test suite "
+         "checks that this file matches them. Every key is optional: an absent key keeps its "
+         "default, an unknown key is an error naming it. `smoothing` may also be `true` or "
+         "`false` (its `enabled`). The same tables write a plan's `config` and "
+         "`provenance.config` and a model's `config`, so a plan's `provenance.config` given to "
+         "`--config` plans it again.\n\n"
+         "## Simulation (top level)\n\n" +
+         reference_table(io::simulation_table(), "") +
+         "\n## `maql`: the learner (train; a model carries its own)\n\n" +
+         reference_table(io::maql_table(), "maql.") + "\n## `drho`: the I-tau-GDRHO optimiser\n\n" +
+         reference_table(io::drho_table(), "drho.");
+}
+
+std::string run_config_to_json(const RunConfig& run) {
+  return io::run_config_json(run.simulation, &run.maql, &run.drho).dump(2) + "\n";
 }
 
 void apply_config_file(const std::string& path, RunConfig& cfg) {

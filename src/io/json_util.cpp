@@ -1,5 +1,6 @@
 #include "json_util.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <limits>
@@ -129,6 +130,16 @@ void Node::expect_object(std::initializer_list<std::string_view> allowed) const 
     bool known = false;
     for (const std::string_view k : allowed) known = known || item.key() == k;
     if (!known) {
+      throw InputError(*file_, path_.empty() ? item.key() : path_ + "." + item.key(),
+                       "unknown key");
+    }
+  }
+}
+
+void Node::expect_keys(std::span<const std::string> allowed) const {
+  if (!value_->is_object()) fail("must be an object, not " + type_name(*value_));
+  for (const auto& item : value_->items()) {
+    if (std::find(allowed.begin(), allowed.end(), item.key()) == allowed.end()) {
       throw InputError(*file_, path_.empty() ? item.key() : path_ + "." + item.key(),
                        "unknown key");
     }

@@ -3,6 +3,7 @@
 #include <initializer_list>
 #include <nlohmann/json.hpp>
 #include <optional>
+#include <span>
 #include <string>
 #include <string_view>
 
@@ -28,6 +29,8 @@ class Node {
 
   /// Requires an object whose keys are all in `allowed`.
   void expect_object(std::initializer_list<std::string_view> allowed) const;
+  /// The same for a list built at run time (a configuration table's keys).
+  void expect_keys(std::span<const std::string> allowed) const;
   void expect_array() const;
   [[nodiscard]] bool has(const char* key) const;
   [[nodiscard]] Node child(const char* key) const;  ///< required member

@@ -7,7 +7,9 @@
 #include <optional>
 #include <queue>
 
+#include "config_table.hpp"
 #include "json_util.hpp"
+#include "tau4d/core/version.hpp"
 #include "tau4d/io/files.hpp"
 #include "tau4d/io/plan_io.hpp"
 
@@ -126,31 +128,7 @@ Json plan_metrics(const PlanMetrics& pm) {
 }
 
 Json config_json(const SimulationConfig& cfg) {
-  return {{"decision_interval", cfg.decision_interval},
-          {"sample_dt", cfg.sample_dt},
-          {"integration_substeps", cfg.integration_substeps},
-          {"repulsion", cfg.repulsion == RepulsionMode::kAcceleration ? "acceleration" : "feature"},
-          {"smoothing",
-           {{"enabled", cfg.smoothing.enabled},
-            {"onset_jerk", cfg.smoothing.onset_jerk},
-            {"jerk_share", cfg.smoothing.jerk_share},
-            {"catch_up", cfg.smoothing.catch_up},
-            {"min_time", cfg.smoothing.min_time},
-            {"max_fraction", cfg.smoothing.max_fraction},
-            {"terminal_time", cfg.smoothing.terminal_time},
-            {"terminal_fraction", cfg.smoothing.terminal_fraction},
-            {"terminal_k", cfg.smoothing.terminal_k}}},
-          {"apf",
-           {{"zeta", cfg.apf.zeta},
-            {"epsilon", cfg.apf.epsilon},
-            {"speed_governor", cfg.apf.speed_governor}}},
-          {"cost",
-           {{"w_length", cfg.cost.length},
-            {"w_speed", cfg.cost.speed},
-            {"w_proximity", cfg.cost.proximity},
-            {"eps_proximity", cfg.cost.proximity_eps},
-            {"w_uav_conflict", cfg.cost.uav_conflict},
-            {"w_obstacle_conflict", cfg.cost.obstacle_conflict}}}};
+  return io::write_table(io::simulation_table(), cfg);
 }
 
 Json violations_json(const CheckReport& report) {
@@ -170,6 +148,7 @@ void emit_plan(Sink&& sink, const Scenario& sc, const PlannerLabel& planner,
                const SimulationConfig& cfg, const SimulationResult& result,
                const PlanVerdict& verdict, const GoalAssignment& assignment) {
   Json head = header(sc, planner, cfg, verdict);
+  head["provenance"] = io::provenance_json(io::run_config_json(cfg, planner.maql, planner.drho));
   if (!assignment.empty()) {
     Json map = Json::object();
     for (const auto& [uav, waypoint_set] : assignment) map[uav] = waypoint_set;
@@ -225,6 +204,25 @@ std::string plan_to_json(const Scenario& sc, const PlannerLabel& planner,
   emit_plan([&](const std::string& piece) { text += piece; }, sc, planner, cfg, result, verdict,
             assignment);
   return text;
+}
+
+namespace {
+
+PlannerLabel label_of(const RequestOutcome& o) {
+  PlannerLabel label(o.planner_name, o.planner_mode);
+  label.maql = o.maql ? &*o.maql : nullptr;
+  label.drho = o.drho ? &*o.drho : nullptr;
+  return label;
+}
+
+}  // namespace
+
+std::string plan_to_json(const RequestOutcome& o) {
+  return plan_to_json(o.scenario, label_of(o), o.simulation, o.result, o.verdict, o.assignment);
+}
+
+void write_plan_json(const std::string& path, const RequestOutcome& o) {
+  write_plan_json(path, o.scenario, label_of(o), o.simulation, o.result, o.verdict, o.assignment);
 }
 
 void write_plan_json(const std::string& path, const Scenario& sc, const PlannerLabel& planner,

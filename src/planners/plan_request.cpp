@@ -136,6 +136,8 @@ RequestOutcome PlanRequest::plan() const {
   out.planner_name = std::string(chosen.name());
   out.planner_mode = std::string(chosen.mode());
   out.simulation = sim;
+  if (prepared.model) out.maql = prepared.model->config;
+  if (planner == kDrhoPlanner) out.drho = drho;
   out.result = std::move(made.result);
   out.verdict = std::move(made.verdict);
   return out;

@@ -1,6 +1,7 @@
 #include <algorithm>
 #include <set>
 
+#include "config_table.hpp"
 #include "json_util.hpp"
 #include "tau4d/io/errors.hpp"
 #include "tau4d/results/campaign_io.hpp"
@@ -52,7 +53,8 @@ std::string campaign_identity_to_json(const CampaignIdentity& c) {
                     {"model_sha256", c.model_sha256},
                     {"decisions", c.decisions},
                     {"repair", c.repair},
-                    {"shard", c.shard}}}};
+                    {"shard", c.shard}}},
+                  {"provenance", io::provenance_json(io::run_config_json(SimulationConfig{}))}};
   return j.dump() + "\n";
 }
 

@@ -8,9 +8,6 @@
 #ifndef TAU4D_REPORT_BUNDLE_PATH
 #define TAU4D_REPORT_BUNDLE_PATH "report/web/dist/report.js"
 #endif
-#ifndef TAU4D_GIT_REVISION
-#define TAU4D_GIT_REVISION "unknown"
-#endif
 
 namespace tau4d {
 
@@ -106,7 +103,7 @@ std::string report_html(const std::vector<ReportInput>& inputs, const std::strin
   }
   doc["inputs"] = std::move(list);
   doc["provenance"] = {{"tau4d version", std::string(version())},
-                       {"git revision", TAU4D_GIT_REVISION},
+                       {"git revision", std::string(git_revision())},
                        {"seeds", seeds.empty() ? Json("—") : Json(seeds.dump())},
                        {"inputs", inputs.size()}};
   std::string title = "tau4d report";

@@ -73,6 +73,7 @@ int evaluate(const EvaluateArgs& a) {
   }
   options.itaug_k = parse_k(a.k);
   options.simulation = cfg.simulation;
+  options.drho = cfg.drho;
   options.threads = a.threads;
   options.repair = a.repair;
   const EvaluationResult result = run_evaluation(cases, options, a.quiet);

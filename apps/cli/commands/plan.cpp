@@ -77,8 +77,7 @@ int plan(const PlanArgs& a) {
   if (a.format == "csv")
     write_plan_csv(a.out, outcome.result);
   else
-    write_plan_json(a.out, outcome.scenario, {outcome.planner_name, outcome.planner_mode},
-                    outcome.simulation, outcome.result, outcome.verdict, outcome.assignment);
+    write_plan_json(a.out, outcome);
   print_outcome(a.out, outcome);
   if (outcome.verdict.check.ok()) return 0;
   print_violations(outcome.verdict.check);

@@ -3,6 +3,9 @@
 #include <string>
 #include <string_view>
 
+#include "tau4d/learning/maql_model.hpp"
+#include "tau4d/planners/drho_planner.hpp"
+#include "tau4d/planners/plan_request.hpp"
 #include "tau4d/world/plan_check.hpp"
 #include "tau4d/world/plan_data.hpp"
 #include "tau4d/world/scenario.hpp"
@@ -24,6 +27,9 @@ struct PlannerLabel {
   PlannerLabel(const std::string& planner_name) : name(planner_name) {}  // NOLINT
   PlannerLabel(const char* planner_name) : name(planner_name) {}         // NOLINT
   std::string_view name, mode;
+  /// The planner's own settings, for the plan's provenance.config (none: not recorded).
+  const MaqlConfig* maql = nullptr;
+  const DrhoConfig* drho = nullptr;
 };
 
 std::string plan_to_json(const Scenario& scenario, const PlannerLabel& planner,
@@ -34,6 +40,10 @@ std::string plan_to_json(const Scenario& scenario, const PlannerLabel& planner,
 void write_plan_json(const std::string& path, const Scenario& scenario, const PlannerLabel& planner,
                      const SimulationConfig& config, const SimulationResult& result,
                      const PlanVerdict& verdict, const GoalAssignment& assignment = {});
+
+/// The plan of a request's outcome (RequestOutcome), with its label, settings and assignment.
+std::string plan_to_json(const RequestOutcome& outcome);
+void write_plan_json(const std::string& path, const RequestOutcome& outcome);
 
 /// CSV of a plan: one header row with units, one row per (time, UAV) in time order, round-trip
 /// doubles: t_s, uav, x_m, y_m, z_m, vx_mps, vy_mps, vz_mps, ax_mps2, ay_mps2, az_mps2.

@@ -53,6 +53,8 @@ struct RequestOutcome {
   std::size_t reassigned = 0;
   std::string planner_name, planner_mode;  ///< who made the plan (the plan file's label)
   SimulationConfig simulation;             ///< the settings it ran with
+  std::optional<MaqlConfig> maql;          ///< maql: the configuration of the model it ran
+  std::optional<DrhoConfig> drho;          ///< drho: the optimiser's settings
   SimulationResult result;
   PlanVerdict verdict;  ///< the independent check of the plan
   RepairSummary repair;
