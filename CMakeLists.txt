@@ -107,12 +107,21 @@ tau4d_module(experiments
   PUBLIC_DEPS tau4d::planners tau4d::dynamics
   PRIVATE_DEPS TBB::tbb ${TAU4D_FMT})
 
+# The JSON reading and writing helpers (nlohmann::json underneath) that io and results share;
+# internal: its header is not installed.
+tau4d_module(json
+  SOURCES src/json/json_util.cpp
+  PUBLIC_DEPS tau4d::core
+  PRIVATE_DEPS nlohmann_json::nlohmann_json)
+target_include_directories(tau4d_json PRIVATE ${PROJECT_SOURCE_DIR}/src/json)
+
 tau4d_module(io
-  SOURCES src/io/json_util.cpp src/io/scenario_json.cpp src/io/config_json.cpp src/io/plan_json.cpp
+  SOURCES src/io/scenario_json.cpp src/io/config_json.cpp src/io/plan_json.cpp
           src/io/atomic_file.cpp src/io/maql_json.cpp src/io/model_json.cpp src/io/export_io.cpp
           src/io/mcap_writer.cpp src/io/config_tables.cpp
   PUBLIC_DEPS tau4d::core tau4d::world tau4d::learning tau4d::planners
-  PRIVATE_DEPS nlohmann_json::nlohmann_json ${TAU4D_FMT})
+  PRIVATE_DEPS tau4d_json nlohmann_json::nlohmann_json ${TAU4D_FMT})
+target_include_directories(tau4d_io PRIVATE ${PROJECT_SOURCE_DIR}/src/json)
 
 # The experiments' result files (evaluation, track, campaign, train log) and the HTML report:
 # above experiments, on io's JSON helpers.
@@ -122,7 +131,8 @@ tau4d_module(results
           src/results/paper_io.cpp
   PUBLIC_DEPS tau4d::io tau4d::experiments
   PRIVATE_DEPS nlohmann_json::nlohmann_json ${TAU4D_FMT})
-target_include_directories(tau4d_results PRIVATE ${PROJECT_SOURCE_DIR}/src/io)
+target_include_directories(tau4d_results PRIVATE ${PROJECT_SOURCE_DIR}/src/json)
+target_link_libraries(tau4d_results PRIVATE tau4d_json)
 
 set_source_files_properties(src/results/report_html.cpp PROPERTIES COMPILE_DEFINITIONS
   "TAU4D_REPORT_BUNDLE_PATH=\"${PROJECT_SOURCE_DIR}/report/web/dist/report.js\"")
@@ -148,7 +158,7 @@ if(TAU4D_WITH_DDS)
     idlc_generate(TARGET tau4d_dds_messages FILES idl/tau4d_msgs.idl idl/px4_msgs.idl
                   DEFAULT_EXTENSIBILITY final)
     add_library(tau4d_fleet STATIC src/fleet/dds_bus.cpp src/fleet/agent.cpp src/fleet/fleet.cpp)
-    target_include_directories(tau4d_fleet PUBLIC ${PROJECT_SOURCE_DIR}/include)
+    target_include_directories(tau4d_fleet PUBLIC ${PROJECT_SOURCE_DIR}/include ${PROJECT_SOURCE_DIR}/src/fleet)
     target_link_libraries(tau4d_fleet PUBLIC tau4d::world tau4d::io
                           PRIVATE tau4d_options tau4d_dds_messages CycloneDDS::ddsc ${TAU4D_FMT})
     target_link_libraries(tau4d PRIVATE tau4d_fleet)

@@ -36,6 +36,7 @@ bash scripts/readme-figures.sh --check  # the README's figures are those of the 
 # A project of a user's builds against the installed library (find_package(tau4d)) and runs.
 rm -rf build/install build/consumer
 cmake --install build --prefix build/install >/dev/null
+python3 scripts/check-public-headers.py build/install  # the public line: std and Eigen only
 cmake -S tests/consumer -B build/consumer -DCMAKE_PREFIX_PATH="$PWD/build/install" >/dev/null
 cmake --build build/consumer -j"$jobs" >/dev/null
 build/consumer/consumer

@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# Runs clang-tidy with the curated .clang-tidy over src/ and apps/. With a build folder as argument
+# Runs clang-tidy with the curated .clang-tidy over src/ and apps/ (apps/cli/commands/ too). With a build folder as argument
 # it uses that folder's compile commands (configured with CMAKE_EXPORT_COMPILE_COMMANDS=ON and
 # built, so that the generated message headers exist); without one it configures build/ that way.
 set -euo pipefail
@@ -10,5 +10,5 @@ if [ -z "$dir" ]; then
   cmake -S . -B "$dir" -DCMAKE_EXPORT_COMPILE_COMMANDS=ON >/dev/null
 fi
 [ -f "$dir/compile_commands.json" ] || { echo "tidy: $dir has no compile_commands.json" >&2; exit 2; }
-ls src/*/*.cpp apps/cli/*.cpp | xargs -P"$(nproc 2>/dev/null || echo 2)" -n4 clang-tidy -p "$dir" --quiet
+ls src/*/*.cpp apps/cli/*.cpp apps/cli/commands/*.cpp | xargs -P"$(nproc 2>/dev/null || echo 2)" -n4 clang-tidy -p "$dir" --quiet
 echo "tidy: clean"

@@ -5,7 +5,7 @@
 #include <chrono>
 #include <cmath>
 
-#include "tau4d/dynamics/flight_loop.hpp"
+#include "flight_loop.hpp"
 
 namespace tau4d {
 

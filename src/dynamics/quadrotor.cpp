@@ -5,7 +5,7 @@
 #include <cmath>
 
 #include "tau4d/core/random.hpp"
-#include "tau4d/dynamics/flight_loop.hpp"
+#include "flight_loop.hpp"
 #include "tau4d/dynamics/quadrotor_model.hpp"
 #include "tau4d/dynamics/se3_controller.hpp"
 

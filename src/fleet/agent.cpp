@@ -12,7 +12,7 @@
 
 #include "dds_bus.hpp"
 #include "tau4d/core/random.hpp"
-#include "tau4d/fleet/fleet.hpp"
+#include "fleet.hpp"
 #include "tau4d/io/export_io.hpp"
 #include "tau4d/world/fleet_mission.hpp"
 

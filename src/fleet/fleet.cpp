@@ -1,6 +1,6 @@
 // The fleet: one agent process per UAV, the lockstep clock, the kills, and the record of what was
 // flown (docs/DESIGN.md, "The DDS fleet").
-#include "tau4d/fleet/fleet.hpp"
+#include "fleet.hpp"
 
 #include <fmt/format.h>
 #include <signal.h>

@@ -88,6 +88,17 @@ std::string config_reference() {
          reference_table(io::drho_table(), "drho.");
 }
 
+std::string run_config_to_json(const SimulationConfig& simulation, const MaqlConfig* maql,
+                               const DrhoConfig* drho) {
+  return io::run_config_json(simulation, maql, drho).dump();
+}
+
+std::string maql_config_to_json(const MaqlConfig& maql) { return io::maql_config_json(maql).dump(); }
+
+std::string provenance_to_json(const std::string& config_json) {
+  return io::provenance_json(io::Json::parse(config_json)).dump();
+}
+
 std::string run_config_to_json(const RunConfig& run) {
   return io::run_config_json(run.simulation, &run.maql, &run.drho).dump(2) + "\n";
 }

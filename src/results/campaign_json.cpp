@@ -1,7 +1,7 @@
 #include <algorithm>
 #include <set>
 
-#include "config_table.hpp"
+#include "tau4d/io/config_io.hpp"
 #include "json_util.hpp"
 #include "tau4d/io/errors.hpp"
 #include "tau4d/results/campaign_io.hpp"
@@ -54,7 +54,9 @@ std::string campaign_identity_to_json(const CampaignIdentity& c) {
                     {"decisions", c.decisions},
                     {"repair", c.repair},
                     {"shard", c.shard}}},
-                  {"provenance", io::provenance_json(io::run_config_json(SimulationConfig{}))}};
+                  {"provenance",
+                   Json::parse(provenance_to_json(
+                       run_config_to_json(SimulationConfig{}, nullptr, nullptr)))}};
   return j.dump() + "\n";
 }
 

@@ -1,6 +1,6 @@
 #include <fmt/core.h>
 
-#include "config_table.hpp"
+#include "tau4d/io/config_io.hpp"
 #include "json_util.hpp"
 #include "tau4d/planners/planner_names.hpp"
 #include "tau4d/results/eval_io.hpp"
@@ -70,8 +70,8 @@ std::string evaluation_to_json(const EvaluationResult& r, const EvaluationOption
   }
   doc["per_case"] = std::move(per_case);
   doc["evaluation_seconds"] = r.seconds;
-  doc["provenance"] = io::provenance_json(
-      io::run_config_json(o.simulation, o.model ? &o.model->config : nullptr, &o.drho));
+  doc["provenance"] = Json::parse(provenance_to_json(
+      run_config_to_json(o.simulation, o.model ? &o.model->config : nullptr, &o.drho)));
   io::require_measured(doc, "the evaluation");
   return doc.dump(1) + "\n";
 }

@@ -1,4 +1,4 @@
-#include "config_table.hpp"
+#include "tau4d/io/config_io.hpp"
 #include "json_util.hpp"
 #include "tau4d/results/track_io.hpp"
 
@@ -74,11 +74,12 @@ std::string track_to_json(const PlanData& plan, const TrackOptions& o, const Tra
   doc["vehicle_model"] = std::move(vehicle);
   doc["seed"] = o.seed;
   doc["real_time_factor"] = r.real_time_factor;
-  doc["provenance"] = io::provenance_json({{"vehicle", doc["vehicle"]},
-                                           {"seed", o.seed},
-                                           {"wind_gust_std", o.quadrotor.wind_gust_std},
-                                           {"position_noise_std", o.quadrotor.position_noise_std},
-                                           {"velocity_noise_std", o.quadrotor.velocity_noise_std}});
+  const Json config = {{"vehicle", doc["vehicle"]},
+                       {"seed", o.seed},
+                       {"wind_gust_std", o.quadrotor.wind_gust_std},
+                       {"position_noise_std", o.quadrotor.position_noise_std},
+                       {"velocity_noise_std", o.quadrotor.velocity_noise_std}};
+  doc["provenance"] = Json::parse(provenance_to_json(config.dump()));
   io::require_measured(doc, "the track");
   return doc.dump(1) + "\n";
 }

@@ -1,5 +1,5 @@
 #include "json_util.hpp"
-#include "maql_json.hpp"
+#include "tau4d/io/config_io.hpp"
 #include "tau4d/results/trainlog_io.hpp"
 
 namespace tau4d {
@@ -26,7 +26,7 @@ std::string trainlog_to_json(const TrainResult& result, const TrainOptions& opti
   doc["last_case_cost_std"] = result.last_case_std;
   doc["converged"] = result.converged;
   doc["training_seconds"] = result.seconds;
-  doc["config"] = io::maql_config_json(options.maql);
+  doc["config"] = Json::parse(maql_config_to_json(options.maql));
   io::require_measured(doc, "the training log");
   return doc.dump(1) + "\n";
 }

@@ -13,7 +13,7 @@
 #include "commands.hpp"
 #include "tau4d/io/plan_io.hpp"
 #ifdef TAU4D_WITH_DDS
-#include "tau4d/fleet/fleet.hpp"
+#include "fleet.hpp"
 #endif
 
 namespace tau4d::cli {

@@ -27,6 +27,18 @@ void apply_config_file(const std::string& path, RunConfig& config);
 /// The configuration as a `tau4d.config/1` file that apply_config_text reads back to the same.
 std::string run_config_to_json(const RunConfig& config);
 
+/// The same for the settings of one run: the simulation's, and the maql and drho sections
+/// where given (a plan's provenance.config).
+std::string run_config_to_json(const SimulationConfig& simulation, const MaqlConfig* maql,
+                               const DrhoConfig* drho);
+
+/// The learner's settings as the "maql" section (and a model's "config") writes them.
+std::string maql_config_to_json(const MaqlConfig& maql);
+
+/// A result file's "provenance" as JSON text: tau4d's version and git revision, the host's CPU
+/// model and cores, and `config_json`, the run's resolved configuration (any JSON object).
+std::string provenance_to_json(const std::string& config_json);
+
 /// Every setting of a run configuration (key, range, default) as the Markdown of docs/CONFIG.md.
 std::string config_reference();
 
