@@ -11,8 +11,8 @@
 #include <thread>
 
 #include "dds_bus.hpp"
-#include "tau4d/core/random.hpp"
 #include "fleet.hpp"
+#include "tau4d/core/random.hpp"
 #include "tau4d/io/export_io.hpp"
 #include "tau4d/world/fleet_mission.hpp"
 
@@ -105,99 +105,131 @@ std::size_t publish_setpoints(dds_entity_t writer, const KinematicState& a, cons
   return count;
 }
 
+/// One agent's side of the fleet (docs/INTERFACES.md): its bus and topics, its mission, the
+/// broadcasts it heard and the fleet's latest clock.
+class AgentLoop {
+ public:
+  AgentLoop(const Scenario& sc, const SimulationConfig& config, DecisionPolicy& policy,
+            const AgentOptions& o)
+      : sc_(sc),
+        o_(o),
+        n_(sc.uavs.size()),
+        bus_(o.domain, static_cast<int>(n_) + 1),
+        state_writer_(bus_.writer(&tau4d_msgs_msg_dds__UavState__desc, fleet::kStateTopic)),
+        state_reader_(bus_.reader(&tau4d_msgs_msg_dds__UavState__desc, fleet::kStateTopic)),
+        clock_reader_(bus_.reader(&tau4d_msgs_msg_dds__Clock__desc, fleet::kClockTopic)),
+        mission_(sc, config, policy, o.uav),
+        inbox_(n_, o.uav, o.faults, config.sample_dt),
+        flown_(sc.uavs[o.uav].start) {
+    if (!o.px4_namespace.empty()) {
+      const std::string topic = "rt/" + o.px4_namespace + "/fmu/in/trajectory_setpoint";
+      setpoint_writer_ =  // a stream: keep-last 10, ROS 2's default depth
+          bus_.writer(&px4_msgs_msg_dds__TrajectorySetpoint__desc, topic.c_str(), 10);
+    }
+  }
+
+  /// Discovery on both sides, then "ready" (a round-0 message, repeated until the fleet's start
+  /// clock of round 0 comes): a broadcast is never sent before its readers know its writer.
+  void join() {
+    const auto discovered = [&] {
+      return fleet::Bus::readers_matched(state_writer_) >= static_cast<int>(n_) &&
+             fleet::Bus::writers_matched(state_reader_) >= static_cast<int>(n_) - 1 &&
+             fleet::Bus::writers_matched(clock_reader_) >= 1;
+    };
+    require(wait(state_reader_, o_.timeout, discovered), "to discover the fleet");
+    Broadcast ready;
+    ready.uav = static_cast<std::uint32_t>(o_.uav);
+    const tau4d_msgs_msg_dds__UavState_ ready_message = fleet::to_message(ready, o_.mission);
+    const auto deadline = Clock::now() + std::chrono::duration<double>(o_.timeout);
+    while (!tick_) {
+      fleet::checked(dds_write(state_writer_, &ready_message), "publish ready");
+      wait(clock_reader_, 0.1, [&] { return tick_.has_value(); });
+      require(Clock::now() <= deadline, "for the fleet's start");
+    }
+  }
+
+  /// Every round: broadcast, (PX4) set points up to the broadcast state, the fleet's clock, the
+  /// others' broadcasts of the round, then the mission's next step on what was heard.
+  AgentSummary fly() {
+    AgentSummary summary;
+    const double t_ref = mission_.time(0);
+    while (!mission_.done()) {
+      const Broadcast own = mission_.broadcast();
+      const tau4d_msgs_msg_dds__UavState_ message = fleet::to_message(own, o_.mission);
+      fleet::checked(dds_write(state_writer_, &message), "publish the state");
+      if (setpoint_writer_ != 0 && own.state.time > flown_.time + 1e-9) {
+        summary.setpoints +=
+            publish_setpoints(setpoint_writer_, flown_, own.state, t_ref, o_.px4_rate);
+        flown_ = own.state;
+      }
+      const auto round = static_cast<std::uint32_t>(mission_.round());
+      require(wait(clock_reader_, o_.timeout, [&] { return tick_ && tick_->round >= round; }),
+              "for the fleet's clock");
+      if (!wait(state_reader_, o_.timeout, [&] { return unheard(round).empty(); })) {
+        throw std::runtime_error(
+            fmt::format("timed out waiting for the others' broadcasts of round {} from {}", round,
+                        fleet::ids_of(sc_, unheard(round))));
+      }
+      mission_.next(inbox_.usable(round, mission_.time(round)));
+      ++summary.rounds;
+    }
+    return summary;
+  }
+
+ private:
+  void read() {
+    fleet::take_all<tau4d_msgs_msg_dds__UavState_>(state_reader_, [&](const auto& m) {
+      if (m.mission == o_.mission) inbox_.add(fleet::from_message(m));
+    });
+    fleet::take_all<tau4d_msgs_msg_dds__Clock_>(clock_reader_, [&](const auto& m) {
+      if (m.mission != o_.mission || (tick_ && m.round <= tick_->round)) return;
+      tick_ = m;
+      gone_.assign(m.gone._buffer, m.gone._buffer + m.gone._length);
+      tick_->gone = {};  // the buffer belongs to the loan
+    });
+  }
+
+  template <class Done>
+  bool wait(dds_entity_t reader, double timeout, Done done) {
+    return fleet::wait_until(
+        bus_, reader, timeout, done, [&] { read(); }, [] {});
+  }
+
+  static void require(bool ok, const char* what) {
+    if (!ok) throw std::runtime_error(std::string("timed out waiting ") + what);
+  }
+
+  /// The live UAVs whose broadcast of `round` has not come.
+  [[nodiscard]] std::vector<std::size_t> unheard(std::uint32_t round) const {
+    std::vector<std::size_t> out;
+    for (std::size_t j = 0; j < n_; ++j) {
+      if (j != o_.uav && std::find(gone_.begin(), gone_.end(), j) == gone_.end() &&
+          !inbox_.has(j, round))
+        out.push_back(j);
+    }
+    return out;
+  }
+
+  const Scenario& sc_;
+  const AgentOptions& o_;
+  std::size_t n_;
+  fleet::Bus bus_;
+  dds_entity_t state_writer_, state_reader_, clock_reader_, setpoint_writer_ = 0;
+  AgentMission mission_;
+  Inbox inbox_;
+  std::optional<tau4d_msgs_msg_dds__Clock_> tick_;
+  std::vector<std::uint32_t> gone_;
+  KinematicState flown_;  // the state up to which set points went out
+};
+
 }  // namespace
 
 AgentSummary run_agent(const Scenario& sc, const SimulationConfig& config, DecisionPolicy& policy,
                        const AgentOptions& o) {
   if (o.uav >= sc.uavs.size()) throw std::runtime_error("no such UAV");
-  const std::size_t n = sc.uavs.size();
-  fleet::Bus bus(o.domain, static_cast<int>(n) + 1);
-  const dds_entity_t state_writer =
-      bus.writer(&tau4d_msgs_msg_dds__UavState__desc, fleet::kStateTopic);
-  const dds_entity_t state_reader =
-      bus.reader(&tau4d_msgs_msg_dds__UavState__desc, fleet::kStateTopic);
-  const dds_entity_t clock_reader =
-      bus.reader(&tau4d_msgs_msg_dds__Clock__desc, fleet::kClockTopic);
-  dds_entity_t setpoint_writer = 0;
-  if (!o.px4_namespace.empty()) {
-    const std::string topic = "rt/" + o.px4_namespace + "/fmu/in/trajectory_setpoint";
-    setpoint_writer =  // a stream: keep-last 10, ROS 2's default depth
-        bus.writer(&px4_msgs_msg_dds__TrajectorySetpoint__desc, topic.c_str(), 10);
-  }
-  AgentMission mission(sc, config, policy, o.uav);
-  Inbox inbox(n, o.uav, o.faults, config.sample_dt);
-  std::optional<tau4d_msgs_msg_dds__Clock_> tick;
-  std::vector<std::uint32_t> gone;
-  const auto read = [&] {
-    fleet::take_all<tau4d_msgs_msg_dds__UavState_>(state_reader, [&](const auto& m) {
-      if (m.mission == o.mission) inbox.add(fleet::from_message(m));
-    });
-    fleet::take_all<tau4d_msgs_msg_dds__Clock_>(clock_reader, [&](const auto& m) {
-      if (m.mission != o.mission || (tick && m.round <= tick->round)) return;
-      tick = m;
-      gone.assign(m.gone._buffer, m.gone._buffer + m.gone._length);
-      tick->gone = {};  // the buffer belongs to the loan
-    });
-  };
-  const auto nothing = [] {};
-  const auto require = [](bool ok, const char* what) {
-    if (!ok) throw std::runtime_error(std::string("timed out waiting ") + what);
-  };
-  // Discovery on both sides, then "ready" (a round-0 message, repeated until the fleet's start
-  // clock of round 0 comes): a broadcast is never sent before its readers know its writer.
-  const auto discovered = [&] {
-    return fleet::Bus::readers_matched(state_writer) >= static_cast<int>(n) &&
-           fleet::Bus::writers_matched(state_reader) >= static_cast<int>(n) - 1 &&
-           fleet::Bus::writers_matched(clock_reader) >= 1;
-  };
-  require(fleet::wait_until(bus, state_reader, o.timeout, discovered, read, nothing),
-          "to discover the fleet");
-  Broadcast ready;
-  ready.uav = static_cast<std::uint32_t>(o.uav);
-  const tau4d_msgs_msg_dds__UavState_ ready_message = fleet::to_message(ready, o.mission);
-  const auto deadline = Clock::now() + std::chrono::duration<double>(o.timeout);
-  while (!tick) {
-    fleet::checked(dds_write(state_writer, &ready_message), "publish ready");
-    fleet::wait_until(
-        bus, clock_reader, 0.1, [&] { return tick.has_value(); }, read, nothing);
-    require(Clock::now() <= deadline, "for the fleet's start");
-  }
-  AgentSummary summary;
-  const double t_ref = mission.time(0);
-  KinematicState flown = sc.uavs[o.uav].start;  // the state up to which setpoints went out
-  while (!mission.done()) {
-    const Broadcast own = mission.broadcast();
-    const tau4d_msgs_msg_dds__UavState_ message = fleet::to_message(own, o.mission);
-    fleet::checked(dds_write(state_writer, &message), "publish the state");
-    if (setpoint_writer != 0 && own.state.time > flown.time + 1e-9) {
-      summary.setpoints += publish_setpoints(setpoint_writer, flown, own.state, t_ref, o.px4_rate);
-      flown = own.state;
-    }
-    const auto round = static_cast<std::uint32_t>(mission.round());
-    require(fleet::wait_until(
-                bus, clock_reader, o.timeout, [&] { return tick && tick->round >= round; }, read,
-                nothing),
-            "for the fleet's clock");
-    const auto unheard = [&] {
-      std::vector<std::size_t> out;
-      for (std::size_t j = 0; j < n; ++j) {
-        if (j != o.uav && std::find(gone.begin(), gone.end(), j) == gone.end() &&
-            !inbox.has(j, round))
-          out.push_back(j);
-      }
-      return out;
-    };
-    if (!fleet::wait_until(
-            bus, state_reader, o.timeout, [&] { return unheard().empty(); }, read, nothing)) {
-      throw std::runtime_error(
-          fmt::format("timed out waiting for the others' broadcasts of "
-                      "round {} from {}",
-                      round, fleet::ids_of(sc, unheard())));
-    }
-    mission.next(inbox.usable(round, mission.time(round)));
-    ++summary.rounds;
-  }
-  return summary;
+  AgentLoop agent(sc, config, policy, o);
+  agent.join();
+  return agent.fly();
 }
 
 }  // namespace tau4d

@@ -163,79 +163,113 @@ GeneratorConfig fixedwing_preset() {
   return c;
 }
 
-std::optional<Scenario> generate_case(const GeneratorConfig& cfg, std::uint64_t seed, int index) {
-  Rng rng(mix_seed(seed, static_cast<std::uint64_t>(index)));
+namespace {
+
+/// Starts: hovering, uniform in the cube, pairwise apart; none when they do not fit.
+std::optional<std::vector<Vec3>> draw_starts(Rng& rng, const GeneratorConfig& cfg) {
   const double lo = cfg.wall_margin, hi = cfg.size - cfg.wall_margin;
   const auto n = static_cast<std::size_t>(cfg.uavs);
+  std::vector<Vec3> starts;
+  for (int tries = 0; starts.size() < n && tries < 1000 * cfg.uavs; ++tries) {
+    const Vec3 p = uniform_vec3(rng, lo, hi);
+    bool ok = true;
+    for (const Vec3& q : starts) ok = ok && (p - q).norm() >= cfg.start_spacing;
+    if (ok) starts.push_back(p);
+  }
+  if (starts.size() < n) return std::nullopt;
+  return starts;
+}
+
+struct Goals {
+  std::vector<Vec3> slots;  // about the centre
+  Vec3 centre, velocity;    // one common goal velocity
+};
+
+/// Goals: formation slots around a random aggregation point; none when the formation does not
+/// fit the cube (or, cruising, when the heading is undefined).
+std::optional<Goals> draw_goals(Rng& rng, const GeneratorConfig& cfg,
+                                const std::vector<Vec3>& starts) {
+  const double lo = cfg.wall_margin, hi = cfg.size - cfg.wall_margin;
+  const double spacing = uniform(rng, cfg.formation_spacing_min, cfg.formation_spacing_max);
+  const bool ring = uniform01(rng) < 0.5;
+  const Eigen::Matrix3d rot = random_rotation(rng);
+  Goals g;
+  g.slots = formation_slots(cfg.uavs, spacing, ring, rot);
+  Vec3 extent = extent_of(g.slots);
+  if (cfg.lattice_fallback && ((hi - lo) * Vec3::Ones() - 2.0 * extent).minCoeff() <= 0.0) {
+    g.slots = lattice_slots(cfg.uavs, spacing, rot);
+    extent = extent_of(g.slots);
+  }
+  if (((hi - lo) * Vec3::Ones() - 2.0 * extent).minCoeff() <= 0.0) return std::nullopt;
+  for (int a = 0; a < 3; ++a) g.centre[a] = uniform(rng, lo + extent[a], hi - extent[a]);
+  const Vec3 goal_direction = random_unit(rng);  // drawn before the speed
+  g.velocity = uniform(rng, cfg.goal_speed_min, cfg.goal_speed_max) * goal_direction;
+  if (cfg.cruise_speed > 0.0) {
+    Vec3 centroid = Vec3::Zero();
+    for (const Vec3& p : starts) centroid += p / static_cast<double>(starts.size());
+    Vec3 heading = g.centre - centroid;
+    heading.z() = 0.0;
+    if (heading.norm() < 1e-9) return std::nullopt;
+    g.velocity = uniform(rng, cfg.goal_speed_min, cfg.goal_speed_max) * heading.normalized();
+  }
+  return g;
+}
+
+/// Obstacles: spheres inside the cube, clear of every start and goal (`anchors`); as many as fit
+/// in 1,000 draws.
+std::vector<Sphere> draw_obstacles(Rng& rng, const GeneratorConfig& cfg,
+                                   const std::vector<Vec3>& anchors) {
+  std::vector<Sphere> out;
+  for (int o = 0, tries = 0; o < cfg.obstacles && tries < 1000; ++tries) {
+    const double r = uniform(rng, cfg.obstacle_radius_min, cfg.obstacle_radius_max);
+    const Vec3 c = uniform_vec3(rng, r, cfg.size - r);
+    const Sphere sphere{c, r};
+    bool ok = true;
+    for (const Vec3& p : anchors)
+      ok = ok && clearance(p, sphere) >= cfg.r_safe + cfg.obstacle_margin;
+    if (!ok) continue;
+    out.push_back(sphere);
+    ++o;
+  }
+  return out;
+}
+
+/// The UAVs from their starts to their slots; false when an average speed is outside the range.
+bool add_uavs(const GeneratorConfig& cfg, const std::vector<Vec3>& starts, const Goals& g,
+              Scenario& sc) {
+  bool flyable = true;
+  for (std::size_t i = 0; i < starts.size(); ++i) {
+    UavSpec u;
+    u.id = "uav" + std::to_string(i + 1);
+    u.start.time = 0.0;
+    u.start.position = starts[i];
+    const Vec3 goal = g.centre + g.slots[i];
+    if (cfg.cruise_speed > 0.0)
+      u.start.velocity = cfg.cruise_speed * (goal - starts[i]).normalized();
+    const double average = (goal - starts[i]).norm() / cfg.arrival_time;
+    flyable = flyable && average >= cfg.average_speed_min && average <= cfg.average_speed_max;
+    u.waypoints.push_back({cfg.arrival_time, goal, g.velocity});
+    sc.uavs.push_back(std::move(u));
+  }
+  return flyable;
+}
+
+}  // namespace
+
+std::optional<Scenario> generate_case(const GeneratorConfig& cfg, std::uint64_t seed, int index) {
+  Rng rng(mix_seed(seed, static_cast<std::uint64_t>(index)));
   for (int attempt = 0; attempt < cfg.max_attempts; ++attempt) {
     Scenario sc =
         empty_case("case", index, cfg.size, cfg.v_max, cfg.r_safe, cfg.r_avoid, cfg.r_comm);
-
-    // Starts: hovering, uniform in the cube, pairwise apart.
-    std::vector<Vec3> starts;
-    for (int tries = 0; starts.size() < n && tries < 1000 * cfg.uavs; ++tries) {
-      const Vec3 p = uniform_vec3(rng, lo, hi);
-      bool ok = true;
-      for (const Vec3& q : starts) ok = ok && (p - q).norm() >= cfg.start_spacing;
-      if (ok) starts.push_back(p);
-    }
-    if (starts.size() < n) continue;
-
-    // Goals: formation slots around a random aggregation point, one common goal velocity.
-    const double spacing = uniform(rng, cfg.formation_spacing_min, cfg.formation_spacing_max);
-    const bool ring = uniform01(rng) < 0.5;
-    const Eigen::Matrix3d rot = random_rotation(rng);
-    std::vector<Vec3> slots = formation_slots(cfg.uavs, spacing, ring, rot);
-    Vec3 extent = extent_of(slots);
-    if (cfg.lattice_fallback && ((hi - lo) * Vec3::Ones() - 2.0 * extent).minCoeff() <= 0.0) {
-      slots = lattice_slots(cfg.uavs, spacing, rot);
-      extent = extent_of(slots);
-    }
-    if (((hi - lo) * Vec3::Ones() - 2.0 * extent).minCoeff() <= 0.0) continue;
-    Vec3 centre;
-    for (int a = 0; a < 3; ++a) centre[a] = uniform(rng, lo + extent[a], hi - extent[a]);
-    const Vec3 goal_direction = random_unit(rng);  // drawn before the speed
-    Vec3 goal_velocity = uniform(rng, cfg.goal_speed_min, cfg.goal_speed_max) * goal_direction;
-    if (cfg.cruise_speed > 0.0) {
-      Vec3 centroid = Vec3::Zero();
-      for (const Vec3& p : starts) centroid += p / static_cast<double>(n);
-      Vec3 heading = centre - centroid;
-      heading.z() = 0.0;
-      if (heading.norm() < 1e-9) continue;
-      goal_velocity = uniform(rng, cfg.goal_speed_min, cfg.goal_speed_max) * heading.normalized();
-    }
-
-    // Obstacles: spheres inside the cube, clear of every start and goal.
-    std::vector<Vec3> anchors = starts;
-    for (const Vec3& s : slots) anchors.push_back(centre + s);
-    for (int o = 0, tries = 0; o < cfg.obstacles && tries < 1000; ++tries) {
-      const double r = uniform(rng, cfg.obstacle_radius_min, cfg.obstacle_radius_max);
-      const Vec3 c = uniform_vec3(rng, r, cfg.size - r);
-      const Sphere sphere{c, r};
-      bool ok = true;
-      for (const Vec3& p : anchors)
-        ok = ok && clearance(p, sphere) >= cfg.r_safe + cfg.obstacle_margin;
-      if (!ok) continue;
-      sc.obstacles.push_back(sphere);
-      ++o;
-    }
+    const std::optional<std::vector<Vec3>> starts = draw_starts(rng, cfg);
+    if (!starts) continue;
+    const std::optional<Goals> goals = draw_goals(rng, cfg, *starts);
+    if (!goals) continue;
+    std::vector<Vec3> anchors = *starts;
+    for (const Vec3& s : goals->slots) anchors.push_back(goals->centre + s);
+    sc.obstacles = draw_obstacles(rng, cfg, anchors);
     if (static_cast<int>(sc.obstacles.size()) < cfg.obstacles) continue;
-
-    bool flyable = true;
-    for (std::size_t i = 0; i < n; ++i) {
-      UavSpec u;
-      u.id = "uav" + std::to_string(i + 1);
-      u.start.time = 0.0;
-      u.start.position = starts[i];
-      const Vec3 goal = centre + slots[i];
-      if (cfg.cruise_speed > 0.0)
-        u.start.velocity = cfg.cruise_speed * (goal - starts[i]).normalized();
-      const double average = (goal - starts[i]).norm() / cfg.arrival_time;
-      flyable = flyable && average >= cfg.average_speed_min && average <= cfg.average_speed_max;
-      u.waypoints.push_back({cfg.arrival_time, goal, goal_velocity});
-      sc.uavs.push_back(std::move(u));
-    }
-    if (!flyable) continue;
+    if (!add_uavs(cfg, *starts, *goals, sc)) continue;
     sc.a_max = cfg.a_max;
     sc.v_min = cfg.v_min;
     sc.j_max = cfg.j_max;
