@@ -116,9 +116,9 @@ tau4d_module(json
 target_include_directories(tau4d_json PRIVATE ${PROJECT_SOURCE_DIR}/src/json)
 
 tau4d_module(io
-  SOURCES src/io/scenario_json.cpp src/io/config_json.cpp src/io/plan_json.cpp
-          src/io/atomic_file.cpp src/io/maql_json.cpp src/io/model_json.cpp src/io/export_io.cpp
-          src/io/mcap_writer.cpp src/io/config_tables.cpp
+  SOURCES src/io/scenario_io.cpp src/io/config_io.cpp src/io/plan_io.cpp
+          src/io/files.cpp src/io/maql_json.cpp src/io/model_io.cpp src/io/export_io.cpp
+          src/io/mcap_writer.cpp src/io/config_table.cpp
   PUBLIC_DEPS tau4d::core tau4d::world tau4d::learning tau4d::planners
   PRIVATE_DEPS tau4d_json nlohmann_json::nlohmann_json ${TAU4D_FMT})
 target_include_directories(tau4d_io PRIVATE ${PROJECT_SOURCE_DIR}/src/json)
@@ -126,15 +126,15 @@ target_include_directories(tau4d_io PRIVATE ${PROJECT_SOURCE_DIR}/src/json)
 # The experiments' result files (evaluation, track, campaign, train log) and the HTML report:
 # above experiments, on io's JSON helpers.
 tau4d_module(results
-  SOURCES src/results/eval_json.cpp src/results/track_json.cpp src/results/campaign_json.cpp
-          src/results/trainlog_json.cpp src/results/report_html.cpp
+  SOURCES src/results/eval_io.cpp src/results/track_io.cpp src/results/campaign_io.cpp
+          src/results/trainlog_io.cpp src/results/report_io.cpp
           src/results/paper_io.cpp
   PUBLIC_DEPS tau4d::io tau4d::experiments
   PRIVATE_DEPS nlohmann_json::nlohmann_json ${TAU4D_FMT})
 target_include_directories(tau4d_results PRIVATE ${PROJECT_SOURCE_DIR}/src/json)
 target_link_libraries(tau4d_results PRIVATE tau4d_json)
 
-set_source_files_properties(src/results/report_html.cpp PROPERTIES COMPILE_DEFINITIONS
+set_source_files_properties(src/results/report_io.cpp PROPERTIES COMPILE_DEFINITIONS
   "TAU4D_REPORT_BUNDLE_PATH=\"${PROJECT_SOURCE_DIR}/report/web/dist/report.js\"")
 
 add_executable(tau4d apps/cli/main.cpp apps/cli/ranks.cpp apps/cli/cli_common.cpp

@@ -75,7 +75,7 @@ std::string reference_table(const io::ConfigTable<C>& table, const std::string& 
 
 std::string config_reference() {
   return "# Run configuration (`tau4d.config/1`)\n\n"
-         "Generated from the configuration tables (src/io/config_tables.cpp); the test suite "
+         "Generated from the configuration tables (src/io/config_table.cpp); the test suite "
          "checks that this file matches them. Every key is optional: an absent key keeps its "
          "default, an unknown key is an error naming it. `smoothing` may also be `true` or "
          "`false` (its `enabled`). The same tables write a plan's `config` and "
