@@ -58,7 +58,7 @@ function(tau4d_module name)
 endfunction()
 
 tau4d_module(core
-  SOURCES src/core/random.cpp src/core/version.cpp src/core/parallel.cpp
+  SOURCES src/core/random.cpp src/core/version.cpp src/core/parallel.cpp src/core/spatial_grid.cpp
   PUBLIC_DEPS Eigen3::Eigen
   PRIVATE_DEPS TBB::tbb)
 find_package(Git QUIET)
@@ -75,14 +75,33 @@ tau4d_module(guidance
           src/guidance/terminal_polynomial.cpp
   PUBLIC_DEPS tau4d::core)
 
-tau4d_module(world
-  SOURCES src/world/scenario.cpp src/world/comm_graph.cpp src/world/apf.cpp
-          src/world/conflicts.cpp src/world/simulation.cpp src/world/generator.cpp
-          src/world/plan_data.cpp src/world/hermite_segment.cpp src/world/plan_check.cpp
-          src/world/spatial_grid.cpp src/world/simulation_stages.cpp src/world/simulation_advance.cpp
-          src/world/simulation_account.cpp src/world/swarm.cpp src/world/assignment.cpp src/world/auction_pairing.cpp src/world/polynomial_pieces.cpp src/world/onset_window.cpp src/world/stepped_simulation.cpp
-          src/world/broadcast.cpp src/world/fleet_mission.cpp src/world/presets.cpp
+# The problem: scenarios, their generators and presets, and the goal assignment.
+tau4d_module(problem
+  SOURCES src/problem/scenario.cpp src/problem/generator.cpp src/problem/presets.cpp
+          src/problem/swarm.cpp src/problem/assignment.cpp src/problem/auction_pairing.cpp
   PUBLIC_DEPS tau4d::core tau4d::guidance)
+
+# The plan and its oracle (check_plan and its geometry): on the problem's types and core only,
+# so `tau4d verify` trusts nothing of the simulation.
+tau4d_module(plan
+  SOURCES src/plan/plan_data.cpp src/plan/plan_check.cpp src/plan/hermite_segment.cpp
+          src/plan/polynomial_pieces.cpp
+  PUBLIC_DEPS tau4d::core tau4d::problem)
+
+# The simulation: the paper's stages over one state, the APF, the cost and the broadcasts.
+tau4d_module(sim
+  SOURCES src/sim/simulation.cpp src/sim/simulation_stages.cpp src/sim/simulation_advance.cpp
+          src/sim/simulation_account.cpp src/sim/stepped_simulation.cpp src/sim/simulation_plan.cpp
+          src/sim/apf.cpp src/sim/comm_graph.cpp src/sim/conflicts.cpp src/sim/onset_window.cpp
+          src/sim/broadcast.cpp src/sim/fleet_mission.cpp
+  PUBLIC_DEPS tau4d::core tau4d::guidance tau4d::problem tau4d::plan)
+
+# tau4d::world: the three together, for projects written before the split.
+add_library(tau4d_world INTERFACE)
+add_library(tau4d::world ALIAS tau4d_world)
+set_target_properties(tau4d_world PROPERTIES EXPORT_NAME world)
+target_link_libraries(tau4d_world INTERFACE tau4d::problem tau4d::plan tau4d::sim)
+set_property(GLOBAL APPEND PROPERTY TAU4D_MODULES tau4d_world)
 
 tau4d_module(learning
   SOURCES src/learning/mlp.cpp src/learning/wire_fitting.cpp src/learning/wolf_phc.cpp src/learning/wfnnq_agent.cpp src/learning/maql_model.cpp

@@ -15,7 +15,7 @@
 #include "tau4d/io/config_io.hpp"
 #include "tau4d/io/model_io.hpp"
 #include "tau4d/planners/maql_planner.hpp"
-#include "tau4d/world/generator.hpp"
+#include "tau4d/problem/generator.hpp"
 
 namespace {
 

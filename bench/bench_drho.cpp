@@ -3,7 +3,7 @@
 #include <benchmark/benchmark.h>
 
 #include "tau4d/planners/drho_planner.hpp"
-#include "tau4d/world/generator.hpp"
+#include "tau4d/problem/generator.hpp"
 
 namespace {
 

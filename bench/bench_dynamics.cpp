@@ -5,7 +5,7 @@
 #include "tau4d/dynamics/fixedwing.hpp"
 #include "tau4d/dynamics/quadrotor.hpp"
 #include "tau4d/planners/itaug_planner.hpp"
-#include "tau4d/world/generator.hpp"
+#include "tau4d/problem/generator.hpp"
 
 namespace {
 

@@ -7,9 +7,9 @@
 #include "tau4d/core/random.hpp"
 #include "tau4d/guidance/itaug_trajectory.hpp"
 #include "tau4d/planners/itaug_planner.hpp"
-#include "tau4d/world/generator.hpp"
-#include "tau4d/world/simulation.hpp"
-#include "tau4d/world/stepped_simulation.hpp"
+#include "tau4d/problem/generator.hpp"
+#include "tau4d/sim/simulation.hpp"
+#include "tau4d/sim/stepped_simulation.hpp"
 
 namespace {
 

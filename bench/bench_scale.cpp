@@ -16,9 +16,9 @@
 
 #include "tau4d/experiments/training.hpp"
 #include "tau4d/planners/registry.hpp"
-#include "tau4d/world/assignment.hpp"
-#include "tau4d/world/simulation_stages.hpp"
-#include "tau4d/world/swarm.hpp"
+#include "tau4d/problem/assignment.hpp"
+#include "tau4d/problem/swarm.hpp"
+#include "tau4d/sim/simulation_stages.hpp"
 
 namespace {
 

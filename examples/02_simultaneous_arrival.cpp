@@ -7,7 +7,7 @@
 #include <string>
 
 #include "tau4d/planners/itaug_planner.hpp"
-#include "tau4d/world/generator.hpp"
+#include "tau4d/problem/generator.hpp"
 
 int main() {
   using namespace tau4d;

@@ -17,14 +17,14 @@
 #include "tau4d/io/model_io.hpp"
 #include "tau4d/io/plan_io.hpp"
 #include "tau4d/io/scenario_io.hpp"
+#include "tau4d/plan/plan_data.hpp"
 #include "tau4d/planners/plan_request.hpp"
 #include "tau4d/planners/registry.hpp"
 #include "tau4d/planners/repair.hpp"
-#include "tau4d/world/generator.hpp"
-#include "tau4d/world/plan_data.hpp"
-#include "tau4d/world/presets.hpp"
-#include "tau4d/world/stepped_simulation.hpp"
-#include "tau4d/world/swarm.hpp"
+#include "tau4d/problem/generator.hpp"
+#include "tau4d/problem/presets.hpp"
+#include "tau4d/problem/swarm.hpp"
+#include "tau4d/sim/stepped_simulation.hpp"
 
 namespace py = pybind11;
 using namespace tau4d;

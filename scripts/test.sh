@@ -37,6 +37,7 @@ bash scripts/readme-figures.sh --check  # the README's figures are those of the 
 rm -rf build/install build/consumer
 cmake --install build --prefix build/install >/dev/null
 python3 scripts/check-public-headers.py build/install  # the public line: std and Eigen only
+python3 scripts/check-modules.py  # every include along the module graph of docs/DESIGN.md
 cmake -S tests/consumer -B build/consumer -DCMAKE_PREFIX_PATH="$PWD/build/install" >/dev/null
 cmake --build build/consumer -j"$jobs" >/dev/null
 build/consumer/consumer

@@ -2,7 +2,7 @@
 // A small tau-MAQL model for the tests that run the maql planner: trained once per test binary on
 // two paper cases of seed 11, 10 episodes each.
 #include "tau4d/experiments/training.hpp"
-#include "tau4d/world/generator.hpp"
+#include "tau4d/problem/generator.hpp"
 
 namespace tau4d::test {
 

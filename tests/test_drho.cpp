@@ -7,7 +7,7 @@
 #include "tau4d/planners/box_optimizer.hpp"
 #include "tau4d/planners/drho_planner.hpp"
 #include "tau4d/planners/itaug_planner.hpp"
-#include "tau4d/world/generator.hpp"
+#include "tau4d/problem/generator.hpp"
 
 namespace tau4d {
 namespace {

@@ -14,8 +14,9 @@
 #include "tau4d/io/scenario_io.hpp"
 #include "tau4d/planners/itaug_planner.hpp"
 #include "tau4d/planners/maql_planner.hpp"
-#include "tau4d/world/generator.hpp"
-#include "tau4d/world/simulation.hpp"
+#include "tau4d/problem/generator.hpp"
+#include "tau4d/sim/simulation.hpp"
+#include "tau4d/sim/simulation_plan.hpp"
 
 namespace tau4d {
 namespace {

@@ -9,8 +9,8 @@
 #include "cli_fixture.hpp"
 #include "tau4d/core/random.hpp"
 #include "tau4d/io/plan_io.hpp"
-#include "tau4d/world/hermite_segment.hpp"
-#include "tau4d/world/polynomial_pieces.hpp"
+#include "tau4d/plan/hermite_segment.hpp"
+#include "tau4d/plan/polynomial_pieces.hpp"
 
 namespace tau4d {
 namespace {

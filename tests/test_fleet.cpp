@@ -8,8 +8,8 @@
 #include "tau4d/core/random.hpp"
 #include "tau4d/experiments/training.hpp"
 #include "tau4d/planners/registry.hpp"
-#include "tau4d/world/fleet_mission.hpp"
-#include "tau4d/world/generator.hpp"
+#include "tau4d/problem/generator.hpp"
+#include "tau4d/sim/fleet_mission.hpp"
 
 namespace tau4d {
 namespace {

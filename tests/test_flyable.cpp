@@ -11,9 +11,9 @@
 #include "tau4d/planners/itaug_planner.hpp"
 #include "tau4d/planners/maql_planner.hpp"
 #include "tau4d/planners/repair.hpp"
-#include "tau4d/world/command_limit.hpp"
-#include "tau4d/world/generator.hpp"
-#include "tau4d/world/swarm.hpp"
+#include "tau4d/problem/generator.hpp"
+#include "tau4d/problem/swarm.hpp"
+#include "tau4d/sim/command_limit.hpp"
 
 namespace tau4d {
 namespace {

@@ -13,9 +13,9 @@
 #include "tau4d/io/plan_io.hpp"
 #include "tau4d/io/scenario_io.hpp"
 #include "tau4d/planners/plan_request.hpp"
-#include "tau4d/world/assignment.hpp"
-#include "tau4d/world/generator.hpp"
-#include "tau4d/world/presets.hpp"
+#include "tau4d/problem/assignment.hpp"
+#include "tau4d/problem/generator.hpp"
+#include "tau4d/problem/presets.hpp"
 
 namespace tau4d {
 namespace {

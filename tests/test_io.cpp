@@ -9,7 +9,7 @@
 #include "tau4d/io/config_io.hpp"
 #include "tau4d/io/errors.hpp"
 #include "tau4d/io/scenario_io.hpp"
-#include "tau4d/world/generator.hpp"
+#include "tau4d/problem/generator.hpp"
 
 namespace tau4d {
 namespace {

@@ -12,9 +12,9 @@
 #include "tau4d/planners/event_trigger.hpp"
 #include "tau4d/planners/itaug_planner.hpp"
 #include "tau4d/planners/maql_planner.hpp"
-#include "tau4d/world/conflicts.hpp"
-#include "tau4d/world/generator.hpp"
-#include "tau4d/world/swarm.hpp"
+#include "tau4d/problem/generator.hpp"
+#include "tau4d/problem/swarm.hpp"
+#include "tau4d/sim/conflicts.hpp"
 
 namespace tau4d {
 namespace {

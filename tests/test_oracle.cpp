@@ -12,12 +12,13 @@
 
 #include "cli_fixture.hpp"
 #include "property.hpp"
+#include "tau4d/plan/hermite_segment.hpp"
+#include "tau4d/plan/plan_check.hpp"
 #include "tau4d/planners/registry.hpp"
 #include "tau4d/planners/repair.hpp"
-#include "tau4d/world/generator.hpp"
-#include "tau4d/world/hermite_segment.hpp"
-#include "tau4d/world/plan_check.hpp"
-#include "tau4d/world/presets.hpp"
+#include "tau4d/problem/generator.hpp"
+#include "tau4d/problem/presets.hpp"
+#include "tau4d/sim/simulation_plan.hpp"
 
 namespace tau4d {
 namespace {

@@ -11,7 +11,7 @@
 #include "tau4d/core/random.hpp"
 #include "tau4d/experiments/training.hpp"
 #include "tau4d/planners/registry.hpp"
-#include "tau4d/world/generator.hpp"
+#include "tau4d/problem/generator.hpp"
 
 namespace tau4d {
 namespace {

@@ -8,7 +8,7 @@
 #include <nlohmann/json.hpp>
 
 #include "cli_fixture.hpp"
-#include "tau4d/world/apf.hpp"
+#include "tau4d/sim/apf.hpp"
 
 namespace tau4d {
 namespace {

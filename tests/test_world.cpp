@@ -8,12 +8,12 @@
 #include "property.hpp"
 #include "tau4d/core/random.hpp"
 #include "tau4d/planners/itaug_planner.hpp"
-#include "tau4d/world/apf.hpp"
-#include "tau4d/world/comm_graph.hpp"
-#include "tau4d/world/conflicts.hpp"
-#include "tau4d/world/generator.hpp"
-#include "tau4d/world/simulation.hpp"
-#include "tau4d/world/stepped_simulation.hpp"
+#include "tau4d/problem/generator.hpp"
+#include "tau4d/sim/apf.hpp"
+#include "tau4d/sim/comm_graph.hpp"
+#include "tau4d/sim/conflicts.hpp"
+#include "tau4d/sim/simulation.hpp"
+#include "tau4d/sim/stepped_simulation.hpp"
 
 namespace tau4d {
 namespace {

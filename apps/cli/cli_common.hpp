@@ -11,9 +11,9 @@
 
 #include "tau4d/core/types.hpp"
 #include "tau4d/learning/maql_model.hpp"
+#include "tau4d/plan/plan_check.hpp"
 #include "tau4d/planners/plan_request.hpp"
-#include "tau4d/world/plan_check.hpp"
-#include "tau4d/world/scenario.hpp"
+#include "tau4d/problem/scenario.hpp"
 
 namespace tau4d::cli {
 

@@ -3,18 +3,18 @@
 #include <fmt/core.h>
 
 #include <algorithm>
-#include <optional>
 #include <array>
 #include <chrono>
 #include <cmath>
 #include <memory>
+#include <optional>
 #include <stdexcept>
 
 #include "tau4d/core/parallel.hpp"
 #include "tau4d/core/random.hpp"
 #include "tau4d/planners/planner_names.hpp"
 #include "tau4d/planners/repair.hpp"
-#include "tau4d/world/generator.hpp"
+#include "tau4d/problem/generator.hpp"
 
 namespace tau4d {
 

@@ -5,8 +5,9 @@
 
 #include "tau4d/experiments/training.hpp"
 #include "tau4d/planners/registry.hpp"
-#include "tau4d/world/generator.hpp"
-#include "tau4d/world/presets.hpp"
+#include "tau4d/problem/generator.hpp"
+#include "tau4d/problem/presets.hpp"
+#include "tau4d/sim/simulation_plan.hpp"
 
 namespace tau4d {
 

@@ -1,15 +1,14 @@
 #include "tau4d/experiments/tracking.hpp"
 
-
 #include <algorithm>
-#include <optional>
 #include <cmath>
 #include <memory>
+#include <optional>
 
 #include "tau4d/core/parallel.hpp"
 #include "tau4d/core/random.hpp"
 #include "tau4d/core/status.hpp"
-#include "tau4d/world/conflicts.hpp"
+#include "tau4d/sim/conflicts.hpp"
 
 namespace tau4d {
 

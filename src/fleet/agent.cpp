@@ -14,7 +14,7 @@
 #include "fleet.hpp"
 #include "tau4d/core/random.hpp"
 #include "tau4d/io/export_io.hpp"
-#include "tau4d/world/fleet_mission.hpp"
+#include "tau4d/sim/fleet_mission.hpp"
 
 namespace tau4d {
 

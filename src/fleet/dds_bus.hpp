@@ -10,7 +10,7 @@
 #include <vector>
 
 #include "px4_msgs.h"
-#include "tau4d/world/broadcast.hpp"
+#include "tau4d/sim/broadcast.hpp"
 #include "tau4d_msgs.h"
 
 namespace tau4d::fleet {

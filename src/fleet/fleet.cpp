@@ -16,7 +16,7 @@
 #include <stdexcept>
 
 #include "dds_bus.hpp"
-#include "tau4d/world/fleet_mission.hpp"
+#include "tau4d/sim/fleet_mission.hpp"
 
 namespace tau4d {
 

@@ -8,7 +8,7 @@
 #include <string>
 #include <vector>
 
-#include "tau4d/world/simulation.hpp"
+#include "tau4d/sim/simulation.hpp"
 
 namespace tau4d {
 

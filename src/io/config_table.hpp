@@ -138,7 +138,7 @@ void read_table(const Node& node, const ConfigTable<C>& table, C& c,
 
 #include "tau4d/learning/maql_model.hpp"
 #include "tau4d/planners/drho_planner.hpp"
-#include "tau4d/world/simulation.hpp"
+#include "tau4d/sim/simulation.hpp"
 
 namespace tau4d::io {
 

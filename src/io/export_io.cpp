@@ -12,8 +12,8 @@
 #include "tau4d/core/version.hpp"
 #include "tau4d/io/errors.hpp"
 #include "tau4d/io/files.hpp"
-#include "tau4d/world/hermite_segment.hpp"
-#include "tau4d/world/polynomial_pieces.hpp"
+#include "tau4d/plan/hermite_segment.hpp"
+#include "tau4d/plan/polynomial_pieces.hpp"
 
 namespace tau4d {
 

@@ -8,9 +8,9 @@
 #include "tau4d/core/status.hpp"
 #include "tau4d/guidance/itaug_axis.hpp"
 #include "tau4d/guidance/terminal_polynomial.hpp"
-#include "tau4d/world/comm_graph.hpp"
-#include "tau4d/world/conflicts.hpp"
-#include "tau4d/world/cost.hpp"
+#include "tau4d/sim/comm_graph.hpp"
+#include "tau4d/sim/conflicts.hpp"
+#include "tau4d/sim/cost.hpp"
 
 namespace tau4d {
 

@@ -5,8 +5,8 @@
 #include <limits>
 #include <optional>
 
-#include "tau4d/world/conflicts.hpp"
-#include "tau4d/world/simulation_stages.hpp"
+#include "tau4d/sim/conflicts.hpp"
+#include "tau4d/sim/simulation_stages.hpp"
 
 namespace tau4d {
 

@@ -8,7 +8,7 @@
 
 #include "tau4d/guidance/itaug_axis.hpp"
 #include "tau4d/guidance/itaug_trajectory.hpp"
-#include "tau4d/world/conflicts.hpp"
+#include "tau4d/sim/conflicts.hpp"
 
 namespace tau4d {
 

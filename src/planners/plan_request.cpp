@@ -4,7 +4,7 @@
 #include <stdexcept>
 
 #include "tau4d/core/parallel.hpp"
-#include "tau4d/world/assignment.hpp"
+#include "tau4d/problem/assignment.hpp"
 
 namespace tau4d {
 

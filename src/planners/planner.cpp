@@ -2,7 +2,8 @@
 
 #include <cstdio>
 
-#include "tau4d/world/plan_data.hpp"
+#include "tau4d/plan/plan_data.hpp"
+#include "tau4d/sim/simulation_plan.hpp"
 
 namespace tau4d {
 

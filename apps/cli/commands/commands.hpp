@@ -5,7 +5,7 @@
 #include <vector>
 
 #include "../cli_common.hpp"
-#include "tau4d/world/plan_data.hpp"
+#include "tau4d/plan/plan_data.hpp"
 
 namespace tau4d::cli {
 

@@ -8,7 +8,7 @@
 #include "commands.hpp"
 #include "tau4d/io/files.hpp"
 #include "tau4d/io/scenario_io.hpp"
-#include "tau4d/world/presets.hpp"
+#include "tau4d/problem/presets.hpp"
 
 namespace tau4d::cli {
 

@@ -16,6 +16,7 @@
 #include "tau4d/results/report_io.hpp"
 #include "tau4d/results/track_io.hpp"
 #include "tau4d/results/trainlog_io.hpp"
+#include "tau4d/sim/simulation_plan.hpp"
 
 namespace tau4d::cli {
 

@@ -15,7 +15,7 @@
 #include "tau4d/planners/planner.hpp"
 #include "tau4d/planners/planner_names.hpp"
 #include "tau4d/planners/registry.hpp"
-#include "tau4d/world/scenario.hpp"
+#include "tau4d/problem/scenario.hpp"
 
 namespace tau4d {
 

@@ -12,8 +12,8 @@
 #include "tau4d/planners/drho_planner.hpp"
 #include "tau4d/planners/maql_planner.hpp"
 #include "tau4d/planners/planner_names.hpp"
-#include "tau4d/world/scenario.hpp"
-#include "tau4d/world/simulation.hpp"
+#include "tau4d/problem/scenario.hpp"
+#include "tau4d/sim/simulation.hpp"
 
 namespace tau4d {
 

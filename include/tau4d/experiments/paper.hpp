@@ -14,8 +14,8 @@
 #include "tau4d/experiments/evaluation.hpp"
 #include "tau4d/experiments/tracking.hpp"
 #include "tau4d/experiments/training.hpp"
+#include "tau4d/plan/plan_check.hpp"
 #include "tau4d/planners/maql_planner.hpp"
-#include "tau4d/world/plan_check.hpp"
 
 namespace tau4d {
 

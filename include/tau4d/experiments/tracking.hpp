@@ -8,9 +8,9 @@
 #include "tau4d/core/status.hpp"
 #include "tau4d/dynamics/fixedwing.hpp"
 #include "tau4d/dynamics/quadrotor.hpp"
-#include "tau4d/world/plan_data.hpp"
-#include "tau4d/world/scenario.hpp"
-#include "tau4d/world/simulation.hpp"
+#include "tau4d/plan/plan_data.hpp"
+#include "tau4d/problem/scenario.hpp"
+#include "tau4d/sim/simulation.hpp"
 
 namespace tau4d {
 

@@ -8,8 +8,8 @@
 #include <vector>
 
 #include "tau4d/planners/maql_planner.hpp"
-#include "tau4d/world/scenario.hpp"
-#include "tau4d/world/simulation.hpp"
+#include "tau4d/problem/scenario.hpp"
+#include "tau4d/sim/simulation.hpp"
 
 namespace tau4d {
 

@@ -7,7 +7,7 @@
 
 #include "tau4d/learning/maql_model.hpp"
 #include "tau4d/planners/drho_planner.hpp"
-#include "tau4d/world/simulation.hpp"
+#include "tau4d/sim/simulation.hpp"
 
 namespace tau4d {
 

@@ -10,7 +10,7 @@
 #include <string>
 
 #include "tau4d/core/types.hpp"
-#include "tau4d/world/plan_data.hpp"
+#include "tau4d/plan/plan_data.hpp"
 
 namespace tau4d {
 

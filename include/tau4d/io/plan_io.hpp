@@ -4,12 +4,12 @@
 #include <string_view>
 
 #include "tau4d/learning/maql_model.hpp"
+#include "tau4d/plan/plan_check.hpp"
+#include "tau4d/plan/plan_data.hpp"
 #include "tau4d/planners/drho_planner.hpp"
 #include "tau4d/planners/plan_request.hpp"
-#include "tau4d/world/plan_check.hpp"
-#include "tau4d/world/plan_data.hpp"
-#include "tau4d/world/scenario.hpp"
-#include "tau4d/world/simulation.hpp"
+#include "tau4d/problem/scenario.hpp"
+#include "tau4d/sim/simulation.hpp"
 
 namespace tau4d {
 

@@ -5,7 +5,7 @@
 #include <string>
 #include <string_view>
 
-#include "tau4d/world/scenario.hpp"
+#include "tau4d/problem/scenario.hpp"
 
 namespace tau4d {
 

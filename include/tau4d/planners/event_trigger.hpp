@@ -12,7 +12,7 @@
 #include "tau4d/guidance/itaug_trajectory.hpp"
 #include "tau4d/learning/maql_model.hpp"
 #include "tau4d/planners/candidate_plans.hpp"
-#include "tau4d/world/simulation.hpp"
+#include "tau4d/sim/simulation.hpp"
 
 namespace tau4d {
 

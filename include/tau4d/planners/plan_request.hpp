@@ -8,9 +8,9 @@
 #include <vector>
 
 #include "tau4d/core/types.hpp"
+#include "tau4d/plan/plan_data.hpp"
 #include "tau4d/planners/registry.hpp"
 #include "tau4d/planners/repair.hpp"
-#include "tau4d/world/plan_data.hpp"
 
 namespace tau4d {
 

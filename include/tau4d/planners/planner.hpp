@@ -6,9 +6,9 @@
 #include <string_view>
 #include <vector>
 
-#include "tau4d/world/plan_check.hpp"
-#include "tau4d/world/scenario.hpp"
-#include "tau4d/world/simulation.hpp"
+#include "tau4d/plan/plan_check.hpp"
+#include "tau4d/problem/scenario.hpp"
+#include "tau4d/sim/simulation.hpp"
 
 namespace tau4d {
 
