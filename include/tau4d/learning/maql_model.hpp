@@ -2,6 +2,7 @@
 /// The tau-MAQL model: the learner's configuration, the per-UAV (or shared) WFNNQ networks and the
 /// inputs they met in training. What a model file holds; the planner that runs it is
 /// planners/maql_planner.hpp.
+#include <algorithm>
 #include <cstdint>
 #include <optional>
 #include <string_view>
@@ -94,6 +95,14 @@ struct MaqlConfig {
   /// The state's inputs: the paper's 12, then T_go/T_leg and the traffic where chosen.
   [[nodiscard]] int state_dim() const {
     return 12 + (time_to_go_input ? 1 : 0) + (traffic_input ? 1 : 0);
+  }
+  /// The k of a normalised action ũ ∈ [−1, 1] in the action box [k_min, k_max] (clamped).
+  [[nodiscard]] double k_of(double u) const {
+    return k_min + 0.5 * (std::clamp(u, -1.0, 1.0) + 1.0) * (k_max - k_min);
+  }
+  /// The normalised action of k (clamped to [−1, 1]).
+  [[nodiscard]] double u_of(double k) const {
+    return std::clamp(2.0 * (k - k_min) / (k_max - k_min) - 1.0, -1.0, 1.0);
   }
 };
 

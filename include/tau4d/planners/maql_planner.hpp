@@ -13,6 +13,7 @@
 #include "tau4d/learning/wfnnq_agent.hpp"
 #include "tau4d/planners/candidate_plans.hpp"
 #include "tau4d/planners/event_trigger.hpp"
+#include "tau4d/planners/maql_shield.hpp"
 #include "tau4d/planners/planner.hpp"
 #include "tau4d/planners/planner_names.hpp"
 
@@ -64,34 +65,9 @@ class MaqlPlanner final : public Planner {
   /// The network UAV i decides with now: i mod networks, in the second set when its group is
   /// larger than small_group.
   [[nodiscard]] std::size_t network_of(const SimulationView& view, std::size_t i) const;
-  [[nodiscard]] double to_k(double u) const;
-  [[nodiscard]] double to_u(double k) const;
   [[nodiscard]] double potential(const SimulationView& view, std::size_t uav) const;
-  /// A plan the shield may fly: an action and its wire (kGridPoint for a point of the grid).
-  struct Candidate {
-    Vec3 u;
-    std::size_t wire;
-    CandidatePlans::Entries entries{};  ///< its k per axis in the decision's candidate plans
-  };
-  static constexpr std::size_t kGridPoint = static_cast<std::size_t>(-1);
-  /// The entries of action u's k per axis in the decision's candidate plans.
-  [[nodiscard]] CandidatePlans::Entries entries_of(const Vec3& u);
-  /// Whether the sampled plan keeps v_max, a_max, v_min and the sensed obstacles' clearance.
-  [[nodiscard]] bool within_limits(const SimulationView& view, std::size_t uav,
-                                   CandidatePlans& samples);
-  [[nodiscard]] bool clear_of_obstacles(const SimulationView& view, std::size_t uav,
-                                        CandidatePlans& samples);
-  /// Whether UAV i is already nearer a sensed obstacle (sense_obstacles) than the shield's
-  /// clearance.
-  [[nodiscard]] bool inside_obstacle_margin(const SimulationView& view, std::size_t uav) const;
-  [[nodiscard]] static bool above_v_min(const Scenario& scenario, const ItaugTrajectory& plan);
-  const std::vector<Candidate>& shield_candidates(const Candidate& policy, const Vec3* current);
-  void nearest_first(std::vector<Candidate>& candidates, std::size_t from, const Vec3& anchor,
-                     std::size_t tie_from, const Vec3& tie_anchor);
-  /// The obstacles UAV i senses now (within R_avoid): the shield keeps its clearance of those.
-  void sense_obstacles(const SimulationView& view, std::size_t uav);
-  [[nodiscard]] std::size_t shielded_wire(const SimulationView& view, std::size_t uav,
-                                          std::size_t first);
+  /// The shield's wire for UAV i where the policy chose `first` (MaqlShield).
+  std::size_t shielded_wire(const SimulationView& view, std::size_t uav, std::size_t first);
   /// UAV i's forecast of its neighbours now: the event check's when it made one, else made here
   /// once per decision.
   const NeighbourForecast& forecast_of(const SimulationView& view, std::size_t uav);
@@ -105,20 +81,10 @@ class MaqlPlanner final : public Planner {
   MaqlModel* learner_ = nullptr;  ///< the model being trained (training planner only)
   Rng* rng_ = nullptr;
   MaqlDecisions mode_ = MaqlDecisions::kOneShot;
+  MaqlShield shield_{model_.config};
   EventTrigger trigger_;
-  NeighbourForecast forecast_;         ///< forecast_of's
-  bool forecast_made_ = false;         ///< forecast_ is the deciding UAV's
-  std::vector<Sphere> sensed_;         ///< the deciding UAV's sensed obstacles
-  std::vector<Candidate> candidates_;  ///< the shield's, in order
-  std::vector<std::size_t> order_;     ///< wires by π
-  struct SortKey {
-    double distance, tie;
-    std::size_t position;
-  };
-  std::vector<SortKey> keys_;      ///< nearest_first's
-  std::vector<Candidate> sorted_;  ///< nearest_first's output
-  CandidatePlans path_;            ///< the shield's candidate plans, sampled
-  int obstacle_hint_ = 0;  ///< the segment where this decision's last candidate met a sphere
+  NeighbourForecast forecast_;              ///< forecast_of's
+  bool forecast_made_ = false;              ///< forecast_ is the deciding UAV's
   std::vector<Mlp::Workspace> workspaces_;  ///< one per network, made with the planner
   void make_workspaces();
   double explore_ = 0.0, noise_ = 0.0;
