@@ -58,8 +58,8 @@ constexpr double kNarrowestRange = 0.1;
 }  // namespace
 
 void MaqlPlanner::note_range(const Eigen::VectorXd& s) {
-  if (learner_ != nullptr) {
-    learner_->trained_inputs.widen(s);
+  if (trainer_) {
+    trainer_->widen(s);
     return;
   }
   const InputRange& range = model_.trained_inputs;
@@ -99,14 +99,10 @@ std::vector<std::string> MaqlPlanner::warnings() const {
 
 MaqlPlanner::MaqlPlanner(MaqlModel& model, Rng& rng, double progress)
     : model_(model),
-      learner_(&model),
-      rng_(&rng),
       mode_(model.config.decisions),
-      trigger_(model.config.events) {
-  const MaqlConfig& c = model.config;
-  const double p = std::clamp(progress, 0.0, 1.0);
-  explore_ = c.explore_start * std::pow(c.explore_end / c.explore_start, p);
-  noise_ = c.noise_start * std::pow(c.noise_end / c.noise_start, p);
+      trigger_(model.config.events),
+      trainer_(std::in_place, model),
+      explorer_(std::in_place, model.config, rng, progress) {
   make_workspaces();
 }
 
@@ -118,13 +114,6 @@ std::size_t MaqlPlanner::network_of(const SimulationView& view, std::size_t i) c
   const NeighbourForecast* forecast = made_forecast(view, i);
   const int group = forecast != nullptr ? forecast->group_size() : view.group_size(i);
   return i % per_set + (group > small_group ? per_set : 0);
-}
-
-double MaqlPlanner::potential(const SimulationView& view, std::size_t i) const {
-  if (!model_.config.distance_shaping) return 0.0;
-  const UavView& u = view.uavs[i];
-  return view.config->cost.length * (u.goal.position - u.state.position).norm() /
-         model_.config.reward_scale;
 }
 
 std::size_t MaqlPlanner::shielded_wire(const SimulationView& view, std::size_t i,
@@ -163,74 +152,41 @@ double MaqlPlanner::traffic(const SimulationView& view, std::size_t i) {
   return std::min(nearest, r_c) / r_c;
 }
 
+Vec3 MaqlPlanner::action(const SimulationView& view, std::size_t i, const WfnnqAgent& agent) {
+  const MaqlConfig& c = model_.config;
+  if (!explorer_) {
+    std::size_t m = agent.test_wire(wires_);
+    if (c.shield) m = shielded_wire(view, i, m);
+    return wires_.u[m];
+  }
+  auto [m, u] = explorer_->choose(wires_);
+  if (c.shield && c.shield_in_training) {
+    wires_.u[m] = u;  // the explored action is the shield's first candidate
+    u = wires_.u[shielded_wire(view, i, m)];
+  }
+  return u;
+}
+
 void MaqlPlanner::decide(const SimulationView& view, std::span<const std::size_t> deciding,
                          std::span<Decision> out) {
-  if (pending_.size() < view.uavs.size()) pending_.resize(view.uavs.size());
+  const MaqlConfig& c = model_.config;
   for (std::size_t d = 0; d < deciding.size(); ++d) {
     const std::size_t i = deciding[d];
     forecast_made_ = false;  // forecast_of's forecast lasts one decision
-    Pending& p = pending_[i];
     const auto start = std::chrono::steady_clock::now();  // training: its learning step too
-    Eigen::VectorXd s = maql_state(view, i, model_.config, traffic(view, i));
-    if (rng_ != nullptr && p.open && p.rewarded) {  // the last decision's transition ends in s
-      // r' = r + γΦ(s') − Φ(s) with Φ = −(distance to go): the potentials enter with that sign.
-      const double shaped =
-          p.reward - model_.config.learner.discount * potential(view, i) + p.potential;
-      learner_->agents[p.network].learn(p.state, p.action, shaped, &s);
-    }
+    Eigen::VectorXd s = maql_state(view, i, c, traffic(view, i));
+    if (trainer_) trainer_->close(view, i, s);  // the last decision's transition ends in s
     note_range(s);
     const std::size_t network = network_of(view, i);
     const WfnnqAgent& agent = model_.agents[network];
     agent.evaluate(s, workspaces_[network], wires_);
-    std::size_t m = 0;
-    Vec3 u;
-    if (rng_ == nullptr) {
-      m = agent.test_wire(wires_);
-      if (model_.config.shield) m = shielded_wire(view, i, m);
-      u = wires_.u[m];
-    } else {
-      // m ~ (1 − ε)·π + ε/n, then Gaussian noise on ũ.
-      const double n = static_cast<double>(wires_.pi.size());
-      double draw = uniform01(*rng_), acc = 0.0;
-      m = wires_.pi.size() - 1;
-      for (std::size_t w = 0; w < wires_.pi.size(); ++w) {
-        acc += (1.0 - explore_) * wires_.pi[w] + explore_ / n;
-        if (draw < acc) {
-          m = w;
-          break;
-        }
-      }
-      u = wires_.u[m];
-      for (int a = 0; a < 3; ++a) u[a] = std::clamp(u[a] + noise_ * normal01(*rng_), -1.0, 1.0);
-      if (model_.config.shield && model_.config.shield_in_training) {
-        wires_.u[m] = u;  // the explored action is the shield's first candidate
-        u = wires_.u[shielded_wire(view, i, m)];
-      }
-    }
-    const MaqlConfig& c = model_.config;
-    Vec3 k(c.k_of(u[0]), c.k_of(u[1]), c.k_of(u[2]));
+    const Vec3 u = action(view, i, agent);
+    const Vec3 k(c.k_of(u[0]), c.k_of(u[1]), c.k_of(u[2]));
     out[d].k = k;
     if (mode_ == MaqlDecisions::kEvent) trigger_.decided(view, i);
     out[d].compute_time_s =
         std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-    if (rng_ != nullptr) {
-      // Store the executed action: the per-axis feasibility cap of the current state applies.
-      const UavView& uv = view.uavs[i];
-      const double t_go = uv.goal.time - view.time;
-      Vec3 executed;
-      for (int a = 0; a < 3; ++a) {
-        const double rho = uv.goal.position[a] - uv.state.position[a] - uv.goal.velocity[a] * t_go;
-        const double dv = uv.goal.velocity[a] - uv.state.velocity[a];
-        const AxisLaw law = classify_axis(rho, dv, t_go, k[a], view.config->guard);
-        executed[a] = c.u_of(law.k);
-      }
-      p.open = true;
-      p.rewarded = false;
-      p.state = std::move(s);
-      p.action = executed;
-      p.potential = potential(view, i);
-      p.network = network;
-    }
+    if (trainer_) trainer_->open(view, i, std::move(s), k, network);
   }
 }
 
@@ -239,16 +195,7 @@ bool MaqlPlanner::wants_replan(const SimulationView& view, std::size_t i) {
 }
 
 void MaqlPlanner::observe(std::size_t uav, double step_cost, bool leg_done) {
-  if (rng_ == nullptr || uav >= pending_.size()) return;
-  Pending& p = pending_[uav];
-  if (!p.open) return;
-  p.reward = -step_cost / model_.config.reward_scale;
-  p.rewarded = true;
-  if (leg_done) {
-    learner_->agents[p.network].learn(p.state, p.action, p.reward + p.potential,
-                                      nullptr);  // Φ(end) = 0
-    p.open = false;
-  }
+  if (trainer_) trainer_->observe(uav, step_cost, leg_done);
 }
 
 }  // namespace tau4d

@@ -1,9 +1,11 @@
 #pragma once
 /// The tau-MAQL planner (paper §3): every UAV chooses its coupling coefficients with its own
-/// WFNNQ learner (or one shared network) from the 13-input state of docs/ALGORITHMS.md §5.4. In
-/// training mode it explores and learns from the per-step reward −(Eq. 13 increment)/κ; in greedy
-/// mode it only decides (and times each decision alone).
+/// WFNNQ learner (or one shared network) from the 13-input state of docs/ALGORITHMS.md §5.4,
+/// through the shield (MaqlShield). A greedy planner only decides (and times each decision
+/// alone); a training planner explores (MaqlExploration) and learns from the per-step reward
+/// −(Eq. 13 increment)/κ (MaqlTrainer).
 #include <memory>
+#include <optional>
 #include <string>
 #include <utility>
 #include <vector>
@@ -14,6 +16,7 @@
 #include "tau4d/planners/candidate_plans.hpp"
 #include "tau4d/planners/event_trigger.hpp"
 #include "tau4d/planners/maql_shield.hpp"
+#include "tau4d/planners/maql_trainer.hpp"
 #include "tau4d/planners/planner.hpp"
 #include "tau4d/planners/planner_names.hpp"
 
@@ -53,19 +56,12 @@ class MaqlPlanner final : public Planner {
   [[nodiscard]] std::vector<std::string> warnings() const override;
 
  private:
-  struct Pending {
-    bool open = false;
-    bool rewarded = false;
-    Eigen::VectorXd state;
-    Vec3 action = Vec3::Zero();  // executed, normalised
-    double reward = 0.0;
-    double potential = 0.0;   // Φ(s) of the shaping
-    std::size_t network = 0;  // the network that decided
-  };
   /// The network UAV i decides with now: i mod networks, in the second set when its group is
   /// larger than small_group.
   [[nodiscard]] std::size_t network_of(const SimulationView& view, std::size_t i) const;
-  [[nodiscard]] double potential(const SimulationView& view, std::size_t uav) const;
+  /// The normalised action UAV i flies: the policy's test wire through the shield, or in
+  /// training the exploration's draw (through the shield where it is on in training).
+  Vec3 action(const SimulationView& view, std::size_t uav, const WfnnqAgent& agent);
   /// The shield's wire for UAV i where the policy chose `first` (MaqlShield).
   std::size_t shielded_wire(const SimulationView& view, std::size_t uav, std::size_t first);
   /// UAV i's forecast of its neighbours now: the event check's when it made one, else made here
@@ -78,8 +74,6 @@ class MaqlPlanner final : public Planner {
   double traffic(const SimulationView& view, std::size_t uav);
 
   const MaqlModel& model_;
-  MaqlModel* learner_ = nullptr;  ///< the model being trained (training planner only)
-  Rng* rng_ = nullptr;
   MaqlDecisions mode_ = MaqlDecisions::kOneShot;
   MaqlShield shield_{model_.config};
   EventTrigger trigger_;
@@ -87,8 +81,8 @@ class MaqlPlanner final : public Planner {
   bool forecast_made_ = false;              ///< forecast_ is the deciding UAV's
   std::vector<Mlp::Workspace> workspaces_;  ///< one per network, made with the planner
   void make_workspaces();
-  double explore_ = 0.0, noise_ = 0.0;
-  std::vector<Pending> pending_;
+  std::optional<MaqlTrainer> trainer_;       ///< training planner only
+  std::optional<MaqlExploration> explorer_;  ///< training planner only
   WireSet wires_;
   void note_range(const Eigen::VectorXd& state);
   int decisions_ = 0, decisions_outside_ = 0;
