@@ -6,7 +6,7 @@
 
 namespace tau4d {
 
-/// The library version, e.g. "0.1.0".
+/// The library version, e.g. "0.2.0" (CHANGELOG.md).
 std::string_view version();
 
 /// The git revision the library was configured from (short hash), or "unknown".
