@@ -4,8 +4,8 @@
 #include <chrono>
 #include <cmath>
 
-#include "tau4d/core/random.hpp"
 #include "flight_loop.hpp"
+#include "tau4d/core/random.hpp"
 #include "tau4d/dynamics/quadrotor_model.hpp"
 #include "tau4d/dynamics/se3_controller.hpp"
 

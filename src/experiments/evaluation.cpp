@@ -1,12 +1,11 @@
 #include "tau4d/experiments/evaluation.hpp"
 
-
 #include <algorithm>
-#include <optional>
 #include <atomic>
 #include <chrono>
 #include <memory>
 #include <mutex>
+#include <optional>
 #include <stdexcept>
 
 #include "tau4d/core/parallel.hpp"

@@ -1,8 +1,9 @@
+#include "tau4d/io/config_io.hpp"
+
 #include "config_table.hpp"
 #include "json_util.hpp"
 #include "maql_json.hpp"
 #include "tau4d/core/version.hpp"
-#include "tau4d/io/config_io.hpp"
 #include "tau4d/io/files.hpp"
 
 namespace tau4d {
@@ -93,7 +94,9 @@ std::string run_config_to_json(const SimulationConfig& simulation, const MaqlCon
   return io::run_config_json(simulation, maql, drho).dump();
 }
 
-std::string maql_config_to_json(const MaqlConfig& maql) { return io::maql_config_json(maql).dump(); }
+std::string maql_config_to_json(const MaqlConfig& maql) {
+  return io::maql_config_json(maql).dump();
+}
 
 std::string provenance_to_json(const std::string& config_json) {
   return io::provenance_json(io::Json::parse(config_json)).dump();

@@ -1,3 +1,5 @@
+#include "tau4d/io/files.hpp"
+
 #include <fcntl.h>
 #include <pthread.h>
 #include <sys/file.h>
@@ -14,7 +16,6 @@
 #include <memory>
 
 #include "tau4d/io/errors.hpp"
-#include "tau4d/io/files.hpp"
 
 namespace tau4d {
 

@@ -1,9 +1,10 @@
+#include "tau4d/io/model_io.hpp"
+
 #include <cmath>
 
 #include "json_util.hpp"
 #include "maql_json.hpp"
 #include "tau4d/io/files.hpp"
-#include "tau4d/io/model_io.hpp"
 
 namespace tau4d {
 

@@ -1,3 +1,5 @@
+#include "tau4d/io/plan_io.hpp"
+
 #include <fmt/core.h>
 
 #include <algorithm>
@@ -11,7 +13,6 @@
 #include "json_util.hpp"
 #include "tau4d/core/version.hpp"
 #include "tau4d/io/files.hpp"
-#include "tau4d/io/plan_io.hpp"
 
 namespace tau4d {
 

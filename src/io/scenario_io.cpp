@@ -1,8 +1,9 @@
+#include "tau4d/io/scenario_io.hpp"
+
 #include <filesystem>
 
 #include "json_util.hpp"
 #include "tau4d/io/files.hpp"
-#include "tau4d/io/scenario_io.hpp"
 
 namespace tau4d {
 

@@ -1,10 +1,11 @@
+#include "tau4d/results/campaign_io.hpp"
+
 #include <algorithm>
 #include <set>
 
-#include "tau4d/io/config_io.hpp"
 #include "json_util.hpp"
+#include "tau4d/io/config_io.hpp"
 #include "tau4d/io/errors.hpp"
-#include "tau4d/results/campaign_io.hpp"
 
 namespace tau4d {
 
@@ -45,18 +46,18 @@ std::optional<CampaignRecord> parse_campaign_line(std::string_view line) {
 }
 
 std::string campaign_identity_to_json(const CampaignIdentity& c) {
-  const Json j = {{"campaign",
-                   {{"preset", c.preset},
-                    {"seed", c.seed},
-                    {"count", c.count},
-                    {"planners", c.planners},
-                    {"model_sha256", c.model_sha256},
-                    {"decisions", c.decisions},
-                    {"repair", c.repair},
-                    {"shard", c.shard}}},
-                  {"provenance",
-                   Json::parse(provenance_to_json(
-                       run_config_to_json(SimulationConfig{}, nullptr, nullptr)))}};
+  const Json j = {
+      {"campaign",
+       {{"preset", c.preset},
+        {"seed", c.seed},
+        {"count", c.count},
+        {"planners", c.planners},
+        {"model_sha256", c.model_sha256},
+        {"decisions", c.decisions},
+        {"repair", c.repair},
+        {"shard", c.shard}}},
+      {"provenance",
+       Json::parse(provenance_to_json(run_config_to_json(SimulationConfig{}, nullptr, nullptr)))}};
   return j.dump() + "\n";
 }
 

@@ -1,9 +1,10 @@
+#include "tau4d/results/eval_io.hpp"
+
 #include <fmt/core.h>
 
-#include "tau4d/io/config_io.hpp"
 #include "json_util.hpp"
+#include "tau4d/io/config_io.hpp"
 #include "tau4d/planners/planner_names.hpp"
-#include "tau4d/results/eval_io.hpp"
 
 namespace tau4d {
 

@@ -1,9 +1,10 @@
+#include "tau4d/results/report_io.hpp"
+
 #include <cstdlib>
 #include <filesystem>
 
 #include "json_util.hpp"
 #include "tau4d/core/version.hpp"
-#include "tau4d/results/report_io.hpp"
 
 #ifndef TAU4D_REPORT_BUNDLE_PATH
 #define TAU4D_REPORT_BUNDLE_PATH "report/web/dist/report.js"

@@ -1,6 +1,7 @@
-#include "tau4d/io/config_io.hpp"
-#include "json_util.hpp"
 #include "tau4d/results/track_io.hpp"
+
+#include "json_util.hpp"
+#include "tau4d/io/config_io.hpp"
 
 namespace tau4d {
 
