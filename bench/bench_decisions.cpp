@@ -9,7 +9,7 @@
 #include <cstdlib>
 #include <exception>
 
-#include "small_model.hpp"  // the tests' small model: 2 paper cases, 10 episodes each
+#include "small_model.hpp"  // testing/: 2 paper cases, 10 episodes each
 #include "tau4d/experiments/campaign.hpp"
 #include "tau4d/experiments/training.hpp"
 #include "tau4d/io/config_io.hpp"

@@ -5,6 +5,7 @@
 
 #include <atomic>
 #include <cmath>
+#include <filesystem>
 #include <map>
 #include <nlohmann/json.hpp>
 #include <thread>
@@ -69,6 +70,25 @@ TEST_F(Fleet, EightAgentsFlyTheInProcessPlan) {
     EXPECT_GE(p["metrics"]["decisions"].get<int>(), 8);  // maql: one per leg; itaug: every 1 s
     EXPECT_EQ(run("verify --plan " + path("fleet.json").string() + " --scenario " + sc).code, 0);
   }
+}
+
+TEST_F(Fleet, AssignsGoalsAsPlanDoes) {
+  ASSERT_EQ(
+      run("generate --preset swarm --uavs 8 --count 1 --seed 3 --out " + path("s").string()).code,
+      0);
+  const std::string sc =
+      (path("s") / std::filesystem::directory_iterator(path("s"))->path().filename()).string();
+  const RunResult fleet = run("fleet --quiet --assign --scenario " + sc + domain_option(5) +
+                              " --out " + path("fleet.json").string());
+  const RunResult plan =
+      run("plan --assign --scenario " + sc + " --out " + path("plan.json").string());
+  ASSERT_EQ(fleet.code, plan.code) << fleet.err << plan.err;
+  const Json f = read("fleet.json"), p = read("plan.json");
+  ASSERT_TRUE(f.contains("assignment"));
+  EXPECT_EQ(f["assignment"], p["assignment"]);
+  EXPECT_LE(max_position_difference(f, p), 1e-6);
+  EXPECT_EQ(run("verify --plan " + path("fleet.json").string() + " --scenario " + sc).code,
+            plan.code);
 }
 
 TEST_F(Fleet, DroppedMessagesAndAKilledAgentLeaveAConflictFreePlanThatVerifies) {

@@ -31,12 +31,16 @@ struct FleetArgs {
   std::vector<std::string> kills;  // fleet: ID@T
   std::string px4;                 // agent: namespace ("{uav}" becomes its id)
   bool px4_all = false;            // fleet: every agent publishes PX4 setpoints
+  bool assign = false;             // interchangeable UAVs exchange goals (as plan --assign)
   double timeout = 60.0;
   bool quiet = false;
 };
 
 void add_fleet_options(CLI::App* c, FleetArgs& a) {
   add_mission_options(c, a.mission);
+  c->add_flag(
+      "--assign", a.assign,
+      "interchangeable UAVs swap goals first, as plan --assign (every agent assigns alike)");
   c->add_option("--domain", a.domain, "DDS domain id (fleet: 0 picks one of its own)");
   c->add_option("--drop", a.drop, "fraction of the others' messages dropped at each receiver")
       ->capture_default_str();
@@ -78,7 +82,8 @@ struct Mission {
 
 std::unique_ptr<Mission> prepare(const FleetArgs& a) {
   auto m = std::make_unique<Mission>();
-  const PlanRequest request = mission_request(a.mission, m->model);
+  PlanRequest request = mission_request(a.mission, m->model);
+  request.options.assign = a.assign;
   raise_first(request.validate(), a.mission.scenario);
   if (!(a.drop >= 0.0 && a.drop < 1.0)) throw UsageError("--drop: must be in [0, 1)");
   if (!(a.delay >= 0.0 && a.delay <= 10.0)) throw UsageError("--delay: must be in [0, 10] s");
@@ -172,6 +177,7 @@ std::vector<std::string> agent_command(const FleetArgs& a, std::uint32_t domain,
   if (!a.mission.model.empty()) c.insert(c.end(), {"--model", a.mission.model});
   if (!a.mission.config.empty()) c.insert(c.end(), {"--config", a.mission.config});
   if (a.px4_all) c.insert(c.end(), {"--px4", "{uav}"});
+  if (a.assign) c.emplace_back("--assign");
   return c;
 }
 
@@ -226,7 +232,8 @@ int cmd_fleet(const FleetArgs& a) {
         "prediction the others flew against (I-tau-G from that state with its last k)",
         sc.uavs[k.uav].id, k.time));
   }
-  write_plan_json(a.out, sc, planner.planner->name(), planner.simulation, f.result, verdict);
+  write_plan_json(a.out, sc, planner.planner->name(), planner.simulation, f.result, verdict,
+                  m->prepared.assignment);
   const double t0 = f.result.uavs.front().samples.front().time;
   double t1 = t0;
   for (const UavResult& u : f.result.uavs) t1 = std::max(t1, u.samples.back().time);

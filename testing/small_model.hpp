@@ -1,6 +1,6 @@
 #pragma once
-// A small tau-MAQL model for the tests that run the maql planner: trained once per test binary on
-// two paper cases of seed 11, 10 episodes each.
+// A small tau-MAQL model for the tests and the benchmarks that run the maql planner (testing/ is
+// their shared support): trained once per binary on two paper cases of seed 11, 10 episodes each.
 #include "tau4d/experiments/training.hpp"
 #include "tau4d/problem/generator.hpp"
 
