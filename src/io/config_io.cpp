@@ -5,6 +5,7 @@
 #include "maql_json.hpp"
 #include "tau4d/core/version.hpp"
 #include "tau4d/io/files.hpp"
+#include "tau4d/planners/planner_names.hpp"
 
 namespace tau4d {
 
@@ -28,12 +29,14 @@ void apply_config_text(std::string_view text, const std::string& file, RunConfig
   if (!root.value().is_object()) root.fail("must be an object");
   if (root.has("format") && root.child("format").string() != kConfigFormat)
     root.child("format").fail("must be \"" + std::string(kConfigFormat) + "\"");
-  const std::vector<std::string> sections{"format", "maql", "drho"};
+  // The planners' own sections are named after them.
+  const std::string maql(kMaqlPlanner), drho(kDrhoPlanner);
+  const std::vector<std::string> sections{"format", maql, drho};
   io::read_table<SimulationConfig>(root, io::simulation_table(), run.simulation, sections,
                                    smoothing_shortcut);
-  if (root.has("maql")) io::read_maql_config(root.child("maql"), run.maql);
-  if (root.has("drho")) io::read_table(root.child("drho"), io::drho_table(), run.drho);
-  if (run.drho.k_min >= run.drho.k_max) root.child("drho").fail("k_min must be below k_max");
+  if (root.has(maql.c_str())) io::read_maql_config(root.child(maql.c_str()), run.maql);
+  if (root.has(drho.c_str())) io::read_table(root.child(drho.c_str()), io::drho_table(), run.drho);
+  if (run.drho.k_min >= run.drho.k_max) root.child(drho.c_str()).fail("k_min must be below k_max");
 }
 
 namespace io {
@@ -42,8 +45,8 @@ Json run_config_json(const SimulationConfig& simulation, const MaqlConfig* maql,
                      const DrhoConfig* drho) {
   Json out = write_table(simulation_table(), simulation);
   out["format"] = kConfigFormat;
-  if (maql != nullptr) out["maql"] = maql_config_json(*maql);
-  if (drho != nullptr) out["drho"] = write_table(drho_table(), *drho);
+  if (maql != nullptr) out[std::string(kMaqlPlanner)] = maql_config_json(*maql);
+  if (drho != nullptr) out[std::string(kDrhoPlanner)] = write_table(drho_table(), *drho);
   return out;
 }
 
