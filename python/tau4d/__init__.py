@@ -15,13 +15,14 @@ import numpy as _np
 
 from . import _core
 from ._core import Model, Scenario, load_model, load_scenario, parse_model, parse_scenario
+from ._inputs import _plan_text, as_scenario
 from .env import ParallelEnv
 
 __version__ = _core.__version__
 
 __all__ = ["Model", "ParallelEnv", "Scenario", "campaign", "campaign_case", "generate", "itaug_axis", "itaug_trajectory",
            "load_model", "load_scenario", "parse_model", "parse_scenario", "plan", "train",
-           "verify", "__version__"]
+           "verify", "as_scenario", "__version__"]
 
 
 def itaug_axis(x0, v0, x_goal, v_goal, duration, k, times):
@@ -76,7 +77,7 @@ def plan(scenario, planner="itaug", k=(0.3, 0.3, 0.3), model=None, repair=False,
     first, as `plan --assign` (the plan's "assignment" lists them).
     """
     dt = None if sample_dt is None else float(sample_dt)
-    text, _status = _core.plan(scenario, planner, _np.asarray(k, dtype=float), model,
+    text, _status = _core.plan(as_scenario(scenario), planner, _np.asarray(k, dtype=float), model,
                                bool(repair), bool(smooth), dt, str(decisions), bool(assign))
     return _json.loads(text)
 
@@ -87,8 +88,9 @@ def verify(plan, scenario=None):
     Trusts nothing the plan says about itself; checks against `scenario`, or the facts the plan
     carries. Returns {"ok": bool, "violations": [{"uav", "time", "kind", "limit", "value", ...}]}.
     """
-    text = plan if isinstance(plan, str) else _json.dumps(plan)
-    violations = _json.loads(_core.verify(text, scenario))
+    text = _plan_text(plan)
+    sc = None if scenario is None else as_scenario(scenario)
+    violations = _json.loads(_core.verify(text, sc))
     return {"ok": not violations, "violations": violations}
 
 

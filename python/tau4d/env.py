@@ -13,6 +13,7 @@ from collections.abc import Mapping
 import numpy as _np
 
 from . import _core
+from ._inputs import as_scenario
 
 OBSERVATION_SIZE = 13
 ACTION_LOW, ACTION_HIGH = 0.05, 0.45
@@ -52,6 +53,7 @@ class ParallelEnv:
 
     def __init__(self, scenario=None, preset="paper", seed=1, index=0, uavs=5, obstacles=-1,
                  decision_interval=1.0, sample_dt=0.05):
+        scenario = None if scenario is None else as_scenario(scenario)
         self._fixed = scenario
         self._preset, self._seed, self._index = preset, seed, index
         self._uavs, self._obstacles = uavs, obstacles

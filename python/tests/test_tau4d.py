@@ -134,6 +134,28 @@ class ModuleTest(unittest.TestCase):
         self.assertEqual(cli.returncode, 2)
         self.assertIn(path + ": r_safe: ", cli.stderr)
 
+    def test_plan_verify_and_env_take_a_scenario_a_path_or_a_dict(self):
+        sc = tau4d.generate("paper", seed=6, index=1)
+        with tempfile.TemporaryDirectory() as d:
+            path = pathlib.Path(d) / "case.json"
+            path.write_text(sc.to_json())
+            as_dict = json.loads(sc.to_json())
+            plans = [tau4d.plan(x) for x in (sc, str(path), path, as_dict)]
+            for p in plans[1:]:
+                self.assertEqual(p["uavs"][2]["position"], plans[0]["uavs"][2]["position"])
+            plan_path = pathlib.Path(d) / "plan.json"
+            plan_path.write_text(json.dumps(plans[0]))
+            for plan in (plans[0], json.dumps(plans[0]), str(plan_path), plan_path):
+                for scenario in (None, sc, path, as_dict):
+                    self.assertEqual(tau4d.verify(plan, scenario)["ok"], plans[0]["status"] == "ok")
+            env = tau4d.ParallelEnv(scenario=path)
+            self.assertEqual(env.possible_agents, list(sc.uav_ids))
+            as_dict["r_safe"] = -1
+            with self.assertRaisesRegex(ValueError, r"^<dict>: r_safe: "):
+                tau4d.plan(as_dict)
+        with self.assertRaises(TypeError):
+            tau4d.plan(42)
+
     def test_plan_assigns_goals_as_the_cli_does(self):
         sc = tau4d.generate("swarm", seed=5, index=0, uavs=24)
         plan = tau4d.plan(sc, assign=True)
