@@ -151,13 +151,12 @@ py::tuple plan(const Scenario& sc, const std::string& planner, const Array& k,
   request.options.sample_dt = sample_dt;
   request.options.decisions = decisions;
   request.options.assign = assign;
-  if (const auto problems = request.validate(); !problems.empty())
-    throw std::invalid_argument(describe(problems.front()));
   RequestOutcome out;
   {
     py::gil_scoped_release release;
-    out = request.plan();
+    out = request.plan();  // validates first: nothing is planned otherwise
   }
+  if (!out.problems.empty()) throw std::invalid_argument(describe(out.problems.front()));
   return py::make_tuple(plan_to_json(out), std::string(to_string(out.verdict.status)));
 }
 

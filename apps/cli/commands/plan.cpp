@@ -69,8 +69,7 @@ int plan(const PlanArgs& a) {
   MaqlModel model;
   PlanRequest request = mission_request(a.mission, model);
   request.options = a.options;
-  raise_first(request.validate(), a.mission.scenario);
-  const RequestOutcome outcome = request.plan();
+  const RequestOutcome outcome = request.plan();  // validates first: nothing is planned otherwise
   raise_first(outcome.problems, a.mission.scenario);
   if (outcome.verdict.status == PlanStatus::kInvalidInput)
     throw UsageError(a.mission.scenario + ": invalid scenario");
