@@ -128,84 +128,124 @@ class AgentProcesses {
   std::vector<AgentUsage> usage_;
 };
 
+/// The fleet's side of a mission (docs/INTERFACES.md): its bus, the agents' processes, the newest
+/// broadcast of each and the clock it publishes round by round.
+class FleetLoop {
+ public:
+  FleetLoop(const Scenario& sc, const SimulationConfig& config, const FleetOptions& o)
+      : sc_(sc),
+        o_(o),
+        n_(sc.uavs.size()),
+        bus_(o.domain, static_cast<int>(n_) + 1),
+        state_reader_(bus_.reader(&tau4d_msgs_msg_dds__UavState__desc, fleet::kStateTopic)),
+        clock_writer_(bus_.writer(&tau4d_msgs_msg_dds__Clock__desc, fleet::kClockTopic)),
+        agents_(o.agent_command, sc),
+        recorder_(sc, config),
+        newest_(n_),
+        ready_(n_, 0),
+        killed_(o.kills.size(), 0) {}
+
+  /// Every agent discovered and ready, then the start clock of round 0.
+  void start() {
+    const auto started = [&] {
+      return fleet::Bus::readers_matched(clock_writer_) >= static_cast<int>(n_) &&
+             fleet::Bus::writers_matched(state_reader_) >= static_cast<int>(n_) &&
+             std::count(ready_.begin(), ready_.end(), 1) == static_cast<std::ptrdiff_t>(n_);
+    };
+    if (!wait(started)) throw std::runtime_error("timed out waiting for the agents to start");
+    publish_clock(0, recorder_.time(0));
+  }
+
+  /// Every round: the live agents' broadcasts, the kills due, the clock, the record.
+  FleetOutcome fly(Clock::time_point began) {
+    while (!recorder_.done()) {
+      const auto round = static_cast<std::uint32_t>(recorder_.round());
+      if (!wait([&] { return unheard(round).empty(); })) {
+        throw std::runtime_error(fmt::format(
+            "timed out waiting for the agents' broadcasts of round {} (t = {} s) from {}", round,
+            recorder_.time(round), fleet::ids_of(sc_, unheard(round))));
+      }
+      if (round + 1 != recorder_.rounds()) apply_kills(round);
+      publish_clock(round, recorder_.time(round));
+      recorder_.record(newest_);
+      if (o_.progress) o_.progress(round, recorder_.rounds());
+    }
+    agents_.wait_all(o_.timeout);
+    FleetOutcome out;
+    out.result = recorder_.result();
+    out.agents = agents_.usage();
+    out.rounds = recorder_.rounds();
+    out.wall_seconds = std::chrono::duration<double>(Clock::now() - began).count();
+    return out;
+  }
+
+ private:
+  void read() {
+    fleet::take_all<tau4d_msgs_msg_dds__UavState_>(state_reader_, [&](const auto& m) {
+      if (m.mission != o_.mission || m.uav >= n_) return;
+      if (m.round == 0) ready_[m.uav] = 1;  // discovered everyone, waiting for the start
+      if (m.round > 0 && (!newest_[m.uav] || m.round > newest_[m.uav]->round))
+        newest_[m.uav] = fleet::from_message(m);
+    });
+  }
+
+  template <class Done>
+  bool wait(Done done) {
+    return fleet::wait_until(
+        bus_, state_reader_, o_.timeout, done, [&] { read(); }, [&] { agents_.check_running(); });
+  }
+
+  void publish_clock(std::uint32_t round, double time) {
+    tau4d_msgs_msg_dds__Clock_ tick{};
+    tick.mission = o_.mission;
+    tick.round = round;
+    tick.time = time;
+    tick.gone._buffer = gone_.data();
+    tick.gone._length = tick.gone._maximum = static_cast<std::uint32_t>(gone_.size());
+    fleet::checked(dds_write(clock_writer_, &tick), "publish the clock");
+  }
+
+  /// A kill at T: the agent dies after its last broadcast before T, while it waits for this clock.
+  void apply_kills(std::uint32_t round) {
+    for (std::size_t k = 0; k < o_.kills.size(); ++k) {
+      if (killed_[k] || recorder_.time(round + 1) < o_.kills[k].time - 1e-9) continue;
+      agents_.kill(o_.kills[k].uav);
+      gone_.push_back(static_cast<std::uint32_t>(o_.kills[k].uav));
+      killed_[k] = 1;
+    }
+  }
+
+  /// The live agents whose broadcast of `round` has not come.
+  [[nodiscard]] std::vector<std::size_t> unheard(std::uint32_t round) const {
+    std::vector<std::size_t> out;
+    for (std::size_t j = 0; j < n_; ++j) {
+      if (std::find(gone_.begin(), gone_.end(), j) == gone_.end() &&
+          (!newest_[j] || newest_[j]->round < round))
+        out.push_back(j);
+    }
+    return out;
+  }
+
+  const Scenario& sc_;
+  const FleetOptions& o_;
+  std::size_t n_;
+  fleet::Bus bus_;
+  dds_entity_t state_reader_, clock_writer_;
+  AgentProcesses agents_;
+  MissionRecorder recorder_;
+  std::vector<std::optional<Broadcast>> newest_;
+  std::vector<char> ready_;
+  std::vector<std::uint32_t> gone_;
+  std::vector<char> killed_;
+};
+
 }  // namespace
 
 FleetOutcome run_fleet(const Scenario& sc, const SimulationConfig& config, const FleetOptions& o) {
-  const auto start = Clock::now();
-  const std::size_t n = sc.uavs.size();
-  fleet::Bus bus(o.domain, static_cast<int>(n) + 1);
-  const dds_entity_t state_reader =
-      bus.reader(&tau4d_msgs_msg_dds__UavState__desc, fleet::kStateTopic);
-  const dds_entity_t clock_writer =
-      bus.writer(&tau4d_msgs_msg_dds__Clock__desc, fleet::kClockTopic);
-  AgentProcesses agents(o.agent_command, sc);
-  MissionRecorder recorder(sc, config);
-  std::vector<std::optional<Broadcast>> newest(n);
-  std::vector<char> ready(n, 0);
-  const auto read = [&] {
-    fleet::take_all<tau4d_msgs_msg_dds__UavState_>(state_reader, [&](const auto& m) {
-      if (m.mission != o.mission || m.uav >= n) return;
-      if (m.round == 0) ready[m.uav] = 1;  // discovered everyone, waiting for the start
-      if (m.round > 0 && (!newest[m.uav] || m.round > newest[m.uav]->round))
-        newest[m.uav] = fleet::from_message(m);
-    });
-  };
-  std::vector<std::uint32_t> gone;
-  const auto publish_clock = [&](std::uint32_t round, double time) {
-    tau4d_msgs_msg_dds__Clock_ tick{};
-    tick.mission = o.mission;
-    tick.round = round;
-    tick.time = time;
-    tick.gone._buffer = gone.data();
-    tick.gone._length = tick.gone._maximum = static_cast<std::uint32_t>(gone.size());
-    fleet::checked(dds_write(clock_writer, &tick), "publish the clock");
-  };
-  const auto check_agents = [&] { agents.check_running(); };
-  const auto started = [&] {
-    return fleet::Bus::readers_matched(clock_writer) >= static_cast<int>(n) &&
-           fleet::Bus::writers_matched(state_reader) >= static_cast<int>(n) &&
-           std::count(ready.begin(), ready.end(), 1) == static_cast<std::ptrdiff_t>(n);
-  };
-  if (!fleet::wait_until(bus, state_reader, o.timeout, started, read, check_agents))
-    throw std::runtime_error("timed out waiting for the agents to start");
-  publish_clock(0, recorder.time(0));  // the start
-  std::vector<char> killed(o.kills.size(), 0);
-  while (!recorder.done()) {
-    const auto round = static_cast<std::uint32_t>(recorder.round());
-    const auto unheard = [&] {
-      std::vector<std::size_t> out;
-      for (std::size_t j = 0; j < n; ++j) {
-        if (std::find(gone.begin(), gone.end(), j) == gone.end() &&
-            (!newest[j] || newest[j]->round < round))
-          out.push_back(j);
-      }
-      return out;
-    };
-    if (!fleet::wait_until(
-            bus, state_reader, o.timeout, [&] { return unheard().empty(); }, read, check_agents)) {
-      throw std::runtime_error(
-          fmt::format("timed out waiting for the agents' broadcasts of round {} (t = {} s) from {}",
-                      round, recorder.time(round), fleet::ids_of(sc, unheard())));
-    }
-    // A kill at T: the agent dies after its last broadcast before T, while it waits for this clock.
-    const bool last = round + 1 == recorder.rounds();
-    for (std::size_t k = 0; k < o.kills.size() && !last; ++k) {
-      if (killed[k] || recorder.time(round + 1) < o.kills[k].time - 1e-9) continue;
-      agents.kill(o.kills[k].uav);
-      gone.push_back(static_cast<std::uint32_t>(o.kills[k].uav));
-      killed[k] = 1;
-    }
-    publish_clock(round, recorder.time(round));
-    recorder.record(newest);
-    if (o.progress) o.progress(round, recorder.rounds());
-  }
-  agents.wait_all(o.timeout);
-  FleetOutcome out;
-  out.result = recorder.result();
-  out.agents = agents.usage();
-  out.rounds = recorder.rounds();
-  out.wall_seconds = std::chrono::duration<double>(Clock::now() - start).count();
-  return out;
+  const auto began = Clock::now();
+  FleetLoop fleet(sc, config, o);
+  fleet.start();
+  return fleet.fly(began);
 }
 
 }  // namespace tau4d

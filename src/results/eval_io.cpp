@@ -77,25 +77,27 @@ std::string evaluation_to_json(const EvaluationResult& r, const EvaluationOption
   return doc.dump(1) + "\n";
 }
 
-std::string paper_tables(const EvaluationResult& r) {
-  std::string out;
-  const std::size_t cases = r.case_names.size();
-  auto row_times = [&](const PlannerSummary* s) {
-    std::string line;
-    for (int g = 1; g <= 5; ++g) {
-      const auto it = s ? s->decision_time_by_group_size_s.find(g)
-                        : decltype(s->decision_time_by_group_size_s.end()){};
-      line += (s && it != s->decision_time_by_group_size_s.end())
-                  ? fmt::format(" {:>10.3g}", it->second)
-                  : fmt::format(" {:>10}", "—");
-    }
-    return line;
-  };
-  const PlannerSummary* maql = find(r, kMaqlPlanner);
-  const PlannerSummary* drho = find(r, kDrhoPlanner);
-  const PlannerSummary* itaug = find(r, kItaugPlanner);
-  out += "Table 1. Mean decision time t̄ (s) by the number of communication-established UAVs, and\n";
-  out += "mean cost ratio C̄_r = R̄_MAQL / R̄_DRHO (Eq. 13 cost per UAV)\n";
+namespace {
+
+/// One row of Table 1's decision times, by group size 1 to 5 ("—" where none was timed).
+std::string row_times(const PlannerSummary* s) {
+  std::string line;
+  for (int g = 1; g <= 5; ++g) {
+    const auto it = s ? s->decision_time_by_group_size_s.find(g)
+                      : decltype(s->decision_time_by_group_size_s.end()){};
+    line += (s && it != s->decision_time_by_group_size_s.end())
+                ? fmt::format(" {:>10.3g}", it->second)
+                : fmt::format(" {:>10}", "—");
+  }
+  return line;
+}
+
+/// Table 1: mean decision time by group size and the cost ratio, beside the paper's.
+std::string table1(const EvaluationResult& r, const PlannerSummary* maql,
+                   const PlannerSummary* drho, const PlannerSummary* itaug) {
+  std::string out =
+      "Table 1. Mean decision time t̄ (s) by the number of communication-established UAVs, and\n"
+      "mean cost ratio C̄_r = R̄_MAQL / R̄_DRHO (Eq. 13 cost per UAV)\n";
   out += fmt::format("{:<22}{:>11}{:>11}{:>11}{:>11}{:>11}{:>9}{:>12}\n", "", "1", "2", "3", "4",
                      "5", "C̄_r", "cost/UAV");
   if (maql)
@@ -111,25 +113,42 @@ std::string paper_tables(const EvaluationResult& r) {
                      "0.0715", "0.0713", "0.0677", "0.0780", "1.646");
   out += fmt::format("{:<22}{:>11}{:>11}{:>11}{:>11}{:>11}{:>9}\n", "I-tau-GDRHO (paper)", "0.247",
                      "0.319", "0.403", "0.407", "0.695", "1");
-  out += fmt::format(
+  return out;
+}
+
+/// Table 2: the cases whose trajectories conflict, beside the paper's.
+std::string table2(std::size_t cases, const PlannerSummary* maql, const PlannerSummary* drho,
+                   const PlannerSummary* itaug) {
+  std::string out = fmt::format(
       "\nTable 2. Test cases (of {}) whose trajectories conflict with UAVs only (N_cu), "
       "obstacles\n",
       cases);
   out += "only (N_co) or both (N_cb); paper: of 95\n";
   out += fmt::format("{:<22}{:>6}{:>6}{:>6}{:>16}{:>18}\n", "", "N_cu", "N_co", "N_cb",
                      "over v_max", "max arrival err");
-  auto row2 = [&](const char* label, const PlannerSummary* s) {
+  const auto row = [&](const char* label, const PlannerSummary* s) {
     if (!s) return;
     out +=
         fmt::format("{:<22}{:>6}{:>6}{:>6}{:>16}{:>16.2g} m\n", label, s->cases_conflict_uav_only,
                     s->cases_conflict_obstacle_only, s->cases_conflict_both,
                     s->cases_speed_limit_exceeded, s->arrival_position_error_max);
   };
-  row2("tau-MAQL (tau4d)", maql);
-  row2("I-tau-GDRHO (tau4d)", drho);
-  row2("itaug fixed k (tau4d)", itaug);
+  row("tau-MAQL (tau4d)", maql);
+  row("I-tau-GDRHO (tau4d)", drho);
+  row("itaug fixed k (tau4d)", itaug);
   out += fmt::format("{:<22}{:>6}{:>6}{:>6}\n", "tau-MAQL (paper)", 2, 1, 1);
   out += fmt::format("{:<22}{:>6}{:>6}{:>6}\n", "I-tau-GDRHO (paper)", 0, 0, 0);
+  return out;
+}
+
+}  // namespace
+
+std::string paper_tables(const EvaluationResult& r) {
+  const std::size_t cases = r.case_names.size();
+  const PlannerSummary* maql = find(r, kMaqlPlanner);
+  const PlannerSummary* drho = find(r, kDrhoPlanner);
+  const PlannerSummary* itaug = find(r, kItaugPlanner);
+  std::string out = table1(r, maql, drho, itaug) + table2(cases, maql, drho, itaug);
   out += fmt::format(
       "\nPlans that pass every check of verify (status ok), of {}; +repair: with the repair "
       "layer\n",
