@@ -63,6 +63,23 @@ class Export : public CliFixture {
         0);
     plan_ = read_plan_file(path("plan.json").string());
   }
+  /// The MCAP file of `plan.json` at `rate` read back by report/web/test/mcap-read.mjs (JSON), or
+  /// "" when node or the web part's packages are missing.
+  std::string read_mcap(const std::string& rate) {
+    const fs::path out = path("plan-" + rate + ".mcap");
+    const RunResult r = run("export --plan " + path("plan.json").string() +
+                            " --format mcap --rate " + rate + " --out " + out.string());
+    EXPECT_EQ(r.code, 0) << r.err;
+    const fs::path web = fs::path(TAU4D_SOURCE_DIR) / "report/web";
+    for (const char* package : {"@mcap/core", "@foxglove/schemas", "fzstd"})
+      if (!fs::exists(web / "node_modules" / package)) return "";
+    if (std::system("node --version >/dev/null 2>&1") != 0) return "";
+    const fs::path json = path("read-" + rate + ".json");
+    const std::string cmd =
+        "node " + (web / "test/mcap-read.mjs").string() + " " + out.string() + " >" + json.string();
+    EXPECT_EQ(std::system(cmd.c_str()), 0);
+    return slurp(json);
+  }
   std::string scenario_;
   PlanData plan_;
 };
@@ -143,17 +160,9 @@ TEST_F(Export, Px4SetpointsAreThePlanInNedAtTheSampleTimes) {
 }
 
 TEST_F(Export, McapReadsBackWithTheMcapLibrary) {
-  const RunResult r = run("export --plan " + path("plan.json").string() + " --format mcap --out " +
-                          path("plan.mcap").string());
-  ASSERT_EQ(r.code, 0) << r.err;
-  const fs::path reader = fs::path(TAU4D_SOURCE_DIR) / "report/web/test/mcap-read.mjs";
-  if (!fs::exists(fs::path(TAU4D_SOURCE_DIR) / "report/web/node_modules/@mcap/core") ||
-      std::system("node --version >/dev/null 2>&1") != 0)
+  const std::string json = read_mcap("10");
+  if (json.empty())
     GTEST_SKIP() << "node and report/web's node_modules (npm ci) are needed to read MCAP back";
-  const std::string cmd = "node " + reader.string() + " " + path("plan.mcap").string() + " >" +
-                          path("read.json").string();
-  ASSERT_EQ(std::system(cmd.c_str()), 0);
-  const std::string json = slurp(path("read.json"));
   EXPECT_NE(json.find("\"schemas\":[\"foxglove.SceneUpdate\"]"), std::string::npos) << json;
   EXPECT_NE(json.find("\"/tau4d/uavs\":{\"messages\":201,\"first\":0,\"last\":20"),
             std::string::npos)
@@ -163,6 +172,31 @@ TEST_F(Export, McapReadsBackWithTheMcapLibrary) {
             std::string::npos)
       << json;
   EXPECT_NE(json.find("\"footer\":true"), std::string::npos);
+  // Foxglove's own SceneUpdate schema, and a summary the indexed reader seeks with.
+  EXPECT_NE(json.find("\"schema_is_foxglove\":true"), std::string::npos) << json;
+  EXPECT_NE(json.find("\"statistics\":{\"messages\":202,\"schemas\":1,\"channels\":2,"
+                      "\"chunks\":1,\"start\":0,\"end\":20,\"per_topic\":{\"/tau4d/uavs\":201,"
+                      "\"/tau4d/obstacles\":1}},\"chunk_indexes\":1,\"compression\":[\"zstd\"],"
+                      "\"read\":202,\"second_half\":101,\"second_half_first\":10}"),
+            std::string::npos)
+      << json;
+}
+
+TEST_F(Export, AnMcapOfManyChunksSeeksToTheSecondHalf) {
+  const std::string json = read_mcap("100");  // 2,001 scenes: several 1 MiB chunks
+  if (json.empty())
+    GTEST_SKIP() << "node and report/web's node_modules (npm ci) are needed to read MCAP back";
+  const auto field = [&](const std::string& key) {  // in what the indexed reader found
+    const auto at = json.find("\"" + key + "\":", json.find("\"indexed\":"));
+    EXPECT_NE(at, std::string::npos) << key << " in " << json;
+    return at == std::string::npos ? -1.0 : std::stod(json.substr(at + key.size() + 3));
+  };
+  EXPECT_GT(field("chunks"), 1.0);
+  EXPECT_EQ(field("chunks"), field("chunk_indexes"));
+  EXPECT_EQ(field("messages"), 2002.0);
+  EXPECT_EQ(field("read"), 2002.0);
+  EXPECT_EQ(field("second_half"), 1001.0);  // t = 10 s .. 20 s of the uavs' topic
+  EXPECT_EQ(field("second_half_first"), 10.0);
 }
 
 TEST_F(Export, APlanThatFailsItsChecksIsNeverExported) {

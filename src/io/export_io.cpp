@@ -9,6 +9,7 @@
 
 #include "json_util.hpp"
 #include "mcap_writer.hpp"
+#include "scene_update_schema.hpp"
 #include "tau4d/core/version.hpp"
 #include "tau4d/io/errors.hpp"
 #include "tau4d/io/files.hpp"
@@ -162,10 +163,6 @@ Json sphere_entity(const std::string& id, std::uint64_t ns, const Vec3& centre, 
       {"texts", Json::array()},     {"models", Json::array()}};
 }
 
-/// A JSON Schema for foxglove.SceneUpdate as these messages use it (Foxglove keys on the name).
-const char* kSceneUpdateSchema = R"({"title":"foxglove.SceneUpdate","type":"object","properties":{)"
-                                 R"("deletions":{"type":"array"},"entities":{"type":"array"}}})";
-
 }  // namespace
 
 ExportSummary export_mcap(const PlanData& plan, const std::string& path, double rate_hz) {
@@ -179,7 +176,7 @@ ExportSummary export_mcap(const PlanData& plan, const std::string& path, double 
   io::McapWriter mcap([&](std::string_view bytes) { file.write(bytes); },
                       "tau4d " + std::string(version()));
   const std::uint16_t schema =
-      mcap.add_schema("foxglove.SceneUpdate", "jsonschema", kSceneUpdateSchema);
+      mcap.add_schema("foxglove.SceneUpdate", "jsonschema", io::kSceneUpdateSchema);
   const std::uint16_t uavs = mcap.add_channel(schema, "/tau4d/uavs", "json");
   const std::uint16_t obstacles = mcap.add_channel(schema, "/tau4d/obstacles", "json");
   ExportSummary summary;
