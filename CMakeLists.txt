@@ -137,7 +137,7 @@ target_include_directories(tau4d_json PRIVATE ${PROJECT_SOURCE_DIR}/src/json)
 tau4d_module(io
   SOURCES src/io/scenario_io.cpp src/io/config_io.cpp src/io/plan_io.cpp
           src/io/files.cpp src/io/maql_json.cpp src/io/model_io.cpp src/io/export_io.cpp
-          src/io/mcap_writer.cpp src/io/config_table.cpp
+          src/io/mcap_writer.cpp src/io/config_table.cpp src/io/yaw_policy.cpp
   PUBLIC_DEPS tau4d::core tau4d::world tau4d::learning tau4d::planners
   PRIVATE_DEPS tau4d_json nlohmann_json::nlohmann_json ${TAU4D_FMT})
 target_include_directories(tau4d_io PRIVATE ${PROJECT_SOURCE_DIR}/src/json ${PROJECT_BINARY_DIR}/generated)
@@ -184,7 +184,7 @@ if(TAU4D_WITH_DDS)
     enable_language(C)
     idlc_generate(TARGET tau4d_dds_messages FILES idl/tau4d_msgs.idl idl/px4_msgs.idl
                   DEFAULT_EXTENSIBILITY final)
-    add_library(tau4d_fleet STATIC src/fleet/dds_bus.cpp src/fleet/agent.cpp src/fleet/fleet.cpp)
+    add_library(tau4d_fleet STATIC src/fleet/dds_bus.cpp src/fleet/agent.cpp src/fleet/fleet.cpp src/fleet/px4_offboard.cpp)
     target_include_directories(tau4d_fleet PUBLIC ${PROJECT_SOURCE_DIR}/include ${PROJECT_SOURCE_DIR}/src/fleet)
     target_link_libraries(tau4d_fleet PUBLIC tau4d::world tau4d::io
                           PRIVATE tau4d_options tau4d_dds_messages CycloneDDS::ddsc ${TAU4D_FMT})

@@ -32,7 +32,14 @@ if(TARGET tau4d_fleet)
   target_include_directories(tau4d_fleet_tests PRIVATE ${PROJECT_SOURCE_DIR}/src/fleet)
   target_link_libraries(tau4d_fleet_tests PRIVATE tau4d_options tau4d_fleet tau4d_dds_messages
     CycloneDDS::ddsc nlohmann_json::nlohmann_json GTest::gtest GTest::gtest_main)
-  target_compile_definitions(tau4d_fleet_tests PRIVATE TAU4D_BIN="$<TARGET_FILE:tau4d>")
-  add_dependencies(tau4d_fleet_tests tau4d)
+  # A PX4 vehicle's offboard topics, decoded by types written from px4_msgs' field lists.
+  idlc_generate(TARGET tau4d_px4_listener_messages FILES px4_listener/px4_msgs_v1_15.idl
+                DEFAULT_EXTENSIBILITY final)
+  add_executable(tau4d_px4_listener px4_listener/px4_listener.cpp)
+  target_link_libraries(tau4d_px4_listener PRIVATE tau4d_options tau4d_px4_listener_messages
+                        CycloneDDS::ddsc)
+  target_compile_definitions(tau4d_fleet_tests PRIVATE TAU4D_BIN="$<TARGET_FILE:tau4d>"
+    TAU4D_PX4_LISTENER="$<TARGET_FILE:tau4d_px4_listener>")
+  add_dependencies(tau4d_fleet_tests tau4d tau4d_px4_listener)
   gtest_discover_tests(tau4d_fleet_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
 endif()

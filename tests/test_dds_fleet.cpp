@@ -4,10 +4,12 @@
 #include <gtest/gtest.h>
 
 #include <atomic>
+#include <chrono>
 #include <cmath>
 #include <filesystem>
 #include <map>
 #include <nlohmann/json.hpp>
+#include <sstream>
 #include <thread>
 
 #include "cli_fixture.hpp"
@@ -17,6 +19,7 @@ namespace tau4d {
 namespace {
 
 using Json = nlohmann::json;
+using namespace std::chrono_literals;
 
 /// Every test's fleet on a domain of its own, so that concurrent test processes never meet.
 std::string domain_option(int offset) {
@@ -169,61 +172,108 @@ TEST_F(Fleet, BadRequestsAreUsageErrors) {
             2);
 }
 
-TEST_F(Fleet, AgentsPublishTheirPx4SetpointsAsTheExportHasThem) {
+/// What a PX4 vehicle heard on its offboard topics: the listener's lines, split into numbers.
+struct Px4Heard {
+  std::vector<std::vector<double>> setpoints, modes, commands;
+};
+
+Px4Heard parse_px4_lines(const std::string& text) {
+  Px4Heard h;
+  std::istringstream in(text);
+  for (std::string line; std::getline(in, line);) {
+    std::istringstream cells(line);
+    std::string kind;
+    cells >> kind;
+    std::vector<double> v;
+    for (std::string cell; cells >> cell;) v.push_back(std::stod(cell));
+    if (kind == "S") h.setpoints.push_back(v);
+    if (kind == "M") h.modes.push_back(v);
+    if (kind == "C") h.commands.push_back(v);
+  }
+  return h;
+}
+
+TEST_F(Fleet, AgentsFlyPx4VehiclesInOffboardAsTheExportHasThem) {
   const std::string sc = eight_uavs();
   const std::string domain = domain_option(3);
-  // A subscriber of uav2's setpoint topic on the fleet's domain, in this process.
-  const auto id = static_cast<std::uint32_t>(std::stoul(domain.substr(10)));
-  fleet::Bus bus(id, 10);
-  const dds_entity_t reader =
-      bus.reader(&px4_msgs_msg_dds__TrajectorySetpoint__desc, "rt/uav2/fmu/in/trajectory_setpoint",
-                 1000);  // volatile keep-last, as a ROS 2 subscriber
-  std::atomic<bool> finished{false};
-  RunResult fleet{};
-  std::thread runner([&] {
-    fleet = run("fleet --quiet --px4 --scenario " + sc + " --planner itaug" + domain + " --out " +
-                path("fleet.json").string());
-    finished = true;
-  });
-  std::map<std::uint64_t, px4_msgs_msg_dds__TrajectorySetpoint_> got;
-  const auto take = [&] {
-    fleet::take_all<px4_msgs_msg_dds__TrajectorySetpoint_>(
-        reader, [&](const auto& m) { got[m.timestamp] = m; });
-  };
-  while (!finished) {
-    bus.wait_for_data(reader, 0.05);
-    take();
-  }
-  runner.join();
-  take();
+  const auto id = std::stoul(domain.substr(10));
+  // uav2's vehicle (namespace px4_2, MAV_SYS_ID 2): a process of its own, decoding with types
+  // written from px4_msgs' field lists, on the fleet's loopback configuration.
+  const std::string listener = "CYCLONEDDS_URI='" + fleet::network_config({}, 10) + "' " +
+                               TAU4D_PX4_LISTENER + " " + std::to_string(id) + " px4_2 3 120 >" +
+                               path("heard.txt").string() + " & echo $! >" +
+                               path("listener.pid").string();
+  ASSERT_EQ(std::system(listener.c_str()), 0);
+  const auto started = std::chrono::steady_clock::now();
+  while (slurp(path("heard.txt")).find("ready") == std::string::npos)
+    std::this_thread::sleep_for(std::chrono::milliseconds(20));
+  const RunResult fleet =
+      run("fleet --quiet --px4 px4_{n} --arm --speed 20 --yaw velocity "
+          "--scenario " +
+          sc + " --planner itaug" + domain + " --out " + path("fleet.json").string());
   ASSERT_EQ(fleet.code, 0) << fleet.err;
-  ASSERT_EQ(run("export --plan " + path("fleet.json").string() + " --format px4 --out " +
-                path("px4").string())
+  // The listener ends 3 s after the last message it heard.
+  const fs::path listener_proc = "/proc/" + std::to_string(std::stol(slurp(path("listener.pid"))));
+  while (fs::exists(listener_proc) && std::chrono::steady_clock::now() - started < 120s)
+    std::this_thread::sleep_for(std::chrono::milliseconds(20));
+  const Px4Heard heard = parse_px4_lines(slurp(path("heard.txt")));
+  ASSERT_EQ(run("export --plan " + path("fleet.json").string() +
+                " --format px4 --yaw velocity --out " + path("px4").string())
                 .code,
             0);
-  // The exported stream of uav2: timestamp_us,x,y,z,vx,vy,vz,ax,ay,az,yaw (NED).
+  std::string header;
   std::istringstream csv(slurp(path("px4") / "uav2.csv"));
-  std::string line;
-  std::getline(csv, line);
-  std::size_t rows = 0, matched = 0;
-  while (std::getline(csv, line)) {
-    ++rows;
+  std::getline(csv, header);
+  std::vector<std::vector<double>> rows;
+  for (std::string line; std::getline(csv, line);) {
     std::vector<double> v;
-    std::stringstream ls(line);
-    for (std::string cell; std::getline(ls, cell, ',');) v.push_back(std::stod(cell));
-    const auto it = got.find(static_cast<std::uint64_t>(v[0]));
-    if (it == got.end()) continue;
-    ++matched;
-    for (int c = 0; c < 3; ++c) {
-      EXPECT_NEAR(it->second.position[c], v[1 + c], 1e-4 * (1.0 + std::abs(v[1 + c])));
-      EXPECT_NEAR(it->second.velocity[c], v[4 + c], 1e-4 * (1.0 + std::abs(v[4 + c])));
-      EXPECT_TRUE(std::isnan(it->second.jerk[c]));
-    }
-    EXPECT_NEAR(it->second.yaw, v[10], 1e-6);
+    std::stringstream cells(line);
+    for (std::string cell; std::getline(cells, cell, ',');) v.push_back(std::stod(cell));
+    rows.push_back(v);
   }
-  EXPECT_EQ(rows, 1001u);         // 20 s at 50 Hz, both ends included
-  EXPECT_GE(matched, rows - 10);  // the subscriber may join a few setpoints late
-  EXPECT_LE(got.size(), rows);
+  ASSERT_EQ(rows.size(), 1001u);  // 20 s at 50 Hz, the arrival included
+  // Heard: the start state while warming up (up to 10), the stream before the arrival (1,000),
+  // then the arrival and its hold (11).
+  const std::vector<std::vector<double>>& s = heard.setpoints;
+  ASSERT_GE(s.size(), 1011u);
+  ASSERT_LE(s.size(), 1021u);
+  const std::size_t stream = s.size() - 11 - 1000;
+  const auto same = [&](const std::vector<double>& got, const std::vector<double>& row,
+                        std::size_t at, int columns = 12) {
+    for (int c = 0; c < columns; ++c)  // position, velocity, acceleration, jerk (NED)
+      EXPECT_NEAR(got[1 + c], row[1 + c], 1e-4 * (1.0 + std::abs(row[1 + c]))) << at << " " << c;
+    EXPECT_NEAR(got[13], row[13], 1e-5) << at;  // yaw
+    EXPECT_NEAR(got[14], row[14], 1e-4) << at;  // yawspeed
+  };
+  for (std::size_t k = 0; k < stream; ++k) {  // a hover at the start: no jerk
+    same(s[k], rows[0], k, 9);
+    for (int c = 10; c < 13; ++c) EXPECT_EQ(s[k][c], 0.0) << k;
+  }
+  for (std::size_t k = 0; k < 1000; ++k) same(s[stream + k], rows[k], stream + k);
+  for (std::size_t k = s.size() - 11; k < s.size(); ++k) same(s[k], rows[1000], k);
+  for (std::size_t k = 1; k < s.size(); ++k) EXPECT_GE(s[k][0], s[k - 1][0]);  // host clock, µs
+  // Paced: 20 s of mission at 20 mission seconds per wall second takes at least 1 s.
+  EXPECT_GE(s.back()[0] - s[stream][0], 0.95e6);
+  // The heartbeat: position, velocity and acceleration control, at least at 2 Hz from before the
+  // first setpoint to the last.
+  ASSERT_GE(heard.modes.size(), 10u);
+  EXPECT_LE(heard.modes.front()[0], s.front()[0]);
+  EXPECT_GE(heard.modes.back()[0] + 0.5e6, s.back()[0]);
+  for (std::size_t k = 0; k < heard.modes.size(); ++k) {
+    const std::vector<double>& m = heard.modes[k];
+    EXPECT_EQ(std::vector<double>(m.begin() + 1, m.end()),
+              (std::vector<double>{1, 1, 1, 0, 0, 0, 0}));
+    if (k > 0) EXPECT_LE(m[0] - heard.modes[k - 1][0], 0.5e6) << k;
+  }
+  // --arm: offboard mode (176: custom mode 1, PX4's offboard 6), then arm (400, 1), to system 2
+  // component 1, from outside, after setpoints were flowing.
+  ASSERT_EQ(heard.commands.size(), 2u);
+  EXPECT_EQ(std::vector<double>(heard.commands[0].begin() + 1, heard.commands[0].end()),
+            (std::vector<double>{176, 1, 6, 2, 1, 1, 1, 0, 1}));
+  EXPECT_EQ(std::vector<double>(heard.commands[1].begin() + 1, heard.commands[1].end()),
+            (std::vector<double>{400, 1, 0, 2, 1, 1, 1, 0, 1}));
+  EXPECT_GT(heard.commands[0][0], s.front()[0]);
+  EXPECT_LT(heard.commands[1][0], s[stream][0]);
 }
 
 }  // namespace

@@ -8,7 +8,9 @@
 
 #include "cli_fixture.hpp"
 #include "tau4d/core/random.hpp"
+#include "tau4d/io/export_io.hpp"
 #include "tau4d/io/plan_io.hpp"
+#include "tau4d/io/yaw_policy.hpp"
 #include "tau4d/plan/hermite_segment.hpp"
 #include "tau4d/plan/polynomial_pieces.hpp"
 
@@ -134,7 +136,7 @@ TEST_F(Export, Px4SetpointsAreThePlanInNedAtTheSampleTimes) {
   for (const PlannedUav& u : plan_.uavs) {
     std::string header;
     const auto rows = read_csv(slurp(path("px4") / (u.id + ".csv")), &header);
-    EXPECT_EQ(header, "timestamp_us,x,y,z,vx,vy,vz,ax,ay,az,yaw");
+    EXPECT_EQ(header, "timestamp_us,x,y,z,vx,vy,vz,ax,ay,az,jerk_x,jerk_y,jerk_z,yaw,yawspeed");
     ASSERT_EQ(rows.size(), u.samples.size());  // 20 Hz = every 0.05 s sample
     for (std::size_t k = 0; k < rows.size(); ++k) {
       const KinematicState& s = u.samples[k];
@@ -146,7 +148,19 @@ TEST_F(Export, Px4SetpointsAreThePlanInNedAtTheSampleTimes) {
       EXPECT_NEAR(rows[k][6], -s.velocity.z(), 1e-9);
       EXPECT_NEAR(rows[k][7], s.acceleration.y(), 1e-9);
       EXPECT_NEAR(rows[k][9], -s.acceleration.z(), 1e-9);
-      EXPECT_NEAR(rows[k][10], M_PI / 2.0, 1e-12);  // nose east
+      // Jerk of the plan's linear acceleration, NED: at a sample instant, that of the interval
+      // before or after it (the derivative of a piecewise-linear acceleration there is one-sided).
+      const auto jerk_of = [&](std::size_t i) {
+        i = std::min(i, u.samples.size() - 2);
+        return (u.samples[i + 1].acceleration - u.samples[i].acceleration) /
+               (u.samples[i + 1].time - u.samples[i].time);
+      };
+      const Vec3 ned(rows[k][10], rows[k][11], rows[k][12]);
+      const double after = (ned - enu_to_ned(jerk_of(k))).norm();
+      const double before = k == 0 ? after : (ned - enu_to_ned(jerk_of(k - 1))).norm();
+      EXPECT_LE(std::min(before, after), 1e-6 * (1.0 + ned.norm())) << u.id << " row " << k;
+      EXPECT_NEAR(rows[k][13], M_PI / 2.0, 1e-12);  // nose east
+      EXPECT_TRUE(std::isnan(rows[k][14]));         // yawspeed: not controlled
     }
   }
   ASSERT_EQ(run("export --plan " + path("plan.json").string() + " --format px4 --out " +
@@ -157,6 +171,81 @@ TEST_F(Export, Px4SetpointsAreThePlanInNedAtTheSampleTimes) {
   const auto rows = read_csv(slurp(path("px4-50") / (plan_.uavs[0].id + ".csv")), &header);
   EXPECT_EQ(rows.size(), 1001u);  // 20 s at the default 50 Hz
   EXPECT_EQ(rows[1][0] - rows[0][0], 20000.0);
+}
+
+TEST_F(Export, Px4YawFollowsTheVelocityWithinItsRate) {
+  ASSERT_EQ(run("export --plan " + path("plan.json").string() +
+                " --format px4 --yaw velocity --yaw-rate 30 --out " + path("px4").string())
+                .code,
+            0);
+  const double max_rate = 30.0 * M_PI / 180.0;
+  for (const PlannedUav& u : plan_.uavs) {
+    std::string header;
+    const auto rows = read_csv(slurp(path("px4") / (u.id + ".csv")), &header);
+    ASSERT_EQ(rows.size(), 1001u);
+    for (std::size_t k = 1; k < rows.size(); ++k) {
+      const double dt = (rows[k][0] - rows[k - 1][0]) * 1e-6;
+      const double turn = wrapped(rows[k][13] - rows[k - 1][13]);
+      EXPECT_NEAR(rows[k][14], turn / dt, 1e-6) << u.id << " row " << k;  // NED yawspeed
+      EXPECT_LE(std::abs(rows[k][13]), M_PI + 1e-12);
+      if (std::hypot(rows[k][4], rows[k][5]) < 0.5) {  // slow: the yaw holds
+        EXPECT_EQ(turn, 0.0) << u.id << " row " << k;
+        continue;
+      }
+      // Toward the heading of the NED velocity, atan2(east, north): reached within one step's
+      // turn, else turning toward it at the full rate.
+      const double error = wrapped(std::atan2(rows[k][5], rows[k][4]) - rows[k - 1][13]);
+      if (std::abs(error) <= max_rate * dt)
+        EXPECT_NEAR(turn, error, 1e-9) << u.id << " row " << k;
+      else
+        EXPECT_NEAR(turn, std::copysign(max_rate * dt, error), 1e-9) << u.id << " row " << k;
+    }
+  }
+}
+
+TEST_F(Export, CrazyswarmKeepsWithinThirtyOnePiecesAndSumsToTheSpan) {
+  // The default budget is the Crazyflie's 31 pieces; a tolerance that would need more than a
+  // budget rises, and says so.
+  const RunResult r =
+      run("export --plan " + path("plan.json").string() +
+          " --format crazyswarm --tolerance 0.0002 --yaw velocity --out " + path("cf").string());
+  ASSERT_EQ(r.code, 0) << r.err;
+  const RunResult six =
+      run("export --plan " + path("plan.json").string() +
+          " --format crazyswarm --tolerance 0.0002 --max-pieces 6 --out " + path("cf6").string());
+  ASSERT_EQ(six.code, 0) << six.err;
+  EXPECT_NE(six.err.find("the tolerance rose from 0.0002 m to"), std::string::npos) << six.err;
+  for (const PlannedUav& u : plan_.uavs) {
+    std::string header;
+    EXPECT_LE(read_csv(slurp(path("cf6") / (u.id + ".csv")), &header).size(), 6u) << u.id;
+  }
+  for (const PlannedUav& u : plan_.uavs) {
+    std::string header;
+    const auto rows = read_csv(slurp(path("cf") / (u.id + ".csv")), &header);
+    EXPECT_LE(rows.size(), 31u) << u.id;
+    double sum = 0.0, pairwise[2] = {0.0, 0.0};
+    for (std::size_t i = 0; i < rows.size(); ++i) {
+      sum += rows[i][0];
+      pairwise[i % 2] += rows[i][0];
+      if (i + 1 < rows.size())  // inner boundaries on the 2^-12 s grid
+        EXPECT_EQ(rows[i][0] * 4096.0, std::round(rows[i][0] * 4096.0)) << u.id;
+    }
+    const double span = u.samples.back().time - u.samples.front().time;
+    EXPECT_EQ(sum, span) << u.id;                        // in order, exactly
+    EXPECT_EQ(pairwise[0] + pairwise[1], span) << u.id;  // in another order too
+    double yaw_end = rows[0][25];
+    for (const auto& row : rows) {  // the yaw polynomial is continuous across pieces
+      EXPECT_NEAR(row[25], yaw_end, 1e-9) << u.id;
+      yaw_end = 0.0;
+      for (int n = 7; n >= 0; --n) yaw_end = yaw_end * row[0] + row[25 + n];
+    }
+  }
+  // A budget the safety margin cannot buy is refused, and nothing is written.
+  const RunResult tight = run("export --plan " + path("plan.json").string() +
+                              " --format crazyswarm --max-pieces 1 --out " + path("cf1").string());
+  EXPECT_EQ(tight.code, 3) << tight.err;
+  EXPECT_NE(tight.err.find("above --max-pieces 1"), std::string::npos) << tight.err;
+  EXPECT_FALSE(fs::exists(path("cf1")));
 }
 
 TEST_F(Export, McapReadsBackWithTheMcapLibrary) {

@@ -5,6 +5,7 @@
 #include <chrono>
 #include <cmath>
 #include <deque>
+#include <memory>
 #include <optional>
 #include <random>
 #include <stdexcept>
@@ -12,6 +13,7 @@
 
 #include "dds_bus.hpp"
 #include "fleet.hpp"
+#include "px4_offboard.hpp"
 #include "tau4d/core/random.hpp"
 #include "tau4d/io/export_io.hpp"
 #include "tau4d/sim/fleet_mission.hpp"
@@ -80,31 +82,6 @@ class Inbox {
   std::size_t keep_ = 32;
 };
 
-/// PX4 setpoints of the step from a to b at the instants t0 + n/rate in [a.time, b.time).
-std::size_t publish_setpoints(dds_entity_t writer, const KinematicState& a, const KinematicState& b,
-                              double t0, double rate) {
-  std::size_t count = 0;
-  const auto first = static_cast<long>(std::ceil((a.time - t0) * rate - 1e-9));
-  for (long n = first;; ++n) {
-    const double t = t0 + static_cast<double>(n) / rate;
-    if (t >= b.time - 1e-9) break;
-    const Px4Setpoint s = px4_setpoint(a, b, t, px4_origin(t0));
-    px4_msgs_msg_dds__TrajectorySetpoint_ m{};
-    m.timestamp = s.timestamp_us;
-    for (int i = 0; i < 3; ++i) {
-      m.position[i] = static_cast<float>(s.position[i]);
-      m.velocity[i] = static_cast<float>(s.velocity[i]);
-      m.acceleration[i] = static_cast<float>(s.acceleration[i]);
-      m.jerk[i] = std::nanf("");
-    }
-    m.yaw = static_cast<float>(s.yaw);
-    m.yawspeed = std::nanf("");
-    fleet::checked(dds_write(writer, &m), "publish a setpoint");
-    ++count;
-  }
-  return count;
-}
-
 /// One agent's side of the fleet (docs/INTERFACES.md): its bus and topics, its mission, the
 /// broadcasts it heard and the fleet's latest clock.
 class AgentLoop {
@@ -114,17 +91,17 @@ class AgentLoop {
       : sc_(sc),
         o_(o),
         n_(sc.uavs.size()),
-        bus_(o.domain, static_cast<int>(n_) + 1),
+        bus_(o.domain, static_cast<int>(n_) + 1, o.network),
         state_writer_(bus_.writer(&tau4d_msgs_msg_dds__UavState__desc, fleet::kStateTopic)),
         state_reader_(bus_.reader(&tau4d_msgs_msg_dds__UavState__desc, fleet::kStateTopic)),
         clock_reader_(bus_.reader(&tau4d_msgs_msg_dds__Clock__desc, fleet::kClockTopic)),
         mission_(sc, config, policy, o.uav),
         inbox_(n_, o.uav, o.faults, config.sample_dt),
-        flown_(sc.uavs[o.uav].start) {
-    if (!o.px4_namespace.empty()) {
-      const std::string topic = "rt/" + o.px4_namespace + "/fmu/in/trajectory_setpoint";
-      setpoint_writer_ =  // a stream: keep-last 10, ROS 2's default depth
-          bus_.writer(&px4_msgs_msg_dds__TrajectorySetpoint__desc, topic.c_str(), 10);
+        flown_(sc.uavs[o.uav].start),
+        before_(sc.uavs[o.uav].start) {
+    if (!o.px4.ns.empty()) {
+      px4_ = std::make_unique<fleet::Px4Offboard>(bus_, o.px4, sc.uavs[o.uav].start,
+                                                  sc.uavs[o.uav].waypoints.back().position);
     }
   }
 
@@ -137,8 +114,10 @@ class AgentLoop {
              fleet::Bus::writers_matched(clock_reader_) >= 1;
     };
     require(wait(state_reader_, o_.timeout, discovered), "to discover the fleet");
-    Broadcast ready;
+    if (px4_) px4_->warm_up();
+    Broadcast ready;  // round 0, at the start state
     ready.uav = static_cast<std::uint32_t>(o_.uav);
+    ready.state = sc_.uavs[o_.uav].start;
     const tau4d_msgs_msg_dds__UavState_ ready_message = fleet::to_message(ready, o_.mission);
     const auto deadline = Clock::now() + std::chrono::duration<double>(o_.timeout);
     while (!tick_) {
@@ -157,9 +136,9 @@ class AgentLoop {
       const Broadcast own = mission_.broadcast();
       const tau4d_msgs_msg_dds__UavState_ message = fleet::to_message(own, o_.mission);
       fleet::checked(dds_write(state_writer_, &message), "publish the state");
-      if (setpoint_writer_ != 0 && own.state.time > flown_.time + 1e-9) {
-        summary.setpoints +=
-            publish_setpoints(setpoint_writer_, flown_, own.state, t_ref, o_.px4_rate);
+      if (px4_ && own.state.time > flown_.time + 1e-9) {
+        summary.setpoints += px4_->fly(flown_, own.state, t_ref);
+        before_ = flown_;
         flown_ = own.state;
       }
       const auto round = static_cast<std::uint32_t>(mission_.round());
@@ -172,6 +151,14 @@ class AgentLoop {
       }
       mission_.next(inbox_.usable(round, mission_.time(round)));
       ++summary.rounds;
+    }
+    if (px4_) {  // on to the arrival, inclusive
+      const KinematicState& arrival = mission_.result().samples.back();
+      if (arrival.time > flown_.time + 1e-9) {
+        summary.setpoints += px4_->fly(flown_, arrival, t_ref);
+        before_ = flown_;
+      }
+      summary.setpoints += px4_->arrive(before_, arrival);
     }
     return summary;
   }
@@ -214,12 +201,14 @@ class AgentLoop {
   const AgentOptions& o_;
   std::size_t n_;
   fleet::Bus bus_;
-  dds_entity_t state_writer_, state_reader_, clock_reader_, setpoint_writer_ = 0;
+  dds_entity_t state_writer_, state_reader_, clock_reader_;
+  std::unique_ptr<fleet::Px4Offboard> px4_;
   AgentMission mission_;
   Inbox inbox_;
   std::optional<tau4d_msgs_msg_dds__Clock_> tick_;
   std::vector<std::uint32_t> gone_;
-  KinematicState flown_;  // the state up to which set points went out
+  KinematicState flown_;   // the state up to which set points went out
+  KinematicState before_;  // the state before it
 };
 
 }  // namespace

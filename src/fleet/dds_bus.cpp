@@ -1,33 +1,79 @@
 #include "dds_bus.hpp"
 
+#include <fcntl.h>
 #include <fmt/format.h>
+#include <sys/socket.h>
 
+#include <cerrno>
+#include <cstdlib>
+#include <cstring>
+#include <filesystem>
+#include <set>
 #include <stdexcept>
 
 namespace tau4d::fleet {
 
-std::string loopback_config(int participants) {
+std::string network_config(const NetworkOptions& network, int participants) {
   // Room for this fleet alone: a second fleet on the domain finds no free index and says so
   // (fleets sharing a domain's topics interfere: one measured run of two timed out).
   const int room = participants + 1;
+  std::vector<std::string> peers = network.peers;
+  if (peers.empty() && network.interface == "lo") peers = {"127.0.0.1"};
+  std::string peer_list;
+  for (const std::string& p : peers) peer_list += fmt::format("<Peer Address=\"{}\"/>", p);
   return fmt::format(
       "<CycloneDDS><Domain Id=\"any\">"
-      "<General><Interfaces><NetworkInterface name=\"lo\"/></Interfaces>"
-      "<AllowMulticast>false</AllowMulticast></General>"
+      "<General><Interfaces><NetworkInterface name=\"{}\"/></Interfaces>"
+      "<AllowMulticast>{}</AllowMulticast></General>"
       "<Discovery><ParticipantIndex>auto</ParticipantIndex>"
       "<MaxAutoParticipantIndex>{}</MaxAutoParticipantIndex>"
-      "<Peers><Peer Address=\"127.0.0.1\"/></Peers></Discovery>"
+      "<Peers>{}</Peers></Discovery>"
       "</Domain></CycloneDDS>",
-      room);
+      network.interface, peers.empty() ? "true" : "false", room, peer_list);
 }
+
+namespace {
+
+bool is_socket(int fd) {
+  int type = 0;
+  socklen_t size = sizeof type;
+  return getsockopt(fd, SOL_SOCKET, SO_TYPE, &type, &size) == 0;
+}
+
+/// The process's open sockets (the listing's own descriptor is not one).
+std::set<int> open_sockets() {
+  std::set<int> fds;
+  for (const auto& entry : std::filesystem::directory_iterator("/proc/self/fd")) {
+    const int fd = std::atoi(entry.path().filename().string().c_str());
+    if (is_socket(fd)) fds.insert(fd);
+  }
+  return fds;
+}
+
+/// The sockets Cyclone opened for this bus: close-on-exec (agents exec'd by the fleet do not
+/// inherit them), and bound to the interface, because Cyclone binds them to INADDR_ANY.
+void confine(const std::set<int>& before, const std::string& interface) {
+  for (const int fd : open_sockets()) {
+    if (before.count(fd) != 0) continue;
+    fcntl(fd, F_SETFD, fcntl(fd, F_GETFD) | FD_CLOEXEC);
+    if (setsockopt(fd, SOL_SOCKET, SO_BINDTODEVICE, interface.c_str(),
+                   static_cast<socklen_t>(interface.size())) != 0) {
+      throw std::runtime_error(fmt::format("DDS: cannot bind a socket to interface {}: {}",
+                                           interface, std::strerror(errno)));
+    }
+  }
+}
+
+}  // namespace
 
 dds_return_t checked(dds_return_t rc, const char* what) {
   if (rc < 0) throw std::runtime_error(fmt::format("DDS: {}: {}", what, dds_strretcode(rc)));
   return rc;
 }
 
-Bus::Bus(std::uint32_t domain, int participants) {
-  const std::string config = loopback_config(participants);
+Bus::Bus(std::uint32_t domain, int participants, const NetworkOptions& network) {
+  const std::string config = network_config(network, participants);
+  const std::set<int> before = open_sockets();
   // Cyclone takes the participant index when the domain is created; none free: a busy domain.
   auto busy = [&](dds_return_t rc) {
     return std::runtime_error(fmt::format(
@@ -44,6 +90,13 @@ Bus::Bus(std::uint32_t domain, int participants) {
     throw busy(rc);
   }
   waitset_ = checked(dds_create_waitset(participant_), "create a waitset");
+  try {
+    confine(before, network.interface);
+  } catch (...) {
+    dds_delete(participant_);
+    dds_delete(domain_);
+    throw;
+  }
 }
 
 Bus::~Bus() {

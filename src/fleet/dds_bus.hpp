@@ -9,6 +9,7 @@
 #include <string>
 #include <vector>
 
+#include "fleet.hpp"
 #include "px4_msgs.h"
 #include "tau4d/sim/broadcast.hpp"
 #include "tau4d_msgs.h"
@@ -18,14 +19,16 @@ namespace tau4d::fleet {
 inline constexpr const char* kStateTopic = "rt/tau4d/state";
 inline constexpr const char* kClockTopic = "rt/tau4d/clock";
 
-/// The Cyclone configuration of a loopback fleet: interface lo, no multicast, unicast discovery
-/// of 127.0.0.1 with room for `participants` participant indices.
-std::string loopback_config(int participants);
+/// The Cyclone configuration of a fleet on `network`: its interface only, unicast discovery of the
+/// peers (127.0.0.1 on lo) with room for `participants` participant indices per host, multicast
+/// only for an interface without peers.
+std::string network_config(const NetworkOptions& network, int participants);
 
-/// One participant on its own domain (created with the loopback configuration); closes both.
+/// One participant on its own domain (created with the network's configuration); its sockets
+/// close on exec and are bound to the interface (SO_BINDTODEVICE). Closes both.
 class Bus {
  public:
-  Bus(std::uint32_t domain, int participants);
+  Bus(std::uint32_t domain, int participants, const NetworkOptions& network = {});
   ~Bus();
   Bus(const Bus&) = delete;
   Bus& operator=(const Bus&) = delete;

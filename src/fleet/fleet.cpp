@@ -33,13 +33,23 @@ double cpu_seconds(const rusage& r) {
 /// the destructor if they are still running, so none outlives the fleet.
 class AgentProcesses {
  public:
-  AgentProcesses(const std::vector<std::string>& command, const Scenario& sc) {
+  AgentProcesses(const std::vector<std::string>& command, const Scenario& sc,
+                 const std::vector<std::size_t>& external) {
     usage_.resize(sc.uavs.size());
+    pids_.assign(sc.uavs.size(), 0);
     for (std::size_t i = 0; i < sc.uavs.size(); ++i) {
       usage_[i].uav = sc.uavs[i].id;
+      usage_[i].external = std::find(external.begin(), external.end(), i) != external.end();
+      if (usage_[i].external) continue;  // its agent runs elsewhere
       std::vector<std::string> args = command;
       args.insert(args.end(), {"--uav", sc.uavs[i].id});
-      pids_.push_back(spawn(args));
+      for (std::string& a : args)  // the UAV's own PX4 namespace and system id
+        for (const auto& [token, value] :
+             {std::pair<std::string, std::string>{"{uav}", sc.uavs[i].id},
+              {"{n}", std::to_string(i + 1)}})
+          for (auto at = a.find(token); at != std::string::npos; at = a.find(token))
+            a.replace(at, token.size(), value);
+      pids_[i] = spawn(args);
     }
   }
   ~AgentProcesses() {
@@ -136,10 +146,10 @@ class FleetLoop {
       : sc_(sc),
         o_(o),
         n_(sc.uavs.size()),
-        bus_(o.domain, static_cast<int>(n_) + 1),
+        bus_(o.domain, static_cast<int>(n_) + 1, o.network),
         state_reader_(bus_.reader(&tau4d_msgs_msg_dds__UavState__desc, fleet::kStateTopic)),
         clock_writer_(bus_.writer(&tau4d_msgs_msg_dds__Clock__desc, fleet::kClockTopic)),
-        agents_(o.agent_command, sc),
+        agents_(o.agent_command, sc, o.external),
         recorder_(sc, config),
         newest_(n_),
         ready_(n_, 0),

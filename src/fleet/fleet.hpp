@@ -8,6 +8,7 @@
 #include <string>
 #include <vector>
 
+#include "tau4d/io/yaw_policy.hpp"
 #include "tau4d/sim/simulation.hpp"
 
 namespace tau4d {
@@ -19,14 +20,31 @@ struct ReceiveFaults {
   std::uint64_t seed = 1;  ///< the drops' engine: (seed, receiver, sender, round)
 };
 
+struct Px4Options {
+  std::string ns;           ///< the vehicle's namespace: topics rt/NS/fmu/in/...; empty: off
+  bool arm = false;         ///< send VehicleCommand: offboard mode, then arm
+  std::uint8_t system = 1;  ///< MAV_SYS_ID of the vehicle (VehicleCommand target_system)
+  double rate = 50.0;       ///< setpoints per second of mission time
+  double speed = 1.0;       ///< mission seconds per wall second; 0: as fast as the fleet runs
+  YawOptions yaw;
+};
+
+/// Where the fleet's DDS traffic goes: one network interface (its sockets bound to that device
+/// and close-on-exec) and the peers' addresses for unicast discovery. Loopback by default; an
+/// interface without peers discovers by multicast.
+struct NetworkOptions {
+  std::string interface = "lo";
+  std::vector<std::string> peers;  ///< empty on lo: 127.0.0.1
+};
+
 struct AgentOptions {
-  std::size_t uav = 0;        ///< index in the scenario
-  std::uint32_t domain = 1;   ///< DDS domain of the fleet
+  std::size_t uav = 0;       ///< index in the scenario
+  std::uint32_t domain = 1;  ///< DDS domain of the fleet
+  NetworkOptions network;
   std::uint64_t mission = 0;  ///< the fleet run's identifier (messages of others are ignored)
   ReceiveFaults faults;
-  std::string px4_namespace;  ///< non-empty: also publish rt/NS/fmu/in/trajectory_setpoint
-  double px4_rate = 50.0;     ///< Hz of mission time
-  double timeout = 60.0;      ///< s of wall time without progress before giving up
+  Px4Options px4;         ///< a namespace: also fly a PX4 vehicle in offboard mode
+  double timeout = 60.0;  ///< s of wall time without progress before giving up
 };
 
 struct AgentSummary {
@@ -50,8 +68,11 @@ struct FleetOptions {
   /// The agent's command line, to which "--uav ID" is appended per UAV (argv[0] a path).
   std::vector<std::string> agent_command;
   std::uint32_t domain = 1;
+  NetworkOptions network;
   std::uint64_t mission = 0;
   std::vector<AgentKill> kills;
+  /// UAVs whose agents run elsewhere (other hosts): not started, awaited on the network.
+  std::vector<std::size_t> external;
   double timeout = 60.0;  ///< s of wall time without progress before giving up
   /// Called after every round with (round, rounds).
   std::function<void(std::size_t, std::size_t)> progress;
@@ -61,6 +82,7 @@ struct AgentUsage {
   std::string uav;
   double cpu_seconds = 0.0;  ///< user + system time of its process
   bool killed = false;
+  bool external = false;  ///< started elsewhere: no CPU time known
 };
 
 struct FleetOutcome {

@@ -74,27 +74,107 @@ std::string folder_file(const std::string& folder, const std::string& name) {
 
 }  // namespace
 
-ExportSummary export_crazyswarm(const PlanData& plan, const std::string& folder, double tolerance) {
+namespace {
+
+/// One UAV's pieces within the limits and the piece budget: the tolerance doubles (up to the cap)
+/// while the pieces are too many. Empty `problem`: it fits.
+struct UavPieces {
+  PieceFit fit;
+  double tolerance = 0.0;
+  std::string problem;
+};
+
+UavPieces fit_within_budget(const std::vector<KinematicState>& s, const CrazyswarmOptions& o,
+                            const std::string& id) {
+  UavPieces out{{}, o.limits.tolerance, ""};
+  PieceLimits limits = o.limits;
+  out.fit = fit_pieces(s, limits);
+  // Where the plan's own kinematics leave no room, pieces of one sample interval stand (the
+  // quintic through the plan's sampled states): their acceleration deviation and jerk are the
+  // plan's and are reported; the position tolerance is a limit.
+  if (out.fit.max_deviation > limits.tolerance) {
+    out.problem = fmt::format(
+        "{}: max deviation {:.3g} m exceeds --tolerance {:.3g} m where one sample interval "
+        "cannot do better",
+        id, out.fit.max_deviation, limits.tolerance);
+    return out;
+  }
+  while (out.fit.pieces.size() > o.max_pieces && limits.tolerance < o.max_tolerance) {
+    limits.tolerance = std::min(o.max_tolerance, 2.0 * limits.tolerance);
+    out.fit = fit_pieces(s, limits);
+    out.tolerance = limits.tolerance;
+  }
+  if (out.fit.pieces.size() > o.max_pieces) {
+    out.problem = fmt::format(
+        "{}: needs {} pieces at a tolerance of {:.3g} m, above --max-pieces {} (the acceleration "
+        "tolerance and the jerk bound stay)",
+        id, out.fit.pieces.size(), limits.tolerance, o.max_pieces);
+  }
+  return out;
+}
+
+/// The yaw polynomial of each piece: the quintic through the yaw track's yaw and rate (and zero
+/// yaw acceleration) at the piece's ends; a constant where the yaw is fixed.
+std::vector<std::array<double, 8>> yaw_pieces(const std::vector<KinematicState>& s,
+                                              const std::vector<PolynomialPiece>& pieces,
+                                              const YawOptions& options) {
+  YawTrack track = yaw_track(options, s);
+  std::vector<YawTrack::Sample> at;
+  for (const KinematicState& k : s) at.push_back(track.at(k.time, k.velocity));
+  auto sample_at = [&](double t) {
+    const std::size_t k = std::min(sample_before(s, t) + 1, s.size() - 1);
+    return at[std::abs(s[k].time - t) < std::abs(s[k - 1].time - t) ? k : k - 1];
+  };
+  std::vector<std::array<double, 8>> out;
+  for (const PolynomialPiece& p : pieces) {
+    const YawTrack::Sample a = sample_at(p.t0), b = sample_at(p.t0 + p.duration);
+    out.push_back(options.mode == YawMode::kFixed
+                      ? std::array<double, 8>{a.yaw}
+                      : quintic_through(a.yaw, a.rate, 0.0, b.yaw, b.rate, 0.0, p.duration));
+  }
+  return out;
+}
+
+std::string crazyswarm_csv(const std::vector<PolynomialPiece>& pieces,
+                           const std::vector<std::array<double, 8>>& yaw) {
+  std::string out = "Duration";
+  for (const char* axis : {"x", "y", "z", "yaw"})
+    for (int n = 0; n < 8; ++n) out += fmt::format(",{}^{}", axis, n);
+  out += "\n";
+  for (std::size_t i = 0; i < pieces.size(); ++i) {
+    out += fmt::format("{}", pieces[i].duration);
+    for (const auto& axis : pieces[i].coefficients)
+      for (const double c : axis) out += fmt::format(",{}", c);
+    for (const double c : yaw[i]) out += fmt::format(",{}", c);
+    out += "\n";
+  }
+  return out;
+}
+
+}  // namespace
+
+ExportSummary export_crazyswarm(const PlanData& plan, const std::string& folder,
+                                const CrazyswarmOptions& options) {
   ExportSummary summary;
   FileSet files;
-  std::string header = "Duration";
-  for (const char* axis : {"x", "y", "z", "yaw"})
-    for (int n = 0; n < 8; ++n) header += fmt::format(",{}^{}", axis, n);
   for (const PlannedUav& u : plan.uavs) {
     const std::string name = file_name(u, plan.scenario);
-    const PieceFit fit = fit_pieces(with_accelerations(u), tolerance);
-    std::string out = header + "\n";
-    for (const PolynomialPiece& piece : fit.pieces) {
-      out += fmt::format("{}", piece.duration);
-      for (const auto& axis : piece.coefficients)
-        for (const double c : axis) out += fmt::format(",{}", c);
-      out += ",0,0,0,0,0,0,0,0\n";  // yaw
+    const std::vector<KinematicState> s = with_accelerations(u);
+    const UavPieces fit = fit_within_budget(s, options, u.id);
+    summary.pieces += fit.fit.pieces.size();
+    summary.max_uav_pieces = std::max(summary.max_uav_pieces, fit.fit.pieces.size());
+    summary.max_deviation = std::max(summary.max_deviation, fit.fit.max_deviation);
+    summary.max_acceleration_deviation =
+        std::max(summary.max_acceleration_deviation, fit.fit.max_acceleration_deviation);
+    summary.max_jerk = std::max(summary.max_jerk, fit.fit.max_jerk);
+    summary.tolerance = std::max(summary.tolerance, fit.tolerance);
+    if (!fit.problem.empty()) {
+      summary.problem = fit.problem;
+      return summary;  // nothing written
     }
-    files.add(folder_file(folder, name), out);
-    summary.pieces += fit.pieces.size();
-    summary.max_deviation = std::max(summary.max_deviation, fit.max_deviation);
+    files.add(folder_file(folder, name),
+              crazyswarm_csv(fit.fit.pieces, yaw_pieces(s, fit.fit.pieces, options.yaw)));
   }
-  if (!(summary.max_deviation <= tolerance)) return summary;  // nothing written
   files.commit();
   summary.files = plan.uavs.size();
   return summary;
@@ -108,15 +188,27 @@ KinematicState state_between(const KinematicState& a, const KinematicState& b, d
   return {t, seg.position(t), seg.velocity(t), (1.0 - w) * a.acceleration + w * b.acceleration};
 }
 
-Px4Setpoint px4_setpoint(const KinematicState& a, const KinematicState& b, double t,
-                         double origin) {
+Px4Setpoint px4_setpoint(const KinematicState& a, const KinematicState& b, double t, double origin,
+                         YawTrack& yaw) {
   const KinematicState k = state_between(a, b, t);
+  const YawTrack::Sample heading = yaw.at(t, k.velocity);
+  const Vec3 jerk =
+      b.time > a.time ? Vec3((b.acceleration - a.acceleration) / (b.time - a.time)) : Vec3::Zero();
   return {static_cast<std::uint64_t>(std::llround(std::max(0.0, t - origin) * 1e6)),
-          enu_to_ned(k.position), enu_to_ned(k.velocity), enu_to_ned(k.acceleration),
-          std::numbers::pi / 2.0};
+          enu_to_ned(k.position),
+          enu_to_ned(k.velocity),
+          enu_to_ned(k.acceleration),
+          enu_to_ned(jerk),
+          wrapped(std::numbers::pi / 2.0 - heading.yaw),
+          yaw.controlled_rate() ? -heading.rate : std::nan("")};
 }
 
-ExportSummary export_px4(const PlanData& plan, const std::string& folder, double rate_hz) {
+YawTrack yaw_track(const YawOptions& options, const std::vector<KinematicState>& samples) {
+  return {options, samples.front().velocity, samples.front().position, samples.back().position};
+}
+
+ExportSummary export_px4(const PlanData& plan, const std::string& folder, double rate_hz,
+                         const YawOptions& yaw) {
   ExportSummary summary;
   FileSet files;
   double first = 0.0;
@@ -125,13 +217,16 @@ ExportSummary export_px4(const PlanData& plan, const std::string& folder, double
   for (const PlannedUav& u : plan.uavs) {
     const std::string name = file_name(u, plan.scenario);
     const std::vector<KinematicState> s = with_accelerations(u);
-    std::string out = "timestamp_us,x,y,z,vx,vy,vz,ax,ay,az,yaw\n";
+    YawTrack heading = yaw_track(yaw, s);
+    std::string out = "timestamp_us,x,y,z,vx,vy,vz,ax,ay,az,jerk_x,jerk_y,jerk_z,yaw,yawspeed\n";
     for (const double t : stream_times(s, rate_hz)) {
-      const Px4Setpoint k =
-          px4_setpoint(s[sample_before(s, t)], s[sample_before(s, t) + 1], t, origin);
-      const Vec3 &p = k.position, &v = k.velocity, &a = k.acceleration;
-      out += fmt::format("{},{},{},{},{},{},{},{},{},{},{}\n", k.timestamp_us, p.x(), p.y(), p.z(),
-                         v.x(), v.y(), v.z(), a.x(), a.y(), a.z(), k.yaw);
+      // At a sample instant, the interval that starts there (as the live stream has it).
+      const std::size_t k = sample_before(s, t + 1e-9);
+      const Px4Setpoint p = px4_setpoint(s[k], s[k + 1], t, origin, heading);
+      const Vec3 &x = p.position, &v = p.velocity, &a = p.acceleration, &j = p.jerk;
+      out += fmt::format("{},{},{},{},{},{},{},{},{},{},{},{},{},{},{}\n", p.timestamp_us, x.x(),
+                         x.y(), x.z(), v.x(), v.y(), v.z(), a.x(), a.y(), a.z(), j.x(), j.y(),
+                         j.z(), p.yaw, p.yawspeed);
       ++summary.setpoints;
     }
     files.add(folder_file(folder, name), out);

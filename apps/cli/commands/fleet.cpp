@@ -1,13 +1,16 @@
 // tau4d agent and tau4d fleet: one UAV's decision loop as a process, and the fleet of them on
 // Cyclone DDS (docs/INTERFACES.md). Without Cyclone DDS in the build both commands say so.
-#include <fmt/core.h>
+#include <fmt/format.h>
 #include <unistd.h>
 
 #include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <cstdlib>
 #include <filesystem>
+#include <numbers>
+#include <optional>
 
 #include "../progress.hpp"
 #include "commands.hpp"
@@ -23,15 +26,22 @@ namespace {
 struct FleetArgs {
   MissionArgs mission;
   std::string out;
-  std::string uav;               // agent: its UAV's id
-  std::uint32_t domain = 0;      // 0: the fleet picks one of its own
-  std::uint64_t mission_id = 0;  // agent: the fleet run's identifier
+  std::string uav;                          // agent: its UAV's id
+  std::optional<std::uint32_t> domain;      // unset: ROS_DOMAIN_ID, else (fleet) one of its own
+  std::optional<std::uint64_t> mission_id;  // the fleet run's identifier
   double drop = 0.0, delay = 0.0;
   std::uint64_t seed = 1;
-  std::vector<std::string> kills;  // fleet: ID@T
-  std::string px4;                 // agent: namespace ("{uav}" becomes its id)
-  bool px4_all = false;            // fleet: every agent publishes PX4 setpoints
-  bool assign = false;             // interchangeable UAVs exchange goals (as plan --assign)
+  std::vector<std::string> kills;     // fleet: ID@T
+  std::vector<std::string> external;  // fleet: UAVs whose agents run elsewhere
+  std::string px4;                    // namespace ("{uav}" its id, "{n}" its 1-based index)
+  bool arm = false;
+  int px4_system = 1;  // agent: the vehicle's MAV_SYS_ID (fleet: {n})
+  double speed = 1.0;
+  std::string yaw = "fixed";
+  double yaw_rate = 45.0;
+  std::string interface = "lo";
+  std::vector<std::string> peers;
+  bool assign = false;  // interchangeable UAVs exchange goals (as plan --assign)
   double timeout = 60.0;
   bool quiet = false;
 };
@@ -41,7 +51,27 @@ void add_fleet_options(CLI::App* c, FleetArgs& a) {
   c->add_flag(
       "--assign", a.assign,
       "interchangeable UAVs swap goals first, as plan --assign (every agent assigns alike)");
-  c->add_option("--domain", a.domain, "DDS domain id (fleet: 0 picks one of its own)");
+  c->add_option("--domain", a.domain,
+                "DDS domain id, 0-230 (default $ROS_DOMAIN_ID; unset: the fleet picks one, an "
+                "agent takes 0)");
+  c->add_option("--interface", a.interface,
+                "network interface of the DDS traffic; its sockets are bound to it")
+      ->capture_default_str();
+  c->add_option("--peers", a.peers,
+                "addresses for unicast discovery, comma-separated (default 127.0.0.1 on lo; none "
+                "elsewhere: multicast)")
+      ->delimiter(',');
+  c->add_option("--px4", a.px4,
+                "also fly a PX4 vehicle in offboard mode on rt/NS/fmu/in/... (\"{uav}\" in NS "
+                "becomes the UAV's id, \"{n}\" its 1-based index)");
+  c->add_flag("--arm", a.arm, "with --px4: VehicleCommand to offboard mode, then arm");
+  c->add_option("--speed", a.speed,
+                "with --px4: mission seconds per wall second (1: real time; 0: unpaced)")
+      ->capture_default_str();
+  c->add_option("--yaw", a.yaw, "with --px4: fixed (nose east) or velocity")->capture_default_str();
+  c->add_option("--yaw-rate", a.yaw_rate, "with --px4 --yaw velocity: deg/s at most")
+      ->capture_default_str();
+  c->add_option("--mission", a.mission_id, "the fleet run's identifier (fleet: default drawn)");
   c->add_option("--drop", a.drop, "fraction of the others' messages dropped at each receiver")
       ->capture_default_str();
   c->add_option("--delay", a.delay, "s: messages are used only once they are this old")
@@ -54,18 +84,18 @@ void add_fleet_options(CLI::App* c, FleetArgs& a) {
 void bind_agent(CLI::App* c, FleetArgs& a) {
   add_fleet_options(c, a);
   c->add_option("--uav", a.uav, "its UAV's id")->required();
-  c->add_option("--mission", a.mission_id, "the fleet run's identifier");
-  c->add_option("--px4", a.px4,
-                "also publish PX4 setpoints on rt/NS/fmu/in/trajectory_setpoint "
-                "(\"{uav}\" in NS becomes the UAV's id)");
+  c->add_option("--px4-system", a.px4_system, "with --px4: the vehicle's MAV_SYS_ID")
+      ->capture_default_str();
+  c->add_flag("--quiet", a.quiet, "no domain line");
 }
 
 void bind_fleet(CLI::App* c, FleetArgs& a) {
   add_fleet_options(c, a);
   c->add_option("--out", a.out, "plan file to write (tau4d.plan/1)")->required();
   c->add_option("--kill", a.kills, "ID@T: SIGKILL that UAV's agent at mission time T s");
-  c->add_flag("--px4", a.px4_all,
-              "every agent also publishes PX4 setpoints in its UAV's namespace");
+  c->add_option("--external", a.external,
+                "UAV ids whose agents run elsewhere (tau4d agent on other hosts), comma-separated")
+      ->delimiter(',');
   c->add_flag("--quiet", a.quiet, "no progress output");
   c->footer(
       "Example: tau4d fleet --scenario cases/case-005.json --planner maql --model model.json "
@@ -89,9 +119,40 @@ std::unique_ptr<Mission> prepare(const FleetArgs& a) {
   if (!(a.delay >= 0.0 && a.delay <= 10.0)) throw UsageError("--delay: must be in [0, 10] s");
   if (!(a.timeout > 0.0 && a.timeout <= 3600.0))
     throw UsageError("--timeout: must be in (0, 3600] s");
-  if (a.domain > 230) throw UsageError("--domain: must be at most 230");
+  if (a.domain && *a.domain > 230) throw UsageError("--domain: must be at most 230");
+  if (!(a.speed >= 0.0 && a.speed <= 1000.0)) throw UsageError("--speed: must be in [0, 1000]");
+  if (a.yaw != "fixed" && a.yaw != "velocity")
+    throw UsageError("--yaw: must be fixed or velocity, not '" + a.yaw + "'");
+  if (!(a.yaw_rate > 0.0 && a.yaw_rate <= 3600.0))
+    throw UsageError("--yaw-rate: must be in (0, 3600] deg/s");
+  if (a.px4_system < 1 || a.px4_system > 255) throw UsageError("--px4-system: must be in [1, 255]");
+  if (a.interface.empty() || a.interface.size() >= 16)  // IFNAMSIZ
+    throw UsageError("--interface: must be a network interface name");
   m->prepared = request.prepare();
   return m;
+}
+
+/// --domain, else ROS_DOMAIN_ID (as ROS 2 reads it), else none.
+std::optional<std::uint32_t> chosen_domain(const FleetArgs& a) {
+  if (a.domain) return a.domain;
+  const char* env = std::getenv("ROS_DOMAIN_ID");
+  if (env == nullptr || *env == '\0') return std::nullopt;
+  char* end = nullptr;
+  const unsigned long d = std::strtoul(env, &end, 10);
+  if (*end != '\0' || d > 230)
+    throw UsageError(fmt::format("ROS_DOMAIN_ID: '{}' is not 0-230", env));
+  return static_cast<std::uint32_t>(d);
+}
+
+Px4Options px4_options(const FleetArgs& a) {
+  Px4Options p;
+  p.ns = a.px4;
+  p.arm = a.arm;
+  p.system = static_cast<std::uint8_t>(a.px4_system);
+  p.speed = a.speed;
+  p.yaw.mode = parse_yaw_mode(a.yaw);
+  p.yaw.max_rate = a.yaw_rate * std::numbers::pi / 180.0;
+  return p;
 }
 
 std::size_t uav_index(const Scenario& sc, const std::string& id, const std::string& option) {
@@ -105,13 +166,19 @@ int cmd_agent(const FleetArgs& a) {
   const std::unique_ptr<Mission> m = prepare(a);
   AgentOptions o;
   o.uav = uav_index(m->prepared.scenario, a.uav, "--uav");
-  o.domain = a.domain;
-  o.mission = a.mission_id;
+  o.domain = chosen_domain(a).value_or(0);
+  o.network = {a.interface, a.peers};
+  o.mission = a.mission_id.value_or(0);
   o.faults = {a.drop, a.delay, a.seed};
   o.timeout = a.timeout;
-  o.px4_namespace = a.px4;
-  if (const auto at = o.px4_namespace.find("{uav}"); at != std::string::npos)
-    o.px4_namespace.replace(at, 5, a.uav);
+  o.px4 = px4_options(a);
+  for (const auto& [token, value] :
+       {std::pair<std::string, std::string>{"{uav}", a.uav}, {"{n}", std::to_string(o.uav + 1)}})
+    for (auto at = o.px4.ns.find(token); at != std::string::npos; at = o.px4.ns.find(token))
+      o.px4.ns.replace(at, token.size(), value);
+  if (!a.quiet)
+    std::fprintf(stderr, "agent %s: DDS domain %u on %s, mission %llu\n", a.uav.c_str(), o.domain,
+                 a.interface.c_str(), static_cast<unsigned long long>(o.mission));
   try {
     run_agent(m->prepared.scenario, m->prepared.planner.simulation, *m->prepared.planner.planner,
               o);
@@ -173,18 +240,25 @@ std::vector<std::string> agent_command(const FleetArgs& a, std::uint32_t domain,
                                 "--seed",
                                 std::to_string(a.seed),
                                 "--timeout",
-                                fmt::format("{}", a.timeout)};
+                                fmt::format("{}", a.timeout),
+                                "--quiet"};
   if (!a.mission.model.empty()) c.insert(c.end(), {"--model", a.mission.model});
   if (!a.mission.config.empty()) c.insert(c.end(), {"--config", a.mission.config});
-  if (a.px4_all) c.insert(c.end(), {"--px4", "{uav}"});
   if (a.assign) c.emplace_back("--assign");
+  c.insert(c.end(), {"--interface", a.interface});
+  if (!a.peers.empty()) c.insert(c.end(), {"--peers", fmt::format("{}", fmt::join(a.peers, ","))});
+  if (!a.px4.empty()) {  // "{uav}" and "{n}" become each agent's own
+    c.insert(c.end(), {"--px4", a.px4, "--px4-system", "{n}", "--speed", fmt::format("{}", a.speed),
+                       "--yaw", a.yaw, "--yaw-rate", fmt::format("{}", a.yaw_rate)});
+    if (a.arm) c.emplace_back("--arm");
+  }
   return c;
 }
 
 void print_usage(const FleetOutcome& f, double mission_seconds) {
   std::vector<double> cpu;
   for (const AgentUsage& u : f.agents) {
-    if (!u.killed) cpu.push_back(u.cpu_seconds);
+    if (!u.killed && !u.external) cpu.push_back(u.cpu_seconds);
   }
   std::sort(cpu.begin(), cpu.end());
   const double median = cpu.empty() ? 0.0 : cpu[cpu.size() / 2];
@@ -204,13 +278,25 @@ int cmd_fleet(const FleetArgs& a) {
   if (sc.uavs.size() > kMaxAgents)
     throw UsageError(fmt::format("{}: {} UAVs; a fleet on one host runs at most {} agents",
                                  a.mission.scenario, sc.uavs.size(), kMaxAgents));
+  if (sc.uavs.size() > 1 && !a.px4.empty() && a.px4.find("{uav}") == std::string::npos &&
+      a.px4.find("{n}") == std::string::npos)
+    throw UsageError("--px4: a fleet's namespace needs {uav} or {n}, one vehicle per UAV");
   FleetOptions o;
-  o.domain = a.domain != 0 ? a.domain : static_cast<std::uint32_t>(1 + getpid() % 200);
-  o.mission =
+  o.domain = chosen_domain(a).value_or(static_cast<std::uint32_t>(1 + getpid() % 200));
+  o.network = {a.interface, a.peers};
+  o.mission = a.mission_id.value_or(
       (static_cast<std::uint64_t>(getpid()) << 32) ^
-      static_cast<std::uint64_t>(std::chrono::steady_clock::now().time_since_epoch().count());
+      static_cast<std::uint64_t>(std::chrono::steady_clock::now().time_since_epoch().count()));
   o.agent_command = agent_command(a, o.domain, o.mission);
   o.kills = parse_kills(sc, a.kills);
+  for (const std::string& id : a.external) {
+    o.external.push_back(uav_index(sc, id, "--external"));
+    if (std::ranges::any_of(o.kills,
+                            [&](const AgentKill& k) { return k.uav == o.external.back(); }))
+      throw UsageError("--kill: " + id + "'s agent runs elsewhere (--external)");
+  }
+  std::fprintf(stderr, "fleet: DDS domain %u on %s, mission %llu\n", o.domain, a.interface.c_str(),
+               static_cast<unsigned long long>(o.mission));
   o.timeout = a.timeout;
   Progress progress("fleet", a.quiet);
   o.progress = [&](std::size_t round, std::size_t rounds) {
