@@ -38,9 +38,11 @@ class CliFixture : public ::testing::Test {
   }
   void TearDown() override { fs::remove_all(dir_); }
 
-  RunResult run(const std::string& args) {
+  RunResult run(const std::string& args) { return run_in("", args); }
+  /// tau4d with `args`, its command line after `prefix` (e.g. "ip netns exec NS ").
+  RunResult run_in(const std::string& prefix, const std::string& args) {
     const std::string out = (dir_ / "stdout.txt").string(), err = (dir_ / "stderr.txt").string();
-    const std::string cmd = std::string(TAU4D_BIN) + " " + args + " >" + out + " 2>" + err;
+    const std::string cmd = prefix + std::string(TAU4D_BIN) + " " + args + " >" + out + " 2>" + err;
     const int status = std::system(cmd.c_str());
     RunResult r{WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status), slurp(out),
                 slurp(err)};

@@ -1,7 +1,10 @@
 // The DDS fleet end to end, on loopback only: `tau4d fleet` starts one agent process per UAV over
 // Cyclone DDS; its plan equals the in-process plan, survives dropped messages and a killed agent,
 // verifies, and the agents' PX4 setpoints arrive on their topic as the PX4 export has them.
+#include <fcntl.h>
 #include <gtest/gtest.h>
+#include <sys/socket.h>
+#include <unistd.h>
 
 #include <atomic>
 #include <chrono>
@@ -9,11 +12,13 @@
 #include <filesystem>
 #include <map>
 #include <nlohmann/json.hpp>
+#include <set>
 #include <sstream>
 #include <thread>
 
 #include "cli_fixture.hpp"
 #include "dds_bus.hpp"
+#include "tau4d/io/scenario_io.hpp"
 
 namespace tau4d {
 namespace {
@@ -161,7 +166,9 @@ TEST_F(Fleet, BadRequestsAreUsageErrors) {
   const std::string base = "fleet --quiet --scenario " + sc + " --out " + path("f.json").string();
   for (const std::string bad :
        {" --kill nobody@5", " --kill uav1@soon", " --kill uav1@1e300", " --kill uav1@-5",
-        " --drop 1.5", " --delay -1", " --planner maql", " --planner nope", " --domain 999"}) {
+        " --drop 1.5", " --delay -1", " --planner maql", " --planner nope", " --domain 999",
+        " --external nobody", " --kill uav1@5 --external uav1", " --px4 px4",
+        " --px4 px4_{n} --yaw sideways", " --speed -1", " --interface way_too_long_a_name"}) {
     const RunResult r = run(base + bad);
     EXPECT_EQ(r.code, 2) << bad << ": " << r.err;
     EXPECT_FALSE(fs::exists(path("f.json"))) << bad;
@@ -274,6 +281,142 @@ TEST_F(Fleet, AgentsFlyPx4VehiclesInOffboardAsTheExportHasThem) {
             (std::vector<double>{400, 1, 0, 2, 1, 1, 1, 0, 1}));
   EXPECT_GT(heard.commands[0][0], s.front()[0]);
   EXPECT_LT(heard.commands[1][0], s[stream][0]);
+}
+
+TEST_F(Fleet, FollowsRos2ConventionsForDomainsTimeAndReadiness) {
+  const std::string sc = eight_uavs();
+  const std::string out = " --out " + path("f.json").string();
+  // ROS 2's default domain 0 can be chosen, and ROS_DOMAIN_ID is honoured; both are printed.
+  const RunResult zero =
+      run("fleet --quiet --scenario " + sc + " --planner itaug --domain 0" + out);
+  ASSERT_EQ(zero.code, 0) << zero.err;
+  EXPECT_NE(zero.err.find("fleet: DDS domain 0 on lo"), std::string::npos) << zero.err;
+  const auto id = static_cast<std::uint32_t>(std::stoul(domain_option(8).substr(10)));
+  fleet::Bus bus(id, 10);  // a ROS 2-like reader of the states on that domain
+  const dds_entity_t reader =
+      bus.reader(&tau4d_msgs_msg_dds__UavState__desc, fleet::kStateTopic, 10000);
+  const RunResult env = run_in("ROS_DOMAIN_ID=" + std::to_string(id) + " ",
+                               "fleet --quiet --scenario " + sc + " --planner itaug" + out);
+  ASSERT_EQ(env.code, 0) << env.err;
+  EXPECT_NE(env.err.find("fleet: DDS domain " + std::to_string(id) + " on lo"), std::string::npos)
+      << env.err;
+  // Every sample's stamp is its mission time as builtin_interfaces/Time; "ready" (round 0)
+  // carries the UAV's real start state.
+  const Scenario scenario = read_scenario_file(sc);
+  std::size_t ready = 0, states = 0;
+  fleet::take_all<tau4d_msgs_msg_dds__UavState_>(reader, [&](const auto& m) {
+    ++states;
+    EXPECT_EQ(m.stamp.sec * 1000000000LL + m.stamp.nanosec, std::llround(m.time * 1e9));
+    if (m.round != 0) return;
+    ++ready;
+    const Vec3& start = scenario.uavs[m.uav].start.position;
+    for (int c = 0; c < 3; ++c) EXPECT_EQ(m.position[c], start[c]) << m.uav;
+  });
+  EXPECT_GT(states, 8u * 400u);
+  EXPECT_GE(ready, 8u);
+}
+
+/// Two network namespaces joined by a veth pair, removed again whatever happens: "hosts" A
+/// (10.201.S.1) and B (10.201.S.2) with nothing else on their wire.
+class TwoHosts {
+ public:
+  TwoHosts() {
+    const std::string tag = std::to_string(::getpid());
+    a_ = "tau4d-" + tag + "-a";
+    b_ = "tau4d-" + tag + "-b";
+    subnet_ = "10.201." + std::to_string(::getpid() % 250) + ".";
+    va_ = "t4a" + tag.substr(0, 10);
+    vb_ = "t4b" + tag.substr(0, 10);
+    ok_ = sh("ip netns add " + a_) && sh("ip netns add " + b_) &&
+          sh("ip link add " + va_ + " netns " + a_ + " type veth peer name " + vb_ + " netns " +
+             b_) &&
+          sh("ip -n " + a_ + " addr add " + address_a() + "/24 dev " + va_) &&
+          sh("ip -n " + b_ + " addr add " + address_b() + "/24 dev " + vb_) &&
+          sh("ip -n " + a_ + " link set " + va_ + " up") &&
+          sh("ip -n " + b_ + " link set " + vb_ + " up") && sh("ip -n " + a_ + " link set lo up") &&
+          sh("ip -n " + b_ + " link set lo up");
+  }
+  ~TwoHosts() {
+    sh("ip netns del " + a_);
+    sh("ip netns del " + b_);
+  }
+  TwoHosts(const TwoHosts&) = delete;
+  TwoHosts& operator=(const TwoHosts&) = delete;
+
+  [[nodiscard]] bool ok() const { return ok_; }
+  [[nodiscard]] std::string address_a() const { return subnet_ + "1"; }
+  [[nodiscard]] std::string address_b() const { return subnet_ + "2"; }
+  /// A command prefix that runs in host A or B, on its veth, with both peers.
+  [[nodiscard]] std::string on_a() const { return "ip netns exec " + a_ + " "; }
+  [[nodiscard]] std::string on_b() const { return "ip netns exec " + b_ + " "; }
+  [[nodiscard]] std::string network_a() const { return " --interface " + va_ + peers(); }
+  [[nodiscard]] std::string network_b() const { return " --interface " + vb_ + peers(); }
+
+ private:
+  static bool sh(const std::string& command) {
+    return std::system((command + " >/dev/null 2>&1").c_str()) == 0;
+  }
+  [[nodiscard]] std::string peers() const { return " --peers " + address_a() + "," + address_b(); }
+  std::string a_, b_, subnet_, va_, vb_;
+  bool ok_ = false;
+};
+
+/// The plan's UAVs without the decisions' wall times (which differ from run to run).
+Json flown(Json plan) {
+  for (Json& u : plan["uavs"])
+    for (Json& d : u["decisions"]) d.erase("decision_time_s");
+  return plan["uavs"];
+}
+
+TEST_F(Fleet, AgentsOnTwoHostsFlyTheOneHostPlanBitForBit) {
+  if (::geteuid() != 0 || std::system("ip netns list >/dev/null 2>&1") != 0)
+    GTEST_SKIP() << "needs root and iproute2's ip netns (network namespaces joined by veth)";
+  const TwoHosts hosts;
+  ASSERT_TRUE(hosts.ok()) << "could not create the namespaces and their veth pair";
+  const std::string sc = eight_uavs();
+  for (const std::string faults : {"", " --drop 0.2 --seed 5"}) {
+    SCOPED_TRACE(faults.empty() ? "no faults" : faults);
+    const std::string base = " --scenario " + sc + " --planner itaug --timeout 60" + faults;
+    // Host B runs uav5 … uav8's agents; host A the fleet and the other four.
+    const std::string domain = domain_option(5), mission = " --mission 4242";
+    for (int u = 5; u <= 8; ++u) {
+      const std::string agent = hosts.on_b() + TAU4D_BIN + " agent --quiet --uav uav" +
+                                std::to_string(u) + base + domain + mission + hosts.network_b() +
+                                " >/dev/null 2>&1 &";
+      ASSERT_EQ(std::system(agent.c_str()), 0);
+    }
+    const RunResult two = run_in(hosts.on_a(), "fleet --quiet --external uav5,uav6,uav7,uav8" +
+                                                   base + domain + mission + hosts.network_a() +
+                                                   " --out " + path("two.json").string());
+    ASSERT_EQ(two.code, 0) << two.err;
+    EXPECT_NE(two.err.find("fleet: 8 agents"), std::string::npos) << two.err;
+    const RunResult one =
+        run("fleet --quiet" + base + domain_option(6) + " --out " + path("one.json").string());
+    ASSERT_EQ(one.code, 0) << one.err;
+    EXPECT_EQ(flown(read("two.json")), flown(read("one.json")));
+    EXPECT_EQ(run("verify --plan " + path("two.json").string() + " --scenario " + sc).code, 0);
+  }
+}
+
+TEST(Bus, ItsSocketsAreBoundToTheInterfaceAndCloseOnExec) {
+  std::set<int> before;
+  for (const auto& e : fs::directory_iterator("/proc/self/fd"))
+    before.insert(std::stoi(e.path().filename().string()));
+  const fleet::Bus bus(1 + (::getpid() * 7 + 9) % 200, 4);
+  int sockets = 0;
+  for (const auto& e : fs::directory_iterator("/proc/self/fd")) {
+    const int fd = std::stoi(e.path().filename().string());
+    int type = 0;
+    socklen_t size = sizeof type;
+    if (before.count(fd) != 0 || getsockopt(fd, SOL_SOCKET, SO_TYPE, &type, &size) != 0) continue;
+    ++sockets;
+    EXPECT_NE(fcntl(fd, F_GETFD) & FD_CLOEXEC, 0) << fd;
+    char device[32] = {};
+    socklen_t length = sizeof device;
+    ASSERT_EQ(getsockopt(fd, SOL_SOCKET, SO_BINDTODEVICE, device, &length), 0);
+    EXPECT_STREQ(device, "lo") << fd;
+  }
+  EXPECT_GE(sockets, 2);  // discovery and data, at least
 }
 
 }  // namespace

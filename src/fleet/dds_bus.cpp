@@ -5,6 +5,7 @@
 #include <sys/socket.h>
 
 #include <cerrno>
+#include <cmath>
 #include <cstdlib>
 #include <cstring>
 #include <filesystem>
@@ -188,8 +189,19 @@ void put(double (&out)[3], const Vec3& v) {
 Vec3 get(const double (&in)[3]) { return {in[0], in[1], in[2]}; }
 }  // namespace
 
+builtin_interfaces_msg_dds__Time_ ros_time(double seconds) {
+  const auto ns = static_cast<long long>(std::llround(seconds * 1e9));
+  long long sec = ns / 1000000000LL, rest = ns % 1000000000LL;
+  if (rest < 0) {
+    rest += 1000000000LL;
+    --sec;
+  }
+  return {static_cast<std::int32_t>(sec), static_cast<std::uint32_t>(rest)};
+}
+
 tau4d_msgs_msg_dds__UavState_ to_message(const Broadcast& b, std::uint64_t mission) {
   tau4d_msgs_msg_dds__UavState_ m{};
+  m.stamp = ros_time(b.state.time);
   m.mission = mission;
   m.uav = b.uav;
   m.round = b.round;

@@ -55,6 +55,9 @@ class Bus {
 /// Throws std::runtime_error naming `what` when a DDS call returned an error.
 dds_return_t checked(dds_return_t rc, const char* what);
 
+/// Seconds as builtin_interfaces/Time: whole seconds (floor) and nanoseconds in [0, 1e9).
+builtin_interfaces_msg_dds__Time_ ros_time(double seconds);
+
 tau4d_msgs_msg_dds__UavState_ to_message(const Broadcast& b, std::uint64_t mission);
 Broadcast from_message(const tau4d_msgs_msg_dds__UavState_& m);
 

@@ -210,6 +210,7 @@ class FleetLoop {
     tick.mission = o_.mission;
     tick.round = round;
     tick.time = time;
+    tick.stamp = fleet::ros_time(time);
     tick.gone._buffer = gone_.data();
     tick.gone._length = tick.gone._maximum = static_cast<std::uint32_t>(gone_.size());
     fleet::checked(dds_write(clock_writer_, &tick), "publish the clock");

@@ -1,6 +1,7 @@
 // tau4d agent and tau4d fleet: one UAV's decision loop as a process, and the fleet of them on
 // Cyclone DDS (docs/INTERFACES.md). Without Cyclone DDS in the build both commands say so.
 #include <fmt/format.h>
+#include <net/if.h>
 #include <unistd.h>
 
 #include <algorithm>
@@ -126,8 +127,9 @@ std::unique_ptr<Mission> prepare(const FleetArgs& a) {
   if (!(a.yaw_rate > 0.0 && a.yaw_rate <= 3600.0))
     throw UsageError("--yaw-rate: must be in (0, 3600] deg/s");
   if (a.px4_system < 1 || a.px4_system > 255) throw UsageError("--px4-system: must be in [1, 255]");
-  if (a.interface.empty() || a.interface.size() >= 16)  // IFNAMSIZ
-    throw UsageError("--interface: must be a network interface name");
+  if (a.interface.empty() || a.interface.size() >= IFNAMSIZ ||
+      if_nametoindex(a.interface.c_str()) == 0)
+    throw UsageError("--interface: '" + a.interface + "' is not a network interface of this host");
   m->prepared = request.prepare();
   return m;
 }
