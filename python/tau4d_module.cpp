@@ -286,6 +286,21 @@ class Episode {
     return c;
   }
   bool active(std::size_t i) const { return sim_->view().uavs[i].active; }
+  /// Every UAV's state now: an (N, 9) array of position, velocity and acceleration (ENU).
+  py::array_t<double> states() const {
+    const SimulationView v = sim_->view();
+    py::array_t<double> out({static_cast<py::ssize_t>(v.uavs.size()), py::ssize_t{9}});
+    auto a = out.mutable_unchecked<2>();
+    for (std::size_t i = 0; i < v.uavs.size(); ++i) {
+      const KinematicState& k = v.uavs[i].state;
+      for (int c = 0; c < 3; ++c) {
+        a(static_cast<py::ssize_t>(i), c) = k.position[c];
+        a(static_cast<py::ssize_t>(i), 3 + c) = k.velocity[c];
+        a(static_cast<py::ssize_t>(i), 6 + c) = k.acceleration[c];
+      }
+    }
+    return out;
+  }
   bool done() const { return sim_->done(); }
   double time() const { return sim_->view().time; }
   py::dict metrics() const {
@@ -335,6 +350,14 @@ PYBIND11_MODULE(_core, m) {
       .def_property_readonly("v_max", [](const Scenario& s) { return s.v_max; })
       .def_property_readonly("a_max", [](const Scenario& s) { return s.a_max; })
       .def_property_readonly("j_max", [](const Scenario& s) { return s.j_max; })
+      .def_property_readonly(
+          "obstacles",
+          [](const Scenario& s) {
+            std::vector<std::array<double, 4>> out;  // x, y, z, radius
+            for (const Sphere& o : s.obstacles)
+              out.push_back({o.center.x(), o.center.y(), o.center.z(), o.radius});
+            return out;
+          })
       .def(
           "to_json", [](const Scenario& s) { return scenario_to_json(s); },
           "The scenario as tau4d.scenario/1 JSON text.")
@@ -377,6 +400,7 @@ PYBIND11_MODULE(_core, m) {
       .def("step", &Episode::step)
       .def("take_costs", &Episode::take_costs)
       .def("active", &Episode::active)
+      .def("states", &Episode::states)
       .def("done", &Episode::done)
       .def("time", &Episode::time)
       .def("metrics", &Episode::metrics);

@@ -19,7 +19,7 @@ gtest_discover_tests(tau4d_tests
   PROPERTIES TIMEOUT 600)
 
 # The Python module's tests and examples (python3 -m unittest), when the module is built.
-if(TAU4D_PYTHON)
+if(TAU4D_BUILD_PYTHON)
   add_test(NAME python.unittest
            COMMAND ${Python3_EXECUTABLE} -m unittest discover -s ${PROJECT_SOURCE_DIR}/python/tests)
   set_tests_properties(python.unittest PROPERTIES TIMEOUT 600

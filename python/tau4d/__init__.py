@@ -13,9 +13,17 @@ import json as _json
 
 import numpy as _np
 
-from . import _core
+try:
+    from . import _core
+except ImportError as _missing:  # the pure-Python folder without the built extension
+    raise ImportError(
+        "tau4d's C++ extension tau4d._core is not built or not on the path: configure tau4d with "
+        "cmake -DTAU4D_PYTHON=ON (the default where pybind11-dev, python3-dev and python3-numpy "
+        "are installed), build it, and import tau4d from build/python (PYTHONPATH=build/python), "
+        "not from the source folder python/") from _missing
 from ._core import Model, Scenario, load_model, load_scenario, parse_model, parse_scenario
 from ._inputs import _plan_text, as_scenario
+from . import spaces
 from .env import ParallelEnv
 
 __version__ = _core.__version__

@@ -283,7 +283,101 @@ class EnvTest(unittest.TestCase):
         first, _ = env.reset()
         other, _ = env.reset(seed=2)
         self.assertFalse(all(np.array_equal(first[a], other[a]) for a in first))
-        self.assertEqual(env.action_space("uav1")["low"], 0.05)
+        self.assertEqual(env.action_space("uav1").low[0], 0.05)
+
+
+class ParallelApiTest(unittest.TestCase):
+    """The properties PettingZoo's parallel_api_test checks, tested without PettingZoo; and that
+    test itself where pettingzoo (and gymnasium) are importable."""
+
+    def test_spaces_are_boxes_that_sample_and_contain(self):
+        env = tau4d.ParallelEnv(preset="paper", seed=1)
+        for agent in env.possible_agents:
+            a, o = env.action_space(agent), env.observation_space(agent)
+            self.assertIs(a, env.action_space(agent))  # the same object on every call
+            self.assertIs(o, env.observation_space(agent))
+            self.assertEqual((a.shape, o.shape), ((3,), (13,)))
+            self.assertEqual((a.dtype, o.dtype), (np.float64, np.float64))
+            self.assertTrue(np.all(a.low == 0.05) and np.all(a.high == 0.45))
+            for _ in range(20):
+                k = a.sample()
+                self.assertTrue(a.contains(k))
+            self.assertFalse(a.contains(np.array([0.5, 0.3, 0.3])))
+            self.assertFalse(a.contains(np.array([0.3, 0.3])))
+        box = tau4d.spaces.Box(0.05, 0.45, (3,))  # the fallback without gymnasium
+        box.seed(4)
+        first = box.sample()
+        box.seed(4)
+        np.testing.assert_array_equal(box.sample(), first)
+        self.assertTrue(box.contains(first) and first in box)
+        self.assertFalse(box.contains(first + 1.0))
+        unbounded = tau4d.spaces.Box(-np.inf, np.inf, (13,))
+        self.assertTrue(np.all(np.isfinite(unbounded.sample())))
+
+    def test_a_parallel_episode_keeps_the_api_contract(self):
+        env = tau4d.ParallelEnv(preset="crossing", seed=2, uavs=6)
+        self.assertIs(env.unwrapped, env)
+        self.assertIn("rgb_array", env.metadata["render_modes"])
+        for reset in range(2):
+            obs, infos = env.reset(seed=reset)
+            self.assertEqual(set(obs), set(env.agents))
+            self.assertEqual(set(infos), set(env.agents))
+            self.assertEqual(env.state().shape, (9 * len(env.possible_agents),))
+            finished = set()
+            while env.agents:
+                live = set(env.agents)
+                for agent in live:
+                    self.assertTrue(env.observation_space(agent).contains(obs[agent]))
+                actions = {agent: env.action_space(agent).sample() for agent in live}
+                obs, rewards, terms, truncs, infos = env.step(actions)
+                for part in (obs, rewards, terms, truncs, infos):
+                    self.assertEqual(set(part), live)
+                self.assertFalse(set(env.agents) & finished, "an agent came back")
+                self.assertTrue(set(env.agents) <= set(env.possible_agents))
+                finished |= {a for a, t in terms.items() if t}
+                self.assertTrue(all(isinstance(infos[a]["deciding"], bool) for a in env.agents))
+            self.assertEqual(finished, set(env.possible_agents))
+        env.close()
+        self.assertEqual(env.agents, [])
+
+    def test_actions_outside_the_box_are_errors(self):
+        env = tau4d.ParallelEnv(preset="paper", seed=1)
+        obs, _ = env.reset()
+        agent = next(iter(obs))
+        for bad in (0.5, [0.3, 0.3, 0.01], float("nan"), [0.3, 0.3]):
+            with self.assertRaises(ValueError):
+                env.step({agent: bad})
+
+    def test_render_is_none_or_a_frame(self):
+        self.assertIsNone(tau4d.ParallelEnv(preset="paper", seed=1).render())
+        env = tau4d.ParallelEnv(preset="paper", seed=1, render_mode="rgb_array")
+        env.reset()
+        frame = env.render()
+        self.assertEqual((frame.shape, frame.dtype), ((256, 256, 3), np.uint8))
+        blue = np.all(frame == (25, 110, 230), axis=2)
+        grey = np.all(frame == (150, 150, 150), axis=2)
+        self.assertGreater(blue.sum(), 0)  # the UAVs
+        self.assertGreater(grey.sum(), 0)  # the paper case's obstacles
+        with self.assertRaises(ValueError):
+            tau4d.ParallelEnv(preset="paper", seed=1, render_mode="human")
+
+    def test_pettingzoos_own_parallel_api_test(self):
+        try:
+            from pettingzoo.test import parallel_api_test
+        except ImportError:
+            self.skipTest("pettingzoo is not installed (not in Debian 12): its properties are "
+                          "tested above")
+        parallel_api_test(tau4d.ParallelEnv(preset="paper", seed=1), num_cycles=1000)
+
+
+class ImportTest(unittest.TestCase):
+    def test_the_source_folder_says_what_to_build(self):
+        done = subprocess.run([sys.executable, "-c", "import tau4d"], cwd=str(ROOT / "python"),
+                              env={"PATH": os.environ.get("PATH", "")}, capture_output=True,
+                              text=True, timeout=60)
+        self.assertNotEqual(done.returncode, 0)
+        self.assertIn("-DTAU4D_PYTHON=ON", done.stderr)
+        self.assertNotIn("circular import", done.stderr.splitlines()[-1])
 
 
 class ExamplesTest(unittest.TestCase):
