@@ -205,8 +205,8 @@ TEST_F(Fleet, AgentsFlyPx4VehiclesInOffboardAsTheExportHasThem) {
   const std::string domain = domain_option(3);
   const auto id = std::stoul(domain.substr(10));
   // uav2's vehicle (namespace px4_2, MAV_SYS_ID 2): a process of its own, decoding with types
-  // written from px4_msgs' field lists, on the fleet's loopback configuration.
-  const std::string listener = "CYCLONEDDS_URI='" + fleet::network_config({}, 10) + "' " +
+  // written from px4_msgs' field lists, with the README's CYCLONEDDS_URI for ROS 2 tools.
+  const std::string listener = "CYCLONEDDS_URI='" + fleet::network_config({}, 119) + "' " +
                                TAU4D_PX4_LISTENER + " " + std::to_string(id) + " px4_2 3 120 >" +
                                path("heard.txt").string() + " & echo $! >" +
                                path("listener.pid").string();

@@ -3,7 +3,7 @@
 # block after <!-- cpp-example -->), so the README cannot show code that does not build.
 cmake_minimum_required(VERSION 3.20)
 project(tau4d_consumer LANGUAGES CXX)
-find_package(tau4d 0.2 CONFIG REQUIRED)
+find_package(tau4d 0.3 CONFIG REQUIRED)
 file(READ "${CMAKE_CURRENT_LIST_DIR}/../../README.md" readme)
 string(FIND "${readme}" "<!-- cpp-example -->" at)
 if(at EQUAL -1)
