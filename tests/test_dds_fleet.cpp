@@ -372,7 +372,8 @@ TEST_F(Fleet, AgentsOnTwoHostsFlyTheOneHostPlanBitForBit) {
   if (::geteuid() != 0 || std::system("ip netns list >/dev/null 2>&1") != 0)
     GTEST_SKIP() << "needs root and iproute2's ip netns (network namespaces joined by veth)";
   const TwoHosts hosts;
-  ASSERT_TRUE(hosts.ok()) << "could not create the namespaces and their veth pair";
+  if (!hosts.ok())  // e.g. in a chroot without /run/netns
+    GTEST_SKIP() << "ip netns is here but could not create two namespaces joined by a veth pair";
   const std::string sc = eight_uavs();
   for (const std::string faults : {"", " --drop 0.2 --seed 5"}) {
     SCOPED_TRACE(faults.empty() ? "no faults" : faults);
