@@ -3,6 +3,7 @@
 // verifies, and the agents' PX4 setpoints arrive on their topic as the PX4 export has them.
 #include <fcntl.h>
 #include <gtest/gtest.h>
+#include <sys/file.h>
 #include <sys/socket.h>
 #include <unistd.h>
 
@@ -26,8 +27,21 @@ namespace {
 using Json = nlohmann::json;
 using namespace std::chrono_literals;
 
-/// Every test's fleet on a domain of its own, so that concurrent test processes never meet.
+/// Every test's fleet on a domain of its own, so that concurrent test processes never meet: the
+/// first domain of a pid-based sequence whose lock file this process can take (it holds the lock
+/// until it exits).
 std::string domain_option(int offset) {
+  static std::vector<int> held;
+  for (int tries = 0; tries < 200; ++tries) {
+    const int d = 1 + (::getpid() * 7 + offset + tries) % 200;
+    const std::string lock = "/tmp/tau4d-test-domain-" + std::to_string(d) + ".lock";
+    const int fd = ::open(lock.c_str(), O_CREAT | O_RDWR | O_CLOEXEC, 0600);
+    if (fd >= 0 && ::flock(fd, LOCK_EX | LOCK_NB) == 0) {
+      held.push_back(fd);
+      return " --domain " + std::to_string(d);
+    }
+    if (fd >= 0) ::close(fd);
+  }
   return " --domain " + std::to_string(1 + (::getpid() * 7 + offset) % 200);
 }
 
@@ -403,7 +417,7 @@ TEST(Bus, ItsSocketsAreBoundToTheInterfaceAndCloseOnExec) {
   std::set<int> before;
   for (const auto& e : fs::directory_iterator("/proc/self/fd"))
     before.insert(std::stoi(e.path().filename().string()));
-  const fleet::Bus bus(1 + (::getpid() * 7 + 9) % 200, 4);
+  const fleet::Bus bus(static_cast<std::uint32_t>(std::stoul(domain_option(9).substr(10))), 4);
   int sockets = 0;
   for (const auto& e : fs::directory_iterator("/proc/self/fd")) {
     const int fd = std::stoi(e.path().filename().string());

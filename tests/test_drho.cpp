@@ -2,12 +2,16 @@
 // crossing that DRHO must resolve by itself, determinism, and thread-count independence.
 #include <gtest/gtest.h>
 
+#include <cmath>
+
 #include "tau4d/experiments/evaluation.hpp"
 #include "tau4d/experiments/training.hpp"
 #include "tau4d/planners/box_optimizer.hpp"
 #include "tau4d/planners/drho_planner.hpp"
 #include "tau4d/planners/itaug_planner.hpp"
+#include "tau4d/planners/plan_request.hpp"
 #include "tau4d/problem/generator.hpp"
+#include "tau4d/problem/presets.hpp"
 
 namespace tau4d {
 namespace {
@@ -78,6 +82,44 @@ TEST(Drho, ResolvesACrossingThatFixedKCollidesIn) {
       EXPECT_GT(d.evaluations, 0);
       EXPECT_NE(d.stop, OptimizerStop::kNone);
     }
+  }
+}
+
+/// Every decision's executed k per axis within DRHO's box, and every metric finite.
+void expect_k_in_box_and_finite(const SimulationResult& r, const DrhoConfig& box) {
+  for (const UavResult& u : r.uavs) {
+    for (const DecisionRecord& d : u.decisions)
+      for (int a = 0; a < 3; ++a) {
+        EXPECT_GE(d.k[a], box.k_min) << u.id << " t = " << d.time << " axis " << a;
+        EXPECT_LE(d.k[a], box.k_max) << u.id << " t = " << d.time << " axis " << a;
+      }
+    EXPECT_TRUE(std::isfinite(u.metrics.cost)) << u.id;
+    for (const KinematicState& s : u.samples)
+      ASSERT_TRUE(s.position.allFinite() && s.velocity.allFinite() && s.acceleration.allFinite())
+          << u.id << " t = " << s.time;
+  }
+  EXPECT_TRUE(std::isfinite(r.metrics.cost_mean));
+}
+
+TEST(Drho, TheKItExecutesStaysInItsBoxOnPaperAndDenseTraffic) {
+  // Where the feasibility cap of a closing axis falls below k_min, DRHO used to fly a k of the
+  // cap's size (down to 1e-4 on dense traffic: a near-impulse, positions of 1e11 m); now the
+  // axis flies k_min's Hermite cubic. Paper cases 0, 2, 3 and 4 of seed 3 had such axes, and a
+  // dense 30-UAV case (the paper's cube, many UAVs) has many.
+  std::vector<Scenario> cases;
+  for (const int c : {0, 2, 3, 4}) cases.push_back(*generate_case(GeneratorConfig{}, 3, c));
+  PresetRequest dense;
+  dense.preset = "dense";
+  dense.uavs = 30;
+  cases.push_back(*preset_case(dense, 11, 0));
+  for (const Scenario& sc : cases) {
+    SCOPED_TRACE(sc.name);
+    PlanRequest request;
+    request.scenario = sc;
+    request.planner = kDrhoPlanner;
+    const RequestOutcome out = request.plan();
+    ASSERT_TRUE(out.problems.empty());
+    expect_k_in_box_and_finite(out.result, request.drho);
   }
 }
 

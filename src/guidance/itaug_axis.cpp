@@ -33,6 +33,7 @@ AxisLaw classify_axis(double rho, double dv, double T, double k, const Degenerac
     return {AxisMode::kItaug, k, a};
   }
   const double kk = project_k(k, rho, dv, T);
+  if (kk < guard.k_floor) return {AxisMode::kHermite, k, 0.0};
   return {AxisMode::kItaug, kk, kk * dv * T / rho};
 }
 

@@ -34,7 +34,11 @@ bool better(double value, double violation, double best_value, double best_viola
 
 double objective_thunk(unsigned, const double* x, double*, void* data) {
   auto* ctx = static_cast<Context*>(data);
-  const Point3 p{x[0], x[1], x[2]};
+  // COBYLA treats the bounds as constraints and may step a little outside them: the point
+  // evaluated, and recorded, is the nearest one of the box.
+  Point3 p{x[0], x[1], x[2]};
+  for (std::size_t a = 0; a < 3; ++a)
+    p[a] = std::clamp(p[a], ctx->problem->lower[a], ctx->problem->upper[a]);
   const double value = ctx->problem->objective(p);
   ++ctx->evaluations;
   const double violation = violation_of(*ctx->problem, p);
@@ -112,8 +116,9 @@ BoxSolution minimize_in_box(const BoxProblem& p) {
     opt.set_ftol_rel(p.ftol_rel);
     opt.set_maxeval(p.max_evaluations);
     std::vector<double> step(3);
-    for (std::size_t a = 0; a < 3; ++a)
-      step[a] = std::min(p.initial_step, 0.5 * (p.upper[a] - p.lower[a]));
+    for (std::size_t a = 0; a < 3; ++a)  // a fixed axis (lower = upper) still needs a step > 0
+      step[a] = p.upper[a] > p.lower[a] ? std::min(p.initial_step, 0.5 * (p.upper[a] - p.lower[a]))
+                                        : p.initial_step;
     opt.set_initial_step(step);
     std::vector<double> x(ctx.best_x.begin(), ctx.best_x.end());
     double f = 0.0;

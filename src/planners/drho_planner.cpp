@@ -267,7 +267,9 @@ BoxProblem DrhoPlanner::problem_for(const SimulationView& view, std::size_t i,
   if (config_.constraints)
     add_constraints(problem, prediction, view, config_,
                     view.scenario->r_safe + config_.margin + extra);
-  // Bounds: the action box, tightened per axis by the feasibility cap (docs/ALGORITHMS.md §6.2).
+  // Bounds: the action box, its top tightened per axis by the feasibility cap, never below k_min
+  // (docs/ALGORITHMS.md §6.2): where the cap is under k_min, the axis flies k_min's Hermite cubic
+  // (the simulation's guard has k_floor = k_min).
   const UavView& u = view.uavs[i];
   const double t_go = u.goal.time - view.time;
   for (int a = 0; a < 3; ++a) {
@@ -275,8 +277,8 @@ BoxProblem DrhoPlanner::problem_for(const SimulationView& view, std::size_t i,
     const double rho = u.goal.position[a] - u.state.position[a] - u.goal.velocity[a] * t_go;
     const double dv = u.goal.velocity[a] - u.state.velocity[a];
     const double cap = (1.0 - 1e-6) * feasible_k_cap(rho, dv, t_go);
-    problem.upper[A] = std::min(config_.k_max, cap);
-    problem.lower[A] = std::min(config_.k_min, 0.5 * cap);
+    problem.upper[A] = std::min(config_.k_max, std::max(config_.k_min, cap));
+    problem.lower[A] = config_.k_min;
   }
   problem.use_warm_start = true;
   problem.warm_start = {0.3, 0.3, 0.3};

@@ -31,6 +31,7 @@ PreparedPlanner make_planner(const PlannerChoice& choice, const SimulationConfig
     out.planner = std::make_unique<ItaugPlanner>(choice.k);
   } else if (choice.name == kDrhoPlanner) {
     out.planner = std::make_unique<DrhoPlanner>(choice.drho);
+    out.simulation.guard.k_floor = choice.drho.k_min;  // the k it executes stays in its box
   } else if (choice.name == kMaqlPlanner) {
     if (choice.model == nullptr)
       throw std::invalid_argument("the maql planner needs a trained model");

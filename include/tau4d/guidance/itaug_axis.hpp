@@ -34,6 +34,10 @@ struct DegeneracyGuard {
   double excursion_max = 3.0;  ///< largest growth factor max|e|/|e(0)| = σ_max^{1/k}, ≥ 1
   double a_min = -4.0;  ///< a = k·Δẋ0·T/ρ below this is degenerate; in [a_min, −2) k is capped
   double trivial_tol = 1e-12;  ///< |ρ| and |Δẋ0|·T below this (m) make the axis trivial
+  /// A closing axis whose feasibility cap would put the executed k below this flies the Hermite
+  /// cubic instead (0: never). DRHO sets its k_min, so that the k it executes stays in its box:
+  /// a k far below it is a near-impulse (acceleration ≈ Δẋ0²/ρ at the start).
+  double k_floor = 0.0;
 };
 
 /// How one axis is to be flown for a requested k: the mode, the executed k and a.
