@@ -191,6 +191,20 @@ add_executable(tau4d apps/cli/main.cpp apps/cli/ranks.cpp apps/cli/cli_common.cp
 find_package(OpenSSL REQUIRED COMPONENTS Crypto)  # SHA-256 of a campaign's model (libssl-dev)
 target_link_libraries(tau4d PRIVATE tau4d_options tau4d::results tau4d::io tau4d::experiments tau4d::planners tau4d::world CLI11::CLI11 OpenSSL::Crypto ${TAU4D_FMT})
 
+# The built-in default model of `plan --planner maql` without --model: trained by the build with
+# the project's own recipe (scripts/mix-model.sh: the campaign's mix, configs/train-mixed.json,
+# seed 1; deterministic), beside the program (build/default-model.json, share/tau4d when
+# installed) and the Python package. About 30 s of one core.
+option(TAU4D_DEFAULT_MODEL "Train the built-in default tau-MAQL model at build time" ON)
+if(TAU4D_DEFAULT_MODEL)
+  set(TAU4D_DEFAULT_MODEL_FILE ${CMAKE_BINARY_DIR}/default-model.json)
+  add_custom_command(OUTPUT ${TAU4D_DEFAULT_MODEL_FILE}
+    COMMAND bash ${PROJECT_SOURCE_DIR}/scripts/mix-model.sh $<TARGET_FILE:tau4d> ${TAU4D_DEFAULT_MODEL_FILE} 1
+    DEPENDS tau4d ${PROJECT_SOURCE_DIR}/scripts/mix-model.sh ${PROJECT_SOURCE_DIR}/configs/train-mixed.json
+    COMMENT "Training the built-in default tau-MAQL model (scripts/mix-model.sh, seed 1)")
+  add_custom_target(tau4d_default_model ALL DEPENDS ${TAU4D_DEFAULT_MODEL_FILE})
+endif()
+
 # The DDS fleet (tau4d agent, tau4d fleet) on Cyclone DDS, when it is installed. Its messages
 # are generated from idl/ by Cyclone's idlc (C code, hence the C language). The module belongs
 # to the program, not to the installed library.
@@ -243,6 +257,9 @@ get_property(tau4d_modules GLOBAL PROPERTY TAU4D_MODULES)
 install(TARGETS ${tau4d_modules} tau4d_options EXPORT tau4dTargets
         ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR} INCLUDES DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
 install(TARGETS tau4d RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+if(TAU4D_DEFAULT_MODEL)
+  install(FILES ${TAU4D_DEFAULT_MODEL_FILE} DESTINATION ${CMAKE_INSTALL_DATADIR}/tau4d)
+endif()
 install(DIRECTORY include/tau4d DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
 install(EXPORT tau4dTargets NAMESPACE tau4d:: DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/tau4d)
 configure_package_config_file(cmake/tau4dConfig.cmake.in ${CMAKE_BINARY_DIR}/tau4dConfig.cmake
@@ -275,4 +292,8 @@ if(TAU4D_BUILD_PYTHON)
     get_filename_component(py_name ${py} NAME)
     configure_file(${py} ${CMAKE_BINARY_DIR}/python/tau4d/${py_name} COPYONLY)
   endforeach()
+  if(TAU4D_DEFAULT_MODEL)  # the default model beside the package, for plan(planner="maql")
+    add_custom_command(TARGET tau4d_default_model POST_BUILD
+      COMMAND ${CMAKE_COMMAND} -E copy ${TAU4D_DEFAULT_MODEL_FILE} ${CMAKE_BINARY_DIR}/python/tau4d/)
+  endif()
 endif()

@@ -49,7 +49,8 @@ node report/web/test/browser-test.mjs build/paper-test/report.html build/paper-t
 # clang builds the sanitizer suite: a second compiler on the whole tree (it found an order of
 # evaluation g++ and clang differ on), and 3.6 min of build where g++ with the sanitizers took 10.
 cmake -S . -B build-clang -DCMAKE_C_COMPILER=clang -DCMAKE_CXX_COMPILER=clang++ -DCMAKE_EXPORT_COMPILE_COMMANDS=ON \
-  -DCMAKE_BUILD_TYPE=RelWithDebInfo -DTAU4D_SANITIZE=ON -DTAU4D_WITH_MPI=OFF -DTAU4D_BUILD_TESTS=ON -DTAU4D_TEST_CASES=5000 >/dev/null
+  -DCMAKE_BUILD_TYPE=RelWithDebInfo -DTAU4D_SANITIZE=ON -DTAU4D_WITH_MPI=OFF -DTAU4D_BUILD_TESTS=ON -DTAU4D_TEST_CASES=5000 \
+  -DTAU4D_PYTHON=OFF -DTAU4D_DEFAULT_MODEL=OFF >/dev/null  # no sanitized extension; no model trained under ASan
 cmake --build build-clang -j"$jobs"
 # Determinism (plans equal for 1, 2 and 8 threads) runs in the Release suite; under the sanitizers
 # it took 111 s alone and adds no memory check the other plans do not make.

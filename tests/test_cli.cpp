@@ -222,7 +222,8 @@ TEST_F(Cli, TrainAndPlanWithTheLearnedPolicy) {
     EXPECT_NE(r.err.find("--decisions"), std::string::npos) << r.err;
   }
   EXPECT_FALSE(fs::exists(out));
-  EXPECT_EQ(run("plan --scenario " + sc + " --planner maql --out " + out).code, 2);  // no model
+  if (!fs::exists(fs::path(TAU4D_BIN).parent_path() / "default-model.json"))  // no model at all
+    EXPECT_EQ(run("plan --scenario " + sc + " --planner maql --out " + out).code, 2);
   write("bad-model.json", slurp(model).substr(0, 1000));
   const RunResult bad = run("plan --scenario " + sc + " --planner maql --model " +
                             path("bad-model.json").string() + " --out " + out);

@@ -178,11 +178,12 @@ TEST_F(Fleet, RunsRepeatWithTheSameDropSeed) {
 TEST_F(Fleet, BadRequestsAreUsageErrors) {
   const std::string sc = eight_uavs();
   const std::string base = "fleet --quiet --scenario " + sc + " --out " + path("f.json").string();
-  for (const std::string bad :
-       {" --kill nobody@5", " --kill uav1@soon", " --kill uav1@1e300", " --kill uav1@-5",
-        " --drop 1.5", " --delay -1", " --planner maql", " --planner nope", " --domain 999",
-        " --external nobody", " --kill uav1@5 --external uav1", " --px4 px4",
-        " --px4 px4_{n} --yaw sideways", " --speed -1", " --interface way_too_long_a_name"}) {
+  for (const std::string& bad : std::vector<std::string>{
+           " --kill nobody@5", " --kill uav1@soon", " --kill uav1@1e300", " --kill uav1@-5",
+           " --drop 1.5", " --delay -1", " --planner maql --model " + path("none.json").string(),
+           " --planner nope", " --domain 999", " --external nobody",
+           " --kill uav1@5 --external uav1", " --px4 px4", " --px4 px4_{n} --yaw sideways",
+           " --speed -1", " --interface way_too_long_a_name"}) {
     const RunResult r = run(base + bad);
     EXPECT_EQ(r.code, 2) << bad << ": " << r.err;
     EXPECT_FALSE(fs::exists(path("f.json"))) << bad;

@@ -181,9 +181,11 @@ TEST_F(Cli, PlanNamesTheOptionOrTheScenarioFieldOfAProblem) {
   EXPECT_NE(planner.err.find("--planner: unknown planner 'nope' (itaug, maql or drho)"),
             std::string::npos)
       << planner.err;
-  const RunResult model = run("plan" + scenario + out + " --planner maql");
-  EXPECT_EQ(model.code, 2);
-  EXPECT_NE(model.err.find("--model:"), std::string::npos) << model.err;
+  if (!fs::exists(fs::path(TAU4D_BIN).parent_path() / "default-model.json")) {  // none built in
+    const RunResult model = run("plan" + scenario + out + " --planner maql");
+    EXPECT_EQ(model.code, 2);
+    EXPECT_NE(model.err.find("--model:"), std::string::npos) << model.err;
+  }
   EXPECT_FALSE(fs::exists(path("p.json")));
 }
 
@@ -233,6 +235,36 @@ TEST(ConfigTable, EveryRangeIsEnforcedWithThePath) {
   apply_config_text(R"({"smoothing": true, "drho": {"max_neighbours": 3}})", "c.json", run);
   EXPECT_TRUE(run.simulation.smoothing.enabled);
   EXPECT_EQ(run.drho.max_neighbours, 3);
+}
+
+TEST_F(Cli, MaqlWithoutAModelFliesTheBuiltInDefaultWithEventDecisions) {
+  const fs::path model = fs::path(TAU4D_BIN).parent_path() / "default-model.json";
+  if (!fs::exists(model)) GTEST_SKIP() << "built with -DTAU4D_DEFAULT_MODEL=OFF: no default model";
+  ASSERT_EQ(run("generate --count 1 --seed 3 --out " + path("c").string()).code, 0);
+  const std::string sc = (path("c") / "case-000.json").string();
+  const RunResult r =
+      run("plan --scenario " + sc + " --planner maql --out " + path("p.json").string());
+  ASSERT_EQ(r.code, 0) << r.err;
+  EXPECT_NE(r.err.find("maql: the built-in default model"), std::string::npos) << r.err;
+  EXPECT_NE(slurp(path("p.json")).find("\"decisions\":\"event\""), std::string::npos);
+  // The same as naming the model and the mode.
+  ASSERT_EQ(run("plan --scenario " + sc + " --planner maql --decisions event --model " +
+                model.string() + " --out " + path("q.json").string())
+                .code,
+            0);
+  const auto uavs = [&](const std::string& name) {  // without the decisions' wall times
+    nlohmann::json u = nlohmann::json::parse(slurp(path(name)))["uavs"];
+    for (auto& one : u)
+      for (auto& d : one["decisions"]) d.erase("decision_time_s");
+    return u;
+  };
+  EXPECT_EQ(uavs("p.json"), uavs("q.json"));
+  // --decisions still chooses.
+  const RunResult one =
+      run("plan --scenario " + sc + " --planner maql --decisions one-shot --out " +
+          path("o.json").string());
+  ASSERT_EQ(one.code, 0) << one.err;
+  EXPECT_NE(slurp(path("o.json")).find("\"decisions\":\"one-shot\""), std::string::npos);
 }
 
 TEST_F(Cli, APlansProvenanceConfigPlansItAgain) {

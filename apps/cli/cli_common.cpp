@@ -62,8 +62,26 @@ PlanRequest mission_request(const MissionArgs& a, MaqlModel& model) {
   if (needs_model(a.planner) && !a.model.empty()) {
     model = read_model_file(a.model);
     request.model = &model;
+  } else if (needs_model(a.planner)) {
+    if (const std::string path = default_model_path(); !path.empty()) {
+      model = read_model_file(path);
+      request.model = &model;
+      request.options.decisions = "event";  // the best configuration measured (README)
+    }
   }
   return request;
+}
+
+std::string default_model_path() {
+  std::error_code ec;
+  const std::filesystem::path exe = std::filesystem::read_symlink("/proc/self/exe", ec);
+  if (ec) return "";
+  for (const std::filesystem::path& p :
+       {exe.parent_path() / "default-model.json",
+        exe.parent_path().parent_path() / "share/tau4d/default-model.json"}) {
+    if (std::filesystem::is_regular_file(p, ec)) return p.string();
+  }
+  return "";
 }
 
 void raise_first(const std::vector<RequestProblem>& problems, const std::string& scenario_path) {

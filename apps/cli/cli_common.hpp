@@ -51,7 +51,12 @@ void add_mission_options(CLI::App* c, MissionArgs& a);
 
 /// The request of a mission's files and options: the scenario read, the run configuration and
 /// the model (into `model`, which must outlive the request) applied. Reads only; validate() next.
+/// maql without --model takes the built-in default model with event decisions.
 PlanRequest mission_request(const MissionArgs& a, MaqlModel& model);
+
+/// The built-in default model beside the program (build/default-model.json, or
+/// share/tau4d/default-model.json of an installed one); empty when this tau4d has none.
+std::string default_model_path();
 
 /// Throws the first problem of a request: InputError naming the scenario file and field for the
 /// scenario's, UsageError naming the option ("--sample-dt: ...") for the others.

@@ -10,6 +10,7 @@ PettingZoo's parallel API. Bad input raises ValueError with the CLI's message.
     print(plan["status"], plan["metrics"]["cost_mean"])
 """
 import json as _json
+import pathlib as _pathlib
 
 import numpy as _np
 
@@ -28,7 +29,7 @@ from .env import ParallelEnv
 
 __version__ = _core.__version__
 
-__all__ = ["Model", "ParallelEnv", "Scenario", "campaign", "campaign_case", "generate", "itaug_axis", "itaug_trajectory",
+__all__ = ["Model", "ParallelEnv", "Scenario", "campaign", "campaign_case", "default_model", "generate", "itaug_axis", "itaug_trajectory",
            "load_model", "load_scenario", "parse_model", "parse_scenario", "plan", "train",
            "verify", "as_scenario", "__version__"]
 
@@ -77,7 +78,8 @@ def plan(scenario, planner="itaug", k=(0.3, 0.3, 0.3), model=None, repair=False,
          sample_dt=None, decisions="", assign=False):
     """Plans every UAV of `scenario` and checks the plan, like `tau4d plan`.
 
-    planner: "itaug" (fixed k), "maql" (needs `model`) or "drho". decisions (maql): "one-shot"
+    planner: "itaug" (fixed k), "maql" or "drho". maql without `model` takes the built-in default
+    model (default_model()) with event decisions, as `tau4d plan`. decisions (maql): "one-shot"
     or "event" (`plan --decisions`; "" keeps the model's). Returns the plan as a dict
     (tau4d.plan/1: "status", "metrics", "uavs" with "t", "position", ... per UAV, "violations";
     maql plans also "decisions", the mode they ran). sample_dt: None keeps the configuration's,
@@ -85,9 +87,21 @@ def plan(scenario, planner="itaug", k=(0.3, 0.3, 0.3), model=None, repair=False,
     first, as `plan --assign` (the plan's "assignment" lists them).
     """
     dt = None if sample_dt is None else float(sample_dt)
+    if planner == "maql" and model is None and _DEFAULT_MODEL.is_file():
+        model = default_model()
+        decisions = decisions or "event"
     text, _status = _core.plan(as_scenario(scenario), planner, _np.asarray(k, dtype=float), model,
                                bool(repair), bool(smooth), dt, str(decisions), bool(assign))
     return _json.loads(text)
+
+
+_DEFAULT_MODEL = _pathlib.Path(__file__).with_name("default-model.json")
+
+
+def default_model():
+    """The built-in default tau-MAQL model (trained by the build, scripts/mix-model.sh), or None
+    where the package was built without it (-DTAU4D_DEFAULT_MODEL=OFF)."""
+    return load_model(str(_DEFAULT_MODEL)) if _DEFAULT_MODEL.is_file() else None
 
 
 def verify(plan, scenario=None):

@@ -286,6 +286,18 @@ class EnvTest(unittest.TestCase):
         self.assertEqual(env.action_space("uav1").low[0], 0.05)
 
 
+class DefaultModelTest(unittest.TestCase):
+    def test_maql_without_a_model_flies_the_default_with_event_decisions(self):
+        if tau4d.default_model() is None:
+            self.skipTest("built with -DTAU4D_DEFAULT_MODEL=OFF")
+        sc = tau4d.generate("paper", seed=3, index=0)
+        plan = tau4d.plan(sc, planner="maql")
+        self.assertEqual(plan["decisions"], "event")
+        self.assertEqual(plan["status"], "ok")
+        named = tau4d.plan(sc, planner="maql", model=tau4d.default_model(), decisions="event")
+        self.assertEqual(plan["metrics"]["cost_mean"], named["metrics"]["cost_mean"])
+
+
 class ParallelApiTest(unittest.TestCase):
     """The properties PettingZoo's parallel_api_test checks, tested without PettingZoo; and that
     test itself where pettingzoo (and gymnasium) are importable."""

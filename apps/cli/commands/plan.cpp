@@ -68,7 +68,12 @@ int plan(const PlanArgs& a) {
     throw UsageError("--format: must be json or csv, not '" + a.format + "'");
   MaqlModel model;
   PlanRequest request = mission_request(a.mission, model);
+  const std::string default_decisions = request.options.decisions;
   request.options = a.options;
+  if (request.options.decisions.empty()) request.options.decisions = default_decisions;
+  if (needs_model(a.mission.planner) && a.mission.model.empty() && request.model != nullptr)
+    std::fprintf(stderr, "maql: the built-in default model (%s), %s decisions\n",
+                 default_model_path().c_str(), request.options.decisions.c_str());
   const RequestOutcome outcome = request.plan();  // validates first: nothing is planned otherwise
   raise_first(outcome.problems, a.mission.scenario);
   if (outcome.verdict.status == PlanStatus::kInvalidInput)
