@@ -5,9 +5,12 @@
 #include <fcntl.h>
 #include <sys/file.h>
 
+#include <cmath>
+#include <map>
 #include <nlohmann/json.hpp>
 
 #include "cli_fixture.hpp"
+#include "tau4d/planners/repair.hpp"
 #include "tau4d/sim/apf.hpp"
 
 namespace tau4d {
@@ -212,8 +215,54 @@ TEST_F(Trust, RepairFixesWhatTheRawPlannerBreaks) {
   const RunResult fixed = run("plan --scenario " + sc + " --planner itaug --repair --out " +
                               path("fixed.json").string());
   ASSERT_EQ(fixed.code, 0) << fixed.err;
-  EXPECT_EQ(Json::parse(slurp(path("fixed.json")))["status"], "ok");
+  const Json plan = Json::parse(slurp(path("fixed.json")));
+  EXPECT_EQ(plan["status"], "ok");
   EXPECT_EQ(run("verify --plan " + path("fixed.json").string() + " --scenario " + sc).code, 0);
+  // The plan says what repair tried: its rounds, the round kept, and per UAV from when.
+  ASSERT_TRUE(plan.contains("repair"));
+  EXPECT_GE(plan["repair"]["rounds"].get<int>(), 1);
+  EXPECT_EQ(plan["repair"]["returned"], plan["repair"]["rounds"]);  // the one that verified
+  ASSERT_FALSE(plan["repair"]["uavs"].empty());
+  for (const Json& u : plan["repair"]["uavs"]) {
+    EXPECT_GE(u["rounds"].get<int>(), 1);
+    EXPECT_GE(u["from"].get<double>(), 0.0);
+  }
+  EXPECT_FALSE(Json::parse(slurp(path("raw.json"))).contains("repair"));
+}
+
+/// Per violated kind, the worst |value − limit| of a plan file's violations.
+std::map<std::string, double> worst_breaches(const Json& plan) {
+  std::map<std::string, double> worst;
+  for (const Json& v : plan["violations"]) {
+    double& w = worst[v["kind"].get<std::string>()];
+    w = std::max(w, std::abs(v["value"].get<double>() - v["limit"].get<double>()));
+  }
+  return worst;
+}
+
+TEST_F(Trust, RepairThatCannotSolveReturnsNothingWorseThanItsInput) {
+  // A 16-UAV swap around a central sphere that four rounds of repair do not solve: the plan
+  // returned may keep breaches, but none worse, and none of a kind the input kept.
+  ASSERT_EQ(run("generate --preset crossing --uavs 16 --obstacles 1 --count 1 --seed 1 --out " +
+                path("c").string())
+                .code,
+            0);
+  const std::string sc = (path("c") / "crossing-000.json").string();
+  ASSERT_EQ(
+      run("plan --scenario " + sc + " --planner itaug --out " + path("raw.json").string()).code, 3);
+  const RunResult repaired = run("plan --scenario " + sc + " --planner itaug --repair --out " +
+                                 path("repaired.json").string());
+  ASSERT_EQ(repaired.code, 3) << repaired.err;
+  const Json raw = Json::parse(slurp(path("raw.json")));
+  const Json plan = Json::parse(slurp(path("repaired.json")));
+  EXPECT_EQ(plan["status"], "infeasible");
+  const std::map<std::string, double> before = worst_breaches(raw), after = worst_breaches(plan);
+  for (const auto& [kind, breach] : after) {
+    ASSERT_TRUE(before.count(kind)) << kind << " is new";
+    EXPECT_LE(breach, before.at(kind) * (1.0 + 1e-9)) << kind;
+  }
+  EXPECT_LT(plan["violations"].size(), raw["violations"].size());
+  EXPECT_EQ(plan["repair"]["rounds"], 4);
 }
 
 TEST_F(Trust, CampaignResumesAndSplitsOverShardsAndRanksIdentically) {
@@ -302,6 +351,23 @@ TEST_F(Trust, ACampaignRefusesAResultsFileAnotherCampaignIsWriting) {
           path("modes.jsonl").string());
   EXPECT_EQ(modes.code, 2);  // only maql has decision modes
   EXPECT_NE(modes.err.find("--decisions"), std::string::npos) << modes.err;
+}
+
+TEST(Repair, NoWorseThanJudgesEveryViolatedQuantity) {
+  CheckReport input;
+  input.violations = {{ViolationKind::kSeparation, "uav1", "uav2", "distance", 1.0, 1.0, 0.4},
+                      {ViolationKind::kVMax, "uav1", "", "speed", 2.0, 3.0, 3.5}};
+  CheckReport better = input;
+  better.violations[0].value = 0.8;  // closer to the limit
+  better.violations.pop_back();      // and one kind fewer
+  EXPECT_TRUE(no_worse_than(better, input));
+  EXPECT_TRUE(no_worse_than(CheckReport{}, input));
+  CheckReport worse = input;
+  worse.violations[1].value = 3.6;  // faster than the input's worst
+  EXPECT_FALSE(no_worse_than(worse, input));
+  CheckReport other = better;
+  other.violations.push_back({ViolationKind::kAMax, "uav3", "", "acceleration", 3.0, 8.0, 8.1});
+  EXPECT_FALSE(no_worse_than(other, input));  // a quantity the input kept
 }
 
 TEST(Geofence, FacesPushInwardWithinTheirRangeOnly) {

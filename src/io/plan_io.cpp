@@ -143,6 +143,16 @@ Json violations_json(const CheckReport& report) {
   return list;
 }
 
+/// The repair stage's report: its rounds, the round whose plan was kept (0: the input's) and,
+/// per UAV that re-decided, from when, in how many rounds and with what extra margin.
+Json repair_json(const RepairSummary& r) {
+  Json uavs = Json::array();
+  for (const RepairedUav& u : r.uavs)
+    uavs.push_back(
+        {{"id", u.id}, {"from", u.from}, {"rounds", u.rounds}, {"extra_margin", u.extra_margin}});
+  return {{"rounds", r.rounds}, {"returned", r.returned}, {"uavs", std::move(uavs)}};
+}
+
 /// Streams the plan into `sink` in pieces of about a megabyte.
 template <class Sink>
 void emit_plan(Sink&& sink, const Scenario& sc, const PlannerLabel& planner,
@@ -155,6 +165,7 @@ void emit_plan(Sink&& sink, const Scenario& sc, const PlannerLabel& planner,
     for (const auto& [uav, waypoint_set] : assignment) map[uav] = waypoint_set;
     head["assignment"] = std::move(map);
   }
+  if (planner.repair != nullptr) head["repair"] = repair_json(*planner.repair);
   std::string out = dump_checked(head, "header");
   out.pop_back();  // reopen the object
   out += ",\n\"uavs\":[";
@@ -213,6 +224,7 @@ PlannerLabel label_of(const RequestOutcome& o) {
   PlannerLabel label(o.planner_name, o.planner_mode);
   label.maql = o.maql ? &*o.maql : nullptr;
   label.drho = o.drho ? &*o.drho : nullptr;
+  label.repair = o.repair.rounds > 0 ? &o.repair : nullptr;
   return label;
 }
 

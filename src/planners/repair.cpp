@@ -1,7 +1,9 @@
 #include "tau4d/planners/repair.hpp"
 
 #include <algorithm>
+#include <cmath>
 #include <limits>
+#include <map>
 #include <unordered_map>
 
 namespace tau4d {
@@ -74,6 +76,60 @@ double last_decision_before(const UavResult& uav, double t) {
 
 }  // namespace
 
+namespace {
+
+/// The worst breach |value − limit| of each violated kind.
+std::map<ViolationKind, double> worst_breaches(const CheckReport& report) {
+  std::map<ViolationKind, double> worst;
+  for (const Violation& v : report.violations) {
+    double& w = worst[v.kind];
+    w = std::max(w, std::abs(v.value - v.limit));
+  }
+  return worst;
+}
+
+}  // namespace
+
+bool no_worse_than(const CheckReport& candidate, const CheckReport& input) {
+  const std::map<ViolationKind, double> before = worst_breaches(input);
+  for (const auto& [kind, breach] : worst_breaches(candidate)) {
+    const auto it = before.find(kind);
+    if (it == before.end() || breach > it->second * (1.0 + 1e-9) + 1e-12) return false;
+  }
+  return true;
+}
+
+namespace {
+
+/// The round's fault bookkeeping: each UAV at fault re-decides from its last decision before the
+/// earliest breach it is part of; at fault again, from its mission start with a wider margin.
+void mark_faults(const Scenario& sc, const PlanOutcome& outcome, const RepairOptions& options,
+                 const std::unordered_map<std::string, std::size_t>& index,
+                 std::vector<double>& from, std::vector<double>& margins,
+                 std::vector<int>& rounds) {
+  std::vector<Violation> found = outcome.verdict.check.violations;
+  std::stable_sort(found.begin(), found.end(),
+                   [](const Violation& a, const Violation& b) { return a.time < b.time; });
+  std::vector<char> touched(sc.uavs.size(), 0);
+  for (const Violation& v : found) {
+    for (const std::string* id : {&v.uav, &v.other}) {
+      const auto it = index.find(*id);
+      if (it == index.end() || touched[it->second]) continue;
+      const std::size_t i = it->second;
+      touched[i] = 1;
+      ++rounds[i];
+      if (from[i] == kNever) {
+        from[i] = last_decision_before(outcome.result.uavs[i], v.time);
+      } else {
+        from[i] = sc.uavs[i].start.time;
+        margins[i] += options.margin_step;
+      }
+    }
+  }
+}
+
+}  // namespace
+
 PlanOutcome plan_with_repair(const Scenario& sc, Planner& base, const SimulationConfig& config,
                              const RepairOptions& options, const CheckOptions& check,
                              RepairSummary* summary) {
@@ -82,43 +138,37 @@ PlanOutcome plan_with_repair(const Scenario& sc, Planner& base, const Simulation
   std::unordered_map<std::string, std::size_t> index;
   for (std::size_t i = 0; i < sc.uavs.size(); ++i) index.emplace(sc.uavs[i].id, i);
   std::vector<double> from(sc.uavs.size(), kNever), margins(sc.uavs.size(), 0.0);
+  std::vector<int> rounds(sc.uavs.size(), 0);
   SimulationConfig fenced = config;
   fenced.apf.wall_range = std::max(config.apf.wall_range, options.wall_range);
   fenced.smoothing.terminal_time = std::max(config.smoothing.terminal_time, options.terminal_time);
   RepairSummary local;
+  const CheckReport input = outcome.verdict.check;
+  PlanOutcome best = outcome;  // the input, until a round does as well on every quantity
   for (int round = 0; round < options.max_rounds; ++round) {
-    // Earliest breach first: each UAV at fault re-decides from its last decision before it.
-    std::vector<Violation> found = outcome.verdict.check.violations;
-    std::stable_sort(found.begin(), found.end(),
-                     [](const Violation& a, const Violation& b) { return a.time < b.time; });
-    std::vector<char> touched(sc.uavs.size(), 0);
-    for (const Violation& v : found) {
-      for (const std::string* id : {&v.uav, &v.other}) {
-        const auto it = index.find(*id);
-        if (it == index.end() || touched[it->second]) continue;
-        const std::size_t i = it->second;
-        touched[i] = 1;
-        if (from[i] == kNever) {
-          from[i] = last_decision_before(outcome.result.uavs[i], v.time);
-        } else {  // at fault again: from the start of its mission, with wider margins
-          from[i] = sc.uavs[i].start.time;
-          margins[i] += options.margin_step;
-        }
-      }
-    }
+    mark_faults(sc, outcome, options, index, from, margins, rounds);
     RepairPolicy policy(base, options, from, margins);
     outcome.result = simulate(sc, policy, fenced);
     outcome.verdict = judge_plan(sc, outcome.result, check);
     for (std::string& w : base.warnings()) outcome.verdict.warnings.push_back(std::move(w));
     local.rounds = round + 1;
-    if (outcome.verdict.status == PlanStatus::kOk) break;
+    const bool solved = outcome.verdict.status == PlanStatus::kOk;
+    if (solved ||
+        (no_worse_than(outcome.verdict.check, input) &&
+         outcome.verdict.check.violations.size() <= best.verdict.check.violations.size())) {
+      best = outcome;
+      local.returned = round + 1;
+    }
+    if (solved) break;
   }
   for (std::size_t i = 0; i < sc.uavs.size(); ++i) {
-    if (from[i] != kNever) local.repaired.push_back(sc.uavs[i].id);
+    if (from[i] == kNever) continue;
+    local.repaired.push_back(sc.uavs[i].id);
+    local.uavs.push_back({sc.uavs[i].id, from[i], rounds[i], margins[i]});
   }
-  if (outcome.verdict.status != PlanStatus::kOk) outcome.verdict.status = PlanStatus::kInfeasible;
+  if (best.verdict.status != PlanStatus::kOk) best.verdict.status = PlanStatus::kInfeasible;
   if (summary) *summary = local;
-  return outcome;
+  return best;
 }
 
 }  // namespace tau4d

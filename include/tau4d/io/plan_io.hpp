@@ -30,6 +30,8 @@ struct PlannerLabel {
   /// The planner's own settings, for the plan's provenance.config (none: not recorded).
   const MaqlConfig* maql = nullptr;
   const DrhoConfig* drho = nullptr;
+  /// What the repair stage tried, when it ran (the plan's "repair" section; none: not written).
+  const RepairSummary* repair = nullptr;
 };
 
 std::string plan_to_json(const Scenario& scenario, const PlannerLabel& planner,

@@ -4,7 +4,10 @@
 /// breach, warm-started at the k their own planner chose, against the neighbours' broadcast plans,
 /// every `decision_interval` seconds. The earliest breach is handled first; a UAV that breaks a
 /// limit again re-decides from its leg start with wider margins. The loop ends when the whole plan
-/// passes check_plan() or when the budget of rounds is spent: then the status is kInfeasible.
+/// passes check_plan() or when the budget of rounds is spent: then the status is kInfeasible, and
+/// the plan returned is the round's, or the input's, that is no worse than the input on any
+/// violated quantity and has the fewest breaches: repair never returns a plan worse than its
+/// input.
 #include <string>
 #include <vector>
 
@@ -25,10 +28,24 @@ struct RepairOptions {
   DrhoConfig drho;  ///< the optimiser of the repaired UAVs
 };
 
+/// What repair tried for one UAV.
+struct RepairedUav {
+  std::string id;
+  double from = 0.0;          ///< s, where its optimiser's decisions began (in the last round)
+  int rounds = 0;             ///< rounds it re-decided in
+  double extra_margin = 0.0;  ///< m added to its separation margin, after the first round
+};
+
 struct RepairSummary {
   int rounds = 0;                     ///< re-plans made (0: the first plan held)
+  int returned = 0;                   ///< the round whose plan is returned (0: the input's)
   std::vector<std::string> repaired;  ///< ids of the UAVs that re-decided by the optimiser
+  std::vector<RepairedUav> uavs;      ///< the same UAVs, with what was tried
 };
+
+/// Whether `candidate` is no worse than `input` on every quantity `input` violates (its worst
+/// |value − limit| of each kind) and violates nothing `input` keeps.
+bool no_worse_than(const CheckReport& candidate, const CheckReport& input);
 
 /// Plans `scenario` with `base`, then repairs as above. `base` must be fresh (no episode run yet)
 /// and is reused for every round. The verdict's status is kOk, or kInfeasible with what is left.
