@@ -326,18 +326,10 @@ class Episode {
 
 }  // namespace
 
-PYBIND11_MODULE(_core, m) {
-  m.doc() = "tau4d's C++ core (use the tau4d package, which wraps it)";
-  m.attr("__version__") = std::string(version());
-  py::register_exception_translator([](std::exception_ptr p) {
-    try {
-      if (p) std::rethrow_exception(p);
-    } catch (const InputError& e) {
-      PyErr_SetString(PyExc_ValueError, e.what());
-    } catch (const OutputError& e) {
-      PyErr_SetString(PyExc_OSError, e.what());
-    }
-  });
+namespace {
+
+/// The Scenario class: its facts, JSON and problems.
+void bind_scenario(py::module_& m) {
   py::class_<Scenario>(m, "Scenario", "A validated scenario (tau4d.scenario/1)")
       .def_property_readonly("name", [](const Scenario& s) { return s.name; })
       .def_property_readonly("uav_ids",
@@ -369,6 +361,38 @@ PYBIND11_MODULE(_core, m) {
             return out;
           },
           "What makes the scenario invalid (empty when it is valid).");
+}
+
+/// The environment's episode (tau4d.ParallelEnv wraps it).
+void bind_episode(py::module_& m) {
+  py::class_<Episode>(m, "Episode")
+      .def(py::init<const Scenario&, double, double>())
+      .def("deciding", &Episode::deciding)
+      .def("observation", &Episode::observation)
+      .def("step", &Episode::step)
+      .def("take_costs", &Episode::take_costs)
+      .def("active", &Episode::active)
+      .def("states", &Episode::states)
+      .def("done", &Episode::done)
+      .def("time", &Episode::time)
+      .def("metrics", &Episode::metrics);
+}
+
+}  // namespace
+
+PYBIND11_MODULE(_core, m) {
+  m.doc() = "tau4d's C++ core (use the tau4d package, which wraps it)";
+  m.attr("__version__") = std::string(version());
+  py::register_exception_translator([](std::exception_ptr p) {
+    try {
+      if (p) std::rethrow_exception(p);
+    } catch (const InputError& e) {
+      PyErr_SetString(PyExc_ValueError, e.what());
+    } catch (const OutputError& e) {
+      PyErr_SetString(PyExc_OSError, e.what());
+    }
+  });
+  bind_scenario(m);
   py::class_<MaqlModel>(m, "Model", "A trained tau-MAQL model (tau4d.model/1)")
       .def("to_json", [](const MaqlModel& mm) { return model_to_json(mm); });
   m.def("load_scenario", &read_scenario_file, py::arg("path"));
@@ -393,15 +417,5 @@ PYBIND11_MODULE(_core, m) {
   m.def("verify", &verify);
   m.def("train", &train);
   m.def("campaign", &campaign);
-  py::class_<Episode>(m, "Episode")
-      .def(py::init<const Scenario&, double, double>())
-      .def("deciding", &Episode::deciding)
-      .def("observation", &Episode::observation)
-      .def("step", &Episode::step)
-      .def("take_costs", &Episode::take_costs)
-      .def("active", &Episode::active)
-      .def("states", &Episode::states)
-      .def("done", &Episode::done)
-      .def("time", &Episode::time)
-      .def("metrics", &Episode::metrics);
+  bind_episode(m);
 }

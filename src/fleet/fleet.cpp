@@ -20,6 +20,14 @@
 
 namespace tau4d {
 
+std::string with_uav_tokens(std::string text, const std::string& id, std::size_t index) {
+  for (const auto& [token, value] :
+       {std::pair<std::string, std::string>{"{uav}", id}, {"{n}", std::to_string(index + 1)}})
+    for (auto at = text.find(token); at != std::string::npos; at = text.find(token))
+      text.replace(at, token.size(), value);
+  return text;
+}
+
 namespace {
 
 using Clock = std::chrono::steady_clock;
@@ -44,11 +52,7 @@ class AgentProcesses {
       std::vector<std::string> args = command;
       args.insert(args.end(), {"--uav", sc.uavs[i].id});
       for (std::string& a : args)  // the UAV's own PX4 namespace and system id
-        for (const auto& [token, value] :
-             {std::pair<std::string, std::string>{"{uav}", sc.uavs[i].id},
-              {"{n}", std::to_string(i + 1)}})
-          for (auto at = a.find(token); at != std::string::npos; at = a.find(token))
-            a.replace(at, token.size(), value);
+        a = with_uav_tokens(a, sc.uavs[i].id, i);
       pids_[i] = spawn(args);
     }
   }

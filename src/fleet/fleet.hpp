@@ -37,6 +37,9 @@ struct NetworkOptions {
   std::vector<std::string> peers;  ///< empty on lo: 127.0.0.1
 };
 
+/// `text` with "{uav}" replaced by the UAV's id and "{n}" by its 1-based index (PX4 namespaces).
+std::string with_uav_tokens(std::string text, const std::string& id, std::size_t index);
+
 struct AgentOptions {
   std::size_t uav = 0;       ///< index in the scenario
   std::uint32_t domain = 1;  ///< DDS domain of the fleet

@@ -73,7 +73,8 @@ CrazyswarmOptions crazyswarm_options(const ExportArgs& a, const PlanData& plan,
 }
 
 int write_crazyswarm(const ExportArgs& a, const PlanData& plan, const CheckReport& check) {
-  const ExportSummary s = export_crazyswarm(plan, a.out, crazyswarm_options(a, plan, check));
+  const CrazyswarmOptions options = crazyswarm_options(a, plan, check);
+  const ExportSummary s = export_crazyswarm(plan, a.out, options);
   if (s.files == 0) {
     std::fprintf(stderr, "%s; nothing exported\n", s.problem.c_str());
     return 3;
@@ -87,7 +88,7 @@ int write_crazyswarm(const ExportArgs& a, const PlanData& plan, const CheckRepor
                "deviation %.3g m, acceleration %.3g m/s² from the plan, max jerk %.3g m/s³\n",
                s.files, a.out.c_str(), s.pieces, s.max_uav_pieces, s.max_deviation,
                s.max_acceleration_deviation, s.max_jerk);
-  const PieceLimits& limits = crazyswarm_options(a, plan, check).limits;
+  const PieceLimits& limits = options.limits;
   if (s.max_acceleration_deviation > limits.acceleration_tolerance || s.max_jerk > limits.max_jerk)
     std::fprintf(stderr,
                  "warning: pieces of one sample interval (the quintic through the plan's own "

@@ -174,10 +174,7 @@ int cmd_agent(const FleetArgs& a) {
   o.faults = {a.drop, a.delay, a.seed};
   o.timeout = a.timeout;
   o.px4 = px4_options(a);
-  for (const auto& [token, value] :
-       {std::pair<std::string, std::string>{"{uav}", a.uav}, {"{n}", std::to_string(o.uav + 1)}})
-    for (auto at = o.px4.ns.find(token); at != std::string::npos; at = o.px4.ns.find(token))
-      o.px4.ns.replace(at, token.size(), value);
+  o.px4.ns = with_uav_tokens(o.px4.ns, a.uav, o.uav);
   if (!a.quiet)
     std::fprintf(stderr, "agent %s: DDS domain %u on %s, mission %llu\n", a.uav.c_str(), o.domain,
                  a.interface.c_str(), static_cast<unsigned long long>(o.mission));
@@ -272,10 +269,9 @@ void print_usage(const FleetOutcome& f, double mission_seconds) {
                100.0 * median / mission_seconds, 100.0 * max / mission_seconds, mission_seconds);
 }
 
-int cmd_fleet(const FleetArgs& a) {
-  const std::unique_ptr<Mission> m = prepare(a);
-  const Scenario& sc = m->prepared.scenario;
-  const PreparedPlanner& planner = m->prepared.planner;
+/// The fleet's options: the size bound, the namespace, the domain, mission id and network, the
+/// agents' command line, the kills and the agents that run elsewhere.
+FleetOptions fleet_options(const FleetArgs& a, const Scenario& sc) {
   if (sc.uavs.empty()) throw UsageError(a.mission.scenario + ": no UAVs to fly");
   if (sc.uavs.size() > kMaxAgents)
     throw UsageError(fmt::format("{}: {} UAVs; a fleet on one host runs at most {} agents",
@@ -297,9 +293,32 @@ int cmd_fleet(const FleetArgs& a) {
                             [&](const AgentKill& k) { return k.uav == o.external.back(); }))
       throw UsageError("--kill: " + id + "'s agent runs elsewhere (--external)");
   }
+  o.timeout = a.timeout;
+  return o;
+}
+
+/// The verdict on what the fleet flew: infeasible when every agent was killed, and a warning
+/// for each kill.
+PlanVerdict fleet_verdict(const Scenario& sc, const FleetOutcome& f,
+                          const std::vector<AgentKill>& kills, bool survivors) {
+  PlanVerdict verdict = judge_plan(sc, f.result);
+  if (!survivors) verdict.status = PlanStatus::kInfeasible;
+  for (const AgentKill& k : kills) {
+    verdict.warnings.push_back(fmt::format(
+        "{}: its agent was killed at t = {} s; its path after its last broadcast is the "
+        "prediction the others flew against (I-tau-G from that state with its last k)",
+        sc.uavs[k.uav].id, k.time));
+  }
+  return verdict;
+}
+
+int cmd_fleet(const FleetArgs& a) {
+  const std::unique_ptr<Mission> m = prepare(a);
+  const Scenario& sc = m->prepared.scenario;
+  const PreparedPlanner& planner = m->prepared.planner;
+  FleetOptions o = fleet_options(a, sc);
   std::fprintf(stderr, "fleet: DDS domain %u on %s, mission %llu\n", o.domain, a.interface.c_str(),
                static_cast<unsigned long long>(o.mission));
-  o.timeout = a.timeout;
   Progress progress("fleet", a.quiet);
   o.progress = [&](std::size_t round, std::size_t rounds) {
     progress.update(static_cast<int>(round + 1), static_cast<int>(rounds));
@@ -310,16 +329,9 @@ int cmd_fleet(const FleetArgs& a) {
   } catch (const std::runtime_error& e) {
     throw InfeasibleError(fmt::format("fleet: {}", e.what()));
   }
-  PlanVerdict verdict = judge_plan(sc, f.result);
   const bool survivors =
       std::ranges::any_of(f.agents, [](const AgentUsage& u) { return !u.killed; });
-  if (!survivors) verdict.status = PlanStatus::kInfeasible;
-  for (const AgentKill& k : o.kills) {
-    verdict.warnings.push_back(fmt::format(
-        "{}: its agent was killed at t = {} s; its path after its last broadcast is the "
-        "prediction the others flew against (I-tau-G from that state with its last k)",
-        sc.uavs[k.uav].id, k.time));
-  }
+  const PlanVerdict verdict = fleet_verdict(sc, f, o.kills, survivors);
   write_plan_json(a.out, sc, planner.planner->name(), planner.simulation, f.result, verdict,
                   m->prepared.assignment);
   const double t0 = f.result.uavs.front().samples.front().time;
