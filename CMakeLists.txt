@@ -127,7 +127,7 @@ tau4d_module(learning
 
 tau4d_module(planners
   SOURCES src/planners/planner.cpp src/planners/itaug_planner.cpp src/planners/maql_planner.cpp
-          src/planners/box_optimizer.cpp src/planners/drho_planner.cpp src/planners/repair.cpp src/planners/registry.cpp
+          src/planners/box_optimizer.cpp src/planners/drho_planner.cpp src/planners/repair.cpp src/planners/priority_plan.cpp src/planners/registry.cpp
           src/planners/event_trigger.cpp src/planners/candidate_plans.cpp src/planners/plan_request.cpp src/planners/maql_shield.cpp src/planners/maql_trainer.cpp
   PUBLIC_DEPS tau4d::core tau4d::guidance tau4d::world tau4d::learning
   PRIVATE_DEPS NLopt::nlopt)

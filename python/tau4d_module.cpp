@@ -130,8 +130,9 @@ void require_valid(const Scenario& sc) {
 }
 
 Scenario generate(const std::string& preset, std::uint64_t seed, int index, int uavs, int obstacles,
-                  std::optional<double> spacing, const std::string& transform) {
-  const auto sc = preset_case({preset, uavs, obstacles, spacing, transform}, seed, index);
+                  std::optional<double> spacing, const std::string& transform,
+                  std::optional<double> radius) {
+  const auto sc = preset_case({preset, uavs, obstacles, spacing, transform, radius}, seed, index);
   if (!sc) throw std::invalid_argument("generate: no case found for these settings");
   return *sc;
 }
@@ -399,7 +400,7 @@ PYBIND11_MODULE(_core, m) {
   m.def("parse_scenario", &parse_scenario, py::arg("text"), py::arg("name") = "<string>");
   m.def("generate", &generate, py::arg("preset"), py::arg("seed"), py::arg("index"),
         py::arg("uavs"), py::arg("obstacles"), py::arg("spacing") = std::nullopt,
-        py::arg("transform") = "");
+        py::arg("transform") = "", py::arg("radius") = std::nullopt);
   m.def(
       "campaign_case",
       [](const std::string& preset, std::uint64_t seed, int index) {

@@ -241,13 +241,20 @@ std::map<std::string, double> worst_breaches(const Json& plan) {
 }
 
 TEST_F(Trust, RepairThatCannotSolveReturnsNothingWorseThanItsInput) {
-  // A 16-UAV swap around a central sphere that four rounds of repair do not solve: the plan
-  // returned may keep breaches, but none worse, and none of a kind the input kept.
-  ASSERT_EQ(run("generate --preset crossing --uavs 16 --obstacles 1 --count 1 --seed 1 --out " +
-                path("c").string())
-                .code,
-            0);
-  const std::string sc = (path("c") / "crossing-000.json").string();
+  // Three UAVs in a tube 1.6 m wide that two of them must fly the length of, in opposite
+  // directions: no flight keeps R_safe, so neither the rounds nor the priority stage solve it.
+  // The plan returned may keep breaches, but none worse, and none of a kind the input kept.
+  auto spec = [](const std::string& id, const std::string& from, const std::string& to) {
+    return R"({"id":")" + id + R"(","start":{"time":0,"position":[)" + from +
+           R"(,0.8,0.8],"velocity":[0,0,0]},"waypoints":[{"time":20,"position":[)" + to +
+           R"(,0.8,0.8],"velocity":[0,0,0]}]})";
+  };
+  write("tube.json", R"({"format":"tau4d.scenario/1","name":"tube","space":{"min":[0,0,0],)"
+                     R"("max":[20,1.6,1.6]},"v_max":6,"r_safe":1,"r_avoid":15,"r_comm":20,)"
+                     R"("obstacles":[],"uavs":[)" +
+                         spec("a", "1", "19") + "," + spec("b", "19", "1") + "," +
+                         spec("c", "10", "12") + "]}");
+  const std::string sc = path("tube.json").string();
   ASSERT_EQ(
       run("plan --scenario " + sc + " --planner itaug --out " + path("raw.json").string()).code, 3);
   const RunResult repaired = run("plan --scenario " + sc + " --planner itaug --repair --out " +
@@ -262,7 +269,11 @@ TEST_F(Trust, RepairThatCannotSolveReturnsNothingWorseThanItsInput) {
     EXPECT_LE(breach, before.at(kind) * (1.0 + 1e-9)) << kind;
   }
   EXPECT_LT(plan["violations"].size(), raw["violations"].size());
+  // Three UAVs at fault: the rounds first, then the priority stage as the last resort, which
+  // names the UAVs it could not place.
   EXPECT_EQ(plan["repair"]["rounds"], 4);
+  ASSERT_TRUE(plan["repair"].contains("priority"));
+  EXPECT_FALSE(plan["repair"]["priority"]["unsafe"].empty());
 }
 
 TEST_F(Trust, CampaignResumesAndSplitsOverShardsAndRanksIdentically) {

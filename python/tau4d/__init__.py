@@ -54,15 +54,18 @@ def itaug_trajectory(start_position, start_velocity, goal_position, goal_velocit
                                   float(duration), k, _np.atleast_1d(_np.asarray(times, dtype=float)))
 
 
-def generate(preset="paper", seed=1, index=0, uavs=5, obstacles=-1, spacing=None, transform=""):
+def generate(preset="paper", seed=1, index=0, uavs=5, obstacles=-1, spacing=None, transform="",
+             radius=None):
     """Case `index` of a preset family (paper, dense, crossing, swarm, tiled, fixedwing, lattice) as a Scenario.
 
     Same seed and index, same case as `tau4d generate`. obstacles=-1 keeps the preset's count.
     lattice only: spacing (m, default the paper's density) and transform (rotate, shrink, shift or
-    transpose; default drawn per case), as `--spacing` and `--transform`.
+    transpose; default drawn per case), as `--spacing` and `--transform`. crossing only: radius
+    (m, default 10), as `--radius`.
     """
     return _core.generate(preset, int(seed), int(index), int(uavs), int(obstacles),
-                          None if spacing is None else float(spacing), str(transform))
+                          None if spacing is None else float(spacing), str(transform),
+                          None if radius is None else float(radius))
 
 
 def campaign_case(preset="mixed", seed=1, index=0):

@@ -143,6 +143,23 @@ Json violations_json(const CheckReport& report) {
   return list;
 }
 
+/// The priority stage's report: whether its plan is the one returned, the orders it tried, the
+/// candidates it flew, the UAVs it left unsafe, and the via-points it gave.
+Json priority_json(const RepairSummary& r) {
+  const PrioritySummary& p = r.priority;
+  Json via = Json::array();
+  for (const ViaPoint& v : p.via_points)
+    via.push_back({{"id", v.id},
+                   {"time", v.via.time},
+                   {"position", io::to_json(v.via.position)},
+                   {"velocity", io::to_json(v.via.velocity)}});
+  return {{"returned", r.priority_returned},
+          {"passes", p.passes},
+          {"candidates", p.candidates},
+          {"unsafe", p.unsafe},
+          {"via_points", std::move(via)}};
+}
+
 /// The repair stage's report: its rounds, the round whose plan was kept (0: the input's) and,
 /// per UAV that re-decided, from when, in how many rounds and with what extra margin.
 Json repair_json(const RepairSummary& r) {
@@ -150,7 +167,9 @@ Json repair_json(const RepairSummary& r) {
   for (const RepairedUav& u : r.uavs)
     uavs.push_back(
         {{"id", u.id}, {"from", u.from}, {"rounds", u.rounds}, {"extra_margin", u.extra_margin}});
-  return {{"rounds", r.rounds}, {"returned", r.returned}, {"uavs", std::move(uavs)}};
+  Json out = {{"rounds", r.rounds}, {"returned", r.returned}, {"uavs", std::move(uavs)}};
+  if (r.priority_ran) out["priority"] = priority_json(r);
+  return out;
 }
 
 /// Streams the plan into `sink` in pieces of about a megabyte.
@@ -224,7 +243,7 @@ PlannerLabel label_of(const RequestOutcome& o) {
   PlannerLabel label(o.planner_name, o.planner_mode);
   label.maql = o.maql ? &*o.maql : nullptr;
   label.drho = o.drho ? &*o.drho : nullptr;
-  label.repair = o.repair.rounds > 0 ? &o.repair : nullptr;
+  label.repair = o.repair.rounds > 0 || o.repair.priority_ran ? &o.repair : nullptr;
   return label;
 }
 

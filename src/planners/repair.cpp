@@ -130,11 +130,38 @@ void mark_faults(const Scenario& sc, const PlanOutcome& outcome, const RepairOpt
 
 }  // namespace
 
-PlanOutcome plan_with_repair(const Scenario& sc, Planner& base, const SimulationConfig& config,
-                             const RepairOptions& options, const CheckOptions& check,
-                             RepairSummary* summary) {
-  PlanOutcome outcome = plan_scenario(sc, base, config, check);
-  if (outcome.verdict.status != PlanStatus::kViolations) return outcome;
+namespace {
+
+/// The UAVs named in the violations of `report`.
+std::size_t uavs_at_fault(const CheckReport& report) {
+  std::vector<std::string> ids;
+  for (const Violation& v : report.violations) {
+    ids.push_back(v.uav);
+    if (!v.other.empty() && v.other.rfind("obstacles[", 0) != 0) ids.push_back(v.other);
+  }
+  std::sort(ids.begin(), ids.end());
+  return static_cast<std::size_t>(std::unique(ids.begin(), ids.end()) - ids.begin());
+}
+
+/// The priority stage, each UAV's first candidate the k its planner first chose.
+PlanOutcome priority_stage(const Scenario& sc, const PlanOutcome& first,
+                           const SimulationConfig& config, const RepairOptions& options,
+                           const CheckOptions& check, RepairSummary& summary) {
+  std::vector<CouplingCoefficients> preferred;
+  for (const UavResult& u : first.result.uavs)
+    preferred.push_back(u.decisions.empty() ? CouplingCoefficients::Constant(0.3)
+                                            : u.decisions.front().k);
+  summary.priority_ran = true;
+  return plan_by_priority(sc, config, preferred, options.priority_options, check,
+                          &summary.priority);
+}
+
+/// The rounds of re-decisions by the optimiser (the header's loop), from the first plan
+/// `outcome`; `best` is the best plan so far and is replaced by a round's that does as well.
+void repair_rounds(const Scenario& sc, Planner& base, PlanOutcome outcome,
+                   const SimulationConfig& config, const RepairOptions& options,
+                   const CheckOptions& check, const CheckReport& input, PlanOutcome& best,
+                   RepairSummary& local) {
   std::unordered_map<std::string, std::size_t> index;
   for (std::size_t i = 0; i < sc.uavs.size(); ++i) index.emplace(sc.uavs[i].id, i);
   std::vector<double> from(sc.uavs.size(), kNever), margins(sc.uavs.size(), 0.0);
@@ -142,9 +169,6 @@ PlanOutcome plan_with_repair(const Scenario& sc, Planner& base, const Simulation
   SimulationConfig fenced = config;
   fenced.apf.wall_range = std::max(config.apf.wall_range, options.wall_range);
   fenced.smoothing.terminal_time = std::max(config.smoothing.terminal_time, options.terminal_time);
-  RepairSummary local;
-  const CheckReport input = outcome.verdict.check;
-  PlanOutcome best = outcome;  // the input, until a round does as well on every quantity
   for (int round = 0; round < options.max_rounds; ++round) {
     mark_faults(sc, outcome, options, index, from, margins, rounds);
     RepairPolicy policy(base, options, from, margins);
@@ -154,10 +178,11 @@ PlanOutcome plan_with_repair(const Scenario& sc, Planner& base, const Simulation
     local.rounds = round + 1;
     const bool solved = outcome.verdict.status == PlanStatus::kOk;
     if (solved ||
-        (no_worse_than(outcome.verdict.check, input) &&
+        (best.verdict.status != PlanStatus::kOk && no_worse_than(outcome.verdict.check, input) &&
          outcome.verdict.check.violations.size() <= best.verdict.check.violations.size())) {
       best = outcome;
       local.returned = round + 1;
+      local.priority_returned = false;
     }
     if (solved) break;
   }
@@ -166,6 +191,42 @@ PlanOutcome plan_with_repair(const Scenario& sc, Planner& base, const Simulation
     local.repaired.push_back(sc.uavs[i].id);
     local.uavs.push_back({sc.uavs[i].id, from[i], rounds[i], margins[i]});
   }
+}
+
+/// Keeps the priority stage's plan in `best` when it is ok, or no worse than the input with no
+/// more breaches than `best`.
+void consider_priority(PlanOutcome candidate, const CheckReport& input, PlanOutcome& best,
+                       RepairSummary& local) {
+  const bool solved = candidate.verdict.status == PlanStatus::kOk;
+  if (solved ||
+      (no_worse_than(candidate.verdict.check, input) &&
+       candidate.verdict.check.violations.size() < best.verdict.check.violations.size())) {
+    best = std::move(candidate);
+    local.priority_returned = true;
+    local.returned = 0;
+  }
+}
+
+}  // namespace
+
+PlanOutcome plan_with_repair(const Scenario& sc, Planner& base, const SimulationConfig& config,
+                             const RepairOptions& options, const CheckOptions& check,
+                             RepairSummary* summary) {
+  PlanOutcome outcome = plan_scenario(sc, base, config, check);
+  if (outcome.verdict.status != PlanStatus::kViolations) return outcome;
+  RepairSummary local;
+  const CheckReport input = outcome.verdict.check;
+  PlanOutcome best = outcome;  // the input, until a stage does as well on every quantity
+  const bool jam =
+      options.priority && static_cast<int>(uavs_at_fault(input)) >= options.priority_first_at;
+  if (jam)
+    consider_priority(priority_stage(sc, outcome, config, options, check, local), input, best,
+                      local);
+  if (best.verdict.status != PlanStatus::kOk)
+    repair_rounds(sc, base, outcome, config, options, check, input, best, local);
+  if (best.verdict.status != PlanStatus::kOk && options.priority && !jam)
+    consider_priority(priority_stage(sc, outcome, config, options, check, local), input, best,
+                      local);
   if (best.verdict.status != PlanStatus::kOk) best.verdict.status = PlanStatus::kInfeasible;
   if (summary) *summary = local;
   return best;

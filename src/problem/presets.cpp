@@ -24,6 +24,10 @@ void validate(const PresetRequest& r) {
   if (r.preset != "lattice" && (r.spacing || !r.transform.empty()))
     throw std::invalid_argument(std::string(r.spacing ? "spacing" : "transform") +
                                 ": only the lattice preset has it");
+  if (r.preset != "crossing" && r.radius)
+    throw std::invalid_argument("radius: only the crossing preset has it");
+  if (r.radius && !(*r.radius >= 2.0 && *r.radius <= 1000.0))
+    throw std::invalid_argument("radius: must be in [2, 1000] m");
   if (r.spacing && !(*r.spacing >= 2.0 && *r.spacing <= 1000.0))
     throw std::invalid_argument("spacing: must be in [2, 1000] m");
   if (!r.transform.empty() && !lattice_change_from_string(r.transform))
@@ -56,6 +60,10 @@ std::optional<Scenario> preset_case(const PresetRequest& r, std::uint64_t seed, 
     CrossingConfig crossing;
     crossing.uavs = std::max(2, r.uavs);
     crossing.central_obstacle = r.obstacles > 0;
+    if (r.radius) {
+      crossing.radius = *r.radius;
+      crossing.size = std::max(crossing.size, 2.0 * *r.radius + 5.0);
+    }
     return crossing_case(crossing, seed, index);
   }
   GeneratorConfig cfg;

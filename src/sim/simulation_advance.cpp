@@ -137,6 +137,7 @@ class Rk4Step {
 
   /// The governed repulsion at ts in state s, at the share the UAV flies then.
   Vec3 push(double ts, const Stage& s) {
+    if (st_.config.repulsion != RepulsionMode::kAcceleration) return Vec3::Zero();  // option A
     for (std::size_t a = 0; a < neighbours_.size(); ++a)
       others_[a] = predicted_position(st_.views[neighbours_[a]].state, ts - t_);
     return repulsion_share(st_, i_, ts) *

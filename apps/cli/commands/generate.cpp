@@ -18,7 +18,7 @@ struct GenerateArgs {
   int count = 0, uavs = 5, obstacles = 3;
   std::uint64_t seed = 1;
   std::string out, preset = "paper", transform;
-  std::optional<double> spacing;
+  std::optional<double> spacing, radius;
   CLI::Option* obstacles_option = nullptr;  // swarm: 0 obstacles unless given
 };
 
@@ -41,6 +41,9 @@ void bind(CLI::App* c, GenerateArgs& a) {
       ->capture_default_str();
   c->add_option("--spacing", a.spacing,
                 "lattice: metres between neighbours (default the paper's density, 14.62)");
+  c->add_option("--radius", a.radius,
+                "crossing: metres from the centre to the starts (default 10; the cube grows to "
+                "2·radius + 5 m beyond 25 m)");
   c->add_option("--transform", a.transform,
                 "lattice: rotate, shrink, shift or transpose (default drawn per case)");
   c->footer(
@@ -67,7 +70,7 @@ int generate(const GenerateArgs& a) {
   if (a.obstacles < 0) throw UsageError("--obstacles: must be at least 0");
   const bool swarm_default = a.preset == "swarm" && a.obstacles_option->count() == 0;
   const PresetRequest request{a.preset, a.uavs, swarm_default ? 0 : a.obstacles, a.spacing,
-                              a.transform};
+                              a.transform, a.radius};
   try {
     validate(request);
   } catch (const std::invalid_argument& e) {

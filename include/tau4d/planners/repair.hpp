@@ -7,12 +7,14 @@
 /// passes check_plan() or when the budget of rounds is spent: then the status is kInfeasible, and
 /// the plan returned is the round's, or the input's, that is no worse than the input on any
 /// violated quantity and has the fewest breaches: repair never returns a plan worse than its
-/// input.
+/// input. Jams go to the priority stage first (RepairOptions::priority), which re-plans every UAV
+/// by priority in space-time; it is also the last resort of failed rounds.
 #include <string>
 #include <vector>
 
 #include "tau4d/planners/drho_planner.hpp"
 #include "tau4d/planners/planner.hpp"
+#include "tau4d/planners/priority_plan.hpp"
 
 namespace tau4d {
 
@@ -26,6 +28,12 @@ struct RepairOptions {
   /// its law in the last second, where the law's gains are highest.
   double terminal_time = 2.0;
   DrhoConfig drho;  ///< the optimiser of the repaired UAVs
+  /// The priority stage (priority_plan.hpp): tried before the rounds when at least
+  /// `priority_first_at` UAVs are at fault in the first plan (a jam, which the rounds' local
+  /// re-decisions rarely untangle), else after rounds that failed; false: never.
+  bool priority = true;
+  int priority_first_at = 8;
+  PriorityOptions priority_options;
 };
 
 /// What repair tried for one UAV.
@@ -41,6 +49,9 @@ struct RepairSummary {
   int returned = 0;                   ///< the round whose plan is returned (0: the input's)
   std::vector<std::string> repaired;  ///< ids of the UAVs that re-decided by the optimiser
   std::vector<RepairedUav> uavs;      ///< the same UAVs, with what was tried
+  bool priority_ran = false;          ///< the priority stage was tried
+  bool priority_returned = false;     ///< and its plan is the one returned
+  PrioritySummary priority;           ///< what it did, when it ran
 };
 
 /// Whether `candidate` is no worse than `input` on every quantity `input` violates (its worst

@@ -18,6 +18,9 @@ struct PresetRequest {
   std::optional<double> spacing;  ///< lattice only: m between neighbours, [2, 1000]
   std::string transform;          ///< lattice only: rotate, shrink, shift or transpose; empty:
                                   ///< drawn from the seed and the index
+  /// crossing only: m, the sphere the UAVs start on, [2, 1000] (default 10); the cube grows to
+  /// 2·radius + 5 m where that exceeds its 25 m
+  std::optional<double> radius;
 };
 
 /// At most this many UAVs in a case of the fleet-scale presets (swarm, lattice, tiled).
