@@ -218,7 +218,8 @@ PlanOutcome plan_with_repair(const Scenario& sc, Planner& base, const Simulation
   const CheckReport input = outcome.verdict.check;
   PlanOutcome best = outcome;  // the input, until a stage does as well on every quantity
   const bool jam =
-      options.priority && static_cast<int>(uavs_at_fault(input)) >= options.priority_first_at;
+      options.priority && (static_cast<int>(uavs_at_fault(input)) >= options.priority_first_at ||
+                           static_cast<int>(sc.uavs.size()) >= options.priority_first_fleet);
   if (jam)
     consider_priority(priority_stage(sc, outcome, config, options, check, local), input, best,
                       local);

@@ -30,9 +30,11 @@ struct RepairOptions {
   DrhoConfig drho;  ///< the optimiser of the repaired UAVs
   /// The priority stage (priority_plan.hpp): tried before the rounds when at least
   /// `priority_first_at` UAVs are at fault in the first plan (a jam, which the rounds' local
-  /// re-decisions rarely untangle), else after rounds that failed; false: never.
+  /// re-decisions rarely untangle) or the fleet has at least `priority_first_fleet` UAVs (where
+  /// each round re-flies the whole fleet), else after rounds that failed; false: never.
   bool priority = true;
   int priority_first_at = 8;
+  int priority_first_fleet = 32;
   PriorityOptions priority_options;
 };
 
