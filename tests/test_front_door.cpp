@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <nlohmann/json.hpp>
+#include <sstream>
 
 #include "cli_fixture.hpp"
 #include "small_model.hpp"
@@ -265,6 +266,30 @@ TEST_F(Cli, MaqlWithoutAModelFliesTheBuiltInDefaultWithEventDecisions) {
           path("o.json").string());
   ASSERT_EQ(one.code, 0) << one.err;
   EXPECT_NE(slurp(path("o.json")).find("\"decisions\":\"one-shot\""), std::string::npos);
+}
+
+TEST_F(Cli, ACampaignWithoutAModelFliesTheBuiltInDefaultAsPlanDoes) {
+  const fs::path model = fs::path(TAU4D_BIN).parent_path() / "default-model.json";
+  if (!fs::exists(model)) GTEST_SKIP() << "built with -DTAU4D_DEFAULT_MODEL=OFF: no default model";
+  const std::string common = " --preset paper --count 2 --seed 4 --planners maql --threads 1";
+  const RunResult r = run("campaign" + common + " --out " + path("a.jsonl").string());
+  ASSERT_EQ(r.code, 0) << r.err;
+  EXPECT_NE(r.err.find("maql: the built-in default model"), std::string::npos) << r.err;
+  ASSERT_EQ(run("campaign" + common + " --model " + model.string() +
+                " --decisions event --quiet --out " + path("b.jsonl").string())
+                .code,
+            0);
+  const auto costs = [&](const std::string& name) {
+    std::vector<double> out;
+    std::istringstream in(slurp(path(name)));
+    for (std::string line; std::getline(in, line);) {
+      const nlohmann::json j = nlohmann::json::parse(line);
+      if (j.contains("cost_mean")) out.push_back(j["cost_mean"].get<double>());
+    }
+    return out;
+  };
+  EXPECT_EQ(costs("a.jsonl").size(), 2U);
+  EXPECT_EQ(costs("a.jsonl"), costs("b.jsonl"));
 }
 
 TEST_F(Cli, APlansProvenanceConfigPlansItAgain) {

@@ -213,6 +213,17 @@ class ModuleTest(unittest.TestCase):
             mine = tau4d.generate("lattice", seed=3, index=0, uavs=27, spacing=6, transform="shrink")
             self.assertEqual(tau4d.plan(mine)["metrics"]["cost_mean"],
                              tau4d.plan(cli)["metrics"]["cost_mean"])
+        with tempfile.TemporaryDirectory() as tmp:
+            out = pathlib.Path(tmp) / "crossing"
+            subprocess.run([BIN, "generate", "--preset", "crossing", "--uavs", "12", "--count", "1",
+                            "--seed", "3", "--radius", "30", "--obstacles", "1", "--out", str(out)], check=True,
+                           stderr=subprocess.DEVNULL)
+            cli = tau4d.load_scenario(str(next(out.iterdir())))
+            mine = tau4d.generate("crossing", seed=3, index=0, uavs=12, obstacles=1, radius=30)
+            self.assertEqual(tau4d.plan(mine)["metrics"]["cost_mean"],
+                             tau4d.plan(cli)["metrics"]["cost_mean"])
+        with self.assertRaisesRegex(ValueError, "radius"):
+            tau4d.generate("paper", radius=12)
         with self.assertRaisesRegex(ValueError, "transform: must be rotate, shrink, shift or "
                                                 "transpose, not 'spin'"):
             tau4d.generate("lattice", uavs=8, transform="spin")

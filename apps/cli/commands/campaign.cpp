@@ -82,12 +82,14 @@ CampaignOptions campaign_options(const CampaignArgs& a) {
   for (const std::string& p : o.planners) {
     if (!is_planner_name(p))
       throw UsageError("--planners: unknown planner '" + p + "' (" + planner_name_list() + ")");
-    if (needs_model(p) && a.model.empty())
+    if (needs_model(p) && a.model.empty() && default_model_path().empty())
       throw UsageError("--model: the " + p + " planner needs a trained model");
   }
-  if (!a.decisions.empty() && a.model.empty())
+  const bool flies_maql = std::any_of(o.planners.begin(), o.planners.end(),
+                                      [](const std::string& p) { return needs_model(p); });
+  if (!a.decisions.empty() && (!flies_maql || (a.model.empty() && default_model_path().empty())))
     throw UsageError("--decisions: only the " + std::string(kMaqlPlanner) +
-                     " planner (with --model) has modes");
+                     " planner has modes (with --model or the built-in model)");
   if (!a.decisions.empty() && !decisions_from_string(a.decisions))
     throw UsageError("--decisions: must be one-shot or event, not '" + a.decisions + "'");
   return o;
@@ -164,9 +166,20 @@ int campaign(const CampaignArgs& a) {
   MaqlModel model;
   CampaignIdentity identity{a.preset, a.seed,      a.count,  o.planners,
                             "",       a.decisions, a.repair, a.shard};
-  if (!a.model.empty()) {
-    model = read_model_file(a.model);
+  const bool flies_maql = std::any_of(o.planners.begin(), o.planners.end(),
+                                      [](const std::string& p) { return needs_model(p); });
+  const std::string model_path = !a.model.empty() ? a.model
+                                 : flies_maql     ? default_model_path()
+                                                  : std::string();
+  if (!model_path.empty()) {
+    model = read_model_file(model_path);
     identity.model_sha256 = sha256_hex(model_to_json(model));
+    if (a.model.empty()) {  // the built-in default flies with event decisions, as in plan
+      model.config.decisions = MaqlDecisions::kEvent;
+      if (!a.quiet && ranks.rank() == 0)
+        std::fprintf(stderr, "maql: the built-in default model (%s), %s decisions\n",
+                     model_path.c_str(), a.decisions.empty() ? "event" : a.decisions.c_str());
+    }
     if (!a.decisions.empty()) model.config.decisions = *decisions_from_string(a.decisions);
     o.model = &model;
   }

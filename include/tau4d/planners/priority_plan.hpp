@@ -19,7 +19,7 @@ namespace tau4d {
 struct PriorityOptions {
   double separation_margin = 0.2;  ///< m beyond R_safe to every flight already taken
   double clearance_margin = 0.2;   ///< m beyond R_safe to every obstacle surface
-  int passes = 3;                  ///< orders tried, ≥ 1
+  int passes = 6;                  ///< orders tried, ≥ 1
   /// Lateral offsets of the via-points, as fractions of the leg's straight length (each at least
   /// 2·R_safe).
   std::vector<double> offsets = {0.1, 0.2, 0.3, 0.45, 0.6};

@@ -1,0 +1,42 @@
+#!/usr/bin/env bash
+# The README's campaign table: `tau4d campaign --preset mixed --count 200 --seed 1 --planners
+# itaug,maql,drho --repair` with the defaults a new user gets (maql: the built-in default model,
+# event decisions), its summary table and wall time written between the README's campaign
+# markers. Timings depend on the machine and its load. Expects a Release build in build/.
+#   bash scripts/campaign-figures.sh            # regenerate the README block (200 cases)
+#   COUNT=20 bash scripts/campaign-figures.sh --print
+set -euo pipefail
+cd "$(dirname "$0")/.."
+begin='<!-- figures:campaign:begin (scripts/campaign-figures.sh writes this block) -->'
+end='<!-- figures:campaign:end -->'
+grep -qF "$begin" README.md || { echo "campaign-figures: README.md has no campaign markers" >&2; exit 1; }
+count=${COUNT:-200}
+work=build/campaign-figures
+rm -rf "$work" && mkdir -p "$work"
+start=$(date +%s)
+build/tau4d campaign --preset mixed --count "$count" --seed 1 --planners itaug,maql,drho --repair \
+  --quiet --out "$work/results.jsonl" > "$work/summary.txt"
+seconds=$(($(date +%s) - start))
+cpu=$(sed -n 's/^model name[[:space:]]*: //p' /proc/cpuinfo | head -1)
+{
+  echo "\`tau4d campaign --preset mixed --count $count --seed 1 --planners itaug,maql,drho --repair\`"
+  echo "(maql: the built-in default model, event decisions), measured by \`scripts/campaign-figures.sh\`"
+  echo "on $(nproc) cores ($cpu), $(date -u +%Y-%m-%d): $((seconds / 60)) min $((seconds % 60)) s of wall"
+  echo "time for $((count * 3)) plans; plan times are wall-clock medians and 99th percentiles per plan, repair"
+  echo "included."
+  echo
+  echo '```'
+  cat "$work/summary.txt"
+  echo '```'
+} > "$work/block.md"
+if [ "${1:-}" = "--print" ]; then cat "$work/block.md"; exit 0; fi
+python3 - "$begin" "$end" "$work/block.md" <<'PY'
+import sys
+begin, end, block = sys.argv[1], sys.argv[2], open(sys.argv[3]).read()
+text = open("README.md").read()
+head, rest = text.split(begin, 1)
+_, tail = rest.split(end, 1)
+open("README.md.tmp", "w").write(head + begin + "\n" + block + end + tail)
+PY
+mv README.md.tmp README.md
+echo "campaign-figures: README.md updated"
