@@ -218,14 +218,17 @@ TEST_F(Trust, RepairFixesWhatTheRawPlannerBreaks) {
   const Json plan = Json::parse(slurp(path("fixed.json")));
   EXPECT_EQ(plan["status"], "ok");
   EXPECT_EQ(run("verify --plan " + path("fixed.json").string() + " --scenario " + sc).code, 0);
-  // The plan says what repair tried: its rounds, the round kept, and per UAV from when.
+  // The plan says what repair tried: the priority stage first, whose plan it holds, no rounds.
   ASSERT_TRUE(plan.contains("repair"));
-  EXPECT_GE(plan["repair"]["rounds"].get<int>(), 1);
-  EXPECT_EQ(plan["repair"]["returned"], plan["repair"]["rounds"]);  // the one that verified
-  ASSERT_FALSE(plan["repair"]["uavs"].empty());
-  for (const Json& u : plan["repair"]["uavs"]) {
-    EXPECT_GE(u["rounds"].get<int>(), 1);
-    EXPECT_GE(u["from"].get<double>(), 0.0);
+  EXPECT_EQ(plan["repair"]["rounds"], 0);
+  EXPECT_EQ(plan["repair"]["returned"], 0);
+  const Json& priority = plan["repair"]["priority"];
+  EXPECT_TRUE(priority["returned"].get<bool>());
+  EXPECT_GE(priority["passes"].get<int>(), 1);
+  EXPECT_TRUE(priority["unsafe"].empty());
+  for (const Json& v : priority["via_points"]) {
+    EXPECT_GT(v["time"].get<double>(), 0.0);
+    EXPECT_EQ(v["position"].size(), 3U);
   }
   EXPECT_FALSE(Json::parse(slurp(path("raw.json"))).contains("repair"));
 }
@@ -269,11 +272,16 @@ TEST_F(Trust, RepairThatCannotSolveReturnsNothingWorseThanItsInput) {
     EXPECT_LE(breach, before.at(kind) * (1.0 + 1e-9)) << kind;
   }
   EXPECT_LT(plan["violations"].size(), raw["violations"].size());
-  // Three UAVs at fault: the rounds first, then the priority stage as the last resort, which
-  // names the UAVs it could not place.
-  EXPECT_EQ(plan["repair"]["rounds"], 4);
+  // The priority stage first, which names the UAVs it could not place, then the four rounds,
+  // which say per UAV from when and in how many rounds it re-decided.
   ASSERT_TRUE(plan["repair"].contains("priority"));
   EXPECT_FALSE(plan["repair"]["priority"]["unsafe"].empty());
+  EXPECT_EQ(plan["repair"]["rounds"], 4);
+  ASSERT_FALSE(plan["repair"]["uavs"].empty());
+  for (const Json& u : plan["repair"]["uavs"]) {
+    EXPECT_GE(u["rounds"].get<int>(), 1);
+    EXPECT_GE(u["from"].get<double>(), 0.0);
+  }
 }
 
 TEST_F(Trust, CampaignResumesAndSplitsOverShardsAndRanksIdentically) {

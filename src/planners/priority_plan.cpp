@@ -40,9 +40,12 @@ class Track {
 
   /// Whether the two flights come closer than `threshold` at any common instant.
   [[nodiscard]] bool comes_within(const Track& other, double threshold) const {
+    std::size_t first = 0;  // the first of the other's chunks that may overlap a in time
     for (const Chunk& a : chunks_) {
-      for (const Chunk& b : other.chunks_) {
-        if (!overlap(a, *this, b, other)) continue;
+      while (first < other.chunks_.size() && other.end(other.chunks_[first]) <= begin(a)) ++first;
+      for (std::size_t j = first; j < other.chunks_.size(); ++j) {
+        const Chunk& b = other.chunks_[j];
+        if (other.begin(b) >= end(a)) break;
         const Vec3 gap = (b.lo - a.hi).cwiseMax(a.lo - b.hi).cwiseMax(0.0);
         if (gap.norm() >= threshold) continue;
         if (segments_within(a, other, b, threshold)) return true;
@@ -60,9 +63,6 @@ class Track {
   [[nodiscard]] double end(const Chunk& c) const {
     const HermiteSegment& s = segments_[c.last - 1];
     return s.t0 + s.h;
-  }
-  static bool overlap(const Chunk& a, const Track& ta, const Chunk& b, const Track& tb) {
-    return ta.begin(a) < tb.end(b) && tb.begin(b) < ta.end(a);
   }
 
   [[nodiscard]] bool segments_within(const Chunk& a, const Track& other, const Chunk& b,
@@ -198,26 +198,32 @@ std::vector<Flight> flight_family(const Scenario& sc, const UavSpec& u,
   return family;
 }
 
-/// One UAV's candidate flown alone and judged on its own: its samples, and whether it keeps the
-/// limits, the space, its waypoints and the obstacle margin.
-struct Flown {
-  std::vector<KinematicState> samples;
-  bool own_ok = false;
+/// What every flight of a plan_by_priority() run is flown and judged with.
+struct Context {
+  const Scenario& sc;
+  Scenario frame;  ///< sc without its UAVs: cheap to copy for a flight alone
+  const SimulationConfig& cfg;
+  const PriorityOptions& o;
+  const CheckOptions& check;
+  double threshold;  ///< m, R_safe + the separation margin
 };
 
-Flown fly_alone(const Scenario& sc, std::size_t i, const Flight& flight,
-                const SimulationConfig& cfg, const PriorityOptions& o, const CheckOptions& check) {
-  Scenario alone = sc;
-  alone.uavs = {sc.uavs[i]};
-  Scenario scripted = alone;
+/// One UAV's candidate flown alone.
+SimulationResult fly_alone(const Context& c, std::size_t i, const Flight& flight) {
+  Scenario scripted = c.frame;
+  scripted.uavs = {c.sc.uavs[i]};
   scripted.uavs[0].waypoints = flight.waypoints;
   ScriptedPolicy policy({&flight});
-  SimulationResult result = simulate(scripted, policy, cfg);
-  const PlanVerdict verdict = judge_plan(alone, result, check);
-  Flown out;
-  out.own_ok = verdict.check.ok() && verdict.check.min_clearance >= sc.r_safe + o.clearance_margin;
-  out.samples = std::move(result.uavs.front().samples);
-  return out;
+  return simulate(scripted, policy, c.cfg);
+}
+
+/// Whether UAV i's flight keeps, on its own, the limits, the space, its own waypoints and the
+/// obstacle margin.
+bool keeps_own_checks(const Context& c, std::size_t i, const SimulationResult& flown) {
+  Scenario alone = c.frame;
+  alone.uavs = {c.sc.uavs[i]};
+  const PlanVerdict verdict = judge_plan(alone, flown, c.check);
+  return verdict.check.ok() && verdict.check.min_clearance >= c.sc.r_safe + c.o.clearance_margin;
 }
 
 /// The flights of one pass through `order`: each UAV the first candidate of its family that keeps
@@ -241,23 +247,22 @@ int conflicts(const Track& track, const std::vector<Track>& tracks,
 
 /// The first safe candidate of UAV i, tried in batches of a few in parallel (the choice is the
 /// lowest safe index, whatever the thread count); else the least conflicting one.
-std::size_t choose(const Scenario& sc, std::size_t i, const std::vector<Flight>& family,
+std::size_t choose(const Context& c, std::size_t i, const std::vector<Flight>& family,
                    const std::vector<Track>& tracks, const std::vector<std::size_t>& taken,
-                   const SimulationConfig& cfg, const PriorityOptions& o, const CheckOptions& check,
                    Track& chosen, int& tried) {
-  const double threshold = sc.r_safe + o.separation_margin;
   constexpr std::size_t kBatch = 4;
   std::size_t best = 0;
   int best_conflicts = std::numeric_limits<int>::max();
   for (std::size_t first = 0; first < family.size(); first += kBatch) {
     const std::size_t n = std::min(kBatch, family.size() - first);
     std::vector<Track> batch(n);
-    std::vector<int> found(n, -1);  // -1: fails its own checks
+    std::vector<int> found(n, -1);  // -1: fails its own checks, or no fewer conflicts
     parallel_for(n, 1, [&](std::size_t begin, std::size_t end) {
-      for (std::size_t b = begin; b < end; ++b) {
-        const Flown f = fly_alone(sc, i, family[first + b], cfg, o, check);
-        batch[b] = Track(f.samples);
-        if (f.own_ok) found[b] = conflicts(batch[b], tracks, taken, threshold, best_conflicts);
+      for (std::size_t b = begin; b < end; ++b) {  // the cheaper test first
+        const SimulationResult flown = fly_alone(c, i, family[first + b]);
+        batch[b] = Track(flown.uavs.front().samples);
+        const int n_conflicts = conflicts(batch[b], tracks, taken, c.threshold, best_conflicts);
+        if (n_conflicts < best_conflicts && keeps_own_checks(c, i, flown)) found[b] = n_conflicts;
       }
     });
     tried += static_cast<int>(n);
@@ -270,24 +275,21 @@ std::size_t choose(const Scenario& sc, std::size_t i, const std::vector<Flight>&
     }
   }
   if (best_conflicts == std::numeric_limits<int>::max())
-    chosen = Track(fly_alone(sc, i, family[0], cfg, o, check).samples);
+    chosen = Track(fly_alone(c, i, family[0]).uavs.front().samples);
   return best;
 }
 
-Pass run_pass(const Scenario& sc, const std::vector<std::vector<Flight>>& families,
-              const std::vector<std::size_t>& order, const SimulationConfig& cfg,
-              const PriorityOptions& o, const CheckOptions& check) {
+Pass run_pass(const Context& c, const std::vector<std::vector<Flight>>& families,
+              const std::vector<std::size_t>& order) {
   Pass pass;
-  pass.choice.assign(sc.uavs.size(), 0);
-  std::vector<Track> tracks(sc.uavs.size());
+  pass.choice.assign(c.sc.uavs.size(), 0);
+  std::vector<Track> tracks(c.sc.uavs.size());
   std::vector<std::size_t> taken;
-  const double threshold = sc.r_safe + o.separation_margin;
   for (const std::size_t i : order) {
     Track chosen;
-    pass.choice[i] =
-        choose(sc, i, families[i], tracks, taken, cfg, o, check, chosen, pass.candidates);
+    pass.choice[i] = choose(c, i, families[i], tracks, taken, chosen, pass.candidates);
     tracks[i] = std::move(chosen);
-    if (conflicts(tracks[i], tracks, taken, threshold, 1) > 0) pass.unsafe.push_back(i);
+    if (conflicts(tracks[i], tracks, taken, c.threshold, 1) > 0) pass.unsafe.push_back(i);
     taken.push_back(i);
   }
   return pass;
@@ -316,12 +318,14 @@ PlanOutcome plan_by_priority(const Scenario& sc, const SimulationConfig& config,
         i < preferred.size() ? preferred[i] : CouplingCoefficients::Constant(kDefaultK);
     families.push_back(flight_family(sc, sc.uavs[i], k, cfg.sample_dt, options));
   }
+  Context context{sc, sc, cfg, options, check, sc.r_safe + options.separation_margin};
+  context.frame.uavs.clear();
   std::vector<std::size_t> order(sc.uavs.size());
   for (std::size_t i = 0; i < order.size(); ++i) order[i] = i;
   PrioritySummary local;
   std::optional<Pass> best;
   for (int p = 0; p < std::max(1, options.passes); ++p) {
-    Pass pass = run_pass(sc, families, order, cfg, options, check);
+    Pass pass = run_pass(context, families, order);
     local.passes = p + 1;
     local.candidates += pass.candidates;
     const bool better = !best || pass.unsafe.size() < best->unsafe.size();

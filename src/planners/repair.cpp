@@ -217,15 +217,14 @@ PlanOutcome plan_with_repair(const Scenario& sc, Planner& base, const Simulation
   RepairSummary local;
   const CheckReport input = outcome.verdict.check;
   PlanOutcome best = outcome;  // the input, until a stage does as well on every quantity
-  const bool jam =
-      options.priority && (static_cast<int>(uavs_at_fault(input)) >= options.priority_first_at ||
-                           static_cast<int>(sc.uavs.size()) >= options.priority_first_fleet);
-  if (jam)
+  const bool first =
+      options.priority && static_cast<int>(uavs_at_fault(input)) >= options.priority_first_at;
+  if (first)
     consider_priority(priority_stage(sc, outcome, config, options, check, local), input, best,
                       local);
   if (best.verdict.status != PlanStatus::kOk)
     repair_rounds(sc, base, outcome, config, options, check, input, best, local);
-  if (best.verdict.status != PlanStatus::kOk && options.priority && !jam)
+  if (best.verdict.status != PlanStatus::kOk && options.priority && !first)
     consider_priority(priority_stage(sc, outcome, config, options, check, local), input, best,
                       local);
   if (best.verdict.status != PlanStatus::kOk) best.verdict.status = PlanStatus::kInfeasible;

@@ -7,8 +7,8 @@
 /// passes check_plan() or when the budget of rounds is spent: then the status is kInfeasible, and
 /// the plan returned is the round's, or the input's, that is no worse than the input on any
 /// violated quantity and has the fewest breaches: repair never returns a plan worse than its
-/// input. Jams go to the priority stage first (RepairOptions::priority), which re-plans every UAV
-/// by priority in space-time; it is also the last resort of failed rounds.
+/// input. The priority stage (RepairOptions::priority), which re-plans every UAV by priority in
+/// space-time, goes first; the rounds are its fallback.
 #include <string>
 #include <vector>
 
@@ -29,12 +29,11 @@ struct RepairOptions {
   double terminal_time = 2.0;
   DrhoConfig drho;  ///< the optimiser of the repaired UAVs
   /// The priority stage (priority_plan.hpp): tried before the rounds when at least
-  /// `priority_first_at` UAVs are at fault in the first plan (a jam, which the rounds' local
-  /// re-decisions rarely untangle) or the fleet has at least `priority_first_fleet` UAVs (where
-  /// each round re-flies the whole fleet), else after rounds that failed; false: never.
+  /// `priority_first_at` UAVs are at fault in the first plan (1, the default: always; measured
+  /// faster and cheaper than the rounds on the README's campaign), else after rounds that did not
+  /// verify; false: never.
   bool priority = true;
-  int priority_first_at = 8;
-  int priority_first_fleet = 32;
+  int priority_first_at = 1;
   PriorityOptions priority_options;
 };
 
