@@ -1,16 +1,18 @@
 #!/usr/bin/env bash
-# The README's campaign table: `tau4d campaign --preset mixed --count 200 --seed 1 --planners
+# The README's campaign tables: `tau4d campaign --preset mixed --count 200 --seed 1 --planners
 # itaug,maql,drho --repair` with the defaults a new user gets (maql: the built-in default model,
-# event decisions), its summary table and wall time written between the README's campaign
-# markers. Timings depend on the machine and its load. Expects a Release build in build/.
-#   bash scripts/campaign-figures.sh            # regenerate the README block (200 cases)
-#   COUNT=20 bash scripts/campaign-figures.sh --print
+# event decisions), then the 10,000-case run `--planners maql,itaug --repair` (about 20 min on 2
+# cores), their summary tables and wall times written between the README's campaign markers.
+# Timings depend on the machine and its load. Expects a Release build in build/.
+#   bash scripts/campaign-figures.sh            # regenerate the README block
+#   COUNT=20 LARGE=0 bash scripts/campaign-figures.sh --print   # 20 cases, no large run
 set -euo pipefail
 cd "$(dirname "$0")/.."
 begin='<!-- figures:campaign:begin (scripts/campaign-figures.sh writes this block) -->'
 end='<!-- figures:campaign:end -->'
 grep -qF "$begin" README.md || { echo "campaign-figures: README.md has no campaign markers" >&2; exit 1; }
 count=${COUNT:-200}
+large=${LARGE:-10000}
 work=build/campaign-figures
 rm -rf "$work" && mkdir -p "$work"
 start=$(date +%s)
@@ -29,6 +31,21 @@ cpu=$(sed -n 's/^model name[[:space:]]*: //p' /proc/cpuinfo | head -1)
   cat "$work/summary.txt"
   echo '```'
 } > "$work/block.md"
+if [ "$large" -gt 0 ]; then
+  start=$(date +%s)
+  build/tau4d campaign --preset mixed --count "$large" --seed 1 --planners maql,itaug --repair \
+    --quiet --out "$work/large.jsonl" > "$work/large.txt"
+  seconds=$(($(date +%s) - start))
+  {
+    echo
+    echo "\`tau4d campaign --preset mixed --count $large --seed 1 --planners maql,itaug --repair\`: $((seconds / 60))"
+    echo "min $((seconds % 60)) s of wall time for $((large * 2)) plans on the same machine."
+    echo
+    echo '```'
+    cat "$work/large.txt"
+    echo '```'
+  } >> "$work/block.md"
+fi
 if [ "${1:-}" = "--print" ]; then cat "$work/block.md"; exit 0; fi
 python3 - "$begin" "$end" "$work/block.md" <<'PY'
 import sys
