@@ -328,11 +328,10 @@ PlanOutcome plan_by_priority(const Scenario& sc, const SimulationConfig& config,
     Pass pass = run_pass(context, families, order);
     local.passes = p + 1;
     local.candidates += pass.candidates;
-    const bool better = !best || pass.unsafe.size() < best->unsafe.size();
-    if (better) best = std::move(pass);
+    // The UAVs left unsafe go first next time, in the order they failed; the rest keep theirs.
+    const std::vector<std::size_t> failed = pass.unsafe;
+    if (!best || pass.unsafe.size() < best->unsafe.size()) best = std::move(pass);
     if (best->unsafe.empty()) break;
-    // The UAVs left unsafe go first, in the order they failed; the rest keep their order.
-    const std::vector<std::size_t>& failed = better ? best->unsafe : pass.unsafe;
     std::vector<std::size_t> next(failed.begin(), failed.end());
     for (const std::size_t i : order) {
       if (std::find(failed.begin(), failed.end(), i) == failed.end()) next.push_back(i);
