@@ -77,6 +77,21 @@ TEST(Priority, AUavLeftWithoutASafeFlightIsNamedAndTheVerdictSaysSo) {
   EXPECT_EQ(summary.passes, PriorityOptions{}.passes);
 }
 
+TEST(Priority, TriesNoMoreFlightsPerUavThanItsBound) {
+  // Each UAV flies at most max_flights candidates per pass, however many legs it has.
+  Scenario sc = crossing(16, true, 4);
+  for (UavSpec& u : sc.uavs) {  // a second leg: back to the start by 40 s
+    u.waypoints.push_back({40.0, u.start.position, Vec3::Zero()});
+  }
+  PriorityOptions options;
+  options.max_flights = 3;
+  PrioritySummary summary;
+  const PlanOutcome plan = plan_by_priority(sc, {}, {}, options, {}, &summary);
+  EXPECT_LE(summary.candidates, summary.passes * 16 * 3);
+  EXPECT_GT(summary.candidates, 0);
+  EXPECT_LE(plan.verdict.check.arrival_position_error_max, 1e-9);
+}
+
 TEST(Simulation, RepulsionAsAFeatureNeverMovesAUavInItsOnsets) {
   // Option A with smooth onsets (j_max set): each UAV flies its law, whoever is near, so the
   // fleet's flights equal each UAV's flight alone (the priority stage relies on it).

@@ -35,11 +35,15 @@ class Track {
         }
       }
       chunks_.push_back(c);
+      lo_ = chunks_.size() == 1 ? c.lo : lo_.cwiseMin(c.lo);
+      hi_ = chunks_.size() == 1 ? c.hi : hi_.cwiseMax(c.hi);
     }
   }
 
   /// Whether the two flights come closer than `threshold` at any common instant.
   [[nodiscard]] bool comes_within(const Track& other, double threshold) const {
+    if (chunks_.empty() || other.chunks_.empty()) return false;
+    if ((other.lo_ - hi_).cwiseMax(lo_ - other.hi_).cwiseMax(0.0).norm() >= threshold) return false;
     std::size_t first = 0;  // the first of the other's chunks that may overlap a in time
     for (const Chunk& a : chunks_) {
       while (first < other.chunks_.size() && other.end(other.chunks_[first]) <= begin(a)) ++first;
@@ -83,6 +87,7 @@ class Track {
 
   std::vector<HermiteSegment> segments_;
   std::vector<Chunk> chunks_;
+  Vec3 lo_ = Vec3::Zero(), hi_ = Vec3::Zero();  ///< the box of every chunk
 };
 
 /// A candidate flight of one UAV: its waypoints (with at most one via-point added) and the k it
@@ -183,10 +188,11 @@ std::vector<Flight> flight_family(const Scenario& sc, const UavSpec& u,
       direct(CouplingCoefficients::Constant(k));
   }
   const std::size_t first_via = family.size();
-  for (std::size_t leg = 0; leg < legs; ++leg) {
+  for (std::size_t leg = 0; leg < legs && family.size() < o.max_flights; ++leg) {
     const Vec3 p0 = leg == 0 ? u.start.position : u.waypoints[leg - 1].position;
     const double t0 = leg == 0 ? u.start.time : u.waypoints[leg - 1].time;
     for (const Waypoint& via : via_points(sc, p0, t0, u.waypoints[leg], dt, o)) {
+      if (family.size() >= o.max_flights) break;
       Flight f{u.waypoints, std::vector<CouplingCoefficients>(legs + 1, preferred), true, 0.0};
       f.waypoints.insert(f.waypoints.begin() + static_cast<std::ptrdiff_t>(leg), via);
       family.push_back(std::move(f));
@@ -195,6 +201,8 @@ std::vector<Flight> flight_family(const Scenario& sc, const UavSpec& u,
   for (Flight& f : family) f.length = polyline_length(u.start.position, f.waypoints);
   std::stable_sort(family.begin() + static_cast<std::ptrdiff_t>(first_via), family.end(),
                    [](const Flight& a, const Flight& b) { return a.length < b.length; });
+  if (family.size() > o.max_flights)
+    family.erase(family.begin() + static_cast<std::ptrdiff_t>(o.max_flights), family.end());
   return family;
 }
 
@@ -206,7 +214,15 @@ struct Context {
   const PriorityOptions& o;
   const CheckOptions& check;
   double threshold;  ///< m, R_safe + the separation margin
+  std::span<const CouplingCoefficients> preferred;
 };
+
+/// UAV i's family, made when its turn comes (one family at a time is held).
+std::vector<Flight> family_of(const Context& c, std::size_t i) {
+  const CouplingCoefficients k =
+      i < c.preferred.size() ? c.preferred[i] : CouplingCoefficients::Constant(kDefaultK);
+  return flight_family(c.sc, c.sc.uavs[i], k, c.cfg.sample_dt, c.o);
+}
 
 /// One UAV's candidate flown alone.
 SimulationResult fly_alone(const Context& c, std::size_t i, const Flight& flight) {
@@ -230,7 +246,7 @@ bool keeps_own_checks(const Context& c, std::size_t i, const SimulationResult& f
 /// its own checks and stays `threshold` from every flight already taken; failing that, the
 /// candidate keeping its own checks that comes close to the fewest of them.
 struct Pass {
-  std::vector<std::size_t> choice;  ///< per UAV, the index in its family
+  std::vector<Flight> flights;      ///< per UAV, the flight taken
   std::vector<std::size_t> unsafe;  ///< UAVs without a safe candidate, in order
   int candidates = 0;
 };
@@ -279,15 +295,16 @@ std::size_t choose(const Context& c, std::size_t i, const std::vector<Flight>& f
   return best;
 }
 
-Pass run_pass(const Context& c, const std::vector<std::vector<Flight>>& families,
-              const std::vector<std::size_t>& order) {
+Pass run_pass(const Context& c, const std::vector<std::size_t>& order) {
   Pass pass;
-  pass.choice.assign(c.sc.uavs.size(), 0);
+  pass.flights.resize(c.sc.uavs.size());
   std::vector<Track> tracks(c.sc.uavs.size());
   std::vector<std::size_t> taken;
   for (const std::size_t i : order) {
+    std::vector<Flight> family = family_of(c, i);
     Track chosen;
-    pass.choice[i] = choose(c, i, families[i], tracks, taken, chosen, pass.candidates);
+    pass.flights[i] =
+        std::move(family[choose(c, i, family, tracks, taken, chosen, pass.candidates)]);
     tracks[i] = std::move(chosen);
     if (conflicts(tracks[i], tracks, taken, c.threshold, 1) > 0) pass.unsafe.push_back(i);
     taken.push_back(i);
@@ -312,20 +329,14 @@ PlanOutcome plan_by_priority(const Scenario& sc, const SimulationConfig& config,
                              const PriorityOptions& options, const CheckOptions& check,
                              PrioritySummary* summary) {
   const SimulationConfig cfg = scripted_config(sc, config);
-  std::vector<std::vector<Flight>> families;
-  for (std::size_t i = 0; i < sc.uavs.size(); ++i) {
-    const CouplingCoefficients k =
-        i < preferred.size() ? preferred[i] : CouplingCoefficients::Constant(kDefaultK);
-    families.push_back(flight_family(sc, sc.uavs[i], k, cfg.sample_dt, options));
-  }
-  Context context{sc, sc, cfg, options, check, sc.r_safe + options.separation_margin};
+  Context context{sc, sc, cfg, options, check, sc.r_safe + options.separation_margin, preferred};
   context.frame.uavs.clear();
   std::vector<std::size_t> order(sc.uavs.size());
   for (std::size_t i = 0; i < order.size(); ++i) order[i] = i;
   PrioritySummary local;
   std::optional<Pass> best;
   for (int p = 0; p < std::max(1, options.passes); ++p) {
-    Pass pass = run_pass(context, families, order);
+    Pass pass = run_pass(context, order);
     local.passes = p + 1;
     local.candidates += pass.candidates;
     // The UAVs left unsafe go first next time, in the order they failed; the rest keep theirs.
@@ -341,7 +352,7 @@ PlanOutcome plan_by_priority(const Scenario& sc, const SimulationConfig& config,
   Scenario scripted = sc;
   std::vector<const Flight*> flights;
   for (std::size_t i = 0; i < sc.uavs.size(); ++i) {
-    const Flight& f = families[i][best->choice[i]];
+    const Flight& f = best->flights[i];
     scripted.uavs[i].waypoints = f.waypoints;
     flights.push_back(&f);
     if (!f.via) continue;

@@ -28,6 +28,9 @@ struct PriorityOptions {
   std::vector<double> fractions = {0.5, 0.35, 0.65};
   /// Uniform k of the direct candidates after the preferred one (all within the action box).
   std::vector<double> k_grid = {0.3, 0.2, 0.4, 0.45, 0.1};
+  /// Flights in a UAV's family at most, ≥ 1 (the via-points of later legs are left out beyond
+  /// it; one leg has 188).
+  std::size_t max_flights = 400;
 };
 
 /// A via-point a UAV's flight was given.
