@@ -47,13 +47,5 @@ if [ "$large" -gt 0 ]; then
   } >> "$work/block.md"
 fi
 if [ "${1:-}" = "--print" ]; then cat "$work/block.md"; exit 0; fi
-python3 - "$begin" "$end" "$work/block.md" <<'PY'
-import sys
-begin, end, block = sys.argv[1], sys.argv[2], open(sys.argv[3]).read()
-text = open("README.md").read()
-head, rest = text.split(begin, 1)
-_, tail = rest.split(end, 1)
-open("README.md.tmp", "w").write(head + begin + "\n" + block + end + tail)
-PY
-mv README.md.tmp README.md
+bash scripts/readme-block.sh "$begin" "$end" "$work/block.md"
 echo "campaign-figures: README.md updated"

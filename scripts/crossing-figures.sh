@@ -66,13 +66,5 @@ for n, o, radius in cases:
     print(f"| {n} | {radius:.1f} m | {'yes' if o else 'no'} | " + " | ".join(row) + " |")
 PY
 if [ "${1:-}" = "--print" ]; then cat "$work/block.md"; exit 0; fi
-python3 - "$begin" "$end" "$work/block.md" <<'PY'
-import sys
-begin, end, block = sys.argv[1], sys.argv[2], open(sys.argv[3]).read()
-text = open("README.md").read()
-head, rest = text.split(begin, 1)
-_, tail = rest.split(end, 1)
-open("README.md.tmp", "w").write(head + begin + "\n" + block + end + tail)
-PY
-mv README.md.tmp README.md
+bash scripts/readme-block.sh "$begin" "$end" "$work/block.md"
 echo "crossing-figures: README.md updated"

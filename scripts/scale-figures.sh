@@ -66,9 +66,5 @@ build/tau4d generate --preset swarm --uavs 1000 --count 2 --seed 1 --out "$work/
   done
 } >> "$block"
 
-awk -v b="$begin" -v e="$end" -v f="$block" '
-  $0 == b {print; while ((getline line < f) > 0) print line; skip = 1; next}
-  $0 == e {skip = 0}
-  !skip {print}' README.md > README.md.new
-mv README.md.new README.md
+bash scripts/readme-block.sh "$begin" "$end" "$block"
 echo "scale-figures: README.md updated"
