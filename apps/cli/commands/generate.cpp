@@ -69,8 +69,8 @@ int generate(const GenerateArgs& a) {
   if (a.count < 0) throw UsageError("--count: must be at least 0");
   if (a.obstacles < 0) throw UsageError("--obstacles: must be at least 0");
   const bool swarm_default = a.preset == "swarm" && a.obstacles_option->count() == 0;
-  const PresetRequest request{a.preset, a.uavs, swarm_default ? 0 : a.obstacles, a.spacing,
-                              a.transform, a.radius};
+  const PresetRequest request{a.preset,  a.uavs,      swarm_default ? 0 : a.obstacles,
+                              a.spacing, a.transform, a.radius};
   try {
     validate(request);
   } catch (const std::invalid_argument& e) {
