@@ -215,6 +215,7 @@ struct Context {
   const CheckOptions& check;
   double threshold;  ///< m, R_safe + the separation margin
   std::span<const CouplingCoefficients> preferred;
+  std::size_t budget;  ///< candidate flights the whole stage may fly
 };
 
 /// UAV i's family, made when its turn comes (one family at a time is held).
@@ -251,6 +252,13 @@ struct Pass {
   int candidates = 0;
 };
 
+/// What the passes share: the flights flown so far, and the UAVs no flight of whose family kept
+/// their own checks (they fly their first candidate from then on).
+struct Search {
+  std::size_t spent = 0;
+  std::vector<char> hopeless;
+};
+
 /// How many of the `taken` tracks `track` comes within `threshold` of (stops at `stop`).
 int conflicts(const Track& track, const std::vector<Track>& tracks,
               const std::vector<std::size_t>& taken, double threshold, int stop) {
@@ -265,12 +273,15 @@ int conflicts(const Track& track, const std::vector<Track>& tracks,
 /// lowest safe index, whatever the thread count); else the least conflicting one.
 std::size_t choose(const Context& c, std::size_t i, const std::vector<Flight>& family,
                    const std::vector<Track>& tracks, const std::vector<std::size_t>& taken,
-                   Track& chosen, int& tried) {
+                   Track& chosen, Search& search) {
   constexpr std::size_t kBatch = 4;
   std::size_t best = 0;
   int best_conflicts = std::numeric_limits<int>::max();
-  for (std::size_t first = 0; first < family.size(); first += kBatch) {
-    const std::size_t n = std::min(kBatch, family.size() - first);
+  const std::size_t tries =
+      search.hopeless[i] ? 1 : std::min(family.size(), c.budget - std::min(c.budget, search.spent));
+  bool any_own = false;
+  for (std::size_t first = 0; first < tries; first += kBatch) {
+    const std::size_t n = std::min(kBatch, tries - first);
     std::vector<Track> batch(n);
     std::vector<int> found(n, -1);  // -1: fails its own checks, or no fewer conflicts
     parallel_for(n, 1, [&](std::size_t begin, std::size_t end) {
@@ -281,8 +292,9 @@ std::size_t choose(const Context& c, std::size_t i, const std::vector<Flight>& f
         if (n_conflicts < best_conflicts && keeps_own_checks(c, i, flown)) found[b] = n_conflicts;
       }
     });
-    tried += static_cast<int>(n);
+    search.spent += n;
     for (std::size_t b = 0; b < n; ++b) {
+      any_own = any_own || found[b] >= 0;
       if (found[b] < 0 || found[b] >= best_conflicts) continue;
       best = first + b;
       best_conflicts = found[b];
@@ -290,12 +302,15 @@ std::size_t choose(const Context& c, std::size_t i, const std::vector<Flight>& f
       if (best_conflicts == 0) return best;
     }
   }
-  if (best_conflicts == std::numeric_limits<int>::max())
+  if (best_conflicts == std::numeric_limits<int>::max()) {
     chosen = Track(fly_alone(c, i, family[0]).uavs.front().samples);
+    ++search.spent;
+  }
+  if (!any_own && tries == family.size()) search.hopeless[i] = 1;
   return best;
 }
 
-Pass run_pass(const Context& c, const std::vector<std::size_t>& order) {
+Pass run_pass(const Context& c, const std::vector<std::size_t>& order, Search& search) {
   Pass pass;
   pass.flights.resize(c.sc.uavs.size());
   std::vector<Track> tracks(c.sc.uavs.size());
@@ -303,8 +318,9 @@ Pass run_pass(const Context& c, const std::vector<std::size_t>& order) {
   for (const std::size_t i : order) {
     std::vector<Flight> family = family_of(c, i);
     Track chosen;
-    pass.flights[i] =
-        std::move(family[choose(c, i, family, tracks, taken, chosen, pass.candidates)]);
+    const std::size_t before = search.spent;
+    pass.flights[i] = std::move(family[choose(c, i, family, tracks, taken, chosen, search)]);
+    pass.candidates += static_cast<int>(search.spent - before);
     tracks[i] = std::move(chosen);
     if (conflicts(tracks[i], tracks, taken, c.threshold, 1) > 0) pass.unsafe.push_back(i);
     taken.push_back(i);
@@ -329,14 +345,17 @@ PlanOutcome plan_by_priority(const Scenario& sc, const SimulationConfig& config,
                              const PriorityOptions& options, const CheckOptions& check,
                              PrioritySummary* summary) {
   const SimulationConfig cfg = scripted_config(sc, config);
-  Context context{sc, sc, cfg, options, check, sc.r_safe + options.separation_margin, preferred};
+  const std::size_t budget = options.flights_per_uav * std::max<std::size_t>(1, sc.uavs.size());
+  Context context{sc,        sc,    cfg, options, check, sc.r_safe + options.separation_margin,
+                  preferred, budget};
   context.frame.uavs.clear();
   std::vector<std::size_t> order(sc.uavs.size());
   for (std::size_t i = 0; i < order.size(); ++i) order[i] = i;
   PrioritySummary local;
   std::optional<Pass> best;
-  for (int p = 0; p < std::max(1, options.passes); ++p) {
-    Pass pass = run_pass(context, order);
+  Search search{0, std::vector<char>(sc.uavs.size(), 0)};
+  for (int p = 0; p < std::max(1, options.passes) && search.spent < budget; ++p) {
+    Pass pass = run_pass(context, order, search);
     local.passes = p + 1;
     local.candidates += pass.candidates;
     // The UAVs left unsafe go first next time, in the order they failed; the rest keep theirs.

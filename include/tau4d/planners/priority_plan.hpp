@@ -7,7 +7,8 @@
 /// on time or late. Every waypoint keeps its exact time and velocity. A UAV left without a safe
 /// candidate moves to the front of the order and the order is tried again. The flights taken are
 /// then flown together with the repulsion as a feature only (each flies its law, as taken), and
-/// check_plan() judges the whole plan.
+/// check_plan() judges the whole plan. The flights flown in the search are bounded by
+/// PriorityOptions::flights_per_uav per UAV.
 #include <span>
 #include <string>
 #include <vector>
@@ -31,6 +32,10 @@ struct PriorityOptions {
   /// Flights in a UAV's family at most, ≥ 1 (the via-points of later legs are left out beyond
   /// it; one leg has 188).
   std::size_t max_flights = 400;
+  /// The stage's budget: at most this many candidate flights per UAV of the fleet, over all its
+  /// passes (then each UAV left flies its first candidate). A UAV none of whose family keeps its
+  /// own checks tries only its first candidate in later passes.
+  std::size_t flights_per_uav = 400;
 };
 
 /// A via-point a UAV's flight was given.
