@@ -92,6 +92,19 @@ TEST(Priority, TriesNoMoreFlightsPerUavThanItsBound) {
   EXPECT_LE(plan.verdict.check.arrival_position_error_max, 1e-9);
 }
 
+TEST(Priority, FliesNoMoreCandidatesThanItsBudget) {
+  // Two flights per UAV for the whole stage (plus, for a UAV left with none that keeps its own
+  // checks, its first flight once more): the search stops there, and the flights still land.
+  const Scenario sc = crossing(16, true, 1);
+  PriorityOptions options;
+  options.flights_per_uav = 2;
+  PrioritySummary summary;
+  const PlanOutcome plan = plan_by_priority(sc, {}, {}, options, {}, &summary);
+  EXPECT_LE(summary.candidates, 2 * 16 + 16);
+  EXPECT_EQ(plan.result.uavs.size(), 16U);
+  EXPECT_LE(plan.verdict.check.arrival_position_error_max, 1e-9);  // every flight still lands
+}
+
 TEST(Simulation, RepulsionAsAFeatureNeverMovesAUavInItsOnsets) {
   // Option A with smooth onsets (j_max set): each UAV flies its law, whoever is near, so the
   // fleet's flights equal each UAV's flight alone (the priority stage relies on it).
