@@ -178,7 +178,7 @@ void repair_rounds(const Scenario& sc, Planner& base, PlanOutcome outcome,
     local.rounds = round + 1;
     const bool solved = outcome.verdict.status == PlanStatus::kOk;
     if (solved ||
-        (best.verdict.status != PlanStatus::kOk && no_worse_than(outcome.verdict.check, input) &&
+        (no_worse_than(outcome.verdict.check, input) &&
          outcome.verdict.check.violations.size() <= best.verdict.check.violations.size())) {
       best = outcome;
       local.returned = round + 1;
