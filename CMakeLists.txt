@@ -144,12 +144,13 @@ tau4d_module(experiments
   PUBLIC_DEPS tau4d::planners tau4d::dynamics
   PRIVATE_DEPS TBB::tbb ${TAU4D_FMT})
 
-# The JSON reading and writing helpers (nlohmann::json underneath) that io and results share;
-# internal: its header is not installed.
+# The JSON reading and writing helpers (nlohmann::json underneath, and simdjson for the large
+# plan files) that io and results share; internal: its headers are not installed.
+find_package(simdjson CONFIG REQUIRED)
 tau4d_module(json
-  SOURCES src/json/json_util.cpp
+  SOURCES src/json/json_util.cpp src/json/fast_json.cpp src/json/object_stream.cpp
   PUBLIC_DEPS tau4d::core
-  PRIVATE_DEPS nlohmann_json::nlohmann_json)
+  PRIVATE_DEPS nlohmann_json::nlohmann_json simdjson::simdjson)
 target_include_directories(tau4d_json PRIVATE ${PROJECT_SOURCE_DIR}/src/json)
 
 tau4d_module(io
@@ -157,7 +158,7 @@ tau4d_module(io
           src/io/files.cpp src/io/maql_json.cpp src/io/model_io.cpp src/io/export_io.cpp
           src/io/mcap_writer.cpp src/io/config_table.cpp src/io/yaw_policy.cpp
   PUBLIC_DEPS tau4d::core tau4d::world tau4d::learning tau4d::planners
-  PRIVATE_DEPS tau4d_json nlohmann_json::nlohmann_json ${TAU4D_FMT})
+  PRIVATE_DEPS tau4d_json nlohmann_json::nlohmann_json simdjson::simdjson ${TAU4D_FMT})
 target_include_directories(tau4d_io PRIVATE ${PROJECT_SOURCE_DIR}/src/json ${PROJECT_BINARY_DIR}/generated)
 # MCAP: zstd chunks (libzstd-dev), CRC-32 from Boost.CRC, and Foxglove's SceneUpdate JSON schema
 # (src/io/schemas, refreshed by scripts/foxglove-schema.sh) embedded as a string.

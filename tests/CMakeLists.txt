@@ -2,10 +2,11 @@ find_package(GTest REQUIRED)
 include(GoogleTest)
 
 add_executable(tau4d_tests
-  property_main.cpp test_guidance.cpp test_world.cpp test_io.cpp test_cli.cpp test_trust.cpp test_oracle.cpp test_writes.cpp test_planners.cpp test_golden.cpp test_learning.cpp test_maql.cpp test_drho.cpp test_dynamics.cpp test_scale.cpp test_flyable.cpp test_export.cpp test_fleet.cpp test_front_door.cpp test_ros2_messages.cpp test_priority.cpp)
+  property_main.cpp test_guidance.cpp test_world.cpp test_io.cpp test_cli.cpp test_trust.cpp test_oracle.cpp test_writes.cpp test_planners.cpp test_golden.cpp test_learning.cpp test_maql.cpp test_drho.cpp test_dynamics.cpp test_scale.cpp test_flyable.cpp test_export.cpp test_fleet.cpp test_front_door.cpp test_ros2_messages.cpp test_priority.cpp test_plan_reader.cpp)
 target_link_libraries(tau4d_tests PRIVATE tau4d_options tau4d::guidance tau4d::world tau4d::planners tau4d::learning tau4d::experiments tau4d::dynamics
   tau4d::io tau4d::results nlohmann_json::nlohmann_json GTest::gtest)
-target_include_directories(tau4d_tests PRIVATE ${PROJECT_SOURCE_DIR}/testing)  # small_model.hpp
+target_include_directories(tau4d_tests PRIVATE ${PROJECT_SOURCE_DIR}/testing  # small_model.hpp
+  ${PROJECT_SOURCE_DIR}/src/json)  # object_stream.hpp: the plan reader's pieces
 target_compile_definitions(tau4d_tests PRIVATE TAU4D_BIN="$<TARGET_FILE:tau4d>" TAU4D_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 add_dependencies(tau4d_tests tau4d)
 if(TAU4D_WITH_MPI AND MPI_CXX_FOUND)

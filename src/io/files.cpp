@@ -6,6 +6,7 @@
 #include <sys/stat.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <array>
 #include <atomic>
 #include <cerrno>
@@ -63,35 +64,52 @@ void install_temporary_cleanup() {
   for (const int sig : {SIGINT, SIGTERM, SIGHUP}) std::signal(sig, on_signal);
 }
 
-std::string read_text_file(const std::string& path, std::size_t max_bytes) {
+FileChunks::FileChunks(const std::string& path, std::size_t max_bytes)
+    : path_(path), max_bytes_(max_bytes) {
   std::error_code ec;
   if (std::filesystem::is_directory(path, ec))
     throw InputError(path, "", "is a directory, not a file");
-  const int fd = ::open(path.c_str(), O_RDONLY | O_CLOEXEC);
-  if (fd < 0) throw InputError(path, "", std::string("cannot open: ") + std::strerror(errno));
+  fd_ = ::open(path.c_str(), O_RDONLY | O_CLOEXEC);
+  if (fd_ < 0) throw InputError(path, "", std::string("cannot open: ") + std::strerror(errno));
   struct stat st {};
-  if (::fstat(fd, &st) == 0 && S_ISREG(st.st_mode) &&
-      static_cast<std::size_t>(st.st_size) > max_bytes) {
-    ::close(fd);
+  if (::fstat(fd_, &st) == 0 && S_ISREG(st.st_mode)) {
+    regular_ = true;
+    size_ = static_cast<std::size_t>(st.st_size);
+  }
+  if (size_ > max_bytes) {
+    ::close(fd_);
     throw InputError(path, "", "is larger than " + std::to_string(max_bytes) + " bytes");
   }
-  std::string text;
+}
+
+FileChunks::~FileChunks() {
+  if (fd_ >= 0) ::close(fd_);
+}
+
+bool FileChunks::next(std::string& out, std::size_t chunk) {
   std::array<char, 1 << 16> buf{};
-  for (;;) {
-    const ssize_t n = ::read(fd, buf.data(), buf.size());
+  std::size_t got = 0;
+  while (got < chunk) {
+    const ssize_t n = ::read(fd_, buf.data(), std::min(buf.size(), chunk - got));
     if (n < 0 && errno == EINTR) continue;
-    if (n < 0) {
-      ::close(fd);
-      throw InputError(path, "", "read failed");
-    }
-    if (n == 0) break;
-    if (text.size() + static_cast<std::size_t>(n) > max_bytes) {
-      ::close(fd);
-      throw InputError(path, "", "is larger than " + std::to_string(max_bytes) + " bytes");
-    }
-    text.append(buf.data(), static_cast<std::size_t>(n));
+    if (n < 0) throw InputError(path_, "", "read failed");
+    if (n == 0) return got > 0;
+    read_ += static_cast<std::size_t>(n);
+    if (read_ > max_bytes_)
+      throw InputError(path_, "", "is larger than " + std::to_string(max_bytes_) + " bytes");
+    out.append(buf.data(), static_cast<std::size_t>(n));
+    got += static_cast<std::size_t>(n);
   }
-  ::close(fd);
+  return true;
+}
+
+std::string read_text_file(const std::string& path, std::size_t max_bytes) {
+  FileChunks chunks(path, max_bytes);
+  std::string text;
+  // Room for a JSON parser's padding (simdjson reads up to 64 bytes past the end).
+  if (chunks.regular()) text.reserve(chunks.size() + 64);
+  while (chunks.next(text)) {
+  }
   return text;
 }
 

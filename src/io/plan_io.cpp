@@ -10,7 +10,9 @@
 #include <queue>
 
 #include "config_table.hpp"
+#include "fast_json.hpp"
 #include "json_util.hpp"
+#include "object_stream.hpp"
 #include "tau4d/core/version.hpp"
 #include "tau4d/io/files.hpp"
 
@@ -276,59 +278,64 @@ namespace tau4d {
 
 namespace {
 
-std::optional<double> optional_number(const io::Node& root, const char* key) {
+std::optional<double> optional_number(const io::FastNode& root, const char* key) {
   if (!root.has(key)) return std::nullopt;
   return root.child(key).number();
 }
 
+/// One column of a UAV's track (t, position, velocity or acceleration) into its samples.
+template <class Read>
+void read_column(const io::FastNode& column, std::vector<KinematicState>& samples, Read&& read) {
+  std::size_t k = 0;
+  for (const simdjson::dom::element e : simdjson::dom::array(column.value())) {
+    read(samples[k], e, k);
+    ++k;
+  }
+}
+
 /// The track arrays of one UAV: t, position, velocity and optionally acceleration, equal lengths.
-void read_samples(const io::Node& u, PlannedUav& pu) {
-  const io::Node t = u.child("t"), p = u.child("position"), v = u.child("velocity");
+void read_samples(const io::FastNode& u, PlannedUav& pu) {
+  const io::FastNode t = u.child("t"), p = u.child("position"), v = u.child("velocity");
   t.expect_array();
   p.expect_array();
   v.expect_array();
-  const std::string count = std::to_string(t.size());
-  if (p.size() != t.size()) p.fail("must have as many entries as t (" + count + ")");
-  if (v.size() != t.size()) v.fail("must have as many entries as t (" + count + ")");
+  const std::size_t n = t.size();
+  const std::string count = std::to_string(n);
+  if (p.size() != n) p.fail("must have as many entries as t (" + count + ")");
+  if (v.size() != n) v.fail("must have as many entries as t (" + count + ")");
   pu.has_acceleration = u.has("acceleration");
+  pu.samples.assign(n, KinematicState{});
+  read_column(t, pu.samples,
+              [&](KinematicState& s, auto e, std::size_t k) { s.time = t.number_at(e, k); });
+  read_column(p, pu.samples,
+              [&](KinematicState& s, auto e, std::size_t k) { s.position = p.vec3_at(e, k); });
+  read_column(v, pu.samples,
+              [&](KinematicState& s, auto e, std::size_t k) { s.velocity = v.vec3_at(e, k); });
   if (pu.has_acceleration) {
-    const io::Node a = u.child("acceleration");
+    const io::FastNode a = u.child("acceleration");
     a.expect_array();
-    if (a.size() != t.size()) a.fail("must have as many entries as t (" + count + ")");
-  }
-  pu.samples.reserve(t.size());
-  for (std::size_t k = 0; k < t.size(); ++k) {
-    KinematicState s;
-    s.time = t.at(k).number();
-    s.position = p.at(k).vec3();
-    s.velocity = v.at(k).vec3();
-    if (pu.has_acceleration) s.acceleration = u.child("acceleration").at(k).vec3();
-    pu.samples.push_back(s);
+    if (a.size() != n) a.fail("must have as many entries as t (" + count + ")");
+    read_column(a, pu.samples, [&](KinematicState& s, auto e, std::size_t k) {
+      s.acceleration = a.vec3_at(e, k);
+    });
   }
 }
 
-Waypoint read_state(const io::Node& n) {
+Waypoint read_state(const io::FastNode& n) {
   return {n.child("time").number(), n.child("position").vec3(), n.child("velocity").vec3()};
 }
 
-}  // namespace
-
-PlanData parse_plan(std::string_view text, const std::string& file) {
-  const Json doc = io::parse_json(text, file);
-  const io::Node root(doc, "", file);
-  if (!root.value().is_object()) root.fail("must be an object");
-  const io::Node format = root.child("format");
-  if (format.string() != kPlanFormat) format.fail("must be \"" + std::string(kPlanFormat) + "\"");
-  PlanData plan;
+/// The plan's header: its names, assignment, limits, space and obstacles.
+void read_header(const io::FastNode& root, PlanData& plan) {
   if (root.has("scenario")) plan.scenario = root.child("scenario").string();
   if (root.has("planner")) plan.planner = root.child("planner").string();
   if (root.has("sample_dt")) plan.sample_dt = root.child("sample_dt").number();
   if (root.has("assignment")) {
-    const io::Node map = root.child("assignment");
-    if (!map.value().is_object())
-      map.fail("must be an object: UAV id -> index of its waypoint set");
-    for (const auto& [uav, value] : map.value().items())
-      plan.assignment.emplace_back(uav, io::Node(value, map.path() + "." + uav, file).integer());
+    const io::FastNode map = root.child("assignment");
+    if (!map.is_object()) map.fail("must be an object: UAV id -> index of its waypoint set");
+    map.for_each_member([&](const std::string& uav, const io::FastNode& value) {
+      plan.assignment.emplace_back(uav, value.integer());
+    });
   }
   plan.limits.r_safe = optional_number(root, "r_safe");
   plan.limits.v_max = optional_number(root, "v_max");
@@ -336,36 +343,84 @@ PlanData parse_plan(std::string_view text, const std::string& file) {
   plan.limits.v_min = optional_number(root, "v_min");
   plan.limits.j_max = optional_number(root, "j_max");
   if (root.has("space")) {
-    const io::Node space = root.child("space");
+    const io::FastNode space = root.child("space");
     plan.limits.space = Box{space.child("min").vec3(), space.child("max").vec3()};
   }
   if (root.has("obstacles")) {
-    const io::Node obs = root.child("obstacles");
-    obs.expect_array();
-    for (std::size_t i = 0; i < obs.size(); ++i) {
-      plan.obstacles.push_back(
-          {obs.at(i).child("center").vec3(), obs.at(i).child("radius").number()});
-    }
+    root.child("obstacles").for_each([&](const io::FastNode& o) {
+      plan.obstacles.push_back({o.child("center").vec3(), o.child("radius").number()});
+    });
   }
-  const io::Node uavs = root.child("uavs");
+}
+
+PlannedUav read_uav(const io::FastNode& u) {
+  PlannedUav pu;
+  pu.id = u.child("id").string();
+  read_samples(u, pu);
+  if (u.has("start")) {
+    const Waypoint s = read_state(u.child("start"));
+    pu.start = KinematicState{s.time, s.position, s.velocity, Vec3::Zero()};
+  }
+  if (u.has("waypoints")) {
+    u.child("waypoints").for_each([&](const io::FastNode& w) {
+      pu.waypoints.push_back(read_state(w));
+    });
+  }
+  return pu;
+}
+
+/// A plan from its root: the format, the header, and the UAVs (`streamed` when they were read
+/// one at a time; the root's "uavs" is then empty).
+PlanData read_plan_root(const io::FastNode& root, std::vector<PlannedUav>* streamed) {
+  if (!root.is_object()) root.fail("must be an object");
+  const io::FastNode format = root.child("format");
+  if (format.string() != kPlanFormat) format.fail("must be \"" + std::string(kPlanFormat) + "\"");
+  PlanData plan;
+  read_header(root, plan);
+  const io::FastNode uavs = root.child("uavs");
   uavs.expect_array();
-  for (std::size_t i = 0; i < uavs.size(); ++i) {
-    const io::Node u = uavs.at(i);
-    PlannedUav pu;
-    pu.id = u.child("id").string();
-    read_samples(u, pu);
-    if (u.has("start")) {
-      const Waypoint s = read_state(u.child("start"));
-      pu.start = KinematicState{s.time, s.position, s.velocity, Vec3::Zero()};
-    }
-    if (u.has("waypoints")) {
-      const io::Node w = u.child("waypoints");
-      w.expect_array();
-      for (std::size_t k = 0; k < w.size(); ++k) pu.waypoints.push_back(read_state(w.at(k)));
-    }
-    plan.uavs.push_back(std::move(pu));
+  if (streamed != nullptr) {
+    plan.uavs = std::move(*streamed);
+    return plan;
   }
+  plan.uavs.reserve(uavs.size());
+  uavs.for_each([&](const io::FastNode& u) { plan.uavs.push_back(read_uav(u)); });
   return plan;
+}
+
+/// The plan parsed as one document. `readable`: the bytes readable from text.data() (a
+/// std::string's capacity), so that a text with room for the parser's padding is not copied.
+PlanData parse_plan_whole(std::string_view text, std::size_t readable, const std::string& file) {
+  io::FastParser parser(file);
+  return read_plan_root(parser.parse(text, readable), nullptr);
+}
+
+/// The plan read in pieces (io::stream_object): the header and the trailer as one small
+/// document, each UAV as its own. Nothing when the whole document must be read instead, which
+/// also gives any error its message, in the order parse_plan_whole() checks.
+std::optional<PlanData> parse_plan_streamed(std::string_view whole, const io::MoreText& more,
+                                            const std::string& file) {
+  constexpr int kUavDepth = 2;  // the root object, then the "uavs" array
+  io::FastParser parser(file);
+  std::vector<PlannedUav> uavs;
+  std::string rest;
+  const auto on_uav = [&](std::string_view text, std::size_t index, std::size_t readable) {
+    const std::string path = "uavs[" + std::to_string(index) + "]";
+    uavs.push_back(read_uav(parser.parse(text, readable, path, 64 - kUavDepth)));
+  };
+  try {
+    if (!io::stream_object(whole, more, "uavs", on_uav, rest)) return std::nullopt;
+    return read_plan_root(parser.parse(rest, rest.capacity()), &uavs);
+  } catch (const InputError&) {
+    return std::nullopt;
+  }
+}
+
+}  // namespace
+
+PlanData parse_plan(std::string_view text, const std::string& file) {
+  if (auto plan = parse_plan_streamed(text, nullptr, file)) return std::move(*plan);
+  return parse_plan_whole(text, text.size(), file);
 }
 
 namespace {
@@ -421,7 +476,19 @@ void write_plan_csv(const std::string& path, const SimulationResult& result) {
 }
 
 PlanData read_plan_file(const std::string& path) {
-  return parse_plan(read_text_file(path, kMaxPlanBytes), path);
+  {
+    FileChunks chunks(path, kMaxPlanBytes);
+    if (!chunks.regular()) {  // a pipe or a device: read once, whole
+      std::string text;
+      while (chunks.next(text)) {
+      }
+      return parse_plan(text, path);
+    }
+    const io::MoreText more = [&](std::string& out) { return chunks.next(out); };
+    if (auto plan = parse_plan_streamed({}, more, path)) return std::move(*plan);
+  }
+  const std::string text = read_text_file(path, kMaxPlanBytes);  // read again, whole
+  return parse_plan_whole(text, text.capacity(), path);
 }
 
 CheckReport check_written_plan(const Scenario& sc, std::string_view planner,

@@ -18,6 +18,27 @@ inline constexpr std::size_t kMaxPlanBytes = std::size_t{1} << 30;
 /// `max_bytes` (checked before reading).
 std::string read_text_file(const std::string& path, std::size_t max_bytes = std::size_t{1} << 31);
 
+/// A file read a few megabytes at a time, so that a large input need not be held whole. Throws
+/// InputError naming it when it is missing, unreadable or larger than `max_bytes`.
+class FileChunks {
+ public:
+  FileChunks(const std::string& path, std::size_t max_bytes);
+  FileChunks(const FileChunks&) = delete;
+  FileChunks& operator=(const FileChunks&) = delete;
+  ~FileChunks();
+  /// Appends the next bytes (up to `chunk`) to `out`; false at the end of the file.
+  bool next(std::string& out, std::size_t chunk = std::size_t{8} << 20);
+  /// A regular file: its size is known before reading, and it can be read again.
+  [[nodiscard]] bool regular() const { return regular_; }
+  [[nodiscard]] std::size_t size() const { return size_; }
+
+ private:
+  std::string path_;
+  std::size_t max_bytes_, read_ = 0, size_ = 0;
+  int fd_ = -1;
+  bool regular_ = false;
+};
+
 /// A file written to a temporary beside its path and renamed into place by commit(), so that the
 /// path is either untouched or complete. The temporary is removed when the writer is destroyed
 /// without a commit, and by remove_pending_temporaries() (called from a signal handler).
