@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <optional>
 
 #include "tau4d/core/parallel.hpp"
 #include "tau4d/core/status.hpp"
@@ -123,9 +124,16 @@ class DrhoPrediction {
     if (x == cached_x_) return cached_;
     cached_x_ = x;
     cached_ = PredictedQuantities{};
-    const PredictedFlight flight(uav_, t0_, Vec3(x[0], x[1], x[2]), *view_.config, smooth_);
     CostAccumulator cost(view_.config->cost);  // Eq. 13 of the prediction
-    sample_flight(flight, cost);
+    std::optional<PredictedFlight> flight;
+    if (smooth_) {
+      flight.emplace(uav_, t0_, Vec3(x[0], x[1], x[2]), *view_.config, smooth_);
+      sample_flight([&](int g) { return flight->evaluate(t0_ + t_go_ / n_ * g); }, cost);
+    } else {
+      const std::array<const AxisSample*, 3> axes = {axis_samples(0, x[0]), axis_samples(1, x[1]),
+                                                     axis_samples(2, x[2])};
+      sample_flight([&](int g) { return state_from_axes(axes, g); }, cost);
+    }
     add_neighbours(cost);
     add_obstacles();
     const Scenario& sc = *view_.scenario;
@@ -134,19 +142,56 @@ class DrhoPrediction {
       if (cached_.clearance < sc.r_safe) cost.add_obstacle_conflict();
     }
     cached_.speed_max = cost.terms().speed_max;
-    if (sc.j_max) cached_.jerk_max = flight.jerk_max(n_);
+    if (sc.j_max) cached_.jerk_max = flight->jerk_max(n_);  // j_max makes the onsets smooth
     cached_.objective = cost.total();
     return cached_;
   }
 
  private:
-  /// The samples of the flight, its motion cost, speeds, acceleration and excursion from the box.
-  void sample_flight(const PredictedFlight& flight, CostAccumulator& cost) {
+  static constexpr int kAxisMemo = 8;
+
+  /// One axis's law sampled at the horizon's n + 1 times for the value k, memoised on the last
+  /// kAxisMemo values per axis: without smooth onsets the law is separable by axis (Eq. 5), so
+  /// the grid seed's g³ points need 3g sampled axes. The same numbers as the whole flight's.
+  const AxisSample* axis_samples(int axis, double k) {
+    AxisMemo& memo = memo_[static_cast<std::size_t>(axis)];
+    for (const AxisTable& table : memo.tables) {
+      if (table.k == k) return table.samples.data();
+    }
+    AxisTable& table = memo.tables[static_cast<std::size_t>(memo.next)];
+    memo.next = (memo.next + 1) % kAxisMemo;
+    table.k = k;
+    table.samples.resize(static_cast<std::size_t>(n_ + 1));
+    const ItaugAxis law =
+        ItaugTrajectory::plan_axis(uav_.state, uav_.goal, axis, k, view_.config->guard);
+    const double dt = t_go_ / n_;
+    for (int g = 0; g <= n_; ++g)  // τ as ItaugTrajectory::evaluate forms it
+      table.samples[static_cast<std::size_t>(g)] = law.evaluate(t0_ + dt * g - uav_.state.time);
+    return table.samples.data();
+  }
+
+  [[nodiscard]] KinematicState state_from_axes(const std::array<const AxisSample*, 3>& axes,
+                                               int g) const {
+    KinematicState state;
+    state.time = t0_ + t_go_ / n_ * g;
+    for (int a = 0; a < 3; ++a) {
+      const AxisSample& s = axes[static_cast<std::size_t>(a)][g];
+      state.position[a] = s.position;
+      state.velocity[a] = s.velocity;
+      state.acceleration[a] = s.acceleration;
+    }
+    return state;
+  }
+
+  /// The samples of the flight (`state_at(g)`), its motion cost, speeds, acceleration and
+  /// excursion from the box.
+  template <class StateAt>
+  void sample_flight(StateAt&& state_at, CostAccumulator& cost) {
     const Box& space = view_.scenario->space;
     const double dt = t_go_ / n_;
     double previous_speed = 0.0, amax2 = 0.0;
     for (int g = 0; g <= n_; ++g) {
-      const KinematicState s = flight.evaluate(t0_ + dt * g);
+      const KinematicState s = state_at(g);
       p_[static_cast<std::size_t>(g)] = s.position;
       const double speed = s.velocity.norm();
       if (g > 0) cost.add_motion(dt, previous_speed, speed);
@@ -164,27 +209,45 @@ class DrhoPrediction {
   void add_neighbours(CostAccumulator& cost) {
     const double dt = t_go_ / n_, eps = view_.config->cost.proximity_eps;
     const auto stride = static_cast<std::size_t>(n_ + 1);
+    double nearest2 = kInfinity;
     for (std::size_t a = 0; a < weights_.size(); ++a) {
       const Vec3* q = &neighbour_positions_[a * stride];
-      double integral = 0.0, previous = 0.0;
+      double integral = 0.0, previous = 0.0, previous_d2 = 0.0;
       for (std::size_t g = 0; g < stride; ++g) {
-        const double value = 1.0 / ((p_[g] - q[g]).squaredNorm() + eps);
+        const double d2 = (p_[g] - q[g]).squaredNorm();
+        const double value = 1.0 / (d2 + eps);
         if (g > 0) {
           integral += 0.5 * dt * (value + previous);
-          cached_.separation = std::min(
-              cached_.separation, min_distance_moving_points(p_[g - 1], p_[g], q[g - 1], q[g]));
+          if (!farther_than(nearest2, previous_d2, d2, (p_[g] - p_[g - 1]) - (q[g] - q[g - 1])))
+            nearest2 = std::min(
+                nearest2, min_squared_distance_moving_points(p_[g - 1], p_[g], q[g - 1], q[g]));
         }
         previous = value;
+        previous_d2 = d2;
       }
       cost.add_proximity(weights_[a], integral);
     }
+    cached_.separation = std::sqrt(nearest2);  // one root: the same minimum
   }
 
+  /// Whether two points moving uniformly, at squared distances a and b at the ends of an interval
+  /// and with relative displacement dr over it, stay farther apart than √nearest2: the squared
+  /// distance is (1 − s)a + sb − s(1 − s)‖dr‖² ≥ min(a, b) − ‖dr‖²/4, with a slack far above the
+  /// rounding, so that skipping the exact minimum never changes the one kept.
+  static bool farther_than(double nearest2, double a, double b, const Vec3& dr) {
+    const double dd = dr.squaredNorm();
+    return std::min(a, b) - 0.25 * dd > nearest2 + 1e-9 * (a + b + dd);
+  }
+
+  /// The clearance: per obstacle one root of the nearest squared distance, the same minimum as
+  /// min_clearance_segment() over the segments.
   void add_obstacles() {
     for (const Sphere* o : obstacles_) {
+      double nearest2 = kInfinity;
       for (std::size_t g = 1; g < p_.size(); ++g)
-        cached_.clearance =
-            std::min(cached_.clearance, min_clearance_segment(p_[g - 1], p_[g], *o));
+        nearest2 = std::min(
+            nearest2, min_squared_distance_moving_points(p_[g - 1], p_[g], o->center, o->center));
+      cached_.clearance = std::min(cached_.clearance, std::sqrt(nearest2) - o->radius);
     }
   }
 
@@ -197,6 +260,15 @@ class DrhoPrediction {
   std::vector<Vec3> neighbour_positions_;
   std::vector<const Sphere*> obstacles_;
   std::vector<Vec3> p_;  // the samples of the last k
+  struct AxisTable {
+    double k = -1.0;  // no k is negative
+    std::vector<AxisSample> samples;
+  };
+  struct AxisMemo {
+    std::array<AxisTable, kAxisMemo> tables;
+    int next = 0;
+  };
+  std::array<AxisMemo, 3> memo_;
   Point3 cached_x_{-1, -1, -1};
   PredictedQuantities cached_;
 };
