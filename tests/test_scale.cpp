@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <atomic>
 #include <cmath>
 #include <numeric>
 #include <set>
@@ -13,6 +14,7 @@
 #include "tau4d/core/parallel.hpp"
 #include "tau4d/core/random.hpp"
 #include "tau4d/core/spatial_grid.hpp"
+#include "tau4d/experiments/campaign.hpp"
 #include "tau4d/experiments/training.hpp"
 #include "tau4d/io/scenario_io.hpp"
 #include "tau4d/plan/plan_check.hpp"
@@ -275,6 +277,28 @@ void expect_same_plan(const SimulationResult& a, const SimulationResult& b, cons
       ASSERT_EQ(x.decisions[d].k, y.decisions[d].k) << what;
     ASSERT_EQ(x.metrics.cost, y.metrics.cost) << what;
     ASSERT_EQ(x.metrics.min_separation, y.metrics.min_separation) << what;
+  }
+}
+
+TEST(Parallel, TheDynamicLoopCallsEveryIndexOnceOnAnyThreadCount) {
+  for (const int threads : {1, 2, 8}) {
+    const ThreadLimit limit(threads);
+    for (const std::size_t n :
+         {std::size_t{0}, std::size_t{1}, std::size_t{7}, std::size_t{1000}}) {
+      std::vector<std::atomic<int>> calls(n);
+      parallel_for_each_dynamic(n, [&](std::size_t i) { ++calls[i]; });
+      for (std::size_t i = 0; i < n; ++i) EXPECT_EQ(calls[i].load(), 1) << i << " of " << n;
+    }
+  }
+}
+
+TEST(Campaign, ACasesShapeIsDrawnAsTheCaseIsMade) {
+  for (int index = 0; index < 60; ++index) {
+    const CampaignCaseShape shape = campaign_case_shape("mixed", 3, index);
+    const auto [sc, cls] = campaign_case("mixed", 3, index);
+    EXPECT_EQ(shape.case_class, cls) << index;
+    EXPECT_EQ(shape.uavs, static_cast<int>(sc.uavs.size())) << index;
+    if (cls == "crossing") EXPECT_EQ(shape.central_obstacle, !sc.obstacles.empty()) << index;
   }
 }
 

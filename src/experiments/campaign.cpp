@@ -27,29 +27,44 @@ std::string campaign_preset_problem(const std::string& preset) {
   return "must be paper, dense, crossing or mixed, not '" + preset + "'";
 }
 
-std::pair<Scenario, std::string> campaign_case(const std::string& preset, std::uint64_t seed,
-                                               int index) {
+CampaignCaseShape campaign_case_shape(const std::string& preset, std::uint64_t seed, int index) {
   if (const std::string problem = campaign_preset_problem(preset); !problem.empty())
     throw std::invalid_argument("campaign preset: " + problem);
   Rng rng(mix_seed(mix_seed(seed, 0xca3fa16ULL), static_cast<std::uint64_t>(index)));
-  std::string cls = preset;
-  if (preset == "mixed") cls = std::array<const char*, 3>{"paper", "dense", "crossing"}[rng() % 3];
+  CampaignCaseShape shape;
+  shape.case_class = preset;
+  if (preset == "mixed")
+    shape.case_class = std::array<const char*, 3>{"paper", "dense", "crossing"}[rng() % 3];
+  if (shape.case_class == "paper") {
+    shape.uavs = GeneratorConfig{}.uavs;
+  } else if (shape.case_class == "dense") {
+    shape.uavs = 10 + static_cast<int>(rng() % 31);
+  } else {
+    shape.uavs = 4 + static_cast<int>(rng() % 29);
+    shape.central_obstacle = rng() % 2 == 0;
+  }
+  return shape;
+}
+
+std::pair<Scenario, std::string> campaign_case(const std::string& preset, std::uint64_t seed,
+                                               int index) {
+  const CampaignCaseShape shape = campaign_case_shape(preset, seed, index);
   std::optional<Scenario> sc;
-  if (cls == "paper") {
+  if (shape.case_class == "paper") {
     sc = generate_case(GeneratorConfig{}, seed, index);
-  } else if (cls == "dense") {
-    sc = generate_case(dense_preset(10 + static_cast<int>(rng() % 31)), seed, index);
+  } else if (shape.case_class == "dense") {
+    sc = generate_case(dense_preset(shape.uavs), seed, index);
   } else {
     CrossingConfig c;
-    c.uavs = 4 + static_cast<int>(rng() % 29);
-    c.central_obstacle = rng() % 2 == 0;
+    c.uavs = shape.uavs;
+    c.central_obstacle = shape.central_obstacle;
     sc = crossing_case(c, seed, index);
   }
   if (!sc)
     throw std::runtime_error(
         fmt::format("campaign case {}: the generator found no admissible case", index));
-  sc->name = fmt::format("{}-{:05d}", cls, index);
-  return {std::move(*sc), cls};
+  sc->name = fmt::format("{}-{:05d}", shape.case_class, index);
+  return {std::move(*sc), shape.case_class};
 }
 
 std::vector<std::pair<int, std::string>> campaign_tasks(
@@ -89,6 +104,26 @@ CampaignRecord run_campaign_task(const CampaignOptions& o, int case_index,
   return r;
 }
 
+namespace {
+
+/// The chunk's tasks, the largest missions first (by the square of the fleet size), so that no
+/// core waits long at the chunk's end for one large crossing started last.
+std::vector<std::size_t> largest_first(const CampaignOptions& o,
+                                       const std::vector<std::pair<int, std::string>>& tasks,
+                                       std::size_t first, std::size_t n) {
+  std::vector<std::size_t> order(n);
+  std::vector<int> uavs(n);
+  for (std::size_t t = 0; t < n; ++t) {
+    order[t] = t;
+    uavs[t] = campaign_case_shape(o.preset, o.seed, tasks[first + t].first).uavs;
+  }
+  std::stable_sort(order.begin(), order.end(),
+                   [&](std::size_t a, std::size_t b) { return uavs[a] > uavs[b]; });
+  return order;
+}
+
+}  // namespace
+
 void run_campaign(const CampaignOptions& o, const std::vector<std::pair<int, std::string>>& tasks,
                   const IndependentCheck& check,
                   const std::function<void(const std::vector<CampaignRecord>&)>& deliver) {
@@ -98,9 +133,10 @@ void run_campaign(const CampaignOptions& o, const std::vector<std::pair<int, std
   for (std::size_t first = 0; first < tasks.size(); first += chunk) {
     const std::size_t n = std::min(chunk, tasks.size() - first);
     std::vector<CampaignRecord> records(n);
-    parallel_for(n, 1, [&](std::size_t begin, std::size_t end) {
-      for (std::size_t t = begin; t < end; ++t)
-        records[t] = run_campaign_task(o, tasks[first + t].first, tasks[first + t].second, check);
+    const std::vector<std::size_t> order = largest_first(o, tasks, first, n);
+    parallel_for_each_dynamic(n, [&](std::size_t k) {
+      const std::size_t t = order[k];
+      records[t] = run_campaign_task(o, tasks[first + t].first, tasks[first + t].second, check);
     });
     deliver(records);
   }

@@ -13,6 +13,10 @@ namespace tau4d {
 void parallel_for(std::size_t n, std::size_t grain,
                   const std::function<void(std::size_t begin, std::size_t end)>& body);
 
+/// Calls body(i) once for each i in [0, n), handing the indices out in order to whichever thread
+/// is free: for items of very unequal cost, put the longest first.
+void parallel_for_each_dynamic(std::size_t n, const std::function<void(std::size_t i)>& body);
+
 /// Caps the worker threads of every parallel loop while it lives (the CLI's `--threads`).
 class ThreadLimit {
  public:

@@ -26,6 +26,15 @@ namespace tau4d {
 /// What is wrong with `preset` as a campaign preset ("must be paper, …, not 'x'"), "" when nothing.
 [[nodiscard]] std::string campaign_preset_problem(const std::string& preset);
 
+/// What case `index` of a preset will be, drawn before it is generated: its class, fleet size and
+/// (crossings) whether a sphere sits at the centre.
+struct CampaignCaseShape {
+  std::string case_class;
+  int uavs = 0;
+  bool central_obstacle = false;
+};
+CampaignCaseShape campaign_case_shape(const std::string& preset, std::uint64_t seed, int index);
+
 /// Case `index` of a preset with base seed `seed`, and its class name (std::invalid_argument for a
 /// preset that is not one).
 std::pair<Scenario, std::string> campaign_case(const std::string& preset, std::uint64_t seed,
@@ -68,8 +77,9 @@ std::vector<std::pair<int, std::string>> campaign_tasks(
 CampaignRecord run_campaign_task(const CampaignOptions& options, int case_index,
                                  const std::string& planner, const IndependentCheck& check);
 
-/// Runs `tasks` in parallel chunks; `deliver` gets each chunk's records in task order (called on
-/// the calling thread) so they can be written before the next chunk starts.
+/// Runs `tasks` in parallel chunks, each chunk's largest missions first; `deliver` gets each
+/// chunk's records in task order (called on the calling thread) so they can be written before the
+/// next chunk starts.
 void run_campaign(const CampaignOptions& options,
                   const std::vector<std::pair<int, std::string>>& tasks,
                   const IndependentCheck& check,
