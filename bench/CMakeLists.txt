@@ -8,4 +8,4 @@ target_compile_definitions(tau4d_bench PRIVATE TAU4D_SOURCE_DIR="${PROJECT_SOURC
 
 # The fleet-scale sweep: full plans at N = 10, 100, 1,000 and the fitted growth exponents.
 add_executable(tau4d_scale_sweep bench_scale.cpp)
-target_link_libraries(tau4d_scale_sweep PRIVATE tau4d_options tau4d::world tau4d::planners tau4d::experiments benchmark::benchmark)
+target_link_libraries(tau4d_scale_sweep PRIVATE tau4d_options tau4d::world tau4d::planners tau4d::experiments tau4d::io benchmark::benchmark)

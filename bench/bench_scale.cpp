@@ -1,12 +1,14 @@
 // Fleet scale: one full plan (simulation and the independent check of the plan) on tiled paper
 // cases (the paper's density, 20 s missions) at N = 10, 100 and 1,000 for itaug and maql, at 10
-// and 100 for drho; the three families (tiled, a lattice rotation at the paper's density, a swarm
+// and 100 (and 1,000) for drho; the three families (tiled, a lattice rotation at the paper's density, a swarm
 // with its goals assigned) planned by itaug at N = 100, 1,000 and 10,000, one sample step per
-// family; and one drho decision at N = 10 … 1,000.
+// family; one drho decision at N = 10 … 1,000; and `verify` of a written lattice plan at N = 100 …
+// 10,000.
 // `tau4d_scale_sweep` runs them and ends with the growth exponents fitted to the medians (log–log
 // slopes between successive sizes).
 #include <benchmark/benchmark.h>
 #include <sys/resource.h>
+#include <unistd.h>
 
 #include <cmath>
 #include <cstdio>
@@ -15,6 +17,7 @@
 #include <string>
 
 #include "tau4d/experiments/training.hpp"
+#include "tau4d/io/plan_io.hpp"
 #include "tau4d/planners/registry.hpp"
 #include "tau4d/problem/assignment.hpp"
 #include "tau4d/problem/swarm.hpp"
@@ -112,7 +115,7 @@ BENCHMARK_CAPTURE(BM_ScaleFullPlan, maql, tau4d::kMaqlPlanner)->Apply([](auto* b
   full_plan_sizes(b, {10, 100, 1000});
 });
 BENCHMARK_CAPTURE(BM_ScaleFullPlan, drho, tau4d::kDrhoPlanner)->Apply([](auto* b) {
-  full_plan_sizes(b, {10, 100});
+  full_plan_sizes(b, {10, 100, 1000});
 });
 
 /// One drho decision of the UAV nearest the centre at the first decision instant of a tiled case.
@@ -196,6 +199,36 @@ BENCHMARK_CAPTURE(BM_ScaleFamily, swarm_itaug_assign, "swarm")->Apply([](auto* b
 
 BENCHMARK(BM_ScaleDrhoDecision)->Arg(10)->Arg(100)->Arg(1000)->Unit(benchmark::kMicrosecond);
 
+/// What `tau4d verify --plan FILE --scenario FILE` does with a written plan of the lattice
+/// family's rotation (itaug, a 0.5 s step, written once before the timing): read the file and
+/// check it against its scenario.
+void BM_ScaleVerify(benchmark::State& state) {
+  const int n = static_cast<int>(state.range(0));
+  const Scenario& sc = rotated_lattice(n);
+  const std::string file = "/tmp/tau4d-bench-verify-" + std::to_string(::getpid()) + "-" +
+                           std::to_string(n) + ".plan.json";
+  {
+    SimulationConfig simulation;
+    simulation.sample_dt = 0.5;
+    PlannerChoice choice;
+    choice.name = std::string(kItaugPlanner);
+    PreparedPlanner p = make_planner(choice, simulation);
+    const PlanOutcome outcome = plan_scenario(sc, *p.planner, p.simulation);
+    write_plan_json(file, sc, PlannerLabel(choice.name), p.simulation, outcome.result,
+                    outcome.verdict);
+  }
+  std::size_t violations = 0;
+  reset_peak_memory();
+  for (auto _ : state) {
+    const PlanData plan = read_plan_file(file);
+    violations = check_plan_file(plan, file, &sc).violations.size();
+  }
+  std::remove(file.c_str());
+  state.counters["violations"] = static_cast<double>(violations);
+  state.counters["peak_rss_MB"] = peak_memory_mb();
+}
+BENCHMARK(BM_ScaleVerify)->Apply([](auto* b) { full_plan_sizes(b, {100, 1000, 10000}); });
+
 }  // namespace
 
 /// Collects the median of every run while the console reporter prints it, and ends with a
@@ -256,6 +289,7 @@ class SweepReporter : public benchmark::ConsoleReporter {
   };
   static std::string label(const std::string& family) {
     if (family == "BM_ScaleDrhoDecision") return "one drho decision (one UAV, one sweep)";
+    if (family == "BM_ScaleVerify") return "verify: a written lattice-rotation plan read and checked";
     const auto slash = family.find('/');
     if (family.rfind("BM_ScaleFamily/", 0) == 0) {
       const std::string rest = family.substr(slash + 1);

@@ -1,8 +1,9 @@
 #!/usr/bin/env bash
 # The README's fleet-scale figures come from this script, never by hand. It runs the scale sweep
 # (build/tau4d_scale_sweep: one full plan with its independent check on tiled paper cases at
-# N = 10 ... 10,000, on a lattice rotation and on an assigned swarm at N = 100 ... 10,000; one drho
-# decision at N = 10 ... 1,000) and the drone-show check (two
+# N = 10 ... 10,000, on a lattice rotation and on an assigned swarm at N = 100 ... 10,000; drho's
+# full plans at N = 10 ... 1,000 and one drho decision at N = 10 ... 1,000; verify of a written
+# lattice plan at N = 100 ... 10,000) and the drone-show check (two
 # 1,000-UAV swarm cases planned with --assign by maql and drho, then verify), and writes both
 # between the README's scale markers. Timings depend on the machine and its load: run it on a
 # quiet machine. Expects a Release build in build/ (scripts/test.sh makes one).
