@@ -1,11 +1,10 @@
 // Fleet scale: one full plan (simulation and the independent check of the plan) on tiled paper
 // cases (the paper's density, 20 s missions) at N = 10, 100 and 1,000 for itaug and maql, at 10
-// and 100 (and 1,000) for drho; the three families (tiled, a lattice rotation at the paper's density, a swarm
-// with its goals assigned) planned by itaug at N = 100, 1,000 and 10,000, one sample step per
-// family; one drho decision at N = 10 … 1,000; and `verify` of a written lattice plan at N = 100 …
-// 10,000.
-// `tau4d_scale_sweep` runs them and ends with the growth exponents fitted to the medians (log–log
-// slopes between successive sizes).
+// and 100 (and 1,000) for drho; the three families (tiled, a lattice rotation at the paper's
+// density, a swarm with its goals assigned) planned by itaug at N = 100, 1,000 and 10,000, one
+// sample step per family; one drho decision at N = 10 … 1,000; and `verify` of a written lattice
+// plan at N = 100 … 10,000. `tau4d_scale_sweep` runs them and ends with the growth exponents fitted
+// to the medians (log–log slopes between successive sizes).
 #include <benchmark/benchmark.h>
 #include <sys/resource.h>
 #include <unistd.h>
@@ -289,7 +288,8 @@ class SweepReporter : public benchmark::ConsoleReporter {
   };
   static std::string label(const std::string& family) {
     if (family == "BM_ScaleDrhoDecision") return "one drho decision (one UAV, one sweep)";
-    if (family == "BM_ScaleVerify") return "verify: a written lattice-rotation plan read and checked";
+    if (family == "BM_ScaleVerify")
+      return "verify: a written lattice-rotation plan read and checked";
     const auto slash = family.find('/');
     if (family.rfind("BM_ScaleFamily/", 0) == 0) {
       const std::string rest = family.substr(slash + 1);

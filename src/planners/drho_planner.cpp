@@ -107,9 +107,12 @@ class DrhoPrediction {
         neighbour_positions_(std::move(neighbour_positions)),
         p_(static_cast<std::size_t>(n_ + 1)) {
     const Scenario& sc = *view.scenario;
-    for (const std::size_t j : neighbours) {
+    const auto stride = static_cast<std::size_t>(n_ + 1);
+    for (std::size_t a = 0; a < neighbours.size(); ++a) {
+      const std::size_t j = neighbours[a];
       weights_.push_back(comm_weight((view.uavs[j].state.position - uav_.state.position).norm(),
                                      sc.r_comm, sc.r_safe));
+      neighbour_step_.push_back(longest_step(&neighbour_positions_[a * stride], stride));
     }
     for (const Sphere& o : sc.obstacles) {
       if (sensed(view, i, o)) obstacles_.push_back(&o);
@@ -209,16 +212,20 @@ class DrhoPrediction {
   void add_neighbours(CostAccumulator& cost) {
     const double dt = t_go_ / n_, eps = view_.config->cost.proximity_eps;
     const auto stride = static_cast<std::size_t>(n_ + 1);
+    const double own_step = longest_step(p_.data(), stride);
     double nearest2 = kInfinity;
     for (std::size_t a = 0; a < weights_.size(); ++a) {
       const Vec3* q = &neighbour_positions_[a * stride];
+      const double steps = own_step + neighbour_step_[a], longest2 = steps * steps;
       double integral = 0.0, previous = 0.0, previous_d2 = 0.0;
       for (std::size_t g = 0; g < stride; ++g) {
         const double d2 = (p_[g] - q[g]).squaredNorm();
         const double value = 1.0 / (d2 + eps);
         if (g > 0) {
           integral += 0.5 * dt * (value + previous);
-          if (!farther_than(nearest2, previous_d2, d2, (p_[g] - p_[g - 1]) - (q[g] - q[g - 1])))
+          if (!farther_than(nearest2, previous_d2, d2, longest2) &&
+              !farther_than(nearest2, previous_d2, d2,
+                            ((p_[g] - p_[g - 1]) - (q[g] - q[g - 1])).squaredNorm()))
             nearest2 = std::min(
                 nearest2, min_squared_distance_moving_points(p_[g - 1], p_[g], q[g - 1], q[g]));
         }
@@ -231,12 +238,20 @@ class DrhoPrediction {
   }
 
   /// Whether two points moving uniformly, at squared distances a and b at the ends of an interval
-  /// and with relative displacement dr over it, stay farther apart than √nearest2: the squared
-  /// distance is (1 − s)a + sb − s(1 − s)‖dr‖² ≥ min(a, b) − ‖dr‖²/4, with a slack far above the
-  /// rounding, so that skipping the exact minimum never changes the one kept.
-  static bool farther_than(double nearest2, double a, double b, const Vec3& dr) {
-    const double dd = dr.squaredNorm();
+  /// and with a relative displacement over it of squared length at most dd, stay farther apart
+  /// than √nearest2: the squared distance is (1 − s)a + sb − s(1 − s)‖Δr‖² ≥ min(a, b) − dd/4,
+  /// with a slack far above the rounding, so that skipping the exact minimum never changes the
+  /// one kept. dd is ‖Δr‖² itself, or (the two tracks' longest steps summed)², a bound on it.
+  static bool farther_than(double nearest2, double a, double b, double dd) {
     return std::min(a, b) - 0.25 * dd > nearest2 + 1e-9 * (a + b + dd);
+  }
+
+  /// The longest step between successive samples of a track of n points.
+  static double longest_step(const Vec3* track, std::size_t n) {
+    double longest2 = 0.0;
+    for (std::size_t g = 1; g < n; ++g)
+      longest2 = std::max(longest2, (track[g] - track[g - 1]).squaredNorm());
+    return std::sqrt(longest2);
   }
 
   /// The clearance: per obstacle one root of the nearest squared distance, the same minimum as
@@ -258,6 +273,7 @@ class DrhoPrediction {
   bool smooth_, penalties_;
   std::vector<double> weights_;
   std::vector<Vec3> neighbour_positions_;
+  std::vector<double> neighbour_step_;  // the longest step of each neighbour's samples
   std::vector<const Sphere*> obstacles_;
   std::vector<Vec3> p_;  // the samples of the last k
   struct AxisTable {
