@@ -29,15 +29,10 @@ struct PredictedQuantities {
   double space_excess = -kInfinity;  // max over samples of how far a coordinate lies beyond the box
 };
 
-bool sensed(const SimulationView& view, std::size_t i, const Sphere& o) {
-  return clearance(view.uavs[i].state.position, o) <= view.scenario->r_avoid;
-}
-
+/// The obstacles UAV i senses (within R_avoid of their surface), ascending.
 std::vector<std::size_t> sensed_obstacles(const SimulationView& view, std::size_t i) {
   std::vector<std::size_t> out;
-  for (std::size_t o = 0; o < view.scenario->obstacles.size(); ++o) {
-    if (sensed(view, i, view.scenario->obstacles[o])) out.push_back(o);
-  }
+  view.obstacles_within(i, view.scenario->r_avoid, out);
   return out;
 }
 
@@ -114,9 +109,7 @@ class DrhoPrediction {
                                      sc.r_comm, sc.r_safe));
       neighbour_step_.push_back(longest_step(&neighbour_positions_[a * stride], stride));
     }
-    for (const Sphere& o : sc.obstacles) {
-      if (sensed(view, i, o)) obstacles_.push_back(&o);
-    }
+    for (const std::size_t o : sensed_obstacles(view, i)) obstacles_.push_back(&sc.obstacles[o]);
   }
 
   [[nodiscard]] int samples() const { return n_; }
@@ -257,11 +250,17 @@ class DrhoPrediction {
   /// The clearance: per obstacle one root of the nearest squared distance, the same minimum as
   /// min_clearance_segment() over the segments.
   void add_obstacles() {
+    if (obstacles_.empty()) return;
+    const double step = longest_step(p_.data(), p_.size()), step2 = step * step;
     for (const Sphere* o : obstacles_) {
-      double nearest2 = kInfinity;
-      for (std::size_t g = 1; g < p_.size(); ++g)
-        nearest2 = std::min(
-            nearest2, min_squared_distance_moving_points(p_[g - 1], p_[g], o->center, o->center));
+      double nearest2 = kInfinity, previous_d2 = (p_[0] - o->center).squaredNorm();
+      for (std::size_t g = 1; g < p_.size(); ++g) {
+        const double d2 = (p_[g] - o->center).squaredNorm();
+        if (!farther_than(nearest2, previous_d2, d2, step2))
+          nearest2 = std::min(
+              nearest2, min_squared_distance_moving_points(p_[g - 1], p_[g], o->center, o->center));
+        previous_d2 = d2;
+      }
       cached_.clearance = std::min(cached_.clearance, std::sqrt(nearest2) - o->radius);
     }
   }

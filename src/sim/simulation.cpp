@@ -29,6 +29,23 @@ void SimulationView::neighbours(std::size_t i, double radius, std::vector<std::s
   out.resize(kept);
 }
 
+void SimulationView::obstacles_within(std::size_t i, double radius,
+                                      std::vector<std::size_t>& out) const {
+  const Vec3& p = uavs[i].state.position;
+  const std::vector<Sphere>& obstacles = scenario->obstacles;
+  const std::size_t first = out.size();
+  if (obstacle_index != nullptr) {
+    obstacle_index->query(p, (radius + obstacle_radius_max) * (1.0 + 1e-9) + 1e-9, out);
+  } else {
+    for (std::size_t o = 0; o < obstacles.size(); ++o) out.push_back(o);
+  }
+  std::size_t kept = first;
+  for (std::size_t a = first; a < out.size(); ++a) {
+    if (clearance(p, obstacles[out[a]]) <= radius) out[kept++] = out[a];
+  }
+  out.resize(kept);
+}
+
 int SimulationView::group_size(std::size_t i) const {
   thread_local std::vector<std::size_t> found;
   found.clear();
@@ -130,6 +147,8 @@ SimulationState::SimulationState(const Scenario& sc, const SimulationConfig& cfg
   view.config = &cfg;
   view.uavs = views;
   view.index = &fleet_index;
+  view.obstacle_index = &obstacle_index;
+  view.obstacle_radius_max = obstacle_radius_max;
   smooth = smooth_onsets(sc, cfg);
   onset_jerk = tau4d::onset_jerk(sc, cfg);
   std::vector<std::size_t> all(sc.uavs.size());

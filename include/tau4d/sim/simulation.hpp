@@ -60,9 +60,14 @@ struct SimulationView {
   double time = 0.0;
   std::span<const UavView> uavs;
   const SpatialGrid* index = nullptr;  ///< the active UAVs at their current positions (optional)
+  const SpatialGrid* obstacle_index = nullptr;  ///< the obstacles' centres (optional)
+  double obstacle_radius_max = 0.0;             ///< the largest obstacle radius, with that index
   /// Appends the other active UAVs within `radius` of UAV i, ascending (from the index when
   /// there is one, else by a scan of every UAV).
   void neighbours(std::size_t i, double radius, std::vector<std::size_t>& out) const;
+  /// Appends the obstacles whose surface lies within `radius` of UAV i (clearance ≤ radius),
+  /// ascending (from the obstacle index when there is one, else by a scan of every obstacle).
+  void obstacles_within(std::size_t i, double radius, std::vector<std::size_t>& out) const;
   /// 1 + the number of other active UAVs within R_c of UAV i.
   [[nodiscard]] int group_size(std::size_t i) const;
 };
