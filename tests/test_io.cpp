@@ -130,25 +130,9 @@ TEST(ScenarioIo, RejectsBrokenEmptyAndDeepDocuments) {
 TEST(ScenarioIo, RandomMutationsNeverCrash) {
   const std::string good = good_scenario().dump();
   Rng rng(mix_seed(test::seed(), 21));
-  const std::string alphabet = "{}[]\",:0123456789.eE-+ truefalsnul\\x";
   const long n = std::max(200L, test::cases() / 100);
   for (long i = 0; i < n; ++i) {
-    std::string text = good;
-    const int edits = 1 + static_cast<int>(uniform_index(rng, 4));
-    for (int e = 0; e < edits; ++e) {
-      const std::size_t pos = uniform_index(rng, text.size());
-      switch (uniform_index(rng, 3)) {
-        case 0:
-          text[pos] = alphabet[uniform_index(rng, alphabet.size())];
-          break;
-        case 1:
-          text.erase(pos, 1 + uniform_index(rng, 8));
-          break;
-        default:
-          text.insert(pos, 1, alphabet[uniform_index(rng, alphabet.size())]);
-          break;
-      }
-    }
+    const std::string text = test::mutated_json(good, rng, 4);
     try {
       const Scenario sc = parse_scenario(text, "m.json");
       EXPECT_TRUE(validate(sc).empty());

@@ -183,25 +183,9 @@ TEST(PlanReader, NamesTheFieldOfEveryHandBrokenFileAsTheStrictReaderDoes) {
 TEST(PlanReader, RandomMutationsReadInPiecesAsTheStrictReaderReadsThem) {
   const std::string& good = plan_text();
   Rng rng(mix_seed(test::seed(), 33));
-  const std::string alphabet = "{}[]\",:0123456789.eE-+ truefalsnul\\x";
   const long n = std::max(200L, test::cases() / 200);
   for (long i = 0; i < n; ++i) {
-    std::string text = good;
-    const int edits = 1 + static_cast<int>(uniform_index(rng, 3));
-    for (int e = 0; e < edits; ++e) {
-      const std::size_t pos = uniform_index(rng, text.size());
-      switch (uniform_index(rng, 3)) {
-        case 0:
-          text[pos] = alphabet[uniform_index(rng, alphabet.size())];
-          break;
-        case 1:
-          text.erase(pos, 1 + uniform_index(rng, 8));
-          break;
-        default:
-          text.insert(pos, 1, alphabet[uniform_index(rng, alphabet.size())]);
-          break;
-      }
-    }
+    const std::string text = test::mutated_json(good, rng, 3);
     expect_same_reading(text, "mutant " + std::to_string(i));
     if (::testing::Test::HasFailure()) break;
   }

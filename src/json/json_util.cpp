@@ -95,25 +95,12 @@ Json parse_json(std::string_view text, const std::string& file, int max_depth) {
   for (const char c : text) blank = blank && (c == ' ' || c == '\n' || c == '\r' || c == '\t');
   if (blank) throw InputError(file, "", "empty file (expected a JSON document)");
   int depth = 0;
-  bool in_string = false, escaped = false;
+  BracketScan scan;
   for (const char c : text) {
-    if (in_string) {
-      if (escaped)
-        escaped = false;
-      else if (c == '\\')
-        escaped = true;
-      else if (c == '"')
-        in_string = false;
-    } else if (c == '"') {
-      in_string = true;
-    } else if (c == '[' || c == '{') {
-      if (++depth > max_depth) {
-        throw InputError(file, "",
-                         "JSON nested deeper than " + std::to_string(max_depth) + " levels");
-      }
-    } else if (c == ']' || c == '}') {
-      --depth;
-    }
+    depth += scan.step(c);
+    if (depth > max_depth)
+      throw InputError(file, "",
+                       "JSON nested deeper than " + std::to_string(max_depth) + " levels");
   }
   PathTrackingBuilder builder(file);
   Json::sax_parse(text.begin(), text.end(), &builder);

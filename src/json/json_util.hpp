@@ -14,6 +14,29 @@ namespace tau4d::io {
 
 using Json = nlohmann::ordered_json;
 
+/// Follows a JSON text byte by byte, strings and their escapes skipped: what each byte does to
+/// the nesting of brackets. The bytes between are for a parser to judge.
+class BracketScan {
+ public:
+  /// +1 for an opening bracket outside a string, −1 for a closing one, else 0.
+  int step(char c) {
+    if (in_string_) {
+      if (after_backslash_)
+        after_backslash_ = false;
+      else if (c == '\\')
+        after_backslash_ = true;
+      else if (c == '"')
+        in_string_ = false;
+      return 0;
+    }
+    if (c == '"') in_string_ = true;
+    return c == '[' || c == '{' ? 1 : c == ']' || c == '}' ? -1 : 0;
+  }
+
+ private:
+  bool in_string_ = false, after_backslash_ = false;
+};
+
 /// Parses text, rejecting empty input and nesting deeper than `max_depth` before parsing.
 Json parse_json(std::string_view text, const std::string& file, int max_depth = 64);
 

@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <vector>
 
+#include "json_util.hpp"
+
 namespace tau4d::io {
 
 namespace {
@@ -91,24 +93,14 @@ bool Scanner::scan_value(int depth, int max_depth) {
 /// Matches brackets outside strings, chunk by chunk; the bytes between are the parser's to judge.
 bool Scanner::scan_container(int depth, int max_depth) {
   int open = 0;
-  bool in_string = false, after_backslash = false;
+  BracketScan scan;
   while (peek() != kEnd) {
     const char* p = window_.data() + (pos_ - base_);
     const char* const end = window_.data() + window_.size();
     for (; p < end; ++p) {
-      const char c = *p;
-      if (in_string) {
-        if (after_backslash)
-          after_backslash = false;
-        else if (c == '\\')
-          after_backslash = true;
-        else if (c == '"')
-          in_string = false;
-      } else if (c == '"') {
-        in_string = true;
-      } else if (c == '[' || c == '{') {
-        if (depth + ++open > max_depth) return false;
-      } else if ((c == ']' || c == '}') && --open == 0) {
+      const int step = scan.step(*p);
+      if (step > 0 && depth + ++open > max_depth) return false;
+      if (step < 0 && --open == 0) {
         pos_ = base_ + static_cast<std::size_t>(p - window_.data()) + 1;
         return true;
       }
